@@ -1,0 +1,1 @@
+# cli stage: targets are added as the stage is built.

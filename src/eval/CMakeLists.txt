@@ -1,0 +1,1 @@
+# eval stage: targets are added as the stage is built.

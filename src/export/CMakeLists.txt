@@ -1,0 +1,1 @@
+# export stage: targets are added as the stage is built.

@@ -1,0 +1,42 @@
+#pragma once
+// A shape: an implicit field f (f < 0 inside) held as a node of a shared expression
+// graph, plus what the library knows about it without evaluating: a conservative
+// box, and for quadrics the exact matrix, so transforms keep them exact.
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "field/graph.hpp"
+
+namespace imp {
+
+// An axis-aligned box; a side at +-infinity is open (the shape extends without end).
+struct Bounds {
+    glm::dvec3 lo{-std::numeric_limits<double>::infinity()};
+    glm::dvec3 hi{std::numeric_limits<double>::infinity()};
+
+    static Bounds everything() { return {}; }
+    static Bounds box(glm::dvec3 lo, glm::dvec3 hi) { return {lo, hi}; }
+    bool is_bounded() const;
+    bool is_empty() const;
+    // The open sides, as "x, -z" style text ("" when bounded).
+    std::string open_axes() const;
+    Bounds united(const Bounds& o) const;
+    Bounds intersected(const Bounds& o) const;
+    Bounds padded(double d) const;
+};
+
+struct Shape {
+    std::shared_ptr<Graph> graph;
+    NodeId node = kNoNode;
+    Bounds bounds;                       // conservative: f >= 0 outside it
+    std::optional<glm::dmat4> quadric;   // f = p^T Q p exactly, when known
+    std::optional<Bounds> meshing_box;   // set by bounded(): where to mesh
+    std::string kind;                    // "sphere", "union", "quadric", ... for summaries
+};
+
+}  // namespace imp

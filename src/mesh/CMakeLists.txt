@@ -1,0 +1,1 @@
+# mesh stage: targets are added as the stage is built.

@@ -1,0 +1,1 @@
+# parse stage: targets are added as the stage is built.

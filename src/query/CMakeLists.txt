@@ -1,0 +1,1 @@
+# query stage: targets are added as the stage is built.

@@ -1,0 +1,1 @@
+# repl stage: targets are added as the stage is built.

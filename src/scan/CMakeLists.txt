@@ -1,0 +1,1 @@
+# scan stage: targets are added as the stage is built.

@@ -1,0 +1,1 @@
+# source stage: targets are added as the stage is built.

@@ -1,0 +1,1 @@
+# tape stage: targets are added as the stage is built.
