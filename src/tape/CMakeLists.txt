@@ -1,1 +1,12 @@
-# tape stage: targets are added as the stage is built.
+# tape stage: the compiled instruction tape and the evaluators that walk it.
+add_library(imp_tape
+  tape.cpp
+  simplify.cpp
+  point_evaluator.cpp
+  batch_evaluator.cpp
+)
+target_include_directories(imp_tape PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(imp_tape PUBLIC imp_field glm::glm)
+# errno is never read, and setting it keeps GCC from vectorising sqrt in the batch
+# evaluator's lane loops; results are unchanged.
+target_compile_options(imp_tape PRIVATE -fno-math-errno)

@@ -1,10 +1,17 @@
 #pragma once
 // The evaluators of a Tape. Each owns its scratch memory, so use one per thread.
 //   PointEvaluator     value at a point, in double (queries)
+//   GradientEvaluator  value and exact gradient by forward-mode AD, in double (normals,
+//                      root refinement): a Jet without the Hessian, several times cheaper
 //   JetEvaluator       value, exact gradient and Hessian by forward-mode AD (queries,
 //                      normals, curvature)
-//   IntervalEvaluator  a conservative range of f over a box (bounds, pruning)
+//   IntervalEvaluator  a conservative range of f over a box (bounds, pruning), and which
+//                      min/max branches the box decides (for Tape::simplified)
 //   BatchEvaluator     values at many points in float, structure of arrays (meshing)
+//
+// An evaluator keeps a reference to its tape: the tape must outlive it (constructing
+// one from a temporary tape does not compile). Constructing one from an empty tape
+// throws std::invalid_argument.
 
 #include <cstddef>
 #include <vector>
@@ -18,6 +25,8 @@ namespace imp {
 class PointEvaluator {
 public:
     explicit PointEvaluator(const Tape& tape);
+    explicit PointEvaluator(const Tape&&) = delete;
+    // Agrees exactly with imp::apply_op, op by op (NaN where the field is undefined).
     double value(glm::dvec3 p);
 
 private:
@@ -25,7 +34,27 @@ private:
     std::vector<double> slots_;
 };
 
+// A first-order jet: f and grad f at a point.
+struct Gradient {
+    double value = 0.0;
+    glm::dvec3 grad{0.0};
+};
+
+class GradientEvaluator {
+public:
+    explicit GradientEvaluator(const Tape& tape);
+    explicit GradientEvaluator(const Tape&&) = delete;
+    Gradient eval(glm::dvec3 p);
+
+private:
+    const Tape& tape_;
+    std::vector<Gradient> slots_;
+};
+
 // A second-order jet: f, grad f and the (symmetric) Hessian of f at a point.
+// Where an op is not differentiable the jet takes one side deterministically: abs at 0
+// takes the + side, min/max on a tie take the left operand, floor/ceil/round/mod's
+// floor have zero derivatives.
 struct Jet {
     double value = 0.0;
     glm::dvec3 grad{0.0};
@@ -35,6 +64,7 @@ struct Jet {
 class JetEvaluator {
 public:
     explicit JetEvaluator(const Tape& tape);
+    explicit JetEvaluator(const Tape&&) = delete;
     Jet eval(glm::dvec3 p);
 
 private:
@@ -50,18 +80,29 @@ struct Interval {
 class IntervalEvaluator {
 public:
     explicit IntervalEvaluator(const Tape& tape);
-    // A conservative enclosure of f over the box [lo, hi].
+    explicit IntervalEvaluator(const Tape&&) = delete;
+    // A conservative enclosure of f over the box [lo, hi]: at every point of the box
+    // where the field is defined (no instruction yields NaN), the point evaluator's
+    // value lies in it. Bounds are never NaN; where an op is undefined over the whole
+    // operand range the result widens to [-inf, inf]. Partly undefined ops (sqrt, log,
+    // asin, acos, pow of a partly negative range) enclose the defined part only.
     Interval eval(glm::dvec3 lo, glm::dvec3 hi);
+
+    // After eval: for each min/max instruction in tape order, which operand the box
+    // proved to be the result everywhere in it. Feed to Tape::simplified.
+    const std::vector<Choice>& choices() const { return choices_; }
 
 private:
     const Tape& tape_;
     std::vector<Interval> slots_;
+    std::vector<Choice> choices_;
 };
 
 class BatchEvaluator {
 public:
     static constexpr std::size_t kBatch = 256;
     explicit BatchEvaluator(const Tape& tape);
+    explicit BatchEvaluator(const Tape&&) = delete;
     // out[i] = f(xs[i], ys[i], zs[i]) for i < n; any n (processed kBatch at a time).
     void eval(const float* xs, const float* ys, const float* zs, float* out, std::size_t n);
 

@@ -1,1 +1,9 @@
-# Tests for tape.
+# Tests for tape: compilation, slot reuse, every evaluator against the others and
+# against closed forms, and per-box simplification.
+add_executable(imp_tape_tests
+  compile_test.cpp
+  point_test.cpp
+  batch_test.cpp
+)
+target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main)
+gtest_discover_tests(imp_tape_tests)

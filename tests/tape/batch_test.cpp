@@ -1,0 +1,114 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tape/evaluators.hpp"
+#include "tape_test_util.hpp"
+
+namespace imp {
+namespace {
+
+// Relative-or-absolute float tolerance; NaN must meet NaN, infinities must match.
+::testing::AssertionResult close_float(double expected, float got, double tol) {
+    if (std::isnan(expected) && std::isnan(got)) return ::testing::AssertionSuccess();
+    if (std::isinf(expected) && expected == got) return ::testing::AssertionSuccess();
+    if (std::fabs(expected - got) <= tol * std::fmax(1.0, std::fabs(expected)))
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "expected " << expected << ", got " << got;
+}
+
+// Points where every op is comfortably defined and well conditioned in float, so that
+// float and double agree to a few ulps (floor/round/mod away from their jumps).
+struct Sample { float x, y, z; };
+
+std::vector<Sample> samples(std::size_t n, float lo, float hi, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> d(lo, hi);
+    std::vector<Sample> s(n);
+    for (auto& p : s) p = {d(rng), d(rng), d(rng)};
+    return s;
+}
+
+void expect_batch_matches_point(const Graph&, const Tape& t, const std::vector<Sample>& pts,
+                                double tol, const char* what) {
+    std::vector<float> xs, ys, zs;
+    for (auto p : pts) { xs.push_back(p.x); ys.push_back(p.y); zs.push_back(p.z); }
+    std::vector<float> out(pts.size(), -12345.0f);
+    BatchEvaluator be(t);
+    be.eval(xs.data(), ys.data(), zs.data(), out.data(), pts.size());
+    PointEvaluator pe(t);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const double want = pe.value({xs[i], ys[i], zs[i]});
+        EXPECT_TRUE(close_float(want, out[i], tol))
+            << what << " at (" << xs[i] << ", " << ys[i] << ", " << zs[i] << ")";
+    }
+}
+
+TEST(BatchEvaluator, EveryOpMatchesPoint) {
+    for (Op op : test::kUnaryOps) {
+        Graph g;
+        NodeId arg = g.x();
+        // Keep the inverse trig ops inside their domain and tan away from its poles.
+        if (op == Op::Asin || op == Op::Acos || op == Op::Tan) arg = g.mul(g.x(), g.constant(0.3));
+        if (op == Op::Sqrt || op == Op::Log) arg = g.abs(g.x());
+        Tape t = Tape::compile(g, g.unary(op, arg));
+        expect_batch_matches_point(g, t, samples(1000, -3.0f, 3.0f, 7), 1e-5, op_name(op).data());
+    }
+    for (Op op : test::kBinaryOps) {
+        Graph g;
+        NodeId a = g.x();
+        if (op == Op::Pow) a = g.abs(g.x());
+        Tape t = Tape::compile(g, g.binary(op, a, g.y()));
+        // Mod jumps where x / y is an integer; float and double may land on either side.
+        const double tol = op == Op::Mod ? 1e-4 : 1e-5;
+        auto pts = samples(1000, 0.1f, 3.0f, 11);
+        if (op == Op::Mod) {
+            std::erase_if(pts, [](Sample s) {
+                double q = double(s.x) / s.y;
+                return std::fabs(q - std::round(q)) < 1e-4;
+            });
+        }
+        expect_batch_matches_point(g, t, pts, tol, op_name(op).data());
+    }
+}
+
+TEST(BatchEvaluator, MinMaxIgnoreNaNLikeFmin) {
+    Graph g;
+    NodeId nan_when_negative = g.sqrt(g.x());
+    Tape tmin = Tape::compile(g, g.min(nan_when_negative, g.y()));
+    Tape tmax = Tape::compile(g, g.max(g.y(), nan_when_negative));
+    float xs[] = {-1.0f, 4.0f}, ys[] = {5.0f, 5.0f}, zs[] = {0, 0}, out[2];
+    BatchEvaluator(tmin).eval(xs, ys, zs, out, 2);
+    EXPECT_EQ(out[0], 5.0f);
+    EXPECT_EQ(out[1], 2.0f);
+    BatchEvaluator(tmax).eval(xs, ys, zs, out, 2);
+    EXPECT_EQ(out[0], 5.0f);
+    EXPECT_EQ(out[1], 5.0f);
+}
+
+TEST(BatchEvaluator, AnyCountOfPointsAcrossBatches) {
+    Graph g;
+    NodeId f = g.sub(g.sqrt(g.add(g.add(g.square(g.x()), g.square(g.y())), g.square(g.z()))),
+                     g.constant(1.5));
+    Tape t = Tape::compile(g, f);
+    for (std::size_t n : {std::size_t{0}, std::size_t{1}, BatchEvaluator::kBatch - 1,
+                          BatchEvaluator::kBatch, BatchEvaluator::kBatch + 1, std::size_t{1000}})
+        expect_batch_matches_point(g, t, samples(n, -2.0f, 2.0f, 3), 1e-6, "sphere");
+}
+
+TEST(BatchEvaluator, LargeTapeWithSlotReuse) {
+    Graph g;
+    NodeId f = g.constant(0.0);
+    for (int i = 0; i < 200; ++i) {
+        NodeId c = g.constant(0.01 * i);
+        NodeId term = g.unary(Op::Sin, g.add(g.mul(g.x(), c), g.mul(g.y(), g.constant(1.0 - 0.003 * i))));
+        f = g.binary(i % 3 == 0 ? Op::Max : Op::Add, f, g.mul(term, g.z()));
+    }
+    Tape t = Tape::compile(g, f);
+    EXPECT_LT(t.slot_count(), t.size() / 10);
+    expect_batch_matches_point(g, t, samples(600, -2.0f, 2.0f, 5), 1e-4, "sum of sines");
+}
+
+}  // namespace
+}  // namespace imp
