@@ -4,6 +4,9 @@ add_library(imp_tape
   simplify.cpp
   point_evaluator.cpp
   batch_evaluator.cpp
+  gradient_evaluator.cpp
+  jet_evaluator.cpp
+  interval_evaluator.cpp
 )
 target_include_directories(imp_tape PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_tape PUBLIC imp_field glm::glm)

@@ -4,6 +4,7 @@ add_executable(imp_tape_tests
   compile_test.cpp
   point_test.cpp
   batch_test.cpp
+  jet_test.cpp
 )
 target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main)
 gtest_discover_tests(imp_tape_tests)
