@@ -5,6 +5,11 @@
 
 namespace imp {
 
+Bounds Bounds::nothing() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {glm::dvec3(inf), glm::dvec3(-inf)};
+}
+
 bool Bounds::is_bounded() const {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) return false;
@@ -39,7 +44,16 @@ Bounds Bounds::intersected(const Bounds& o) const {
 }
 
 Bounds Bounds::padded(double d) const {
+    if (is_empty()) return *this;
     return {lo - glm::dvec3(d), hi + glm::dvec3(d)};
+}
+
+Bounds grown_bounds(const Bounds& box, double growth, double reach) {
+    if (reach <= 0.0) return box;
+    // An empty box says nothing about where f comes close to zero, so an outward
+    // move could put the surface anywhere.
+    if (!(growth > 0.0) || box.is_empty()) return Bounds::everything();
+    return box.padded(reach / growth);
 }
 
 }  // namespace imp

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -21,6 +22,7 @@ struct Bounds {
 
     static Bounds everything() { return {}; }
     static Bounds box(glm::dvec3 lo, glm::dvec3 hi) { return {lo, hi}; }
+    static Bounds nothing();
     bool is_bounded() const;
     bool is_empty() const;
     // The open sides, as "x, -z" style text ("" when bounded).
@@ -34,9 +36,26 @@ struct Shape {
     std::shared_ptr<Graph> graph;
     NodeId node = kNoNode;
     Bounds bounds;                       // conservative: f >= 0 outside it
+    // How fast f grows away from `bounds`: outside the box, f(p) >= growth * (the
+    // distance from p to the box). 1 for exact distances, 0 when nothing is known.
+    // It is what lets offsets and blends, which move the surface outwards by a field
+    // value, turn that value into a sound padding of the box.
+    double growth = 0.0;
     std::optional<glm::dmat4> quadric;   // f = p^T Q p exactly, when known
     std::optional<Bounds> meshing_box;   // set by bounded(): where to mesh
     std::string kind;                    // "sphere", "union", "quadric", ... for summaries
 };
+
+// Raised for arguments no shape can be made from (a negative radius, a singular
+// matrix, an asymmetric quadric). The message names the argument and its value.
+class ShapeError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+// The box grown by `reach` field units, for a shape whose field grows at `growth`:
+// what offsets and blends (which move the surface out by at most `reach`) use.
+// Without a known growth rate the result is everything.
+Bounds grown_bounds(const Bounds& box, double growth, double reach);
 
 }  // namespace imp
