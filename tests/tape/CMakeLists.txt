@@ -5,6 +5,8 @@ add_executable(imp_tape_tests
   point_test.cpp
   batch_test.cpp
   jet_test.cpp
+  interval_test.cpp
+  simplify_test.cpp
 )
 target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main)
 gtest_discover_tests(imp_tape_tests)
