@@ -1,0 +1,93 @@
+#include "query/curvature.hpp"
+
+#include <cmath>
+
+#include "query/point_queries.hpp"
+#include "query/tape_cache.hpp"
+
+namespace imp {
+
+glm::dmat3 adjugate(const glm::dmat3& a) {
+    // glm is [column][row]; cof(r, c) is the signed minor that drops row r, column c,
+    // and adj(r, c) = cof(c, r).
+    auto m = [&](int r, int c) { return a[c][r]; };
+    auto cof = [&](int r, int c) {
+        const int r0 = (r + 1) % 3, r1 = (r + 2) % 3, c0 = (c + 1) % 3, c1 = (c + 2) % 3;
+        return m(r0, c0) * m(r1, c1) - m(r0, c1) * m(r1, c0);
+    };
+    glm::dmat3 adj;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) adj[c][r] = cof(c, r);
+    return adj;
+}
+
+namespace {
+bool finite(const glm::dmat3& m) {
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+}  // namespace
+
+QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p) {
+    using Result = QueryResult<Curvatures>;
+    const glm::dvec3 g = jet.grad;
+    if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.z))
+        return Result::undefined("curvature is undefined at " + describe_point(p) +
+                                 ": the field is not differentiable there");
+    const double len = glm::length(g);
+    if (len <= kVanishingGradient)
+        return Result::undefined("curvature is undefined at " + describe_point(p) +
+                                 ": the gradient vanishes there");
+    if (!finite(jet.hess))
+        return Result::undefined("curvature is undefined at " + describe_point(p) +
+                                 ": the field has no second derivatives there");
+    const glm::dmat3& h = jet.hess;
+    const double trace = h[0][0] + h[1][1] + h[2][2];
+    const double len2 = len * len;
+    Curvatures c;
+    c.mean = (len2 * trace - glm::dot(g, h * g)) / (2.0 * len2 * len);
+    c.gauss = glm::dot(g, adjugate(h) * g) / (len2 * len2);
+    const double spread = std::sqrt(std::max(c.mean * c.mean - c.gauss, 0.0));
+    c.k1 = c.mean + spread;
+    c.k2 = c.mean - spread;
+    return Result::defined(c);
+}
+
+QueryResult<Curvatures> curvatures(const Shape& s, glm::dvec3 p) {
+    const auto tape = tape_for(s);
+    JetEvaluator eval(*tape);
+    return curvatures_from_jet(eval.eval(p), p);
+}
+
+QueryResult<double> mean_curvature_discrete(const Shape& s, glm::dvec3 p, double h) {
+    require_step(h);
+    const auto tape = tape_for(s);
+    PointEvaluator eval(*tape);
+    auto central_gradient = [&](glm::dvec3 q) {
+        glm::dvec3 g;
+        for (int i = 0; i < 3; ++i) {
+            glm::dvec3 step(0.0);
+            step[i] = h;
+            g[i] = (eval.value(q + step) - eval.value(q - step)) / (2.0 * h);
+        }
+        return g;
+    };
+    double divergence = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        glm::dvec3 step(0.0);
+        step[i] = h;
+        const glm::dvec3 ga = central_gradient(p + step), gb = central_gradient(p - step);
+        const double la = glm::length(ga), lb = glm::length(gb);
+        if (!std::isfinite(la) || !std::isfinite(lb) || la <= kVanishingGradient ||
+            lb <= kVanishingGradient)
+            return QueryResult<double>::undefined(
+                "curvature is undefined at " + describe_point(p) +
+                ": the gradient vanishes or is undefined within eps of it");
+        divergence += (ga[i] / la - gb[i] / lb) / (2.0 * h);
+    }
+    return QueryResult<double>::defined(0.5 * divergence);
+}
+
+}  // namespace imp
