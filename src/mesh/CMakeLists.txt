@@ -1,1 +1,12 @@
-# mesh stage: targets are added as the stage is built.
+# mesh stage: marching cubes over bricks, welding, and mesh topology checks.
+add_library(imp_mesh
+  case_table.cpp
+  mesh_field.cpp
+  refine.cpp
+  brick.cpp
+  weld.cpp
+  mesher.cpp
+  topology.cpp
+)
+target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb)

@@ -1,1 +1,9 @@
-# Tests for mesh.
+# Tests for mesh: the case table, the topology checks, and the mesher on shapes built
+# straight on the expression graph.
+add_executable(imp_mesh_tests
+  case_table_test.cpp
+  topology_test.cpp
+  mesher_test.cpp
+)
+target_link_libraries(imp_mesh_tests PRIVATE imp_mesh GTest::gtest_main)
+gtest_discover_tests(imp_mesh_tests)

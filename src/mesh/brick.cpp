@@ -1,0 +1,195 @@
+#include "mesh/brick.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "mesh/case_table.hpp"
+#include "mesh/refine.hpp"
+
+namespace imp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Local grid-point numbering inside a brick (x fastest).
+struct LocalPoints {
+    std::int64_t nx, ny, nz;   // points along each axis
+    std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
+        return static_cast<std::size_t>(i + nx * (j + ny * k));
+    }
+    std::size_t count() const { return static_cast<std::size_t>(nx * ny * nz); }
+};
+
+glm::vec3 unit_or_zero(glm::dvec3 g, bool& ok) {
+    const double len = glm::length(g);
+    ok = std::isfinite(len) && len > 0.0;
+    return ok ? glm::vec3(g / len) : glm::vec3(0.0f);
+}
+
+class BrickMesher {
+public:
+    BrickMesher(const Grid& grid, const BrickRange& range, MeshField& field,
+                const VertexPlacement& placement, BrickScratch& scratch)
+        : grid_(grid), range_(range), field_(field), placement_(placement), scratch_(scratch),
+          points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1} {}
+
+    BrickPiece run() {
+        auto start = Clock::now();
+        sample();
+        piece_.seconds_evaluate = seconds_since(start);
+        start = Clock::now();
+        if (has_sign_change()) extract();
+        piece_.seconds_extract = seconds_since(start) - piece_.seconds_refine;
+        return std::move(piece_);
+    }
+
+private:
+    // Every grid point of the brick, its boundary included, evaluated once.
+    void sample() {
+        const std::size_t n = points_.count();
+        scratch_.xs.resize(n);
+        scratch_.ys.resize(n);
+        scratch_.zs.resize(n);
+        scratch_.values.resize(n);
+        std::size_t at = 0;
+        for (std::int64_t k = 0; k < points_.nz; ++k)
+            for (std::int64_t j = 0; j < points_.ny; ++j)
+                for (std::int64_t i = 0; i < points_.nx; ++i, ++at) {
+                    const glm::dvec3 p = global_point(i, j, k);
+                    scratch_.xs[at] = static_cast<float>(p.x);
+                    scratch_.ys[at] = static_cast<float>(p.y);
+                    scratch_.zs[at] = static_cast<float>(p.z);
+                }
+        field_.values(scratch_.xs.data(), scratch_.ys.data(), scratch_.zs.data(),
+                      scratch_.values.data(), n);
+        piece_.points_evaluated = n;
+        recheck_near_zero();
+    }
+
+    // Where a float sample is within rounding of 0, the double field decides the
+    // sign. The double value depends only on the point, so every brick that samples
+    // a shared point agrees.
+    void recheck_near_zero() {
+        const float limit = static_cast<float>(placement_.recheck);
+        std::size_t at = 0;
+        for (std::int64_t k = 0; k < points_.nz; ++k)
+            for (std::int64_t j = 0; j < points_.ny; ++j)
+                for (std::int64_t i = 0; i < points_.nx; ++i, ++at) {
+                    float& v = scratch_.values[at];
+                    if (!(std::fabs(v) <= limit)) continue;
+                    const double d = field_.value(global_point(i, j, k));
+                    const float f = static_cast<float>(d);
+                    // Keep the double's sign even where the float rounds to (-)0.
+                    v = d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
+                        : d >= 0.0 ? std::max(f, 0.0f)
+                                   : f;
+                    ++piece_.points_rechecked;
+                }
+    }
+
+    bool has_sign_change() const {
+        const auto& v = scratch_.values;
+        const bool first = v[0] < 0.0f;
+        for (float x : v)
+            if ((x < 0.0f) != first) return true;
+        return false;
+    }
+
+    void extract() {
+        scratch_.edge_vertex.assign(points_.count() * 3, -1);
+        const auto& cases = cube_cases();
+        const auto& v = scratch_.values;
+        for (std::int64_t k = 0; k < range_.cells[2]; ++k)
+            for (std::int64_t j = 0; j < range_.cells[1]; ++j)
+                for (std::int64_t i = 0; i < range_.cells[0]; ++i) {
+                    int bits = 0;
+                    for (int c = 0; c < 8; ++c)
+                        if (v[points_.index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))] < 0.0f)
+                            bits |= 1 << c;
+                    if (bits == 0 || bits == 255) continue;
+                    for (const auto& polygon : cases[bits].polygons) emit_polygon(i, j, k, polygon);
+                }
+    }
+
+    void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
+                      const std::vector<std::uint8_t>& polygon) {
+        std::uint32_t ids[12];
+        for (std::size_t n = 0; n < polygon.size(); ++n) ids[n] = edge_vertex(i, j, k, polygon[n]);
+        // A fan: the polygon's interior diagonals are never shared with another cell.
+        for (std::size_t n = 1; n + 1 < polygon.size(); ++n) {
+            piece_.triangles.push_back(ids[0]);
+            piece_.triangles.push_back(ids[n]);
+            piece_.triangles.push_back(ids[n + 1]);
+        }
+    }
+
+    // The vertex on edge `edge` of cell (i, j, k), computed on first use.
+    std::uint32_t edge_vertex(std::int64_t i, std::int64_t j, std::int64_t k, int edge) {
+        const auto corners = edge_corners(edge);
+        const int axis = edge / 4;
+        const int c = corners[0];
+        const std::int64_t a[3] = {i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)};
+        std::int64_t b[3] = {a[0], a[1], a[2]};
+        ++b[axis];
+        const std::size_t slot = points_.index(a[0], a[1], a[2]) * 3 + axis;
+        std::int32_t& cached = scratch_.edge_vertex[slot];
+        if (cached < 0) {
+            cached = static_cast<std::int32_t>(piece_.vertices.size());
+            piece_.vertices.push_back(place_vertex(a, b, axis));
+        }
+        return static_cast<std::uint32_t>(cached);
+    }
+
+    BrickVertex place_vertex(const std::int64_t a[3], const std::int64_t b[3], int axis) {
+        const auto start = Clock::now();
+        const float va = scratch_.values[points_.index(a[0], a[1], a[2])];
+        const float vb = scratch_.values[points_.index(b[0], b[1], b[2])];
+        const glm::dvec3 pa = global_point(a[0], a[1], a[2]);
+        const glm::dvec3 pb = global_point(b[0], b[1], b[2]);
+        const bool a_inside = va < 0.0f;
+        const EdgeRoot root = a_inside
+            ? refine_edge_root(field_, pa, pb, va, vb, placement_.tolerance)
+            : refine_edge_root(field_, pb, pa, vb, va, placement_.tolerance);
+        const double s = a_inside ? root.s : 1.0 - root.s;   // from a towards b
+
+        // A root at (or within rounding of) a grid point stays a hair inside its edge:
+        // merging the vertices that meet there could pinch the surface.
+        const double keep = placement_.margin / grid_.cell;
+        const double t = std::clamp(s, keep, 1.0 - keep);
+        BrickVertex vertex;
+        vertex.key = edge_key(range_.first[0] + a[0], range_.first[1] + a[1], range_.first[2] + a[2], axis);
+        vertex.position = pa + t * (pb - pa);
+        const Gradient at = t == s ? root.field : field_.gradient(vertex.position);
+        vertex.normal = unit_or_zero(at.grad, vertex.has_normal);
+        piece_.seconds_refine += seconds_since(start);
+        return vertex;
+    }
+
+    glm::dvec3 global_point(std::int64_t i, std::int64_t j, std::int64_t k) const {
+        return grid_.point(range_.first[0] + i, range_.first[1] + j, range_.first[2] + k);
+    }
+
+    const Grid& grid_;
+    const BrickRange& range_;
+    MeshField& field_;
+    const VertexPlacement& placement_;
+    BrickScratch& scratch_;
+    LocalPoints points_;
+    BrickPiece piece_;
+};
+
+}  // namespace
+
+BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,
+                      const VertexPlacement& placement, BrickScratch& scratch) {
+    return BrickMesher(grid, range, field, placement, scratch).run();
+}
+
+}  // namespace imp

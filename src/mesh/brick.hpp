@@ -1,0 +1,62 @@
+#pragma once
+// One brick of the grid: sample its grid points, run marching cubes over its cells,
+// and refine the vertices it needs. Its output names vertices by global grid ids, so
+// the pieces of all bricks weld into one mesh (weld.hpp).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/grid.hpp"
+#include "mesh/mesh_field.hpp"
+
+namespace imp {
+
+// Cells [first, first + cells) of the grid, per axis.
+struct BrickRange {
+    std::array<std::int64_t, 3> first{0, 0, 0};
+    std::array<std::int64_t, 3> cells{0, 0, 0};
+};
+
+struct BrickVertex {
+    std::uint64_t key = 0;       // edge_key() of the grid edge it lies on
+    glm::dvec3 position{0.0};
+    glm::vec3 normal{0.0f};
+    bool has_normal = false;     // false where the gradient vanished
+};
+
+struct BrickPiece {
+    std::uint64_t order = 0;                // bricks merge in this order
+    std::vector<BrickVertex> vertices;
+    std::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
+    std::size_t points_evaluated = 0;
+    std::size_t points_rechecked = 0;
+    double seconds_evaluate = 0.0;
+    double seconds_extract = 0.0;
+    double seconds_refine = 0.0;
+};
+
+// How grid points are classified and vertices placed.
+struct VertexPlacement {
+    double tolerance = 1e-6;   // refine until |f| <= tolerance * |grad f| (world units)
+    // Vertices keep at least this distance from the ends of their edge, so that no two
+    // vertices coincide and no triangle collapses, even once written as floats.
+    double margin = 0.0;
+    // Samples this close to 0 are re-evaluated in double, which decides their sign:
+    // float rounding would otherwise scatter the signs of a face lying on a grid plane.
+    double recheck = 0.0;
+};
+
+// Reusable per-thread memory, so bricks do not allocate.
+struct BrickScratch {
+    std::vector<float> xs, ys, zs, values;
+    std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1
+};
+
+BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,
+                      const VertexPlacement& placement, BrickScratch& scratch);
+
+}  // namespace imp

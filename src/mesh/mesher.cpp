@@ -1,0 +1,283 @@
+#include "mesh/mesher.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "mesh/brick.hpp"
+#include "mesh/weld.hpp"
+#include "tape/evaluators.hpp"
+
+namespace imp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("mesh: " + what); }
+
+// The grid over the box: cubic cells from the box's low corner, enough of them to
+// reach its high corner. Capping adds half a cell all round, so that the outermost
+// grid points lie strictly outside the box and the cap's faces fall inside cells.
+Grid make_grid(const MeshOptions& o) {
+    const Bounds& box = o.box;
+    if (!box.is_bounded()) fail("the box must be finite (open along " + box.open_axes() + ")");
+    const glm::dvec3 extent = box.hi - box.lo;
+    if (!(extent.x > 0.0 && extent.y > 0.0 && extent.z > 0.0))
+        fail("the box must have positive size along every axis");
+    double cell = 0.0;
+    if (o.cell_size > 0.0 && std::isfinite(o.cell_size)) {
+        cell = o.cell_size;
+    } else if (o.cell_size != 0.0) {
+        fail("the cell size must be a positive number");
+    } else if (o.resolution > 0) {
+        cell = std::max({extent.x, extent.y, extent.z}) / o.resolution;
+    } else {
+        fail("give a positive cell size or resolution");
+    }
+    Grid grid;
+    grid.cell = cell;
+    grid.origin = box.lo;
+    for (int a = 0; a < 3; ++a) {
+        // A hair of tolerance, so that a box of exactly n cells gets n, not n + 1.
+        const double n = std::ceil(extent[a] / cell - 1e-9);
+        if (!(n <= double(kMaxGridCells) - 1.0))
+            fail("the grid would have " + std::to_string(n) + " cells along an axis (at most " +
+                 std::to_string(kMaxGridCells - 1) + ")");
+        grid.cells[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
+    }
+    if (o.cap) {
+        grid.origin -= glm::dvec3(0.5 * cell);
+        for (auto& n : grid.cells) n += 1;
+    }
+    return grid;
+}
+
+// How far vertices keep from grid points: far enough that distinct vertices stay
+// distinct once written as floats, and never more than 1e-5 of a cell.
+double vertex_margin(const Grid& grid) {
+    const glm::dvec3 far = glm::max(glm::abs(grid.origin), glm::abs(grid.point(
+        grid.cells[0], grid.cells[1], grid.cells[2])));
+    const double largest = std::max({far.x, far.y, far.z});
+    const double relative = 8.0 * FLT_EPSILON * largest / grid.cell;
+    return grid.cell * std::clamp(relative, 1e-7, 1e-5);
+}
+
+// A box of bricks [lo, hi) along each axis: a node of the octree.
+struct Node {
+    std::array<std::int64_t, 3> lo, hi;
+    bool single() const { return hi[0] - lo[0] == 1 && hi[1] - lo[1] == 1 && hi[2] - lo[2] == 1; }
+};
+
+class Mesher {
+public:
+    Mesher(const Tape& tape, const MeshOptions& options)
+        : tape_(tape), options_(options), grid_(make_grid(options)) {
+        if (options.brick_cells < 1 || options.brick_cells > 128)
+            fail("the brick size must be between 1 and 128 cells");
+        if (options.threads < 0) fail("the thread count must not be negative");
+        if (tape.empty()) fail("the shape has no field to mesh");
+        brick_ = options.brick_cells;
+        for (int a = 0; a < 3; ++a) bricks_[a] = (grid_.cells[a] + brick_ - 1) / brick_;
+        placement_.tolerance = 1e-6 * grid_.cell;
+        placement_.margin = vertex_margin(grid_);
+        placement_.recheck = 1e-4 * grid_.cell;
+        if (options.cap) cap_ = options.box;
+        total_cells_ = double(grid_.cells[0]) * double(grid_.cells[1]) * double(grid_.cells[2]);
+    }
+
+    MeshResult run() {
+        const auto start = Clock::now();
+        const int threads = options_.threads > 0 ? options_.threads : tbb::info::default_concurrency();
+        tbb::task_arena arena(threads);
+        arena.execute([&] { visit(Node{{0, 0, 0}, bricks_}, tape_); });
+
+        std::sort(pieces_.begin(), pieces_.end(),
+                  [](const BrickPiece& a, const BrickPiece& b) { return a.order < b.order; });
+        MeshResult result;
+        MeshStats& s = result.stats;
+        const auto weld_start = Clock::now();
+        WeldResult welded = weld_pieces(pieces_);
+        s.seconds_weld = seconds_since(weld_start);
+        result.mesh = std::move(welded.mesh);
+
+        s.cells = grid_.cells;
+        s.cell_size = grid_.cell;
+        s.bricks = static_cast<std::size_t>(bricks_[0] * bricks_[1] * bricks_[2]);
+        s.bricks_sampled = bricks_sampled_;
+        s.interval_evaluations = interval_evaluations_;
+        s.normal_fallbacks = welded.normal_fallbacks;
+        s.vertices = result.mesh.positions.size();
+        s.triangles = result.mesh.triangle_count();
+        for (const auto& t : times_) {
+            s.seconds_prune += t.prune;
+            s.grid_points_evaluated += t.points;
+            s.grid_points_rechecked += t.rechecked;
+        }
+        for (const auto& p : pieces_) {
+            s.seconds_evaluate += p.seconds_evaluate;
+            s.seconds_extract += p.seconds_extract;
+            s.seconds_refine += p.seconds_refine;
+        }
+        s.seconds_evaluate += evaluate_of_empty_;
+        s.seconds_total = seconds_since(start);
+        if (options_.progress) options_.progress(1.0);
+        return result;
+    }
+
+private:
+    struct ThreadTimes {
+        double prune = 0.0;
+        std::size_t points = 0;
+        std::size_t rechecked = 0;
+    };
+
+    // The node's cells as a box in space, grown by a sliver so that it surely holds
+    // the float coordinates the grid points are sampled at.
+    std::pair<glm::dvec3, glm::dvec3> node_box(const Node& n) const {
+        std::array<std::int64_t, 3> c0, c1;
+        for (int a = 0; a < 3; ++a) {
+            c0[a] = n.lo[a] * brick_;
+            c1[a] = std::min(n.hi[a] * brick_, grid_.cells[a]);
+        }
+        const glm::dvec3 pad(1e-3 * grid_.cell);
+        return {grid_.point(c0[0], c0[1], c0[2]) - pad, grid_.point(c1[0], c1[1], c1[2]) + pad};
+    }
+
+    void visit(const Node& node, const Tape& tape) {
+        std::unique_ptr<Tape> simpler;   // this node's tape, when simplification helps
+        if (options_.prune) {
+            const auto start = Clock::now();
+            const auto [lo, hi] = node_box(node);
+            IntervalEvaluator intervals(tape);
+            Interval range = intervals.eval(lo, hi);
+            if (cap_) {
+                const Interval box = box_field_range(*cap_, lo, hi);
+                range = {std::max(range.lo, box.lo), std::max(range.hi, box.hi)};
+            }
+            ++interval_evaluations_;
+            // Strictly away from 0 only: a float sample where the double field is exactly 0
+            // may round either way.
+            const bool decided = range.lo > 0.0 || range.hi < 0.0;
+            if (!decided && options_.simplify) {
+                const auto& choices = intervals.choices();
+                if (std::any_of(choices.begin(), choices.end(),
+                                [](Choice c) { return c != Choice::Both; }))
+                    simpler = std::make_unique<Tape>(tape.simplified(choices));
+            }
+            times_.local().prune += seconds_since(start);
+            if (decided) {
+                report_progress(node_cells(node));
+                return;
+            }
+        }
+        const Tape& here = simpler ? *simpler : tape;
+        if (node.single()) {
+            mesh_one_brick(node, here);
+            return;
+        }
+        std::array<Node, 8> children;
+        int count = 0;
+        const int splits[3] = {node.hi[0] - node.lo[0] > 1, node.hi[1] - node.lo[1] > 1,
+                               node.hi[2] - node.lo[2] > 1};
+        for (int c = 0; c < 8; ++c) {
+            Node child = node;
+            bool valid = true;
+            for (int a = 0; a < 3; ++a) {
+                const int side = c >> a & 1;
+                if (!splits[a]) {
+                    valid = valid && side == 0;
+                    continue;
+                }
+                const std::int64_t mid = node.lo[a] + (node.hi[a] - node.lo[a]) / 2;
+                child.lo[a] = side ? mid : node.lo[a];
+                child.hi[a] = side ? node.hi[a] : mid;
+            }
+            if (valid) children[count++] = child;
+        }
+        tbb::parallel_for(0, count, [&](int c) { visit(children[c], here); });
+    }
+
+    void mesh_one_brick(const Node& node, const Tape& tape) {
+        BrickRange range;
+        for (int a = 0; a < 3; ++a) {
+            range.first[a] = node.lo[a] * brick_;
+            range.cells[a] = std::min(brick_, grid_.cells[a] - range.first[a]);
+        }
+        MeshField field(tape, cap_);
+        BrickPiece piece = mesh_brick(grid_, range, field, placement_, scratch_.local());
+        piece.order = static_cast<std::uint64_t>(
+            node.lo[0] + bricks_[0] * (node.lo[1] + bricks_[1] * node.lo[2]));
+        times_.local().points += piece.points_evaluated;
+        times_.local().rechecked += piece.points_rechecked;
+        ++bricks_sampled_;
+        {
+            std::lock_guard lock(pieces_mutex_);
+            if (piece.triangles.empty()) evaluate_of_empty_ += piece.seconds_evaluate;
+            else pieces_.push_back(std::move(piece));
+        }
+        report_progress(double(range.cells[0]) * double(range.cells[1]) * double(range.cells[2]));
+    }
+
+    double node_cells(const Node& n) const {
+        double cells = 1.0;
+        for (int a = 0; a < 3; ++a)
+            cells *= double(std::min(n.hi[a] * brick_, grid_.cells[a]) - n.lo[a] * brick_);
+        return cells;
+    }
+
+    void report_progress(double cells) {
+        if (!options_.progress) return;
+        std::lock_guard lock(progress_mutex_);
+        decided_cells_ += cells;
+        const double fraction = std::min(1.0, decided_cells_ / total_cells_);
+        // Every percent is plenty for a progress bar.
+        if (fraction >= reported_ + 0.01) {
+            reported_ = fraction;
+            options_.progress(fraction);
+        }
+    }
+
+    const Tape& tape_;
+    const MeshOptions& options_;
+    Grid grid_;
+    std::int64_t brick_ = 16;
+    std::array<std::int64_t, 3> bricks_{1, 1, 1};
+    VertexPlacement placement_;
+    std::optional<Bounds> cap_;
+    double total_cells_ = 1.0;
+
+    tbb::enumerable_thread_specific<BrickScratch> scratch_;
+    tbb::enumerable_thread_specific<ThreadTimes> times_;
+    std::atomic<std::size_t> bricks_sampled_{0};
+    std::atomic<std::size_t> interval_evaluations_{0};
+    std::mutex pieces_mutex_;
+    std::vector<BrickPiece> pieces_;
+    double evaluate_of_empty_ = 0.0;
+    std::mutex progress_mutex_;
+    double decided_cells_ = 0.0;
+    double reported_ = 0.0;
+};
+
+}  // namespace
+
+MeshResult mesh_tape(const Tape& tape, const MeshOptions& options) {
+    return Mesher(tape, options).run();
+}
+
+}  // namespace imp

@@ -1,0 +1,69 @@
+#pragma once
+// Marching cubes over a box, in bricks, on all cores.
+//
+//   MeshResult r = mesh_tape(tape, MeshOptions{.box = b, .resolution = 128});
+//
+// The box is split into bricks of brick_cells^3 cells. An octree over the bricks asks
+// interval arithmetic whether the surface can pass through each node and skips the
+// nodes that cannot; nodes that survive get a tape simplified for their box. Each
+// surviving brick samples its grid points once, in float batches, extracts triangles
+// with the case table of case_table.hpp, and refines each vertex onto the surface
+// with the exact double field. Vertices are named by their grid edge, so bricks weld
+// into one indexed mesh; the bricks are merged in index order, so the mesh is the same
+// for every thread count.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+#include "field/shape.hpp"
+#include "mesh/mesh.hpp"
+#include "tape/tape.hpp"
+
+namespace imp {
+
+struct MeshOptions {
+    Bounds box;                   // must be finite and non-empty
+    double cell_size = 0.0;       // edge of a grid cell; if 0, resolution decides
+    int resolution = 0;           // cells along the box's longest side
+    int threads = 0;              // 0: all cores
+    bool cap = false;             // close shapes cut by the box on its faces
+    bool prune = true;            // skip boxes whose interval excludes 0
+    bool simplify = true;         // simplify the tape per surviving octree node
+    int brick_cells = 16;         // cells along a brick's side
+    // Called with the fraction of the grid decided so far (0..1, increasing), from the
+    // worker threads, one call at a time.
+    std::function<void(double)> progress;
+};
+
+struct MeshStats {
+    std::array<std::int64_t, 3> cells{0, 0, 0};   // grid cells along x, y, z
+    double cell_size = 0.0;
+    std::size_t bricks = 0;              // bricks in the grid
+    std::size_t bricks_sampled = 0;      // bricks whose grid points were evaluated
+    std::size_t interval_evaluations = 0;
+    std::size_t grid_points_evaluated = 0;   // in float batches
+    std::size_t grid_points_rechecked = 0;   // again in double, being within rounding of 0
+    std::size_t vertices = 0;
+    std::size_t triangles = 0;
+    std::size_t normal_fallbacks = 0;    // vertices whose gradient vanished
+    // Seconds, summed over threads (the phases overlap across bricks).
+    double seconds_prune = 0.0;      // interval evaluation and tape simplification
+    double seconds_evaluate = 0.0;   // sampling grid points
+    double seconds_extract = 0.0;    // case lookup and triangle assembly
+    double seconds_refine = 0.0;     // root finding and normals
+    double seconds_weld = 0.0;       // merging bricks into one mesh (one thread)
+    double seconds_total = 0.0;      // wall clock
+};
+
+struct MeshResult {
+    Mesh mesh;
+    MeshStats stats;
+};
+
+// Throws std::invalid_argument for an unusable box, cell size, resolution, brick size,
+// or a grid too large to index.
+MeshResult mesh_tape(const Tape& tape, const MeshOptions& options);
+
+}  // namespace imp

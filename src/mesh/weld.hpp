@@ -1,0 +1,27 @@
+#pragma once
+// Merging brick pieces into one indexed mesh: vertices with the same grid id become
+// one, triangles that collapse onto a repeated vertex are dropped, vertices no
+// triangle uses are removed, and vertices without a gradient normal get the
+// area-weighted normal of their triangles.
+
+#include <cstddef>
+#include <vector>
+
+#include "mesh/brick.hpp"
+#include "mesh/mesh.hpp"
+
+namespace imp {
+
+struct WeldResult {
+    Mesh mesh;
+    std::size_t normal_fallbacks = 0;
+};
+
+// `pieces` must already be in merge order; the mesh depends only on that order.
+WeldResult weld_pieces(const std::vector<BrickPiece>& pieces);
+
+// The area-weighted average of the normals of the triangles around each vertex
+// (unit, or zero for a vertex no triangle with area uses).
+std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh);
+
+}  // namespace imp

@@ -1,0 +1,362 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <tuple>
+
+#include "mesh/mesher.hpp"
+#include "mesh/topology.hpp"
+#include "tape/evaluators.hpp"
+#include "test_shapes.hpp"
+
+namespace imp {
+namespace {
+
+using test::Csg;
+using test::Field;
+
+Bounds cube_box(double h) { return Bounds::box(glm::dvec3(-h), glm::dvec3(h)); }
+
+MeshResult mesh_of(const Field& f, Bounds box, int resolution, MeshOptions o = {}) {
+    o.box = box;
+    o.resolution = resolution;
+    return mesh_tape(f.tape, o);
+}
+
+std::string describe(const TopologyReport& r) {
+    return r.summary() + " (boundary " + std::to_string(r.boundary_edges) + ", non-manifold edges " +
+           std::to_string(r.nonmanifold_edges) + ", misoriented " + std::to_string(r.misoriented_edges) +
+           ", non-manifold vertices " + std::to_string(r.nonmanifold_vertices) + ", degenerate " +
+           std::to_string(r.degenerate_triangles) + ")";
+}
+
+void expect_closed(const Mesh& mesh, long long euler) {
+    const TopologyReport r = analyze_topology(mesh);
+    EXPECT_TRUE(r.closed_manifold()) << describe(r);
+    EXPECT_EQ(r.euler_characteristic, euler) << describe(r);
+    EXPECT_GT(r.signed_volume, 0.0) << "triangles face inwards";
+    EXPECT_EQ(r.unreferenced_vertices, 0u);
+    EXPECT_EQ(mesh.normals.size(), mesh.positions.size());
+}
+
+// The largest |f| / |grad f| over the vertices, in units of the cell size.
+double worst_refinement(const Field& f, const MeshResult& r) {
+    GradientEvaluator eval(f.tape);
+    double worst = 0.0;
+    for (const glm::vec3& p : r.mesh.positions) {
+        const Gradient g = eval.eval(glm::dvec3(p));
+        worst = std::max(worst, std::fabs(g.value) / glm::length(g.grad) / r.stats.cell_size);
+    }
+    return worst;
+}
+
+TEST(Mesher, SphereIsAClosedSphere) {
+    const Field f = test::sphere(1.0);
+    const MeshResult r = mesh_of(f, cube_box(1.3), 40);
+    expect_closed(r.mesh, 2);
+    EXPECT_NEAR(analyze_topology(r.mesh).signed_volume, 4.0 / 3.0 * std::numbers::pi, 0.02);
+}
+
+TEST(Mesher, SphereVerticesLieOnTheSphereAtResolution64) {
+    const Field f = test::sphere(0.8, {0.1, -0.05, 0.02});
+    const MeshResult r = mesh_of(f, cube_box(1.0), 64);
+    expect_closed(r.mesh, 2);
+    double worst = 0.0;
+    for (const glm::vec3& p : r.mesh.positions)
+        worst = std::max(worst, std::fabs(glm::length(glm::dvec3(p) - glm::dvec3(0.1, -0.05, 0.02)) - 0.8));
+    EXPECT_LT(worst, 1e-5);
+    EXPECT_GT(r.mesh.positions.size(), 10000u);
+}
+
+TEST(Mesher, NormalsAreUnitAndPointOutwards) {
+    const Field f = test::sphere(1.0);
+    const MeshResult r = mesh_of(f, cube_box(1.25), 32);
+    ASSERT_EQ(r.mesh.normals.size(), r.mesh.positions.size());
+    for (std::size_t v = 0; v < r.mesh.positions.size(); ++v) {
+        const glm::dvec3 n = r.mesh.normals[v];
+        EXPECT_NEAR(glm::length(n), 1.0, 1e-6);
+        EXPECT_GT(glm::dot(n, glm::normalize(glm::dvec3(r.mesh.positions[v]))), 1.0 - 1e-6);
+    }
+    EXPECT_EQ(r.stats.normal_fallbacks, 0u);
+}
+
+TEST(Mesher, TorusHasEulerCharacteristicZero) {
+    const Field f = test::torus(1.0, 0.35);
+    const MeshResult r = mesh_of(f, Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 60);
+    expect_closed(r.mesh, 0);
+    EXPECT_NEAR(analyze_topology(r.mesh).signed_volume,
+                2.0 * std::numbers::pi * std::numbers::pi * 1.0 * 0.35 * 0.35, 0.03);
+}
+
+TEST(Mesher, PiercedCubeHasEulerCharacteristicMinusEight) {
+    const Field f = test::pierced_cube(0.6, 0.3);
+    const MeshResult r = mesh_of(f, cube_box(0.8), 48);
+    expect_closed(r.mesh, -8);
+}
+
+TEST(Mesher, TwoSphereCsgGivesSpheres) {
+    for (Csg op : {Csg::Union, Csg::Intersection, Csg::Difference}) {
+        SCOPED_TRACE(static_cast<int>(op));
+        const Field f = test::two_spheres(op);
+        const MeshResult r = mesh_of(f, Bounds::box({-1.8, -1.2, -1.2}, {1.8, 1.2, 1.2}), 54);
+        expect_closed(r.mesh, 2);
+    }
+}
+
+TEST(Mesher, RefinementPutsVerticesOnTheSurface) {
+    // Not a distance field: linear interpolation alone is off by a good part of a cell.
+    const Field f = test::ellipsoid(1.0, 0.6, 0.4);
+    const MeshResult r = mesh_of(f, cube_box(1.1), 24);
+    expect_closed(r.mesh, 2);
+    EXPECT_LT(worst_refinement(f, r), 1e-4);
+}
+
+TEST(Mesher, BoxFacesOnGridPlanesStayManifold) {
+    // Half-side 0.75 with cells of 0.05 from -1: every face lies on a grid plane, so the
+    // field is 0 (up to float rounding) at whole sheets of grid points.
+    const Field f = test::cube(0.75);
+    MeshOptions o;
+    o.box = cube_box(1.0);
+    o.cell_size = 0.05;
+    const MeshResult r = mesh_tape(f.tape, o);
+    EXPECT_EQ(r.stats.cells, (std::array<std::int64_t, 3>{40, 40, 40}));
+    expect_closed(r.mesh, 2);
+    // Marching cubes bevels the twelve sharp edges: each loses a prism of about half a
+    // cell squared in section.
+    const double bevels = 12 * 1.5 * 0.05 * 0.05 / 2;
+    EXPECT_NEAR(analyze_topology(r.mesh).signed_volume, 1.5 * 1.5 * 1.5 - bevels, 0.1 * bevels);
+    for (const glm::vec3& p : r.mesh.positions) {
+        const float far = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+        EXPECT_NEAR(far, 0.75f, 1e-5f);
+    }
+}
+
+TEST(Mesher, PlanesThroughGridPointsStayManifold) {
+    // Two spheres touching the grid in many points, and a slab whose faces lie on grid
+    // planes, at several brick sizes so some sheets of zeros fall on brick faces.
+    Field f;
+    Graph& g = *f.graph;
+    const NodeId slab = g.sub(g.abs(g.sub(g.z(), g.constant(0.25))), g.constant(0.5));
+    f.root = g.max(slab, test::sphere_node(g, glm::dvec3(0.0), 1.0));
+    f.compile();
+    for (int brick : {4, 5, 16}) {
+        SCOPED_TRACE(brick);
+        MeshOptions o;
+        o.box = cube_box(1.25);
+        o.cell_size = 0.125;
+        o.brick_cells = brick;
+        expect_closed(mesh_tape(f.tape, o).mesh, 2);
+    }
+}
+
+TEST(Mesher, ShapeCutByTheBoxIsOpenAndCapClosesIt) {
+    // The lower half of the box cuts a unit sphere through its equator: an open
+    // hemisphere, which the cap closes with a disc on z = 0.
+    const Field f = test::sphere(1.0);
+    const Bounds box = Bounds::box({-1.25, -1.25, 0.0}, {1.25, 1.25, 1.25});
+    MeshOptions o;
+    o.box = box;
+    o.resolution = 40;
+    const MeshResult open = mesh_tape(f.tape, o);
+    const TopologyReport ro = analyze_topology(open.mesh);
+    EXPECT_TRUE(ro.manifold_with_boundary()) << describe(ro);
+    EXPECT_GT(ro.boundary_edges, 0u);
+    EXPECT_EQ(ro.euler_characteristic, 1);   // a disc
+    for (const glm::vec3& p : open.mesh.positions) EXPECT_GE(p.z, 0.0f);
+
+    o.cap = true;
+    const MeshResult capped = mesh_tape(f.tape, o);
+    expect_closed(capped.mesh, 2);
+    EXPECT_NEAR(analyze_topology(capped.mesh).signed_volume, 2.0 / 3.0 * std::numbers::pi, 0.02);
+    for (const glm::vec3& p : capped.mesh.positions) {
+        EXPECT_GE(p.z, -1e-6f);
+        EXPECT_LE(glm::length(glm::dvec3(p)), 1.0 + 1e-5);
+    }
+}
+
+TEST(Mesher, CapClosesAShapeLargerThanTheBox) {
+    // A sphere bigger than the whole box: the cap alone makes the box's surface.
+    const Field f = test::sphere(5.0);
+    MeshOptions o;
+    o.box = Bounds::box({-1.0, -0.5, -0.25}, {1.0, 0.5, 0.25});
+    o.resolution = 16;
+    o.cap = true;
+    const MeshResult r = mesh_tape(f.tape, o);
+    expect_closed(r.mesh, 2);
+    // Less what marching cubes bevels off the box's edges (a fraction of a cell each).
+    const double volume = analyze_topology(r.mesh).signed_volume;
+    EXPECT_LT(volume, 1.0);
+    EXPECT_GT(volume, 1.0 - 4 * (2.0 + 1.0 + 0.5) * 0.125 * 0.125 / 2);
+}
+
+bool same_mesh(const Mesh& a, const Mesh& b) {
+    return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
+}
+
+TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
+    const Field f = test::pierced_cube(0.6, 0.3);
+    MeshOptions o;
+    o.brick_cells = 4;
+    o.threads = 1;
+    const MeshResult one = mesh_of(f, cube_box(0.8), 40, o);
+    for (int threads : {2, 3, 8}) {
+        o.threads = threads;
+        EXPECT_TRUE(same_mesh(one.mesh, mesh_of(f, cube_box(0.8), 40, o).mesh)) << threads;
+    }
+}
+
+TEST(Mesher, PruningNeverChangesTheMesh) {
+    const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
+                                       test::pierced_cube(0.5, 0.25), test::two_spheres(Csg::Difference),
+                                       test::cube(0.5)};
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        SCOPED_TRACE(i);
+        for (int brick : {2, 4, 7}) {
+            MeshOptions o;
+            o.box = cube_box(1.0 + 0.6 * (i == 3));
+            o.cell_size = 0.0625;
+            o.brick_cells = brick;
+            o.prune = false;
+            const MeshResult brute = mesh_tape(fields[i].tape, o);
+            o.prune = true;
+            o.simplify = false;
+            const MeshResult pruned = mesh_tape(fields[i].tape, o);
+            o.simplify = true;
+            const MeshResult simplified = mesh_tape(fields[i].tape, o);
+            EXPECT_TRUE(same_mesh(brute.mesh, pruned.mesh)) << "brick " << brick;
+            EXPECT_TRUE(same_mesh(brute.mesh, simplified.mesh)) << "brick " << brick;
+            EXPECT_EQ(brute.stats.bricks_sampled, brute.stats.bricks);
+            EXPECT_LT(pruned.stats.bricks_sampled, brute.stats.bricks) << "nothing was pruned";
+            EXPECT_GT(brute.mesh.triangle_count(), 100u);
+        }
+    }
+}
+
+TEST(Mesher, BrickSizeDoesNotChangeTheSurface) {
+    // Bricks change the order vertices are found in, not which vertices exist.
+    const Field f = test::torus(0.6, 0.25);
+    auto sorted_positions = [&](int brick) {
+        MeshOptions o;
+        o.brick_cells = brick;
+        auto p = mesh_of(f, cube_box(1.0), 30, o).mesh.positions;
+        std::sort(p.begin(), p.end(), [](glm::vec3 a, glm::vec3 b) {
+            return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+        });
+        return p;
+    };
+    const auto whole = sorted_positions(128);
+    EXPECT_EQ(whole, sorted_positions(3));
+    EXPECT_EQ(whole, sorted_positions(16));
+}
+
+TEST(Mesher, EachGridPointIsEvaluatedOnceInABrick) {
+    const Field f = test::sphere(0.9);
+    MeshOptions o;
+    o.prune = false;
+    o.brick_cells = 32;
+    const MeshResult r = mesh_of(f, cube_box(1.0), 32, o);
+    EXPECT_EQ(r.stats.bricks, 1u);
+    EXPECT_EQ(r.stats.grid_points_evaluated, 33u * 33u * 33u);
+    EXPECT_EQ(r.stats.vertices, r.mesh.positions.size());
+    EXPECT_EQ(r.stats.triangles, r.mesh.triangle_count());
+}
+
+TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
+    const Field f = test::sphere(1.0);
+    MeshOptions o;
+    o.brick_cells = 8;
+    const MeshResult r = mesh_of(f, cube_box(1.5), 128, o);
+    EXPECT_EQ(r.stats.bricks, 16u * 16u * 16u);
+    // The sphere's shell of bricks is well under half of them.
+    EXPECT_LT(r.stats.bricks_sampled, r.stats.bricks / 4);
+    EXPECT_LT(r.stats.grid_points_evaluated, std::size_t{129} * 129 * 129 / 2);
+    expect_closed(r.mesh, 2);
+}
+
+TEST(Mesher, ProgressRisesToOne) {
+    const Field f = test::sphere(1.0);
+    std::vector<double> seen;
+    MeshOptions o;
+    o.brick_cells = 4;
+    o.threads = 2;
+    o.progress = [&](double x) { seen.push_back(x); };
+    mesh_of(f, cube_box(1.2), 32, o);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_GE(seen.front(), 0.0);
+    EXPECT_EQ(seen.back(), 1.0);
+}
+
+TEST(Mesher, VanishingGradientFallsBackToFaceNormals) {
+    // floor() is flat: its gradient is 0 everywhere, and the surface is the plane where
+    // it steps from -1 to 0, at x = -0.37; the outside is towards +x.
+    Field f;
+    Graph& g = *f.graph;
+    f.root = g.unary(Op::Floor, g.add(g.x(), g.constant(0.37)));
+    f.compile();
+    const MeshResult r = mesh_of(f, cube_box(0.5), 10);
+    ASSERT_GT(r.mesh.triangle_count(), 0u);
+    EXPECT_EQ(r.stats.normal_fallbacks, r.mesh.positions.size());
+    for (const glm::vec3& n : r.mesh.normals) {
+        EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+        EXPECT_NEAR(n.x, 1.0f, 1e-5f);
+    }
+}
+
+TEST(Mesher, UndefinedFieldCountsAsOutside) {
+    // sqrt(x) - 0.5 is NaN for x < 0: treated as outside, never as a crash or a NaN vertex.
+    Field f;
+    Graph& g = *f.graph;
+    f.root = g.sub(g.sqrt(g.x()), g.constant(0.5));
+    f.compile();
+    const MeshResult r = mesh_of(f, cube_box(1.0), 16);
+    ASSERT_GT(r.mesh.triangle_count(), 0u);
+    for (std::size_t v = 0; v < r.mesh.positions.size(); ++v) {
+        const glm::vec3 p = r.mesh.positions[v];
+        EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+        EXPECT_NEAR(glm::length(r.mesh.normals[v]), 1.0f, 1e-6f);
+    }
+    const TopologyReport t = analyze_topology(r.mesh);
+    EXPECT_TRUE(t.manifold_with_boundary()) << describe(t);
+}
+
+TEST(Mesher, EmptyAndFullBoxesGiveNoTriangles) {
+    const Field f = test::sphere(1.0);
+    EXPECT_EQ(mesh_of(f, Bounds::box(glm::dvec3(2.0), glm::dvec3(3.0)), 16).mesh.triangle_count(), 0u);
+    EXPECT_EQ(mesh_of(f, cube_box(0.3), 16).mesh.triangle_count(), 0u);
+}
+
+TEST(Mesher, BadOptionsAreClearErrors) {
+    const Field f = test::sphere(1.0);
+    MeshOptions o;
+    o.resolution = 16;
+    o.box = Bounds::everything();
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.box = Bounds::box(glm::dvec3(1.0), glm::dvec3(-1.0));
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.box = cube_box(1.0);
+    o.resolution = 0;
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.cell_size = -0.1;
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.cell_size = 1e-9;   // two billion cells along each side
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.cell_size = 0.1;
+    o.brick_cells = 0;
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    o.brick_cells = 16;
+    o.threads = -1;
+    EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
+    try {
+        o.threads = 0;
+        o.box = Bounds::box({-1.0, -1.0, -1.0}, {1.0, 1.0, std::numeric_limits<double>::infinity()});
+        mesh_tape(f.tape, o);
+        FAIL() << "an open box was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace imp
