@@ -1,1 +1,9 @@
-# export stage: targets are added as the stage is built.
+# export stage: colouring by curvature, and writing glTF/GLB/STL/OBJ/PLY atomically.
+add_library(imp_export
+  color_by.cpp
+  color_range.cpp
+  colormap.cpp
+  surface_colors.cpp
+)
+target_include_directories(imp_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(imp_export PUBLIC glm::glm)

@@ -1,0 +1,61 @@
+#include "export/surface_colors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "export/export_error.hpp"
+
+namespace imp {
+
+std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
+                                  const ColorRange& range) {
+    std::vector<glm::vec3> out;
+    out.reserve(values.size());
+    for (double v : values) {
+        out.push_back(std::isfinite(v) ? glm::vec3(colormap_srgb(map, range_position(range, v)))
+                                       : kUndefinedGray);
+    }
+    return out;
+}
+
+TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
+                             const SurfaceColoring& how, std::string name) {
+    TrianglePart part;
+    part.name = std::move(name);
+    part.mesh = std::move(mesh);
+    if (how.by == ColorBy::none) {
+        part.base_color = kPlainGray;
+        return part;
+    }
+    if (curvature.size() != part.mesh.positions.size()) {
+        throw ExportError("cannot colour '" + part.name + "': " + std::to_string(curvature.size()) +
+                          " curvature values for " + std::to_string(part.mesh.positions.size()) +
+                          " vertices");
+    }
+    const ColorRange range = resolve_range(how.range, curvature);
+    ColorLegend legend;
+    legend.quantity = std::string(color_by_name(how.by));
+    legend.colormap = how.colormap;
+    legend.range = range;
+    legend.undefined_count = static_cast<std::size_t>(std::count_if(
+        curvature.begin(), curvature.end(), [](double v) { return !std::isfinite(v); }));
+    part.colors = colors_for(curvature, how.colormap, range);
+    part.curvature = std::move(curvature);
+    part.legend = std::move(legend);
+    return part;
+}
+
+std::vector<double> curvature_values(std::span<const std::optional<double>> values) {
+    std::vector<double> out;
+    out.reserve(values.size());
+    for (const auto& v : values) out.push_back(v ? *v : std::numeric_limits<double>::quiet_NaN());
+    return out;
+}
+
+std::vector<double> curvature_values(std::span<const float> values) {
+    return std::vector<double>(values.begin(), values.end());
+}
+
+}  // namespace imp

@@ -1,0 +1,44 @@
+#pragma once
+// Colouring a surface by a per-vertex curvature: values -> range -> colormap -> sRGB.
+// Undefined values (NaN or infinite; the field's gradient vanishes there) get
+// kUndefinedGray; --color none gives a plain kPlainGray material and no vertex data.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "export/color_by.hpp"
+#include "export/color_range.hpp"
+#include "export/colormap.hpp"
+#include "export/scene.hpp"
+#include "mesh/mesh.hpp"
+
+namespace imp {
+
+inline constexpr glm::vec3 kUndefinedGray{0.4f};   // sRGB; darker than coolwarm's middle
+inline constexpr glm::vec3 kPlainGray{0.7f};       // sRGB
+
+struct SurfaceColoring {
+    ColorBy by = ColorBy::mean;
+    Colormap colormap = Colormap::coolwarm;
+    RangeSpec range = RangeSpec::automatic();
+};
+
+// The sRGB colour of each value: grey where undefined.
+std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
+                                  const ColorRange& range);
+
+// A surface part ready to export. `curvature` has one value per vertex (NaN for
+// undefined) unless how.by is none, when it is ignored. Throws ExportError when the
+// counts disagree.
+TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
+                             const SurfaceColoring& how, std::string name = "surface");
+
+// Curvature as it may come from a query: optional (nullopt = undefined) or float.
+std::vector<double> curvature_values(std::span<const std::optional<double>> values);
+std::vector<double> curvature_values(std::span<const float> values);
+
+}  // namespace imp
