@@ -1,0 +1,39 @@
+// The curvature under the mouse: cast a ray from the camera through the pointer, take
+// the nearest surface hit, and interpolate _CURVATURE over the hit triangle with its
+// barycentric coordinates.
+
+import * as THREE from 'three';
+
+const raycaster = new THREE.Raycaster();
+
+// pointer: normalised device coordinates (x, y in [-1, 1]). Returns null on a miss, else
+// { value, point (world), surface }.
+export function curvatureUnderPointer(pointer, camera, surfaces) {
+  if (surfaces.length === 0) return null;
+  raycaster.setFromCamera(pointer, camera);
+  const meshes = surfaces.map((s) => s.mesh);
+  const hit = raycaster.intersectObjects(meshes, false).find((h) => h.face);
+  if (!hit) return null;
+  const surface = surfaces.find((s) => s.mesh === hit.object);
+  const local = hit.object.worldToLocal(hit.point.clone());
+  const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local);
+  return { value, point: hit.point, surface };
+}
+
+const a = new THREE.Vector3();
+const b = new THREE.Vector3();
+const c = new THREE.Vector3();
+const weights = new THREE.Vector3();
+
+// The attribute's value at a point (in the geometry's own coordinates) on face abc.
+export function interpolateOnTriangle(geometry, attribute, face, point) {
+  const position = geometry.getAttribute('position');
+  a.fromBufferAttribute(position, face.a);
+  b.fromBufferAttribute(position, face.b);
+  c.fromBufferAttribute(position, face.c);
+  // A degenerate triangle has no barycentric frame; its first corner stands for it.
+  if (THREE.Triangle.getBarycoord(point, a, b, c, weights) === null) return attribute.getX(face.a);
+  return (
+    weights.x * attribute.getX(face.a) + weights.y * attribute.getX(face.b) + weights.z * attribute.getX(face.c)
+  );
+}

@@ -1,0 +1,294 @@
+// The imp viewer: shows one .glb at a time, recolours its surfaces from per-vertex
+// curvature with the chosen colormap and range, and reads the curvature under the mouse.
+//
+// The page tells scripts what it is doing through attributes on <body>:
+//   data-state = starting | empty | loading | ready | error
+//   data-frame = how many frames have been drawn (it grows after every redraw)
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { colormapNames } from './colormaps.js';
+import { drawLegend, formatValue } from './legend.js';
+import { frameModel } from './framing.js';
+import { fetchGlb, parseGlb } from './loader.js';
+import { readOptions } from './options.js';
+import { curvatureUnderPointer } from './pick.js';
+import { recolourSurface } from './recolour.js';
+
+const ui = Object.fromEntries(
+  ['file', 'colouring', 'colormap', 'range-auto', 'range-lo', 'range-hi', 'unlit', 'status', 'file-info',
+    'stage', 'view', 'legend', 'readout'].map((id) => [id, document.getElementById(id)]),
+);
+
+const options = readOptions(window.location.search);
+
+const state = {
+  model: null,          // what loader.parseGlb returned
+  colormap: 'jet',
+  autoRange: true,
+  range: [0, 1],
+  unlit: options.unlit,
+  frame: 0,
+};
+
+// --- Rendering --------------------------------------------------------------------
+
+const renderer = new THREE.WebGLRenderer({ canvas: ui.view, antialias: true, preserveDrawingBuffer: true });
+renderer.outputColorSpace = THREE.SRGBColorSpace;
+renderer.setPixelRatio(window.devicePixelRatio || 1);
+
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(getComputedStyle(document.documentElement).getPropertyValue('--background').trim() || '#1c1e22');
+
+const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
+scene.add(camera);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x3a3a44, 1.6));
+// A light that moves with the camera keeps the side facing the viewer lit.
+const headlight = new THREE.DirectionalLight(0xffffff, 1.6);
+headlight.position.set(0.4, 0.8, 1);
+camera.add(headlight);
+
+const controls = new OrbitControls(camera, ui.view);
+controls.addEventListener('change', render);
+
+function render() {
+  renderer.render(scene, camera);
+  state.frame += 1;
+  document.body.dataset.frame = String(state.frame);
+}
+
+function resize() {
+  const { clientWidth: width, clientHeight: height } = ui.stage;
+  if (width === 0 || height === 0) return;
+  renderer.setSize(width, height, false);
+  camera.aspect = width / height;
+  camera.updateProjectionMatrix();
+  render();
+}
+new ResizeObserver(resize).observe(ui.stage);
+
+function frame(root) {
+  const target = frameModel(root, camera);
+  if (!target) return;
+  controls.target.copy(target);
+  controls.update();
+}
+
+// --- Status -----------------------------------------------------------------------
+
+function setState(name, message) {
+  document.body.dataset.state = name;
+  ui.status.textContent = message;
+}
+
+function showError(err) {
+  console.error(err);
+  setState('error', err instanceof Error ? err.message : String(err));
+}
+
+// --- Opening files ----------------------------------------------------------------
+
+async function open(name, readBuffer) {
+  setState('loading', `Opening ${name}\u2026`);
+  try {
+    const model = await parseGlb(await readBuffer(), name);
+    show(model);
+  } catch (err) {
+    showError(err);
+  }
+}
+
+const openFile = (file) => open(file.name, () => file.arrayBuffer());
+const openUrl = (url) => open(url.split('/').pop() || url, () => fetchGlb(url));
+
+function show(model) {
+  if (state.model) disposeModel(state.model);
+  state.model = model;
+  for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
+  scene.add(model.root);
+  document.body.dataset.hasModel = 'true';
+
+  const canColour = model.surfaces.length > 0 && model.extras.kind !== 'none';
+  ui.colouring.disabled = !canColour;
+  state.colormap = options.colormap ?? model.extras.colormap;
+  state.autoRange = options.range === null;
+  state.range = options.range ?? model.extras.range;
+  ui.colormap.value = state.colormap;
+  ui['range-auto'].checked = state.autoRange;
+  showRange();
+
+  applyMaterials();
+  if (canColour) recolourAll();
+  else ui.legend.hidden = true;
+  frame(model.root);
+
+  const notes = [...model.extras.notes];
+  if (!canColour) notes.push('no per-vertex curvature: showing the file\'s own colours');
+  ui['file-info'].textContent = [
+    `${model.triangleCount.toLocaleString('en')} triangles`,
+    model.extras.kindLabel,
+    model.extent ? `data ${formatValue(model.extent[0])} \u2026 ${formatValue(model.extent[1])}` : null,
+    ...notes,
+  ].filter(Boolean).join('\n');
+
+  render();
+  setState('ready', `Showing ${model.name}`);
+}
+
+function disposeModel(model) {
+  scene.remove(model.root);
+  model.root.traverse((object) => {
+    object.geometry?.dispose();
+    for (const material of [object.material].flat()) material?.dispose();
+  });
+  for (const surface of model.surfaces) surface.flatMaterial?.dispose();
+}
+
+// --- Colouring --------------------------------------------------------------------
+
+function recolourAll() {
+  const model = state.model;
+  if (!model) return;
+  for (const surface of model.surfaces) recolourSurface(surface, state.colormap, state.range);
+  ui.legend.hidden = false;
+  drawLegend(ui.legend, { title: model.extras.kindLabel, colormap: state.colormap, range: state.range });
+}
+
+// Flat mode swaps each surface's material for an unlit one with the same vertex colours,
+// so a pixel shows exactly its colormap colour.
+function applyMaterials() {
+  for (const surface of state.model?.surfaces ?? []) {
+    if (state.unlit) {
+      surface.flatMaterial ??= flatCopy(surface.litMaterial);
+      surface.mesh.material = surface.flatMaterial;
+    } else {
+      surface.mesh.material = surface.litMaterial;
+    }
+  }
+}
+
+function flatCopy(material) {
+  const source = [material].flat()[0];
+  return new THREE.MeshBasicMaterial({ vertexColors: true, side: source?.side ?? THREE.FrontSide });
+}
+
+function showRange() {
+  const [lo, hi] = state.range;
+  ui['range-lo'].value = String(lo);
+  ui['range-hi'].value = String(hi);
+  ui['range-lo'].disabled = ui['range-hi'].disabled = state.autoRange;
+  ui['range-lo'].removeAttribute('aria-invalid');
+  ui['range-hi'].removeAttribute('aria-invalid');
+}
+
+for (const name of colormapNames) ui.colormap.add(new Option(name, name));
+
+ui.colormap.addEventListener('change', () => {
+  state.colormap = ui.colormap.value;
+  recolourAll();
+  render();
+});
+
+ui['range-auto'].addEventListener('change', () => {
+  state.autoRange = ui['range-auto'].checked;
+  if (state.autoRange && state.model) state.range = state.model.extras.range;
+  showRange();
+  recolourAll();
+  render();
+});
+
+for (const input of [ui['range-lo'], ui['range-hi']]) {
+  input.addEventListener('input', () => {
+    const lo = ui['range-lo'].valueAsNumber;
+    const hi = ui['range-hi'].valueAsNumber;
+    const valid = Number.isFinite(lo) && Number.isFinite(hi) && lo < hi;
+    for (const field of [ui['range-lo'], ui['range-hi']]) field.setAttribute('aria-invalid', String(!valid));
+    if (!valid) {
+      ui.status.textContent = 'The range needs two numbers, low below high.';
+      return;
+    }
+    state.range = [lo, hi];
+    recolourAll();
+    render();
+    if (state.model) ui.status.textContent = `Showing ${state.model.name}`;
+  });
+}
+
+ui.unlit.checked = state.unlit;
+ui.unlit.addEventListener('change', () => {
+  state.unlit = ui.unlit.checked;
+  applyMaterials();
+  render();
+});
+
+// --- Curvature under the mouse ----------------------------------------------------
+
+let pendingPointer = null;
+
+ui.view.addEventListener('pointermove', (event) => {
+  const needsFrame = pendingPointer === null;
+  pendingPointer = event;
+  if (needsFrame) requestAnimationFrame(updateReadout);
+});
+ui.view.addEventListener('pointerleave', () => {
+  ui.readout.hidden = true;
+});
+
+function updateReadout() {
+  const event = pendingPointer;
+  pendingPointer = null;
+  const model = state.model;
+  if (!event || !model || model.surfaces.length === 0) return;
+  const rect = ui.view.getBoundingClientRect();
+  const pointer = new THREE.Vector2(
+    ((event.clientX - rect.left) / rect.width) * 2 - 1,
+    -((event.clientY - rect.top) / rect.height) * 2 + 1,
+  );
+  const hit = curvatureUnderPointer(pointer, camera, model.surfaces);
+  if (!hit) {
+    ui.readout.hidden = true;
+    delete ui.readout.dataset.value;
+    return;
+  }
+  const { x, y, z } = hit.point;
+  const value = Number.isFinite(hit.value) ? hit.value.toPrecision(5) : 'undefined';
+  ui.readout.textContent = `${model.extras.kindLabel} ${value}  at (${x.toFixed(3)}, ${y.toFixed(3)}, ${z.toFixed(3)})`;
+  ui.readout.dataset.value = String(hit.value);
+  ui.readout.hidden = false;
+}
+
+// --- File picker and drag and drop ------------------------------------------------
+
+ui.file.addEventListener('change', () => {
+  const file = ui.file.files?.[0];
+  if (file) openFile(file);
+  ui.file.value = '';
+});
+
+window.addEventListener('dragover', (event) => {
+  event.preventDefault();
+  ui.stage.classList.add('dragging');
+});
+window.addEventListener('dragleave', (event) => {
+  if (event.relatedTarget === null) ui.stage.classList.remove('dragging');
+});
+window.addEventListener('drop', (event) => {
+  event.preventDefault();
+  ui.stage.classList.remove('dragging');
+  const file = event.dataTransfer?.files?.[0];
+  if (file) openFile(file);
+  else showError(new Error('Drop a .glb file to open it.'));
+});
+
+window.addEventListener('unhandledrejection', (event) => showError(event.reason));
+
+// --- Start ------------------------------------------------------------------------
+
+resize();
+if (options.problems.length > 0) {
+  showError(new Error(`Bad page options: ${options.problems.join('; ')}.`));
+} else if (options.src) {
+  openUrl(options.src);
+} else {
+  setState('empty', 'Open a .glb file exported by imp.');
+}

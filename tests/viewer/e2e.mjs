@@ -1,0 +1,272 @@
+// End-to-end test of the web viewer in headless chromium: it opens a .glb exported by
+// imp and checks what is on screen.
+//
+//   node tests/viewer/e2e.mjs --glb FILE.glb [--artifacts DIR]
+//   node tests/viewer/e2e.mjs --fixture           (a generated torus; for development)
+//
+// Checks, in order:
+//   1. the page opens the file from ?src= and draws it: the canvas is not blank;
+//   2. in flat (unlit) mode every object pixel is a colour of the chosen colormap, and
+//      the readout under the mouse names the curvature whose colour is under it;
+//   3. switching the colormap recolours the object, with the new map's colours;
+//   4. a fixed range recolours it too (a range below every value gives the top colour);
+//   5. the file picker and drag and drop open files; a missing URL gives a clear error;
+//   6. the page asked for nothing outside the local server and logged no errors.
+// Exits 77 (skipped) only when chromium is not installed.
+
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ramp, normalizedValue, sampleSrgb } from '../../docs/viewer/colormaps.js';
+import {
+  chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
+  vendorIsPresent, viewerRoot, waitForViewer,
+} from './harness.mjs';
+import { torusGlb } from './make-fixture.mjs';
+import { distanceToRamp, nearestOnRamp, objectPixels, readCanvas } from './pixels.mjs';
+
+const viewport = { width: 960, height: 640 };
+const background = [0x1c, 0x1e, 0x22];
+// Vertex colours are interpolated across each triangle (in linear light), so a pixel is
+// a blend of nearby colormap colours: on the ramp to within rounding where the map is
+// straight, a little inside it where a triangle spans one of the map's corners (jet's
+// cyan and yellow). Where two surfaces overlap, antialiasing mixes both.
+const exactTolerance = 4;     // 8-bit units, per channel
+const exactShare = 0.9;       // share of object pixels on the ramp within exactTolerance
+const nearTolerance = 16;
+const nearShare = 0.99;       // ... and within nearTolerance
+
+function parseArguments(argv) {
+  const args = { glb: process.env.IMP_VIEWER_GLB || null, artifacts: null, fixture: false };
+  for (let i = 0; i < argv.length; i++) {
+    if (argv[i] === '--glb') args.glb = argv[++i];
+    else if (argv[i] === '--artifacts') args.artifacts = argv[++i];
+    else if (argv[i] === '--fixture') args.fixture = true;
+    else throw new Error(`unknown argument "${argv[i]}"`);
+  }
+  return args;
+}
+
+const failures = [];
+function check(condition, message) {
+  console.log(`${condition ? 'ok  ' : 'FAIL'} ${message}`);
+  if (!condition) failures.push(message);
+  return condition;
+}
+
+async function main() {
+  if (!existsSync(chromiumPath)) {
+    console.log(`SKIP: ${chromiumPath} is not installed (scripts/bootstrap installs Debian's chromium)`);
+    return skipStatus;
+  }
+  const args = parseArguments(process.argv.slice(2));
+  const playwright = loadPlaywright();
+  if (!playwright) throw new Error('playwright-core is missing from node_modules: run scripts/bootstrap');
+  if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
+
+  let scratch = null;
+  if (args.fixture) {
+    scratch = mkdtempSync(path.join(os.tmpdir(), 'imp-viewer-'));
+    args.glb = path.join(scratch, 'torus.glb');
+    writeFileSync(args.glb, torusGlb());
+  }
+  if (!args.glb) throw new Error('no .glb to open: pass --glb FILE (or --fixture)');
+  if (!existsSync(args.glb)) throw new Error(`${args.glb} does not exist`);
+  if (args.artifacts) mkdirSync(args.artifacts, { recursive: true });
+  console.log(`opening ${args.glb}`);
+
+  const server = await startServer(viewerRoot, { '/sample.glb': path.resolve(args.glb) });
+  const browser = await launchChromium(playwright);
+  try {
+    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+    const outside = await guardNetwork(context, server.origin);
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (err) => pageErrors.push(err.message));
+    page.on('console', (message) => {
+      if (message.type() === 'error') pageErrors.push(message.text());
+    });
+
+    await checkViewer(page, server.origin, args);
+    await checkOpening(page, server.origin, args.glb, pageErrors);
+
+    check(outside.length === 0, `the page requested nothing outside ${server.origin}` +
+      (outside.length ? `; it asked for ${outside.join(', ')}` : ''));
+    check(pageErrors.length === 0, 'the page logged no errors' + (pageErrors.length ? `: ${pageErrors.join(' | ')}` : ''));
+  } finally {
+    await browser.close();
+    await server.close();
+    if (scratch) rmSync(scratch, { recursive: true, force: true });
+  }
+  if (failures.length) {
+    console.log(`\n${failures.length} check(s) failed`);
+    return 1;
+  }
+  console.log('\nall viewer checks passed');
+  return 0;
+}
+
+async function checkViewer(page, origin, args) {
+  await page.goto(`${origin}/index.html?src=/sample.glb`);
+  const opened = await waitForViewer(page);
+  if (!check(opened.state === 'ready', `the viewer opens the file from ?src= (status: "${opened.status}")`)) return;
+  await page.mouse.move(1, 1); // over the side panel, away from the view
+
+  // 1. Lit, as a user first sees it.
+  const lit = await readCanvas(page);
+  await save(page, args, 'lit.png');
+  const litObject = objectPixels(lit, background, 0, 1);
+  check(litObject.length > 0.05 * lit.width * lit.height,
+    `the canvas is not blank: ${litObject.length} of ${lit.width * lit.height} pixels show the object`);
+  const legendShown = await page.isVisible('#legend');
+  check(legendShown, 'the colour legend is shown');
+
+  // 2. Flat colours: pixels are the colormap's colours exactly.
+  const fileColormap = await page.inputValue('#colormap');
+  await redraw(page, () => page.check('#unlit'));
+  const flat = await readCanvas(page);
+  await save(page, args, `flat-${fileColormap}.png`);
+  const flatObject = objectPixels(flat, background, 2);
+  check(flatObject.length > 0.03 * flat.width * flat.height, `flat mode still shows the object (${flatObject.length} interior pixels)`);
+  checkOnRamp(flatObject, fileColormap);
+  await checkReadout(page, flat, flatObject, fileColormap);
+
+  // 3. Another colormap: the same pixels change, to the new map's colours.
+  const otherColormap = fileColormap === 'viridis' ? 'jet' : 'viridis';
+  await redraw(page, () => page.selectOption('#colormap', otherColormap));
+  const switched = await readCanvas(page);
+  await save(page, args, `flat-${otherColormap}.png`);
+  const switchedObject = objectPixels(switched, background, 2);
+  checkOnRamp(switchedObject, otherColormap);
+  const changed = flatObject.filter(({ x, y, rgb }) => {
+    const now = switched.at(x, y);
+    return Math.max(...rgb.map((c, i) => Math.abs(c - now[i]))) > 12;
+  }).length;
+  check(changed > 0.9 * flatObject.length,
+    `switching ${fileColormap} -> ${otherColormap} changes the object's colours (${changed} of ${flatObject.length} pixels)`);
+  const oldRamp = ramp(fileColormap, 1024).map(to8bit);
+  const stillOld = switchedObject.filter(({ rgb }) => distanceToRamp(rgb, oldRamp) <= exactTolerance).length;
+  check(stillOld < 0.5 * switchedObject.length,
+    `the ${otherColormap} pixels are not ${fileColormap} colours (${stillOld} of ${switchedObject.length} would pass as both)`);
+  const legendTitle = await legendColourAt(page, 0.5);
+  const expectedLegend = to8bit(sampleSrgb(otherColormap, 0.5));
+  check(maxDifference(legendTitle, expectedLegend) <= 3,
+    `the legend shows ${otherColormap}: its middle is ${legendTitle} (expected ${expectedLegend})`);
+
+  // 4. A fixed range below every value puts every vertex at the top of the map.
+  await page.uncheck('#range-auto');
+  await page.fill('#range-lo', '-2000000');
+  await redraw(page, () => page.fill('#range-hi', '-1000000'));
+  const capped = await readCanvas(page);
+  const cappedObject = objectPixels(capped, background, 2);
+  const top = to8bit(sampleSrgb(otherColormap, 1));
+  const atTop = cappedObject.filter(({ rgb }) => maxDifference(rgb, top) <= 2).length;
+  check(cappedObject.length > 0 && atTop >= 0.995 * cappedObject.length,
+    `range [-2e6, -1e6] colours every pixel with ${otherColormap}'s top colour ${top} (${atTop} of ${cappedObject.length})`);
+  await redraw(page, () => page.check('#range-auto'));
+  const restored = await readCanvas(page);
+  const same = switchedObject.filter(({ x, y, rgb }) => maxDifference(restored.at(x, y), rgb) <= 1).length;
+  check(same === switchedObject.length, `"range from file" restores the file's range (${same} of ${switchedObject.length} pixels as before)`);
+}
+
+// Every sampled object pixel should be a colour of the map; a few at places where two
+// surfaces meet blend both and are let off.
+function checkOnRamp(pixels, colormap) {
+  const colours = ramp(colormap, 1024).map(to8bit);
+  let exact = 0;
+  let near = 0;
+  for (const { rgb } of pixels) {
+    const d = distanceToRamp(rgb, colours);
+    if (d <= exactTolerance) exact += 1;
+    if (d <= nearTolerance) near += 1;
+  }
+  const n = pixels.length;
+  check(n > 0 && exact >= exactShare * n && near >= nearShare * n,
+    `object pixels are ${colormap} colours: ${exact} of ${n} within ${exactTolerance}, ${near} within ${nearTolerance}`);
+}
+
+// Hovering a pixel shows the curvature there; the colormap at that value should be the
+// pixel's colour.
+async function checkReadout(page, image, pixels, colormap) {
+  const lo = Number(await page.inputValue('#range-lo'));
+  const hi = Number(await page.inputValue('#range-hi'));
+  // Pixels spread over the map: ordered by where their colour sits on the ramp.
+  const colours = ramp(colormap, 256).map(to8bit);
+  const placed = pixels.map((p) => ({ ...p, t: nearestOnRamp(p.rgb, colours) })).sort((a, b) => a.t - b.t);
+  const picks = [0.1, 0.3, 0.5, 0.7, 0.9].map((f) => placed[Math.floor(f * (placed.length - 1))]);
+  const view = await page.locator('#view').boundingBox();
+  let agree = 0;
+  const report = [];
+  for (const { x, y, rgb } of picks) {
+    await page.mouse.move(view.x + x + 0.5, view.y + y + 0.5);
+    const value = await page.waitForFunction(() => document.getElementById('readout').dataset.value, null, { timeout: 10000 })
+      .then((handle) => handle.jsonValue());
+    const expected = to8bit(sampleSrgb(colormap, normalizedValue(Number(value), lo, hi)));
+    const difference = maxDifference(rgb, expected);
+    if (difference <= 12) agree += 1;
+    report.push(`${Number(value).toPrecision(4)}: ${rgb} vs ${expected}`);
+    await page.evaluate(() => { delete document.getElementById('readout').dataset.value; });
+    await page.mouse.move(1, 1);
+  }
+  check(agree === picks.length, `the readout's curvature gives the colour under the mouse (${report.join('; ')})`);
+}
+
+async function checkOpening(page, origin, glbPath, pageErrors) {
+  await page.goto(`${origin}/index.html?src=/missing.glb`);
+  const missing = await waitForViewer(page);
+  check(missing.state === 'error' && /404/.test(missing.status), `a missing ?src= file is reported: "${missing.status}"`);
+  pageErrors.splice(0); // that error was asked for (the fetch and its report)
+
+  await page.goto(`${origin}/index.html`);
+  const empty = await waitForViewer(page);
+  check(empty.state === 'empty', `without ?src= the viewer waits for a file ("${empty.status}")`);
+  await page.setInputFiles('#file', glbPath);
+  await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state));
+  const picked = await waitForViewer(page);
+  check(picked.state === 'ready' && picked.status.includes(path.basename(glbPath)),
+    `the file picker opens ${path.basename(glbPath)} ("${picked.status}")`);
+
+  await page.evaluate(async () => {
+    const bytes = await (await fetch('/sample.glb')).arrayBuffer();
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([bytes], 'dropped.glb', { type: 'model/gltf-binary' }));
+    document.getElementById('stage').dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  });
+  await page.waitForFunction(() => document.body.dataset.state === 'error' ||
+    (document.body.dataset.state === 'ready' && document.getElementById('status').textContent.includes('dropped.glb')));
+  const dropped = await waitForViewer(page);
+  check(dropped.state === 'ready', `a dropped file opens ("${dropped.status}")`);
+}
+
+// Runs an action and waits until the page has drawn a new frame.
+async function redraw(page, action) {
+  const before = await page.evaluate(() => Number(document.body.dataset.frame));
+  await action();
+  await page.waitForFunction((n) => Number(document.body.dataset.frame) > n, before, { timeout: 20000 });
+}
+
+async function legendColourAt(page, t) {
+  return page.evaluate((t) => {
+    const legend = document.getElementById('legend');
+    const ratio = legend.width / parseFloat(legend.style.width);
+    // The bar's box in legend.js: left 12, width 18, top 46, height 196 (CSS pixels).
+    const x = Math.round((12 + 9) * ratio);
+    const y = Math.round((46 + (1 - t) * 196) * ratio);
+    return Array.from(legend.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3));
+  }, t);
+}
+
+async function save(page, args, name) {
+  if (args.artifacts) await page.locator('#view').screenshot({ path: path.join(args.artifacts, name) });
+}
+
+const to8bit = (srgb) => srgb.map((c) => Math.round(255 * c));
+const maxDifference = (a, b) => Math.max(...a.map((c, i) => Math.abs(c - b[i])));
+
+main().then(
+  (status) => process.exit(status),
+  (err) => {
+    console.error(`viewer test failed: ${err.stack || err}`);
+    process.exit(1);
+  },
+);

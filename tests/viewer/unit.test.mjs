@@ -1,0 +1,166 @@
+// Unit tests of the viewer's modules, in Node (node --test): colormaps, page options,
+// legend labels, reading a .glb, recolouring and interpolating curvature.
+
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import * as THREE from 'three';
+import { colormapNames, isColormap, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
+import { formatValue } from '../../docs/viewer/legend.js';
+import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
+import { readOptions } from '../../docs/viewer/options.js';
+import { interpolateOnTriangle } from '../../docs/viewer/pick.js';
+import { findUndefinedVertices, linearColour, recolourSurface, undefinedSrgb } from '../../docs/viewer/recolour.js';
+import { torusGlb } from './make-fixture.mjs';
+
+const to8bit = (c) => c.map((v) => Math.round(255 * v));
+const close = (actual, expected, tolerance, what) => {
+  actual.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) <= tolerance, `${what}: ${actual} vs ${expected}`));
+};
+
+test('jet runs dark blue, blue, cyan, yellow, red, dark red', () => {
+  close(sampleSrgb('jet', 0), [0, 0, 0.5], 1e-12, 'jet(0)');
+  close(sampleSrgb('jet', 0.125), [0, 0, 1], 1e-12, 'jet(1/8)');
+  close(sampleSrgb('jet', 0.375), [0, 1, 1], 1e-12, 'jet(3/8)');
+  close(sampleSrgb('jet', 0.5), [0.5, 1, 0.5], 1e-12, 'jet(1/2)');
+  close(sampleSrgb('jet', 0.625), [1, 1, 0], 1e-12, 'jet(5/8)');
+  close(sampleSrgb('jet', 0.875), [1, 0, 0], 1e-12, 'jet(7/8)');
+  close(sampleSrgb('jet', 1), [0.5, 0, 0], 1e-12, 'jet(1)');
+});
+
+test('hsv sweeps the hue from red to magenta, not back to red', () => {
+  close(sampleSrgb('hsv', 0), [1, 0, 0], 1e-12, 'hsv(0)');
+  close(sampleSrgb('hsv', 0.2), [1, 1, 0], 1e-12, 'hsv(0.2) yellow');
+  close(sampleSrgb('hsv', 0.4), [0, 1, 0], 1e-12, 'hsv(0.4) green');
+  close(sampleSrgb('hsv', 0.6), [0, 1, 1], 1e-12, 'hsv(0.6) cyan');
+  close(sampleSrgb('hsv', 0.8), [0, 0, 1], 1e-12, 'hsv(0.8) blue');
+  close(sampleSrgb('hsv', 1), [1, 0, 1], 1e-12, 'hsv(1) magenta');
+  close(sampleSrgb('hsv', 0.1), [1, 0.5, 0], 1e-12, 'hsv(0.1) orange');
+});
+
+test('viridis has its published ends and middle', () => {
+  assert.deepEqual(to8bit(sampleSrgb('viridis', 0)), [68, 1, 84]);   // #440154
+  assert.deepEqual(to8bit(sampleSrgb('viridis', 128 / 255)), [33, 145, 140]); // #21918c, entry 128 of 256
+  assert.deepEqual(to8bit(sampleSrgb('viridis', 1)), [253, 231, 37]); // #fde725
+});
+
+test('coolwarm goes from blue through grey to red', () => {
+  assert.deepEqual(to8bit(sampleSrgb('coolwarm', 0)), [59, 76, 192]);
+  assert.deepEqual(to8bit(sampleSrgb('coolwarm', 0.5)), [221, 221, 221]);
+  assert.deepEqual(to8bit(sampleSrgb('coolwarm', 1)), [180, 4, 38]);
+  // Between samples the table is interpolated: halfway from sample 0 to sample 1.
+  close(sampleSrgb('coolwarm', 1 / 64), [63.5 / 255, 83 / 255, 198 / 255], 1e-12, 'coolwarm(1/64)');
+});
+
+test('gray is linear in sRGB', () => {
+  close(sampleSrgb('gray', 0.25), [0.25, 0.25, 0.25], 1e-15, 'gray(1/4)');
+});
+
+test('positions outside [0, 1] clamp, NaN reads as 0, unknown maps are refused', () => {
+  for (const name of colormapNames) {
+    assert.deepEqual(sampleSrgb(name, -3), sampleSrgb(name, 0));
+    assert.deepEqual(sampleSrgb(name, 7), sampleSrgb(name, 1));
+    assert.deepEqual(sampleSrgb(name, NaN), sampleSrgb(name, 0));
+  }
+  assert.equal(isColormap('magma'), false);
+  assert.throws(() => sampleSrgb('magma', 0.5), /unknown colormap "magma"/);
+});
+
+test('values map into the range linearly and clamp', () => {
+  assert.equal(normalizedValue(1.5, 1, 3), 0.25);
+  assert.equal(normalizedValue(-10, 1, 3), 0);
+  assert.equal(normalizedValue(10, 1, 3), 1);
+  assert.equal(ramp('gray', 5).length, 5);
+  assert.deepEqual(ramp('gray', 3)[1], [0.5, 0.5, 0.5]);
+});
+
+test('sRGB decodes to linear light', () => {
+  assert.equal(srgbToLinear(0), 0);
+  assert.equal(srgbToLinear(1), 1);
+  assert.ok(Math.abs(srgbToLinear(0.5) - 0.21404114048223255) < 1e-12);
+  assert.ok(Math.abs(srgbToLinear(0.04) - 0.04 / 12.92) < 1e-15);
+});
+
+test('page options: src, colormap, range and unlit, with bad values reported', () => {
+  const good = readOptions('?src=models/a.glb&colormap=viridis&range=-1,2.5&unlit=1');
+  assert.deepEqual(good, { src: 'models/a.glb', colormap: 'viridis', range: [-1, 2.5], unlit: true, problems: [] });
+  const bad = readOptions('?colormap=rainbow&range=3,1&unlit=maybe');
+  assert.equal(bad.colormap, null);
+  assert.equal(bad.range, null);
+  assert.equal(bad.problems.length, 3);
+  assert.match(bad.problems[0], /unknown colormap "rainbow"/);
+  assert.match(bad.problems[1], /lo < hi/);
+  assert.match(readOptions('?range=1').problems[0], /"1"/);
+  assert.deepEqual(readOptions('').problems, []);
+});
+
+test('legend labels are short', () => {
+  assert.equal(formatValue(0), '0');
+  assert.equal(formatValue(1.23456), '1.23');
+  assert.equal(formatValue(-0.0421875), '-0.0422');
+  assert.equal(formatValue(123456), '1.23e+5');
+  assert.equal(formatValue(0.0000123), '1.23e-5');
+});
+
+test('a .glb is read: one curvature surface, the legend from extras, the data extent', async () => {
+  const model = await parseGlb(torusGlb().buffer, 'torus.glb');
+  assert.equal(model.surfaces.length, 1);
+  assert.equal(model.extras.kind, 'mean');
+  assert.equal(model.extras.kindLabel, 'mean curvature');
+  assert.equal(model.extras.colormap, 'jet');
+  // Torus R = 1, r = 0.4: H runs from (1/r - 1/(R - r))/2 to (1/r + 1/(R + r))/2.
+  close(model.extras.range, [(2.5 - 1 / 0.6) / 2, (2.5 + 1 / 1.4) / 2], 1e-12, 'range');
+  close(model.extent, model.extras.range, 1e-6, 'extent');
+  assert.equal(model.surfaces[0].curvature.count, 128 * 64);
+  assert.equal(model.surfaces[0].undefinedMask, null);
+  assert.deepEqual(model.extras.notes, []);
+});
+
+test('bytes that are not glTF give an error naming the file', async () => {
+  await assert.rejects(parseGlb(new TextEncoder().encode('solid cube').buffer, 'cube.stl'), /cube\.stl/);
+});
+
+// A one-triangle geometry with the given curvature and file colours (linear).
+function triangle(curvature, colours) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 1, 0, 0, 0, 1, 0], 3));
+  geometry.setAttribute(curvatureAttribute, new THREE.Float32BufferAttribute(curvature, 1));
+  if (colours) geometry.setAttribute('color', new THREE.Float32BufferAttribute(colours.flat(), 3));
+  return geometry;
+}
+
+test('vertices imp marks undefined (0 and grey) are found; a defined 0 is not', () => {
+  const grey = undefinedSrgb.map(srgbToLinear);
+  const range = [-1, 1];
+  const red = linearColour(0, 'jet', range);
+  const geometry = triangle([0, 0, 0.5], [grey, red, linearColour(0.5, 'jet', range)]);
+  const mask = findUndefinedVertices(geometry.getAttribute(curvatureAttribute), geometry.getAttribute('color'), 'jet', range);
+  assert.deepEqual([...mask], [1, 0, 0]);
+  // Where the map itself gives 0 that grey, the two cannot be told apart: none is marked.
+  const grayMap = triangle([0, 0, 0], [grey, grey, grey]);
+  assert.equal(findUndefinedVertices(grayMap.getAttribute(curvatureAttribute), grayMap.getAttribute('color'), 'gray', [-2, 3]), null);
+});
+
+test('recolouring writes the linearised colormap colour of each vertex, and grey where undefined', () => {
+  const geometry = triangle([-1, 0, 1]);
+  const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial());
+  const surface = { mesh, curvature: geometry.getAttribute(curvatureAttribute), undefinedMask: new Uint8Array([0, 1, 0]) };
+  recolourSurface(surface, 'viridis', [-1, 1]);
+  const colour = geometry.getAttribute('color');
+  close([colour.getX(0), colour.getY(0), colour.getZ(0)], sampleSrgb('viridis', 0).map(srgbToLinear), 1e-7, 'vertex 0');
+  close([colour.getX(1), colour.getY(1), colour.getZ(1)], undefinedSrgb.map(srgbToLinear), 1e-7, 'vertex 1');
+  close([colour.getX(2), colour.getY(2), colour.getZ(2)], sampleSrgb('viridis', 1).map(srgbToLinear), 1e-7, 'vertex 2');
+  assert.equal(mesh.material.vertexColors, true);
+  // A second pass reuses the attribute.
+  recolourSurface(surface, 'gray', [-1, 1]);
+  assert.equal(geometry.getAttribute('color'), colour);
+  close([colour.getX(2), colour.getY(2), colour.getZ(2)], [1, 1, 1], 1e-7, 'vertex 2, gray');
+});
+
+test('curvature is interpolated barycentrically on the hit triangle', () => {
+  const geometry = triangle([1, 2, 4]);
+  const face = { a: 0, b: 1, c: 2 };
+  const attribute = geometry.getAttribute(curvatureAttribute);
+  assert.equal(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0, 0, 0)), 1);
+  assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.5, 0.5, 0)) - 3) < 1e-12);
+  assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(1 / 3, 1 / 3, 0)) - 7 / 3) < 1e-12);
+});
