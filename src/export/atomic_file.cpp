@@ -1,0 +1,102 @@
+#include "export/atomic_file.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "export/export_error.hpp"
+
+namespace imp {
+
+namespace {
+
+ExportError write_error(const std::filesystem::path& target, int error_number) {
+    return ExportError("cannot write '" + target.string() + "': " + std::strerror(error_number));
+}
+
+// An open temporary file that removes itself unless committed.
+class TemporaryFile {
+public:
+    explicit TemporaryFile(const std::filesystem::path& target) : target_(target) {
+        const std::filesystem::path dir =
+            target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+        static std::atomic<unsigned> counter{0};
+        for (int attempt = 0; attempt < 100; ++attempt) {
+            path_ = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                           "-" + std::to_string(counter++));
+            // 0666 so the umask decides, as for any new file.
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd_ >= 0) return;
+            if (errno != EEXIST) throw write_error(target_, errno);
+        }
+        throw write_error(target_, EEXIST);
+    }
+
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+    ~TemporaryFile() {
+        if (fd_ >= 0) ::close(fd_);
+        if (!committed_) ::unlink(path_.c_str());
+    }
+
+    void write(std::string_view bytes) {
+        while (!bytes.empty()) {
+            const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+            if (n < 0) {
+                if (errno == EINTR) continue;
+                throw write_error(target_, errno);
+            }
+            bytes.remove_prefix(static_cast<std::size_t>(n));
+        }
+    }
+
+    // Flushes, closes and renames over the target.
+    void commit() {
+        if (::fsync(fd_) != 0) throw write_error(target_, errno);
+        const int fd = fd_;
+        fd_ = -1;
+        if (::close(fd) != 0) throw write_error(target_, errno);
+        if (::rename(path_.c_str(), target_.c_str()) != 0) throw write_error(target_, errno);
+        committed_ = true;
+        sync_directory();
+    }
+
+private:
+    // Makes the rename itself durable; a failure here loses nothing already written.
+    void sync_directory() const {
+        const std::filesystem::path dir =
+            target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
+        const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        if (dfd < 0) return;
+        ::fsync(dfd);
+        ::close(dfd);
+    }
+
+    std::filesystem::path target_;
+    std::filesystem::path path_;
+    int fd_ = -1;
+    bool committed_ = false;
+};
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& target,
+                           const std::function<void(const ByteSink&)>& produce) {
+    if (!target.has_filename()) {
+        throw ExportError("cannot write '" + target.string() + "': not a file name");
+    }
+    TemporaryFile file(target);
+    produce([&file](std::string_view bytes) { file.write(bytes); });
+    file.commit();
+}
+
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
+    write_file_atomically(target, [bytes](const ByteSink& sink) { sink(bytes); });
+}
+
+}  // namespace imp

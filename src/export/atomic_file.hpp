@@ -1,0 +1,24 @@
+#pragma once
+// Writing a file atomically: the bytes go to a uniquely named temporary file in the
+// target's directory, are flushed to disk, and the temporary is renamed over the
+// target. Readers see the old file or the whole new one, never a part; a failure
+// removes the temporary and leaves an existing target untouched.
+
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+namespace imp {
+
+// Receives the file's bytes piece by piece.
+using ByteSink = std::function<void(std::string_view bytes)>;
+
+// Throws ExportError such as "cannot write 'out/x.glb': No such file or directory".
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
+
+// As above, with the bytes produced by `produce` through the sink it is given. If
+// `produce` throws, the temporary is removed and the exception goes on unchanged.
+void write_file_atomically(const std::filesystem::path& target,
+                           const std::function<void(const ByteSink&)>& produce);
+
+}  // namespace imp
