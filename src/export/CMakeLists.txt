@@ -4,7 +4,16 @@ add_library(imp_export
   color_by.cpp
   color_range.cpp
   colormap.cpp
+  export_file.cpp
+  gltf_writer.cpp
+  obj_writer.cpp
+  ply_writer.cpp
+  prepared.cpp
+  stl_writer.cpp
   surface_colors.cpp
 )
 target_include_directories(imp_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_export PUBLIC glm::glm)
+# Debian's TinyGLTF is a shared library with the implementation (and its json and stb
+# dependencies) built in, so no translation unit here defines TINYGLTF_IMPLEMENTATION.
+target_link_libraries(imp_export PUBLIC glm::glm PRIVATE fmt::fmt TinyGLTF::TinyGLTF)
+target_compile_definitions(imp_export PRIVATE IMP_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,10 @@ add_executable(export_tests
   atomic_file_test.cpp
   color_range_test.cpp
   colormap_test.cpp
+  export_file_test.cpp
+  gltf_test.cpp
+  mesh_formats_test.cpp
 )
-target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export GTest::gtest_main)
+target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
+  GTest::gtest_main)
 gtest_discover_tests(export_tests TEST_PREFIX "export.")

@@ -1,0 +1,23 @@
+#pragma once
+// The file formats, each encoded to bytes in memory (write_scene in export_file.hpp
+// puts them on disk atomically). All throw ExportError on a bad scene.
+//   glb   binary glTF 2.0: one JSON chunk, one BIN chunk
+//   gltf  glTF 2.0 JSON with the buffer embedded as a base64 data URI
+//   stl   binary STL, face normals; triangle surfaces only
+//   obj   Wavefront OBJ: v (with "r g b" sRGB when coloured), vn, f; surfaces only
+//   ply   binary little-endian PLY: float position and normal, uchar sRGB colour,
+//         float curvature, uint faces; surfaces only
+
+#include <string>
+
+#include "export/scene.hpp"
+
+namespace imp {
+
+std::string encode_glb(const ExportScene& scene);
+std::string encode_gltf(const ExportScene& scene);
+std::string encode_stl(const ExportScene& scene);
+std::string encode_obj(const ExportScene& scene);
+std::string encode_ply(const ExportScene& scene);
+
+}  // namespace imp

@@ -1,0 +1,71 @@
+#include "export/export_file.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "export/atomic_file.hpp"
+#include "export/encoders.hpp"
+#include "export/export_error.hpp"
+
+namespace imp {
+
+namespace {
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+std::string cannot_write(const std::filesystem::path& path) { return "cannot write '" + path.string() + "': "; }
+
+}  // namespace
+
+FileFormat file_format_for(const std::filesystem::path& path) {
+    const std::string ext = lower(path.extension().string());
+    for (FileFormat f : {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj, FileFormat::ply}) {
+        if (ext == file_format_extension(f)) return f;
+    }
+    if (ext.empty()) {
+        throw ExportError(cannot_write(path) + "the file name has no extension to pick the format (supported: " +
+                          std::string(supported_extensions()) + ")");
+    }
+    throw ExportError(cannot_write(path) + "unknown format '" + path.extension().string() + "' (supported: " +
+                      std::string(supported_extensions()) + ")");
+}
+
+std::string_view file_format_extension(FileFormat format) {
+    switch (format) {
+        case FileFormat::glb: return ".glb";
+        case FileFormat::gltf: return ".gltf";
+        case FileFormat::stl: return ".stl";
+        case FileFormat::obj: return ".obj";
+        case FileFormat::ply: return ".ply";
+    }
+    return "";
+}
+
+std::string_view supported_extensions() { return ".glb, .gltf, .stl, .obj, .ply"; }
+
+std::string encode_scene(const ExportScene& scene, FileFormat format) {
+    switch (format) {
+        case FileFormat::glb: return encode_glb(scene);
+        case FileFormat::gltf: return encode_gltf(scene);
+        case FileFormat::stl: return encode_stl(scene);
+        case FileFormat::obj: return encode_obj(scene);
+        case FileFormat::ply: return encode_ply(scene);
+    }
+    throw ExportError("unknown file format");
+}
+
+void write_scene(const std::filesystem::path& path, const ExportScene& scene) {
+    const FileFormat format = file_format_for(path);
+    std::string bytes;
+    try {
+        bytes = encode_scene(scene, format);
+    } catch (const ExportError& e) {
+        throw ExportError(cannot_write(path) + e.what());
+    }
+    write_file_atomically(path, bytes);
+}
+
+}  // namespace imp

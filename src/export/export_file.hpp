@@ -1,0 +1,28 @@
+#pragma once
+// Writing a scene to a file whose extension picks the format: .glb, .gltf (buffers
+// embedded), .stl (binary), .obj, .ply (case-insensitive). The file is written
+// atomically: a failed run leaves no file behind and never damages an existing one.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "export/scene.hpp"
+
+namespace imp {
+
+enum class FileFormat { glb, gltf, stl, obj, ply };
+
+// Throws ExportError: "cannot write 'out.xyz': unknown format '.xyz' (supported: .glb,
+// .gltf, .stl, .obj, .ply)".
+FileFormat file_format_for(const std::filesystem::path& path);
+std::string_view file_format_extension(FileFormat format);   // ".glb"
+std::string_view supported_extensions();                     // ".glb, .gltf, .stl, .obj, .ply"
+
+std::string encode_scene(const ExportScene& scene, FileFormat format);
+
+// Encodes in memory first, so bad input fails before the disk is touched. Throws
+// ExportError whose message starts "cannot write '<path>': ".
+void write_scene(const std::filesystem::path& path, const ExportScene& scene);
+
+}  // namespace imp

@@ -1,0 +1,322 @@
+// Round trips through tinygltf's own loader: every attribute, name, extra, material
+// and extension the writer puts in comes back out.
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include "export/encoders.hpp"
+#include "export/export_error.hpp"
+#include "export/surface_colors.hpp"
+#include "sample_meshes.hpp"
+
+namespace imp {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+tinygltf::Model load_glb(const std::string& bytes) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool ok = loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                                reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                static_cast<unsigned>(bytes.size()));
+    EXPECT_TRUE(ok) << err;
+    EXPECT_EQ(warn, "");
+    return model;
+}
+
+tinygltf::Model load_gltf(const std::string& text) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(),
+                                               static_cast<unsigned>(text.size()), "");
+    EXPECT_TRUE(ok) << err;
+    EXPECT_EQ(warn, "");
+    return model;
+}
+
+// The JSON chunk of a GLB.
+std::string glb_json(const std::string& bytes) {
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    return bytes.substr(20, length);
+}
+
+template <typename T>
+std::vector<T> read_accessor(const tinygltf::Model& model, int index, int component_type, int type) {
+    const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(index));
+    EXPECT_EQ(a.componentType, component_type);
+    EXPECT_EQ(a.type, type);
+    const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(a.bufferView));
+    EXPECT_EQ(view.byteStride, 0u);   // tightly packed
+    EXPECT_EQ((view.byteOffset + a.byteOffset) % 4, 0u);
+    EXPECT_EQ(view.byteLength, a.count * sizeof(T));
+    const auto& data = model.buffers.at(static_cast<std::size_t>(view.buffer)).data;
+    std::vector<T> out(a.count);
+    std::memcpy(out.data(), data.data() + view.byteOffset + a.byteOffset, a.count * sizeof(T));
+    return out;
+}
+
+std::vector<glm::vec3> read_vec3(const tinygltf::Model& m, int index) {
+    return read_accessor<glm::vec3>(m, index, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
+}
+
+std::vector<float> read_floats(const tinygltf::Model& m, int index) {
+    return read_accessor<float>(m, index, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR);
+}
+
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& m, int index) {
+    const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(index));
+    if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+        const auto shorts = read_accessor<std::uint16_t>(m, index, a.componentType, TINYGLTF_TYPE_SCALAR);
+        return {shorts.begin(), shorts.end()};
+    }
+    return read_accessor<std::uint32_t>(m, index, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR);
+}
+
+ExportScene sphere_scene(float radius, int subdivisions, SurfaceColoring how = {}) {
+    Mesh mesh = test::icosphere(radius, subdivisions);
+    std::vector<double> h(mesh.positions.size(), 1.0 / radius);
+    ExportScene scene;
+    scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), how, "sphere"));
+    return scene;
+}
+
+TEST(Gltf, SphereCurvatureIsWrittenAsGivenAtEveryVertex) {
+    const ExportScene scene = sphere_scene(2.0f, 3);
+    const tinygltf::Model model = load_glb(encode_glb(scene));
+    ASSERT_EQ(model.meshes.size(), 1u);
+    const tinygltf::Primitive& p = model.meshes[0].primitives.at(0);
+    const std::vector<float> k = read_floats(model, p.attributes.at("_CURVATURE"));
+    ASSERT_EQ(k.size(), scene.surfaces[0].mesh.positions.size());
+    for (float v : k) EXPECT_EQ(v, 0.5f);
+    const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(p.attributes.at("_CURVATURE")));
+    EXPECT_EQ(a.minValues, std::vector<double>{0.5});
+    EXPECT_EQ(a.maxValues, std::vector<double>{0.5});
+}
+
+TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
+    test::TorusSample torus = test::torus(2.0, 0.75, 24, 12);
+    torus.mean[5] = kNaN;   // an undefined value: grey, and 0 in _CURVATURE
+    const Mesh original = torus.mesh;
+    const std::vector<double> mean = torus.mean;
+    ExportScene scene;
+    scene.name = "torus scene";
+    scene.surfaces.push_back(colored_surface(torus.mesh, torus.mean, {ColorBy::mean, Colormap::viridis,
+                                                                      RangeSpec::automatic()}, "torus"));
+    const TrianglePart& part = scene.surfaces[0];
+    const std::string bytes = encode_glb(scene);
+    ASSERT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_EQ(glb_json(bytes).find("null"), std::string::npos);
+    const tinygltf::Model model = load_glb(bytes);
+
+    // Names, scene, node.
+    ASSERT_EQ(model.scenes.size(), 1u);
+    EXPECT_EQ(model.defaultScene, 0);
+    EXPECT_EQ(model.scenes[0].name, "torus scene");
+    EXPECT_EQ(model.scenes[0].nodes, std::vector<int>{0});
+    ASSERT_EQ(model.nodes.size(), 1u);
+    EXPECT_EQ(model.nodes[0].name, "torus");
+    EXPECT_EQ(model.nodes[0].mesh, 0);
+    EXPECT_EQ(model.meshes[0].name, "torus");
+
+    // Asset.
+    EXPECT_EQ(model.asset.version, "2.0");
+    EXPECT_EQ(model.asset.generator.rfind("imp ", 0), 0u);
+    const tinygltf::Value& extras = model.asset.extras;
+    EXPECT_EQ(extras.Get("curvature").Get<std::string>(), "mean");
+    EXPECT_EQ(extras.Get("colormap").Get<std::string>(), "viridis");
+    ASSERT_EQ(extras.Get("range").ArrayLen(), 2u);
+    EXPECT_EQ(extras.Get("range").Get(0).GetNumberAsDouble(), part.legend->range.lo);
+    EXPECT_EQ(extras.Get("range").Get(1).GetNumberAsDouble(), part.legend->range.hi);
+    EXPECT_EQ(extras.Get("undefined_vertices").GetNumberAsInt(), 1);
+    EXPECT_EQ(model.meshes[0].extras.Get("quantity").Get<std::string>(), "mean");
+
+    // Attributes.
+    const tinygltf::Primitive& p = model.meshes[0].primitives.at(0);
+    EXPECT_EQ(p.mode, TINYGLTF_MODE_TRIANGLES);
+    EXPECT_EQ(p.attributes.size(), 4u);
+    const auto positions = read_vec3(model, p.attributes.at("POSITION"));
+    ASSERT_EQ(positions.size(), original.positions.size());
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        EXPECT_EQ(positions[i], original.positions[i]);
+        lo = glm::min(lo, positions[i]);
+        hi = glm::max(hi, positions[i]);
+    }
+    const tinygltf::Accessor& pa = model.accessors.at(static_cast<std::size_t>(p.attributes.at("POSITION")));
+    EXPECT_EQ(pa.minValues, (std::vector<double>{lo.x, lo.y, lo.z}));
+    EXPECT_EQ(pa.maxValues, (std::vector<double>{hi.x, hi.y, hi.z}));
+
+    const auto normals = read_vec3(model, p.attributes.at("NORMAL"));
+    ASSERT_EQ(normals.size(), original.normals.size());
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+        EXPECT_NEAR(glm::length(normals[i]), 1.0f, 1e-6f);
+        EXPECT_NEAR(glm::distance(normals[i], original.normals[i]), 0.0f, 1e-6f);
+    }
+
+    const auto colors = read_vec3(model, p.attributes.at("COLOR_0"));
+    ASSERT_EQ(colors.size(), part.colors.size());
+    for (std::size_t i = 0; i < colors.size(); ++i) {
+        const glm::vec3 want(srgb_to_linear(glm::dvec3(part.colors[i])));
+        EXPECT_NEAR(glm::distance(colors[i], want), 0.0f, 1e-7f);
+    }
+    EXPECT_NEAR(colors[5].r, srgb_to_linear(0.4), 1e-6);   // the undefined vertex is grey
+
+    const auto k = read_floats(model, p.attributes.at("_CURVATURE"));
+    ASSERT_EQ(k.size(), mean.size());
+    EXPECT_EQ(k[5], 0.0f);
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        if (i != 5) {
+            EXPECT_EQ(k[i], static_cast<float>(mean[i])) << i;
+        }
+    }
+
+    EXPECT_EQ(read_indices(model, p.indices), original.indices);
+    EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(p.indices)).componentType,
+              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+
+    // Material.
+    ASSERT_EQ(model.materials.size(), 1u);
+    const tinygltf::Material& m = model.materials.at(static_cast<std::size_t>(p.material));
+    EXPECT_EQ(m.name, "torus material");
+    EXPECT_EQ(m.pbrMetallicRoughness.metallicFactor, 0.0);
+    EXPECT_EQ(m.pbrMetallicRoughness.roughnessFactor, 0.8);
+    EXPECT_EQ(m.pbrMetallicRoughness.baseColorFactor, (std::vector<double>{1.0, 1.0, 1.0, 1.0}));
+    EXPECT_FALSE(m.doubleSided);
+    EXPECT_TRUE(m.extensions.empty());
+    EXPECT_TRUE(model.extensionsUsed.empty());
+}
+
+TEST(Gltf, UnlitAddsTheExtensionAndDeclaresIt) {
+    ExportScene scene = sphere_scene(1.0f, 1);
+    scene.unlit = true;
+    const std::string bytes = encode_glb(scene);
+    EXPECT_NE(glb_json(bytes).find("\"KHR_materials_unlit\":{}"), std::string::npos);
+    const tinygltf::Model model = load_glb(bytes);
+    EXPECT_EQ(model.extensionsUsed, std::vector<std::string>{"KHR_materials_unlit"});
+    EXPECT_TRUE(model.extensionsRequired.empty());
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_EQ(model.materials[0].extensions.count("KHR_materials_unlit"), 1u);
+}
+
+TEST(Gltf, ColorNoneIsPlainGrey) {
+    const ExportScene scene = sphere_scene(1.0f, 1, {ColorBy::none, Colormap::coolwarm, RangeSpec::automatic()});
+    const tinygltf::Model model = load_glb(encode_glb(scene));
+    const tinygltf::Primitive& p = model.meshes[0].primitives.at(0);
+    EXPECT_EQ(p.attributes.count("COLOR_0"), 0u);
+    EXPECT_EQ(p.attributes.count("_CURVATURE"), 0u);
+    const double g = srgb_to_linear(0.7f);
+    EXPECT_EQ(model.materials[0].pbrMetallicRoughness.baseColorFactor, (std::vector<double>{g, g, g, 1.0}));
+    EXPECT_EQ(model.asset.extras.Get("curvature").Get<std::string>(), "none");
+    EXPECT_FALSE(model.asset.extras.Has("colormap"));
+}
+
+TEST(Gltf, EmbeddedGltfRoundTrips) {
+    const ExportScene scene = sphere_scene(3.0f, 2);
+    const std::string text = encode_gltf(scene);
+    EXPECT_NE(text.find("\"uri\": \"data:application/octet-stream;base64,"), std::string::npos);
+    EXPECT_EQ(text.find("null"), std::string::npos);
+    const tinygltf::Model model = load_gltf(text);
+    const tinygltf::Primitive& p = model.meshes.at(0).primitives.at(0);
+    EXPECT_EQ(read_vec3(model, p.attributes.at("POSITION")), scene.surfaces[0].mesh.positions);
+    EXPECT_EQ(read_indices(model, p.indices), scene.surfaces[0].mesh.indices);
+    for (float v : read_floats(model, p.attributes.at("_CURVATURE"))) EXPECT_EQ(v, 1.0f / 3.0f);
+    EXPECT_EQ(model.nodes.at(0).name, "sphere");
+}
+
+TEST(Gltf, LargeMeshesUseThirtyTwoBitIndices) {
+    const ExportScene scene = sphere_scene(1.0f, 7);   // 163842 vertices
+    ASSERT_GT(scene.surfaces[0].mesh.positions.size(), 65535u);
+    const tinygltf::Model model = load_glb(encode_glb(scene));
+    const tinygltf::Primitive& p = model.meshes.at(0).primitives.at(0);
+    EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(p.indices)).componentType,
+              TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    EXPECT_EQ(read_indices(model, p.indices), scene.surfaces[0].mesh.indices);
+}
+
+TEST(Gltf, LinePartsBecomeLinesPrimitivesBesideTheSurface) {
+    ExportScene scene = sphere_scene(1.0f, 1);
+    LinePart lines;
+    lines.name = "gradients";
+    lines.positions = {{0, 0, 1}, {0, 0, 1.2f}, {1, 0, 0}, {1.2f, 0, 0}};
+    lines.colors = {{1, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0, 1}};
+    scene.lines.push_back(lines);
+    const tinygltf::Model model = load_glb(encode_glb(scene));
+    ASSERT_EQ(model.nodes.size(), 2u);
+    EXPECT_EQ(model.scenes.at(0).nodes, (std::vector<int>{0, 1}));
+    EXPECT_EQ(model.nodes[1].name, "gradients");
+    const tinygltf::Primitive& p = model.meshes.at(static_cast<std::size_t>(model.nodes[1].mesh)).primitives.at(0);
+    EXPECT_EQ(p.mode, TINYGLTF_MODE_LINE);
+    EXPECT_EQ(p.indices, -1);
+    EXPECT_EQ(read_vec3(model, p.attributes.at("POSITION")), lines.positions);
+    const auto colors = read_vec3(model, p.attributes.at("COLOR_0"));
+    EXPECT_EQ(colors[0], glm::vec3(1, 0, 0));   // pure colours are the same in linear
+    EXPECT_EQ(colors[3], glm::vec3(0, 0, 1));
+    EXPECT_EQ(model.materials.size(), 2u);
+}
+
+TEST(Gltf, NormalsAreRenormalisedAndRepaired) {
+    ExportScene scene = sphere_scene(1.0f, 1);
+    Mesh& mesh = scene.surfaces[0].mesh;
+    mesh.normals[0] *= 3.0f;                       // not unit
+    mesh.normals[1] = glm::vec3(0.0f);             // degenerate: rebuilt from faces
+    mesh.normals[2] = glm::vec3(std::nanf(""));   // not finite: rebuilt from faces
+    const tinygltf::Model model = load_glb(encode_glb(scene));
+    const auto normals = read_vec3(model, model.meshes[0].primitives[0].attributes.at("NORMAL"));
+    for (std::size_t i : {0u, 1u, 2u}) {
+        EXPECT_NEAR(glm::length(normals[i]), 1.0f, 1e-6f);
+        // Outward on a sphere, to within the facets' tilt.
+        EXPECT_GT(glm::dot(normals[i], glm::normalize(mesh.positions[i])), 0.95f) << i;
+    }
+}
+
+std::string encode_error(const ExportScene& scene) {
+    try {
+        encode_glb(scene);
+    } catch (const ExportError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(Gltf, BadInputIsRefusedWithAClearMessage) {
+    EXPECT_EQ(encode_error(ExportScene{}), "nothing to export: the scene has no parts");
+    ExportScene empty;
+    empty.surfaces.emplace_back();
+    EXPECT_EQ(encode_error(empty), "surface 'surface': the mesh has no triangles (the shape's surface is empty)");
+
+    ExportScene bad_index = sphere_scene(1.0f, 0);
+    bad_index.surfaces[0].mesh.indices[4] = 12;
+    EXPECT_EQ(encode_error(bad_index), "surface 'sphere': triangle 1 refers to vertex 12, but there are 12 vertices");
+
+    ExportScene nan_position = sphere_scene(1.0f, 0);
+    nan_position.surfaces[0].mesh.positions[3].y = std::nanf("");
+    EXPECT_EQ(encode_error(nan_position), "surface 'sphere': vertex 3 has a non-finite position");
+
+    ExportScene short_curvature = sphere_scene(1.0f, 0);
+    short_curvature.surfaces[0].curvature.pop_back();
+    EXPECT_EQ(encode_error(short_curvature), "surface 'sphere': 11 curvature values for 12 vertices");
+
+    ExportScene odd_lines;
+    odd_lines.lines.push_back(LinePart{"gradients", {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {}, {}, glm::vec3(1.0f)});
+    EXPECT_EQ(encode_error(odd_lines), "lines 'gradients': 3 positions do not make whole segments (2 each)");
+}
+
+TEST(Gltf, ColoringRefusesAMismatchedCurvatureArray) {
+    try {
+        colored_surface(test::icosphere(1.0f, 0), std::vector<double>(3, 1.0), SurfaceColoring{}, "ball");
+        FAIL() << "expected an error";
+    } catch (const ExportError& e) {
+        EXPECT_STREQ(e.what(), "cannot colour 'ball': 3 curvature values for 12 vertices");
+    }
+}
+
+}  // namespace
+}  // namespace imp
