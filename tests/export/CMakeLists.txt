@@ -14,3 +14,17 @@ add_executable(export_tests
 target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
   GTest::gtest_main)
 gtest_discover_tests(export_tests TEST_PREFIX "export.")
+
+# The validator: one program writes the samples, the script checks them (0 errors and
+# 0 warnings). The script exits 77, reported as skipped, when node or the npm packages
+# are missing (scripts/bootstrap installs them).
+add_executable(export_write_samples write_samples.cpp)
+target_link_libraries(export_write_samples PRIVATE imp_export_test_support imp_export)
+set(export_samples_dir ${CMAKE_CURRENT_BINARY_DIR}/samples)
+add_test(NAME export.write_samples
+  COMMAND export_write_samples ${export_samples_dir})
+set_tests_properties(export.write_samples PROPERTIES FIXTURES_SETUP export_samples)
+add_test(NAME export.gltf_validator
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/validate-gltf ${export_samples_dir})
+set_tests_properties(export.gltf_validator PROPERTIES
+  FIXTURES_REQUIRED export_samples SKIP_RETURN_CODE 77)
