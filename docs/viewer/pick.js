@@ -16,7 +16,7 @@ export function curvatureUnderPointer(pointer, camera, surfaces) {
   if (!hit) return null;
   const surface = surfaces.find((s) => s.mesh === hit.object);
   const local = hit.object.worldToLocal(hit.point.clone());
-  const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local);
+  const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local, surface.undefinedMask);
   return { value, point: hit.point, surface };
 }
 
@@ -26,14 +26,22 @@ const c = new THREE.Vector3();
 const weights = new THREE.Vector3();
 
 // The attribute's value at a point (in the geometry's own coordinates) on face abc.
-export function interpolateOnTriangle(geometry, attribute, face, point) {
+// Corners marked in `undefinedMask` take no part; NaN when all three are marked.
+export function interpolateOnTriangle(geometry, attribute, face, point, undefinedMask = null) {
   const position = geometry.getAttribute('position');
   a.fromBufferAttribute(position, face.a);
   b.fromBufferAttribute(position, face.b);
   c.fromBufferAttribute(position, face.c);
-  // A degenerate triangle has no barycentric frame; its first corner stands for it.
-  if (THREE.Triangle.getBarycoord(point, a, b, c, weights) === null) return attribute.getX(face.a);
-  return (
-    weights.x * attribute.getX(face.a) + weights.y * attribute.getX(face.b) + weights.z * attribute.getX(face.c)
-  );
+  // A degenerate triangle has no barycentric frame: its corners count equally.
+  if (THREE.Triangle.getBarycoord(point, a, b, c, weights) === null) weights.set(1 / 3, 1 / 3, 1 / 3);
+  const corners = [[face.a, weights.x], [face.b, weights.y], [face.c, weights.z]];
+  let sum = 0;
+  let total = 0;
+  for (const [vertex, weight] of corners) {
+    if (undefinedMask?.[vertex]) continue;
+    sum += weight * attribute.getX(vertex);
+    total += weight;
+  }
+  if (corners.every(([vertex]) => undefinedMask?.[vertex])) return NaN;
+  return total > 0 ? sum / total : sum;
 }

@@ -30,3 +30,16 @@ set_tests_properties(viewer.e2e PROPERTIES
   FIXTURES_REQUIRED viewer_sample
   SKIP_RETURN_CODE 77
   TIMEOUT 300)
+
+# The viewer's colours must be the exporter's, sample for sample: compare its colormaps
+# with the C++ ones, and recolour the exported sample to see it reproduce its COLOR_0.
+if(TARGET imp_export)
+  add_executable(viewer_colormap_samples colormap_samples.cpp)
+  target_link_libraries(viewer_colormap_samples PRIVATE imp_export)
+  add_test(NAME viewer.colormaps_match_export
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs
+            --samples $<TARGET_FILE:viewer_colormap_samples>)
+endif()
+add_test(NAME viewer.colours_match_export
+  COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs --glb ${viewer_sample})
+set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)

@@ -163,4 +163,8 @@ test('curvature is interpolated barycentrically on the hit triangle', () => {
   assert.equal(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0, 0, 0)), 1);
   assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.5, 0.5, 0)) - 3) < 1e-12);
   assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(1 / 3, 1 / 3, 0)) - 7 / 3) < 1e-12);
+  // Undefined corners take no part; all undefined reads as NaN.
+  const mask = new Uint8Array([0, 0, 1]);
+  assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.25, 0.25, 0), mask) - 4 / 3) < 1e-12);
+  assert.ok(Number.isNaN(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.25, 0.25, 0), new Uint8Array([1, 1, 1]))));
 });

@@ -1,0 +1,90 @@
+// Holds the viewer's colours to the exporter's, sample for sample:
+//   node match-export.mjs --samples PROGRAM   the C++ colormaps (colormap_samples.cpp)
+//   node match-export.mjs --glb FILE.glb      a file imp exported: every vertex's COLOR_0
+//                                             is what the viewer's recolouring gives
+// Either or both; exits non-zero on the first kind of mismatch, naming it.
+
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
+import { parseGlb } from '../../docs/viewer/loader.js';
+import { linearColour } from '../../docs/viewer/recolour.js';
+
+function compareWithProgram(program) {
+  const lines = execFileSync(program, { encoding: 'utf8', maxBuffer: 64 << 20 }).trim().split('\n');
+  let worst = 0;
+  let worstAt = '';
+  let count = 0;
+  for (const line of lines) {
+    const fields = line.split(' ');
+    let expected;
+    let actual;
+    if (fields[0] === 'map') {
+      const [, name, t, ...rgb] = fields;
+      expected = rgb.map(Number);
+      actual = sampleSrgb(name, Number(t));
+    } else if (fields[0] === 'linear') {
+      expected = [Number(fields[2])];
+      actual = [srgbToLinear(Number(fields[1]))];
+    } else {
+      throw new Error(`unexpected line from ${program}: "${line}"`);
+    }
+    count += 1;
+    expected.forEach((e, i) => {
+      const d = Math.abs(e - actual[i]);
+      if (d > worst) {
+        worst = d;
+        worstAt = `${line} (viewer: ${actual.join(' ')})`;
+      }
+    });
+  }
+  console.log(`${count} samples compared with the exporter; largest difference ${worst}`);
+  if (count < 5000 || worst > 1e-12) throw new Error(`the viewer's colours differ from the exporter's: ${worstAt}`);
+}
+
+async function compareWithFile(file) {
+  const bytes = readFileSync(file);
+  const model = await parseGlb(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), file);
+  if (model.surfaces.length === 0) throw new Error(`${file} has no surface with _CURVATURE`);
+  const { colormap, range } = model.extras;
+  let worst = 0;
+  let worstAt = '';
+  let vertices = 0;
+  let undefinedCount = 0;
+  for (const { mesh, curvature, undefinedMask } of model.surfaces) {
+    const colours = mesh.geometry.getAttribute('color');
+    if (!colours) throw new Error(`${file}: a surface has _CURVATURE but no COLOR_0`);
+    for (let i = 0; i < curvature.count; i++) {
+      const defined = !undefinedMask?.[i];
+      if (!defined) undefinedCount += 1;
+      const expected = linearColour(curvature.getX(i), colormap, range, defined);
+      const actual = [colours.getX(i), colours.getY(i), colours.getZ(i)];
+      const d = Math.max(...actual.map((c, k) => Math.abs(c - expected[k])));
+      if (d > worst) {
+        worst = d;
+        worstAt = `vertex ${i}, curvature ${curvature.getX(i)}: file ${actual.join(', ')}, viewer ${expected.join(', ')}`;
+      }
+      vertices += 1;
+    }
+  }
+  console.log(`${vertices} vertices of ${file} (${colormap}, range ${range.join(' .. ')}, ` +
+    `${undefinedCount} undefined) recoloured; largest difference from COLOR_0 ${worst.toExponential(2)}`);
+  // _CURVATURE is stored as float while the exporter coloured from doubles: allow for that.
+  if (worst > 2e-5) throw new Error(`recolouring ${file} does not reproduce its COLOR_0: ${worstAt}`);
+}
+
+const args = process.argv.slice(2);
+if (args.length === 0) {
+  console.error('usage: node match-export.mjs [--samples PROGRAM] [--glb FILE.glb]');
+  process.exit(2);
+}
+try {
+  for (let i = 0; i < args.length; i += 2) {
+    if (args[i] === '--samples') compareWithProgram(args[i + 1]);
+    else if (args[i] === '--glb') await compareWithFile(args[i + 1]);
+    else throw new Error(`unknown argument "${args[i]}"`);
+  }
+} catch (err) {
+  console.error(err.message);
+  process.exit(1);
+}
