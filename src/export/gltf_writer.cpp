@@ -159,7 +159,7 @@ private:
 
     int add_material(const std::string& part_name, glm::vec3 base_srgb, bool double_sided) {
         tinygltf::Material material;
-        material.name = part_name + " material";
+        material.name = (part_name.empty() ? "part" : part_name) + " material";
         const glm::dvec3 base = srgb_to_linear(glm::dvec3(base_srgb));
         material.pbrMetallicRoughness.baseColorFactor = {base.r, base.g, base.b, 1.0};
         material.pbrMetallicRoughness.metallicFactor = 0.0;
@@ -173,7 +173,7 @@ private:
     void add_node(const std::string& name, tinygltf::Primitive primitive,
                   const std::optional<ColorLegend>& legend) {
         tinygltf::Mesh mesh;
-        mesh.name = name;
+        mesh.name = name.empty() ? "part" : name;
         mesh.primitives.push_back(std::move(primitive));
         if (legend) mesh.extras = legend_value(*legend, "quantity");
         model_.meshes.push_back(std::move(mesh));

@@ -10,6 +10,7 @@ add_executable(export_tests
   export_file_test.cpp
   gltf_test.cpp
   mesh_formats_test.cpp
+  surface_colors_test.cpp
 )
 target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
   GTest::gtest_main)

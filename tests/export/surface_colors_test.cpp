@@ -1,0 +1,86 @@
+#include "export/surface_colors.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "export/export_error.hpp"
+#include "sample_meshes.hpp"
+
+namespace imp {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(SurfaceColors, ValuesMapThroughTheRangeAndUndefinedIsGrey) {
+    const std::vector<double> v = {-1.0, 0.0, 1.0, 5.0, kNaN, std::numeric_limits<double>::infinity()};
+    const auto c = colors_for(v, Colormap::coolwarm, ColorRange{-1.0, 1.0});
+    ASSERT_EQ(c.size(), v.size());
+    EXPECT_EQ(c[0], glm::vec3(colormap_srgb(Colormap::coolwarm, 0.0)));
+    EXPECT_EQ(c[1], glm::vec3(colormap_srgb(Colormap::coolwarm, 0.5)));
+    EXPECT_EQ(c[2], glm::vec3(colormap_srgb(Colormap::coolwarm, 1.0)));
+    EXPECT_EQ(c[3], c[2]);   // beyond the range: the end colour
+    EXPECT_EQ(c[4], kUndefinedGray);
+    EXPECT_EQ(c[5], kUndefinedGray);
+}
+
+TEST(SurfaceColors, ColoredSurfaceRecordsTheLegend) {
+    Mesh mesh = test::icosphere(1.0f, 1);
+    std::vector<double> k(mesh.positions.size());
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = mesh.positions[i].z;   // -1 .. 1
+    k[0] = kNaN;
+    k[1] = kNaN;
+    const TrianglePart part = colored_surface(mesh, k, {ColorBy::kmax, Colormap::gray, RangeSpec::automatic()}, "s");
+    ASSERT_TRUE(part.legend.has_value());
+    EXPECT_EQ(part.legend->quantity, "kmax");
+    EXPECT_EQ(part.legend->colormap, Colormap::gray);
+    EXPECT_EQ(part.legend->undefined_count, 2u);
+    EXPECT_EQ(part.legend->range, auto_range(k));
+    EXPECT_DOUBLE_EQ(part.legend->range.lo, -part.legend->range.hi);   // straddles 0
+    EXPECT_EQ(part.colors[0], kUndefinedGray);
+    EXPECT_EQ(part.mesh.positions, mesh.positions);
+    ASSERT_EQ(part.curvature.size(), k.size());
+    EXPECT_TRUE(std::isnan(part.curvature[0]));   // kept raw; the writers replace it
+    EXPECT_EQ(part.curvature[2], k[2]);
+    EXPECT_EQ(part.base_color, glm::vec3(1.0f));
+}
+
+TEST(SurfaceColors, ColorNoneIgnoresCurvature) {
+    const TrianglePart part = colored_surface(test::icosphere(1.0f, 0), {}, {ColorBy::none}, "plain");
+    EXPECT_TRUE(part.colors.empty());
+    EXPECT_TRUE(part.curvature.empty());
+    EXPECT_FALSE(part.legend.has_value());
+    EXPECT_EQ(part.base_color, kPlainGray);
+}
+
+TEST(SurfaceColors, ConvertsOptionalAndFloatCurvature) {
+    const std::vector<std::optional<double>> opt = {0.5, std::nullopt, -2.0};
+    const auto v = curvature_values(opt);
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_EQ(v[0], 0.5);
+    EXPECT_TRUE(std::isnan(v[1]));
+    EXPECT_EQ(v[2], -2.0);
+    const std::vector<float> f = {0.25f, std::nanf("")};
+    const auto w = curvature_values(f);
+    EXPECT_EQ(w[0], 0.25);
+    EXPECT_TRUE(std::isnan(w[1]));
+}
+
+TEST(SurfaceColors, ParsesTheColourOption) {
+    EXPECT_EQ(parse_color_by("gauss"), ColorBy::gauss);
+    EXPECT_EQ(parse_color_by("none"), ColorBy::none);
+    for (ColorBy by : {ColorBy::mean, ColorBy::gauss, ColorBy::kmax, ColorBy::kmin, ColorBy::none}) {
+        EXPECT_EQ(parse_color_by(color_by_name(by)), by);
+    }
+    try {
+        parse_color_by("H");
+        FAIL() << "expected an error";
+    } catch (const ExportError& e) {
+        EXPECT_STREQ(e.what(), "unknown curvature 'H' to colour by (expected one of mean, gauss, kmax, kmin, none)");
+    }
+}
+
+}  // namespace
+}  // namespace imp
