@@ -13,3 +13,7 @@ target_link_libraries(imp_tape PUBLIC imp_field glm::glm)
 # errno is never read, and setting it keeps GCC from vectorising sqrt in the batch
 # evaluator's lane loops; results are unchanged.
 target_compile_options(imp_tape PRIVATE -fno-math-errno)
+# Nothing reads floating-point exception flags either; without this GCC will not turn
+# the selects of lane_math.hpp into packed blends (it may not speculate an arm that
+# could raise a flag), and the transcendental lane loops stay scalar. Values unchanged.
+set_source_files_properties(batch_evaluator.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

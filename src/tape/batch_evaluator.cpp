@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tape/evaluators.hpp"
+#include "tape/lane_math.hpp"
 
 namespace imp {
 
@@ -31,6 +32,15 @@ inline void lanes2(float* __restrict out, const float* __restrict a, const float
 inline float min_lane(float a, float b) { return (a < b || b != b) ? a : b; }
 inline float max_lane(float a, float b) { return (a > b || b != b) ? a : b; }
 
+// Lanes whose argument is too large for lane::sincos's range reduction (or is inf or
+// NaN) are redone with libm. A separate pass, so the main loop stays branch-free; in
+// meshing it almost never finds a lane to redo.
+template <class F>
+inline void trig_fallback(float* __restrict out, const float* __restrict a, F f) {
+    for (std::size_t i = 0; i < kLanes; ++i)
+        if (!(std::fabs(a[i]) <= lane::kTrigLimit)) out[i] = f(a[i]);
+}
+
 }  // namespace
 
 BatchEvaluator::BatchEvaluator(const Tape& tape)
@@ -38,6 +48,8 @@ BatchEvaluator::BatchEvaluator(const Tape& tape)
     if (tape.empty()) throw std::invalid_argument("BatchEvaluator: the tape is empty");
 }
 
+// Cloned for AVX2 (8 lanes per instruction instead of SSE2's 4), picked at load time.
+[[gnu::target_clones("avx2", "default")]]
 void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, float* out,
                           std::size_t n) {
     // The three input rows sit after the slots; lanes past n are zero so that the
@@ -70,17 +82,23 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
             case Op::Abs: lanes1(o, a, [](float v) { return std::fabs(v); }); break;
             case Op::Square: lanes1(o, a, [](float v) { return v * v; }); break;
             case Op::Sqrt: lanes1(o, a, [](float v) { return std::sqrt(v); }); break;
-            case Op::Sin: lanes1(o, a, [](float v) { return std::sin(v); }); break;
-            case Op::Cos: lanes1(o, a, [](float v) { return std::cos(v); }); break;
+            case Op::Sin:
+                lanes1(o, a, [](float v) { return lane::sincos(v).s; });
+                trig_fallback(o, a, [](float v) { return std::sin(v); });
+                break;
+            case Op::Cos:
+                lanes1(o, a, [](float v) { return lane::sincos(v).c; });
+                trig_fallback(o, a, [](float v) { return std::cos(v); });
+                break;
             case Op::Tan: lanes1(o, a, [](float v) { return std::tan(v); }); break;
             case Op::Asin: lanes1(o, a, [](float v) { return std::asin(v); }); break;
             case Op::Acos: lanes1(o, a, [](float v) { return std::acos(v); }); break;
             case Op::Atan: lanes1(o, a, [](float v) { return std::atan(v); }); break;
-            case Op::Exp: lanes1(o, a, [](float v) { return std::exp(v); }); break;
-            case Op::Log: lanes1(o, a, [](float v) { return std::log(v); }); break;
-            case Op::Floor: lanes1(o, a, [](float v) { return std::floor(v); }); break;
-            case Op::Ceil: lanes1(o, a, [](float v) { return std::ceil(v); }); break;
-            case Op::Round: lanes1(o, a, [](float v) { return std::round(v); }); break;
+            case Op::Exp: lanes1(o, a, lane::exp); break;
+            case Op::Log: lanes1(o, a, lane::log); break;
+            case Op::Floor: lanes1(o, a, lane::floor); break;
+            case Op::Ceil: lanes1(o, a, lane::ceil); break;
+            case Op::Round: lanes1(o, a, lane::round); break;
             case Op::Add: lanes2(o, a, b, [](float u, float v) { return u + v; }); break;
             case Op::Sub: lanes2(o, a, b, [](float u, float v) { return u - v; }); break;
             case Op::Mul: lanes2(o, a, b, [](float u, float v) { return u * v; }); break;
@@ -90,7 +108,7 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
             case Op::Atan2: lanes2(o, a, b, [](float u, float v) { return std::atan2(u, v); }); break;
             case Op::Pow: lanes2(o, a, b, [](float u, float v) { return std::pow(u, v); }); break;
             case Op::Mod:
-                lanes2(o, a, b, [](float u, float v) { return u - v * std::floor(u / v); });
+                lanes2(o, a, b, [](float u, float v) { return u - v * lane::floor(u / v); });
                 break;
             }
         }

@@ -7,6 +7,7 @@ add_executable(imp_tape_tests
   jet_test.cpp
   interval_test.cpp
   simplify_test.cpp
+  lane_math_test.cpp
 )
 target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main)
 gtest_discover_tests(imp_tape_tests)

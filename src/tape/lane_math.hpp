@@ -1,0 +1,133 @@
+#pragma once
+// Float math for the batch evaluator's lane loops, written without branches or libm
+// calls so that GCC vectorises it at the baseline x86-64 (SSE2) without -ffast-math:
+// libm's sinf/expf/logf/floorf are opaque calls (or, for floor, SSE4.1 instructions)
+// that keep a loop scalar. Selects are ternaries, which compile to packed compares and
+// blends. Accuracy: a few float ulps (relative error below 1e-6) over the ranges
+// stated per function; outside them the caller falls back to libm.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace imp::lane {
+
+inline constexpr float kInf = std::numeric_limits<float>::infinity();
+inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Floats at or above 2^23 in magnitude are integers already.
+inline constexpr float kIntegral = 8388608.0f;
+
+// Rounds to the nearest integer (ties to even) for |v| < 2^22: adding 1.5 * 2^23
+// pushes the fraction bits out of the mantissa. Needs strict float semantics, which
+// is what we compile with (no -ffast-math).
+inline float round_even(float v) {
+    constexpr float kMagic = 12582912.0f;
+    return (v + kMagic) - kMagic;
+}
+
+// Truncation toward zero through int32 (cvttps2dq); the input is zeroed first where
+// it would not fit, so the conversion is always defined, and then passed through.
+inline float trunc(float v) {
+    const bool small = std::fabs(v) < kIntegral;
+    const float t = static_cast<float>(static_cast<std::int32_t>(small ? v : 0.0f));
+    return small ? t : v;   // also passes inf and NaN through
+}
+
+inline float floor(float v) {
+    const float t = trunc(v);
+    return t > v ? t - 1.0f : t;
+}
+
+inline float ceil(float v) {
+    const float t = trunc(v);
+    return t < v ? t + 1.0f : t;
+}
+
+// Halfway cases away from zero, as std::round. |v| - trunc(|v|) is exact.
+inline float round(float v) {
+    const float m = std::fabs(v);
+    const float t = trunc(m);
+    const float r = m - t >= 0.5f ? t + 1.0f : t;
+    return std::copysign(r, v);
+}
+
+// Below this magnitude sin and cos reduce accurately with a three-part pi/2 (each part
+// has few enough bits that k * part is exact for k < 2^13).
+inline constexpr float kTrigLimit = 8192.0f;
+
+struct SinCos {
+    float s, c;
+};
+
+// sin and cos of v for |v| <= kTrigLimit (other lanes give garbage, finite or NaN).
+inline SinCos sincos(float v) {
+    constexpr float kTwoOverPi = 0.636619772367581343f;
+    constexpr float kPiOver2A = 1.5703125f;                  // 10 significant bits
+    constexpr float kPiOver2B = 4.83751296997070312e-4f;     // next bits
+    constexpr float kPiOver2C = 7.54978995489188216e-8f;     // the rest
+    const float x = std::fabs(v) <= kTrigLimit ? v : 0.0f;
+    const float k = round_even(x * kTwoOverPi);
+    const float r = ((x - k * kPiOver2A) - k * kPiOver2B) - k * kPiOver2C;   // |r| <~ pi/4
+    const float r2 = r * r;
+    // Taylor series to r^9 and r^10: truncation error below 2e-9 on |r| <= pi/4.
+    const float s = r + r * r2 * (-1.0f / 6 + r2 * (1.0f / 120 + r2 * (-1.0f / 5040 + r2 * (1.0f / 362880))));
+    const float c = 1.0f + r2 * (-0.5f + r2 * (1.0f / 24 + r2 * (-1.0f / 720 +
+                                   r2 * (1.0f / 40320 + r2 * (-1.0f / 3628800)))));
+    // Quadrant q = k mod 4: sin x = (s, c, -s, -c)[q], cos x = (c, -s, -c, s)[q].
+    const std::int32_t q = static_cast<std::int32_t>(k) & 3;
+    const float sin_abs = (q & 1) ? c : s;
+    const float cos_abs = (q & 1) ? s : c;
+    return {(q & 2) ? -sin_abs : sin_abs, ((q + 1) & 2) ? -cos_abs : cos_abs};
+}
+
+// e^v for every float v (overflow to inf, underflow through the subnormals to 0, NaN).
+inline float exp(float v) {
+    constexpr float kLog2e = 1.44269504088896341f;
+    constexpr float kLn2Hi = 0.693359375f;                // 9 significant bits
+    constexpr float kLn2Lo = -2.12194440054690583e-4f;
+    // Past these the result is inf or 0 anyway; clamping keeps k in range (NaN goes low
+    // and is put back at the end).
+    const float x = v <= 89.0f ? (v >= -110.0f ? v : -110.0f) : 89.0f;
+    const float k = round_even(x * kLog2e);
+    const float r = (x - k * kLn2Hi) - k * kLn2Lo;   // |r| <= ln2 / 2
+    // Taylor series to r^7: truncation error below 6e-9 on |r| <= ln2 / 2.
+    const float p = 1.0f + r * (1.0f + r * (0.5f + r * (1.0f / 6 + r * (1.0f / 24 +
+                               r * (1.0f / 120 + r * (1.0f / 720 + r * (1.0f / 5040)))))));
+    // 2^k in two factors, each a normal float, so over- and underflow happen in the
+    // multiplication, correctly rounded.
+    const std::int32_t ki = static_cast<std::int32_t>(k);
+    const std::int32_t k1 = ki / 2, k2 = ki - k1;
+    const float s1 = std::bit_cast<float>((k1 + 127) << 23);
+    const float s2 = std::bit_cast<float>((k2 + 127) << 23);
+    const float e = p * s1 * s2;
+    return v != v ? v : e;
+}
+
+// Natural log: -inf at 0, NaN below 0 and for NaN, inf at inf; subnormals handled.
+inline float log(float v) {
+    constexpr float kLn2 = 0.693147180559945309f;
+    constexpr float kSqrt2 = 1.41421356237309505f;
+    constexpr float kMinNormal = std::numeric_limits<float>::min();
+    // Scale subnormals into the normal range (2^23) and remember it in the exponent.
+    const bool subnormal = v < kMinNormal;
+    const float x = subnormal ? v * 8388608.0f : v;
+    const std::int32_t bits = std::bit_cast<std::int32_t>(x);
+    std::int32_t e = ((bits >> 23) & 0xff) - 127 - (subnormal ? 23 : 0);
+    float m = std::bit_cast<float>((bits & 0x7fffff) | 0x3f800000);   // [1, 2)
+    const bool high = m > kSqrt2;
+    m = high ? m * 0.5f : m;                                           // [sqrt(1/2), sqrt(2)]
+    e = high ? e + 1 : e;
+    // log m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.172: series to s^11.
+    const float s = (m - 1.0f) / (m + 1.0f);
+    const float s2 = s * s;
+    const float t = 2.0f * s * (1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 +
+                                          s2 * (1.0f / 9 + s2 * (1.0f / 11))))));
+    float r = static_cast<float>(e) * kLn2 + t;
+    r = v == 0.0f ? -kInf : r;
+    r = v == kInf ? kInf : r;
+    return (v < 0.0f || v != v) ? kNaN : r;
+}
+
+}  // namespace imp::lane
