@@ -28,8 +28,9 @@ NodeId length(Graph& g, std::initializer_list<NodeId> parts) {
 }
 
 NodeId length_away_from_zero(Graph& g, std::initializer_list<NodeId> parts) {
-    // 1e-300 moves the value by 1e-150 at most, far below any tolerance.
-    return g.sqrt(g.max(sum_of_squares(g, parts), g.constant(1e-300)));
+    // 1e-200 moves the value by 1e-100 at most, far below any tolerance, and keeps
+    // sqrt's second derivative at it (-1/(4 u^1.5)) finite, so that 0 times it is 0.
+    return g.sqrt(g.max(sum_of_squares(g, parts), g.constant(1e-200)));
 }
 
 Shape make_shape(std::shared_ptr<Graph> g, NodeId node, Bounds bounds, double growth,

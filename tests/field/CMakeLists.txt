@@ -1,1 +1,14 @@
-# Tests for field.
+# Tests for field: every shape's field against its closed form, box rules and their
+# soundness, quadric matrices, transforms and blends. Fields are evaluated straight
+# from the graph (field_eval.hpp), independent of the tape.
+add_executable(imp_field_tests
+  primitives_test.cpp
+  quadrics_test.cpp
+  transforms_test.cpp
+  blends_test.cpp
+  csg_test.cpp
+  offsets_test.cpp
+  bounds_test.cpp
+)
+target_link_libraries(imp_field_tests PRIVATE imp_field GTest::gtest_main)
+gtest_discover_tests(imp_field_tests)
