@@ -1,0 +1,42 @@
+#include "cli/common.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "source/read_file.hpp"
+
+namespace imp::cli {
+
+void print_usage_error(const std::string& message) {
+    std::cout.flush();
+    std::cerr << "imp: error: " << message << '\n';
+}
+
+void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors) {
+    std::cout.flush();
+    interpreter.render(std::cerr, errors);
+}
+
+LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out) {
+    LoadedScript loaded;
+    InterpreterOptions options;
+    options.out = out;
+    loaded.interpreter = std::make_unique<Interpreter>(options);
+
+    FileContents contents = read_source_file(path);
+    if (!contents.text) {
+        print_usage_error("cannot read `" + path + "`: " + contents.error);
+        loaded.exit_code = kExitUsage;
+        return loaded;
+    }
+    if (path == "-")
+        loaded.result = loaded.interpreter->run_source("<stdin>", std::move(*contents.text), mode, ".");
+    else
+        loaded.result = loaded.interpreter->run_source(path, std::move(*contents.text), mode,
+                                                       std::filesystem::path(path).parent_path());
+    print_errors(*loaded.interpreter, loaded.result.errors);
+    loaded.exit_code = loaded.result.ok() ? kExitOk : kExitScriptError;
+    return loaded;
+}
+
+}  // namespace imp::cli

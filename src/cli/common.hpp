@@ -1,0 +1,32 @@
+#pragma once
+// What the subcommands share: exit codes, loading a script, printing errors.
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "eval/interpreter.hpp"
+
+namespace imp::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitScriptError = 1;   // the script has errors
+inline constexpr int kExitUsage = 2;         // the command line is wrong
+
+// Prints "imp: error: message" to standard error.
+void print_usage_error(const std::string& message);
+// Prints diagnostics to standard error (after flushing standard output, so that a
+// script's output and its errors appear in order on a terminal).
+void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors);
+
+struct LoadedScript {
+    std::unique_ptr<Interpreter> interpreter;
+    RunResult result;
+    int exit_code = kExitOk;   // kExitUsage when the file cannot be read
+};
+
+// Reads and runs a script ("-" is standard input), printing its errors.
+LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out = nullptr);
+
+}  // namespace imp::cli

@@ -1,0 +1,57 @@
+// imp eval [FILE] -e EXPR...: evaluate each expression in the script's scope (or
+// an empty one) and print each value on a line of its own.
+
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+
+namespace imp::cli {
+
+namespace {
+
+struct EvalOptions {
+    std::string file;
+    std::vector<std::string> expressions;
+};
+
+int run_eval(const EvalOptions& options) {
+    std::unique_ptr<Interpreter> interpreter;
+    ModuleId module;
+    if (!options.file.empty()) {
+        LoadedScript loaded = load_script(options.file, ErrorMode::StopAtFirst);
+        if (loaded.exit_code != kExitOk) return loaded.exit_code;
+        interpreter = std::move(loaded.interpreter);
+        module = loaded.result.module;
+    } else {
+        interpreter = std::make_unique<Interpreter>();
+        module = interpreter->new_module("<eval>");
+    }
+
+    int status = kExitOk;
+    const std::size_t count = options.expressions.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        std::string name = count == 1 ? "<expr>" : "<expr " + std::to_string(i + 1) + ">";
+        EvalResult result = interpreter->evaluate(module, name, options.expressions[i]);
+        if (result.ok()) {
+            std::cout << display_value(*result.value) << '\n';
+        } else {
+            print_errors(*interpreter, result.errors);
+            status = kExitScriptError;
+        }
+    }
+    return status;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, CommandAction& action) {
+    auto options = std::make_shared<EvalOptions>();
+    CLI::App* eval = app.add_subcommand("eval", "Evaluate expressions, in a script's scope or an empty one");
+    eval->add_option("FILE", options->file, "A script whose bindings the expressions may use (- reads standard input)");
+    eval->add_option("-e,--expr", options->expressions, "An expression to evaluate (repeatable)")->required();
+    eval->callback([&action, options] { action = [options] { return run_eval(*options); }; });
+}
+
+}  // namespace imp::cli

@@ -1,0 +1,27 @@
+#pragma once
+// The standard builtins, assembled once from every module's register function.
+//
+// To add builtins from another part of imp, write a register function in its own
+// file in src/eval and call it from default_builtins() in builtins.cpp:
+//
+//   void register_shape_builtins(BuiltinRegistry& registry);    // builtins_shapes.cpp
+//   void register_query_builtins(BuiltinRegistry& registry);    // builtins_queries.cpp
+
+#include "eval/builtin_registry.hpp"
+
+namespace imp {
+
+// The registry every Interpreter uses unless told otherwise. Built on first use.
+const BuiltinRegistry& default_builtins();
+
+// Core builtins (this folder): math on numbers and fields, the fields x, y, z,
+// vectors, print and assert.
+void register_math_builtins(BuiltinRegistry& registry);
+void register_vector_builtins(BuiltinRegistry& registry);
+void register_output_builtins(BuiltinRegistry& registry);
+
+// Shapes and queries, defined in builtins_shapes.cpp and builtins_queries.cpp.
+void register_shape_builtins(BuiltinRegistry& registry);
+void register_query_builtins(BuiltinRegistry& registry);
+
+}  // namespace imp

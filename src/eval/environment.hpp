@@ -1,0 +1,58 @@
+#pragma once
+// A scope: names bound to values, with a parent scope to look further in. The
+// builtins live in the outermost scope, each file has one scope, and each call of a
+// user function gets one for its parameters.
+//
+// Bindings are kept in order so that a REPL session can undo a failed statement by
+// truncating its scope back to the size it had.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "eval/value.hpp"
+#include "source/source.hpp"
+
+namespace imp {
+
+using ModuleId = std::uint32_t;
+inline constexpr ModuleId kNoModule = ~ModuleId{0};
+
+struct Binding {
+    std::string name;
+    Value value;
+    Span span;                        // where it was defined (a builtin: no file)
+    ModuleId origin = kNoModule;      // the file that defined it (kept through imports)
+    // The definition failed; using the name stops quietly (the failure was reported).
+    bool poisoned = false;
+};
+
+class Environment {
+public:
+    explicit Environment(std::shared_ptr<Environment> parent = nullptr) : parent_(std::move(parent)) {}
+
+    // Looks in this scope only / in this scope and then its parents.
+    const Binding* find_local(std::string_view name) const;
+    const Binding* find(std::string_view name) const;
+    void define(Binding binding);   // the name must not be bound in this scope yet
+
+    const std::vector<Binding>& bindings() const { return bindings_; }
+    std::size_t size() const { return bindings_.size(); }
+    void truncate(std::size_t size);
+    void clear();
+    const std::shared_ptr<Environment>& parent() const { return parent_; }
+
+    // Every name visible from here (for "did you mean" suggestions).
+    std::vector<std::string> visible_names() const;
+
+private:
+    std::shared_ptr<Environment> parent_;
+    std::vector<Binding> bindings_;
+    // Only large scopes get an index; parameter scopes are searched linearly.
+    std::unordered_map<std::string, std::size_t> index_;
+    static constexpr std::size_t kIndexFrom = 8;
+};
+
+}  // namespace imp

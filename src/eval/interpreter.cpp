@@ -1,0 +1,685 @@
+#include "eval/interpreter.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <new>
+
+#include <fmt/format.h>
+
+#include "eval/builtins.hpp"
+#include "eval/operators.hpp"
+#include "parse/parser.hpp"
+#include "source/read_file.hpp"
+#include "source/suggest.hpp"
+#include "source/utf8.hpp"
+
+namespace imp {
+
+// ---- Internal structures
+
+struct Interpreter::Module {
+    ModuleId id = kNoModule;
+    std::string name;                  // as shown in messages
+    std::string key;                   // canonical path; empty when not a file
+    std::filesystem::path directory;   // imports are relative to this
+    std::shared_ptr<Environment> scope;
+    std::optional<Value> last_value;
+    bool failed = false;
+    bool failed_import = false;        // unknown names may stem from it: don't report them
+};
+
+struct Interpreter::CallArgs {
+    std::vector<Value> values;
+    std::vector<Span> spans;
+    struct Named {
+        std::string name;
+        Span name_span;
+        Value value;
+        Span value_span;
+    };
+    std::vector<Named> named;
+};
+
+// Sets up the per-run state (error list, mode, stack limit) for the outermost entry
+// point; nested entries (imports, callbacks) keep the outer one.
+class Interpreter::RunScope {
+public:
+    RunScope(Interpreter& in, std::vector<Diagnostic>& errors, ErrorMode mode)
+        : in_(in), saved_errors_(in.errors_), saved_mode_(in.mode_) {
+        if (in_.run_depth_++ == 0) {
+            in_.stack_limit_ = StackLimit::for_current_thread();
+            in_.call_depth_ = 0;
+        }
+        in_.errors_ = &errors;
+        in_.mode_ = mode;
+    }
+    ~RunScope() {
+        --in_.run_depth_;
+        in_.errors_ = saved_errors_;
+        in_.mode_ = saved_mode_;
+    }
+    RunScope(const RunScope&) = delete;
+    RunScope& operator=(const RunScope&) = delete;
+
+private:
+    Interpreter& in_;
+    std::vector<Diagnostic>* saved_errors_;
+    ErrorMode saved_mode_;
+};
+
+namespace {
+
+// At most this many calls are listed under a runtime error.
+constexpr std::size_t kListedFrames = 4;
+
+Diagnostic internal_failure(Span span, const std::exception& e) {
+    if (dynamic_cast<const std::bad_alloc*>(&e))
+        return Diagnostic::error(span, "out of memory while evaluating this");
+    return Diagnostic::error(span, "internal error while evaluating this (please report it)");
+}
+
+}  // namespace
+
+// ---- Construction
+
+Interpreter::Interpreter(InterpreterOptions options)
+    : options_(options),
+      builtins_(options.builtins ? options.builtins : &default_builtins()),
+      out_(options.out ? options.out : &std::cout),
+      graph_(std::make_shared<Graph>()),
+      prelude_(std::make_shared<Environment>()) {
+    for (const Builtin* b : builtins_->list()) {
+        Value value;
+        if (b->is_constant) {
+            CallContext ctx(*this, *b, Span{});
+            Arguments none(*b, Span{}, {}, {}, {});
+            value = b->fn(none, ctx);
+        } else {
+            auto f = std::make_shared<Function>();
+            f->name = b->name;
+            f->builtin = b;
+            value = Value::function(std::move(f));
+        }
+        prelude_->define({b->name, std::move(value), Span{}, kNoModule, false});
+    }
+}
+
+Interpreter::~Interpreter() {
+    // Closures hold their defining scope, and scopes hold closures: break the cycles.
+    for (auto& m : modules_) m->scope->clear();
+}
+
+// ---- Entry points
+
+RunResult Interpreter::run_file(const std::string& path, ErrorMode mode) {
+    FileContents contents = read_source_file(path);
+    if (!contents.text) {
+        RunResult result;
+        result.errors.push_back(Diagnostic::error(Span{}, fmt::format("cannot read `{}`: {}", path, contents.error)));
+        return result;
+    }
+    if (path == "-") return run_source("<stdin>", std::move(*contents.text), mode, ".");
+    return run_source(path, std::move(*contents.text), mode, std::filesystem::path(path).parent_path());
+}
+
+RunResult Interpreter::run_source(std::string name, std::string text, ErrorMode mode,
+                                  std::filesystem::path directory) {
+    RunResult result;
+    RunScope scope(*this, result.errors, mode);
+    std::string key;
+    if (name != "<stdin>") {
+        std::error_code ec;
+        key = std::filesystem::weakly_canonical(std::filesystem::absolute(name, ec), ec).string();
+    }
+    result.module = load_module(std::move(name), std::move(text), std::move(directory), std::move(key));
+    result.value = modules_[result.module]->last_value;
+    return result;
+}
+
+ModuleId Interpreter::new_module(std::string name, std::filesystem::path directory) {
+    auto m = std::make_unique<Module>();
+    m->name = std::move(name);
+    m->directory = std::move(directory);
+    m->scope = std::make_shared<Environment>(prelude_);
+    m->id = static_cast<ModuleId>(modules_.size());
+    modules_.push_back(std::move(m));
+    return static_cast<ModuleId>(modules_.size() - 1);
+}
+
+RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string text, bool undo_on_error) {
+    RunResult result;
+    result.module = id;
+    RunScope scope(*this, result.errors, undo_on_error ? ErrorMode::StopAtFirst : mode_);
+    Module& module = *modules_[id];
+    std::size_t bindings_before = module.scope->size();
+    std::optional<Value> value_before = module.last_value;
+    module.last_value.reset();
+
+    FileId file = sources_.add(std::move(name), std::move(text));
+    if (auto problem = find_text_problem(sources_.file(file).text())) {
+        auto at = static_cast<std::uint32_t>(problem->offset);
+        result.errors.push_back(Diagnostic::error({file, at, at + 1}, problem->message));
+    } else {
+        ParseResult parsed = parse_program(sources_.file(file), file);
+        if (!parsed.ok()) {
+            for (Diagnostic& d : parsed.errors) result.errors.push_back(std::move(d));
+        } else {
+            std::shared_ptr<const Program> program = std::move(parsed.program);
+            programs_.push_back(program);
+            execute(module, *program);
+        }
+    }
+    if (!result.errors.empty() && undo_on_error) {
+        module.scope->truncate(bindings_before);
+        module.last_value = value_before;
+    } else if (!module.last_value) {
+        module.last_value = value_before;
+    } else {
+        result.value = module.last_value;
+    }
+    return result;
+}
+
+EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text) {
+    EvalResult result;
+    RunScope scope(*this, result.errors, ErrorMode::StopAtFirst);
+    FileId file = sources_.add(std::move(name), std::move(text));
+    if (auto problem = find_text_problem(sources_.file(file).text())) {
+        auto at = static_cast<std::uint32_t>(problem->offset);
+        result.errors.push_back(Diagnostic::error({file, at, at + 1}, problem->message));
+        return result;
+    }
+    ExpressionParseResult parsed = parse_expression(sources_.file(file), file);
+    if (!parsed.ok()) {
+        result.errors = std::move(parsed.errors);
+        result.incomplete = parsed.incomplete;
+        return result;
+    }
+    // Keep the expression alive: values made from it may refer to it later.
+    auto program = std::make_shared<Program>();
+    program->file = file;
+    Stmt stmt;
+    stmt.span = parsed.expr->span;
+    stmt.node = ExprStmt{std::move(parsed.expr)};
+    program->statements.push_back(std::move(stmt));
+    programs_.push_back(program);
+    const Expr& expr = *std::get<ExprStmt>(program->statements.back().node).expr;
+    try {
+        result.value = eval(expr, *modules_[id]->scope);
+    } catch (ScriptError& e) {
+        report(e);
+    } catch (const std::exception& e) {
+        result.errors.push_back(internal_failure(expr.span, e));
+    }
+    if (!result.errors.empty()) result.value.reset();
+    return result;
+}
+
+ParseResult Interpreter::parse(std::string name, std::string text) {
+    FileId file = sources_.add(std::move(name), std::move(text));
+    if (auto problem = find_text_problem(sources_.file(file).text())) {
+        ParseResult result;
+        result.program = std::make_unique<Program>();
+        auto at = static_cast<std::uint32_t>(problem->offset);
+        result.errors.push_back(Diagnostic::error({file, at, at + 1}, problem->message));
+        return result;
+    }
+    return parse_program(sources_.file(file), file);
+}
+
+const Value* Interpreter::lookup(ModuleId id, std::string_view name) const {
+    const Binding* b = modules_[id]->scope->find_local(name);
+    return b && !b->poisoned ? &b->value : nullptr;
+}
+
+std::vector<std::string> Interpreter::binding_names(ModuleId id) const {
+    std::vector<std::string> out;
+    for (const Binding& b : modules_[id]->scope->bindings()) out.push_back(b.name);
+    return out;
+}
+
+const std::optional<Value>& Interpreter::last_value(ModuleId id) const { return modules_[id]->last_value; }
+
+const std::string& Interpreter::module_name(ModuleId id) const { return modules_[id]->name; }
+
+void Interpreter::render(std::ostream& out, const Diagnostic& d) const { render_diagnostic(out, sources_, d); }
+
+void Interpreter::render(std::ostream& out, const std::vector<Diagnostic>& ds) const {
+    for (const Diagnostic& d : ds) render(out, d);
+}
+
+// ---- Modules and statements
+
+ModuleId Interpreter::load_module(std::string name, std::string text, std::filesystem::path directory,
+                                  std::string key) {
+    ModuleId id = new_module(std::move(name), std::move(directory));
+    modules_[id]->key = std::move(key);
+    Module& module = *modules_[id];
+
+    FileId file = sources_.add(module.name, std::move(text));
+    const SourceFile& source = sources_.file(file);
+    if (auto problem = find_text_problem(source.text())) {
+        auto at = static_cast<std::uint32_t>(problem->offset);
+        errors_->push_back(Diagnostic::error({file, at, at + 1}, problem->message));
+        module.failed = true;
+        return id;
+    }
+    ParseResult parsed = parse_program(source, file);
+    if (!parsed.ok()) {
+        // A script with syntax errors is not run: its meaning is unclear.
+        for (Diagnostic& d : parsed.errors) errors_->push_back(std::move(d));
+        module.failed = true;
+        return id;
+    }
+    std::shared_ptr<const Program> program = std::move(parsed.program);
+    programs_.push_back(program);
+    loading_.push_back(id);
+    execute(module, *program);
+    loading_.pop_back();
+    return id;
+}
+
+void Interpreter::execute(Module& module, const Program& program) {
+    for (const Stmt& stmt : program.statements) {
+        try {
+            execute_statement(module, stmt);
+        } catch (ScriptError& e) {
+            report(e);
+            module.failed = true;
+            // Later uses of a binding that failed stop quietly instead of
+            // reporting "unknown name" for a mistake already shown.
+            if (auto* let = std::get_if<LetStmt>(&stmt.node); let && !module.scope->find_local(let->name))
+                module.scope->define({let->name, Value(), let->name_span, kNoModule, true});
+            if (mode_ == ErrorMode::StopAtFirst) return;
+        } catch (const std::exception& e) {
+            errors_->push_back(internal_failure(stmt.span, e));
+            module.failed = true;
+            if (mode_ == ErrorMode::StopAtFirst) return;
+        }
+    }
+}
+
+void Interpreter::report(ScriptError& e) {
+    if (e.already_reported) return;
+    if (e.omitted_frames > 0)
+        e.diagnostic.notes.push_back(Diagnostic::note(
+            Span{}, fmt::format("... and {} more {}", e.omitted_frames, e.omitted_frames == 1 ? "call" : "calls"),
+            false));
+    errors_->push_back(std::move(e.diagnostic));
+}
+
+void Interpreter::check_not_bound(const Environment& scope, const std::string& name, Span span) {
+    const Binding* previous = scope.find_local(name);
+    if (!previous) return;
+    ScriptError e(span, fmt::format("`{}` is already defined; a name can be bound only once in a file", name));
+    if (previous->span.has_file()) e.diagnostic.notes.push_back(Diagnostic::note(previous->span, "first defined here"));
+    throw e;
+}
+
+void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
+    Module* m = &module;
+    std::visit(
+        [&](const auto& node) {
+            using T = std::decay_t<decltype(node)>;
+            ModuleId self = m->id;
+            if constexpr (std::is_same_v<T, LetStmt>) {
+                check_not_bound(*m->scope, node.name, node.name_span);
+                Value v = eval(*node.value, *m->scope);
+                m->scope->define({node.name, std::move(v), node.name_span, self, false});
+            } else if constexpr (std::is_same_v<T, FnStmt>) {
+                check_not_bound(*m->scope, node.name, node.name_span);
+                auto f = std::make_shared<Function>();
+                f->name = node.name;
+                f->decl = &node;
+                f->scope = m->scope;
+                m->scope->define({node.name, Value::function(std::move(f)), node.name_span, self, false});
+            } else if constexpr (std::is_same_v<T, ImportStmt>) {
+                import(*m, node);
+            } else {
+                m->last_value = eval(*node.expr, *m->scope);
+            }
+        },
+        stmt.node);
+}
+
+void Interpreter::import(Module& module, const ImportStmt& stmt) {
+    std::filesystem::path path = (module.directory / stmt.path).lexically_normal();
+    std::string shown = path.string();
+    std::error_code ec;
+    std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
+
+    auto fail_quietly = [&] {
+        module.failed_import = true;
+        ScriptError e(stmt.path_span, "");
+        e.already_reported = true;
+        throw e;
+    };
+
+    // Already loaded, or being loaded further up the import chain?
+    const Module* imported = nullptr;
+    for (const auto& other : modules_) {
+        if (other->key.empty() || other->key != key) continue;
+        for (std::size_t i = 0; i < loading_.size(); ++i) {
+            if (modules_[loading_[i]].get() != other.get()) continue;
+            std::string chain;
+            for (std::size_t j = i; j < loading_.size(); ++j) chain += modules_[loading_[j]]->name + " -> ";
+            module.failed_import = true;
+            throw ScriptError(stmt.path_span, fmt::format("import cycle: {}{}", chain, other->name));
+        }
+        imported = other.get();
+        break;
+    }
+    if (!imported) {
+        FileContents contents = read_source_file(shown);
+        if (!contents.text) {
+            module.failed_import = true;
+            throw ScriptError(stmt.path_span, fmt::format("cannot import `{}`: {}", shown, contents.error));
+        }
+        ModuleId id = load_module(shown, std::move(*contents.text), path.parent_path(), key);
+        imported = modules_[id].get();
+    }
+    if (imported->failed) fail_quietly();
+
+    for (const Binding& b : imported->scope->bindings()) {
+        if (const Binding* existing = module.scope->find_local(b.name)) {
+            bool same = existing->origin == b.origin && existing->span.file == b.span.file &&
+                        existing->span.begin == b.span.begin;
+            if (same) continue;   // the same definition, reached through two imports
+            ScriptError e(stmt.path_span, fmt::format("importing `{}` would bind `{}` a second time", shown, b.name));
+            if (existing->span.has_file())
+                e.diagnostic.notes.push_back(Diagnostic::note(existing->span, fmt::format("`{}` is already defined here", b.name)));
+            if (b.span.has_file())
+                e.diagnostic.notes.push_back(Diagnostic::note(b.span, fmt::format("`{}` defines it here", shown)));
+            throw e;
+        }
+        module.scope->define(b);
+    }
+}
+
+// ---- Expressions
+
+Value Interpreter::eval(const Expr& expr, Environment& env) {
+    if (stack_limit_.exceeded())
+        throw ScriptError(expr.span, "evaluation needs more stack than is available here "
+                                     "(the nesting of calls and expressions is too deep)");
+    return std::visit([&](const auto& node) { return eval_node(node, expr, env); }, expr.node);
+}
+
+Value Interpreter::eval_node(const NumberLiteral& n, const Expr&, Environment&) { return Value::number(n.value); }
+
+Value Interpreter::eval_node(const StringLiteral& n, const Expr&, Environment&) { return Value::string(n.value); }
+
+Value Interpreter::eval_node(const BoolLiteral& n, const Expr&, Environment&) { return Value::boolean(n.value); }
+
+Value Interpreter::eval_node(const NameRef& n, const Expr& e, Environment& env) {
+    const Binding* b = env.find(n.name);
+    if (!b) unknown_name(n.name, e.span, env);
+    if (b->poisoned) {
+        ScriptError quiet(e.span, "");
+        quiet.already_reported = true;
+        throw quiet;
+    }
+    return b->value;
+}
+
+void Interpreter::unknown_name(const std::string& name, Span span, const Environment& env) {
+    // After a failed import the name may well be one it would have provided.
+    for (const Environment* scope = &env; scope; scope = scope->parent().get())
+        for (const auto& m : modules_)
+            if (m->failed_import && m->scope.get() == scope) {
+                ScriptError quiet(span, "");
+                quiet.already_reported = true;
+                throw quiet;
+            }
+    std::string message = fmt::format("unknown name `{}`", name);
+    if (auto near = nearest_name(name, env.visible_names())) message += fmt::format("; did you mean `{}`?", *near);
+    throw ScriptError(span, message);
+}
+
+Value Interpreter::eval_node(const VectorLiteral& n, const Expr&, Environment& env) {
+    std::vector<Value> items;
+    items.reserve(n.items.size());
+    for (const ExprPtr& item : n.items) items.push_back(eval(*item, env));
+    return Value::vector(std::move(items));
+}
+
+Value Interpreter::eval_node(const QuadricLiteral& n, const Expr& e, Environment& env) {
+    const Builtin* quadric = builtins_->find("quadric");
+    if (!quadric) throw ScriptError(e.span, "quadric is not available in this build of imp");
+    CallArgs args;
+    std::vector<Value> items;
+    for (const ExprPtr& item : n.items) items.push_back(eval(*item, env));
+    args.values.push_back(Value::vector(std::move(items)));
+    args.spans.push_back(e.span);
+    return call_builtin(*quadric, args, e.span);
+}
+
+Value Interpreter::eval_node(const UnaryExpr& n, const Expr&, Environment& env) {
+    return apply_unary(n.op, eval(*n.operand, env), n.op_span);
+}
+
+Value Interpreter::eval_node(const BinaryExpr& n, const Expr&, Environment& env) {
+    if (n.op == BinaryOp::And || n.op == BinaryOp::Or) {
+        Value left = eval(*n.left, env);
+        if (!left.is_bool())
+            throw ScriptError(n.op_span, fmt::format("`{}` needs two bools, got {} on the left",
+                                                     binary_op_symbol(n.op), left.type_name()));
+        if (left.as_bool() == (n.op == BinaryOp::Or)) return left;
+        Value right = eval(*n.right, env);
+        if (!right.is_bool())
+            throw ScriptError(n.op_span, fmt::format("`{}` needs two bools, got {} on the right",
+                                                     binary_op_symbol(n.op), right.type_name()));
+        return right;
+    }
+    Value left = eval(*n.left, env);
+    Value right = eval(*n.right, env);
+    return apply_binary(n.op, left, right, n.op_span);
+}
+
+Value Interpreter::eval_node(const CallExpr& n, const Expr& e, Environment& env) {
+    Value callee = eval(*n.callee, env);
+    CallArgs args;
+    args.values.reserve(n.args.size());
+    for (const ExprPtr& a : n.args) {
+        args.values.push_back(eval(*a, env));
+        args.spans.push_back(a->span);
+    }
+    for (const NamedArg& a : n.named) args.named.push_back({a.name, a.name_span, eval(*a.value, env), a.value->span});
+    if (!callee.is_function()) {
+        std::string what = std::holds_alternative<NameRef>(n.callee->node)
+                               ? fmt::format("`{}` is {}", std::get<NameRef>(n.callee->node).name,
+                                             with_article(callee.type_name()))
+                               : fmt::format("this is {}", with_article(callee.type_name()));
+        throw ScriptError(n.callee->span, fmt::format("{}, not a function; only functions can be called", what));
+    }
+    return call_value(callee, args, e.span);
+}
+
+Value Interpreter::eval_node(const IndexExpr& n, const Expr&, Environment& env) {
+    Value target = eval(*n.target, env);
+    Value index = eval(*n.index, env);
+    if (!target.is_vector())
+        throw ScriptError(n.target->span, fmt::format("only vectors can be indexed, this is {}",
+                                                      with_article(target.type_name())));
+    if (!index.is_number())
+        throw ScriptError(n.index->span, fmt::format("an index must be a number, got {}", index.type_name()));
+    double i = index.as_number();
+    const auto& items = target.as_vector();
+    if (std::floor(i) != i)
+        throw ScriptError(n.index->span, fmt::format("an index must be a whole number, got {}", format_number(i)));
+    if (i < 0 || i >= static_cast<double>(items.size()))
+        throw ScriptError(n.index->span, fmt::format("index {} is out of range for a vector of length {}{}",
+                                                     format_number(i), items.size(),
+                                                     i < 0 ? " (indices start at 0)" : ""));
+    return items[static_cast<std::size_t>(i)];
+}
+
+Value Interpreter::eval_node(const IfExpr& n, const Expr&, Environment& env) {
+    Value condition = eval(*n.condition, env);
+    if (!condition.is_bool())
+        throw ScriptError(n.condition->span, fmt::format("the condition of `if` must be a bool, got {}",
+                                                         condition.type_name()));
+    return eval(condition.as_bool() ? *n.then_branch : *n.else_branch, env);
+}
+
+// ---- Calls
+
+Value Interpreter::call(const Value& function, std::vector<Value> args, Span call_span) {
+    CallArgs call_args;
+    call_args.spans.assign(args.size(), call_span);
+    call_args.values = std::move(args);
+    if (!function.is_function())
+        throw ScriptError(call_span, fmt::format("expected a function, got {}", function.type_name()));
+    return call_value(function, call_args, call_span);
+}
+
+Value Interpreter::call_value(const Value& callee, CallArgs& args, Span call_span) {
+    const Function& f = callee.as_function();
+    if (f.is_builtin()) return call_builtin(*f.builtin, args, call_span);
+    return call_user(f, args, call_span);
+}
+
+namespace {
+
+std::string count_text(std::size_t n) { return fmt::format("{} argument{}", n, n == 1 ? "" : "s"); }
+
+}  // namespace
+
+Value Interpreter::call_user(const Function& fn, CallArgs& args, Span call_span) {
+    const FnStmt& decl = *fn.decl;
+    if (args.values.size() > decl.params.size()) {
+        std::size_t required = 0;
+        for (const Param& p : decl.params) required += p.default_value ? 0 : 1;
+        throw ScriptError(args.spans[decl.params.size()],
+                          fmt::format("`{}` takes {}{}, got {}", fn.name,
+                                      required == decl.params.size() ? "" : "at most ",
+                                      count_text(decl.params.size()), args.values.size()));
+    }
+    std::vector<std::optional<Value>> slots(decl.params.size());
+    for (std::size_t i = 0; i < args.values.size(); ++i) slots[i] = std::move(args.values[i]);
+    for (CallArgs::Named& named : args.named) {
+        std::size_t index = decl.params.size();
+        for (std::size_t i = 0; i < decl.params.size(); ++i)
+            if (decl.params[i].name == named.name) index = i;
+        if (index == decl.params.size()) {
+            std::vector<std::string> names;
+            for (const Param& p : decl.params) names.push_back(p.name);
+            std::string message = fmt::format("`{}` has no parameter `{}`", fn.name, named.name);
+            if (auto near = nearest_name(named.name, names)) message += fmt::format("; did you mean `{}`?", *near);
+            throw ScriptError(named.name_span, message);
+        }
+        if (slots[index])
+            throw ScriptError(named.name_span, fmt::format("argument `{}` is given twice (by position and by name)",
+                                                           named.name));
+        slots[index] = std::move(named.value);
+    }
+
+    if (call_depth_ >= options_.max_call_depth)
+        throw ScriptError(call_span, fmt::format("too much recursion: more than {} nested calls",
+                                                 options_.max_call_depth));
+    struct DepthCount {
+        std::size_t& depth;
+        explicit DepthCount(std::size_t& d) : depth(d) { ++depth; }
+        ~DepthCount() { --depth; }
+    } depth_count(call_depth_);
+
+    try {
+        auto frame = std::make_shared<Environment>(fn.scope);
+        for (std::size_t i = 0; i < decl.params.size(); ++i) {
+            const Param& p = decl.params[i];
+            if (!slots[i]) {
+                if (!p.default_value) {
+                    ScriptError e(call_span, fmt::format("`{}` needs an argument for `{}`", fn.name, p.name));
+                    e.diagnostic.notes.push_back(Diagnostic::note(decl.name_span, fmt::format("`{}` is defined here", fn.name)));
+                    throw e;
+                }
+                // Defaults are evaluated at the call and may use earlier parameters.
+                slots[i] = eval(*p.default_value, *frame);
+            }
+            frame->define({p.name, std::move(*slots[i]), p.span, kNoModule, false});
+        }
+        return eval(*decl.body, *frame);
+    } catch (ScriptError& e) {
+        if (!e.already_reported) {
+            if (e.listed_frames < kListedFrames) {
+                e.diagnostic.notes.push_back(Diagnostic::note(call_span, fmt::format("in `{}`, called here", fn.name), false));
+                ++e.listed_frames;
+            } else {
+                ++e.omitted_frames;
+            }
+        }
+        throw;
+    }
+}
+
+Value Interpreter::call_builtin(const Builtin& builtin, CallArgs& args, Span call_span) {
+    if (builtin.is_constant)
+        throw ScriptError(call_span, fmt::format("`{}` is a constant, not a function", builtin.name));
+    std::size_t fixed = builtin.params.size() - (builtin.is_variadic() ? 1 : 0);
+    auto signature_note = [&](ScriptError& e) {
+        e.diagnostic.notes.push_back(Diagnostic::note(Span{}, fmt::format("the signature is {}", builtin.signature), false));
+    };
+
+    std::vector<Arguments::Slot> slots(fixed);
+    for (auto& s : slots) s.span = call_span;
+    std::vector<Value> rest;
+    std::vector<Span> rest_spans;
+    for (std::size_t i = 0; i < args.values.size(); ++i) {
+        if (i < fixed) {
+            slots[i] = {std::move(args.values[i]), args.spans[i]};
+        } else if (builtin.is_variadic()) {
+            rest.push_back(std::move(args.values[i]));
+            rest_spans.push_back(args.spans[i]);
+        } else {
+            ScriptError e(args.spans[i], fmt::format("`{}` takes {}{}, got {}", builtin.name,
+                                                     builtin.required_count() == fixed ? "" : "at most ",
+                                                     count_text(fixed), args.values.size()));
+            signature_note(e);
+            throw e;
+        }
+    }
+    for (CallArgs::Named& named : args.named) {
+        std::size_t index = fixed;
+        for (std::size_t i = 0; i < fixed; ++i)
+            if (builtin.params[i].name == named.name) index = i;
+        if (index == fixed) {
+            std::vector<std::string> names;
+            for (std::size_t i = 0; i < fixed; ++i) names.push_back(builtin.params[i].name);
+            std::string message = fmt::format("`{}` has no parameter `{}`", builtin.name, named.name);
+            if (auto near = nearest_name(named.name, names)) message += fmt::format("; did you mean `{}`?", *near);
+            ScriptError e(named.name_span, message);
+            signature_note(e);
+            throw e;
+        }
+        if (slots[index].value)
+            throw ScriptError(named.name_span, fmt::format("argument `{}` is given twice (by position and by name)",
+                                                           named.name));
+        slots[index] = {std::move(named.value), named.value_span};
+    }
+    for (std::size_t i = 0; i < fixed; ++i) {
+        if (!slots[i].value && !builtin.params[i].optional) {
+            ScriptError e(call_span, fmt::format("`{}` needs an argument for `{}`", builtin.name, builtin.params[i].name));
+            signature_note(e);
+            throw e;
+        }
+    }
+    Arguments arguments(builtin, call_span, std::move(slots), std::move(rest), std::move(rest_spans));
+    CallContext ctx(*this, builtin, call_span);
+    return builtin.fn(arguments, ctx);
+}
+
+// ---- CallContext (declared in builtin_registry.hpp)
+
+Graph& CallContext::graph() const { return *interpreter_.graph(); }
+
+const std::shared_ptr<Graph>& CallContext::graph_ptr() const { return interpreter_.graph(); }
+
+std::ostream& CallContext::out() const { return interpreter_.out(); }
+
+void CallContext::error(std::string message) const { throw ScriptError(span_, std::move(message)); }
+
+Value CallContext::call(const Value& function, std::vector<Value> args) const {
+    return interpreter_.call(function, std::move(args), span_);
+}
+
+}  // namespace imp

@@ -1,0 +1,155 @@
+#pragma once
+// The interpreter: runs parsed scripts, one scope per file, over one expression
+// graph shared by every field and shape of the run (so hash-consing shares nodes
+// across the whole script and its imports).
+//
+// Entry points:
+//   run_file / run_source   a whole script (imp run, check, mesh)
+//   evaluate                one more expression in a file's scope (imp eval)
+//   lookup                  a named binding of a file (imp mesh --shape NAME)
+//   Session (session.hpp)   statements one at a time, undone when they fail (REPL)
+//
+// Errors never escape as exceptions: each entry point returns the diagnostics, and
+// render() prints them against this interpreter's sources.
+
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/builtin_registry.hpp"
+#include "eval/environment.hpp"
+#include "eval/error.hpp"
+#include "eval/stack.hpp"
+#include "eval/value.hpp"
+#include "parse/ast.hpp"
+#include "parse/parser.hpp"
+#include "source/diagnostic.hpp"
+#include "source/source.hpp"
+
+namespace imp {
+
+inline constexpr std::size_t kDefaultMaxCallDepth = 10000;
+
+struct InterpreterOptions {
+    std::ostream* out = nullptr;                   // where print() writes; null: std::cout
+    const BuiltinRegistry* builtins = nullptr;     // null: default_builtins()
+    std::size_t max_call_depth = kDefaultMaxCallDepth;
+};
+
+// After the first runtime error, stop the file (run), or go on with the next
+// statement to find more errors (check).
+enum class ErrorMode { StopAtFirst, KeepGoing };
+
+struct RunResult {
+    ModuleId module = kNoModule;
+    std::vector<Diagnostic> errors;
+    std::optional<Value> value;    // the value of the last expression statement, if any
+    bool ok() const { return errors.empty(); }
+};
+
+struct EvalResult {
+    std::optional<Value> value;    // set when ok()
+    std::vector<Diagnostic> errors;
+    bool incomplete = false;       // the text ended in the middle of an expression
+    bool ok() const { return errors.empty(); }
+};
+
+class Interpreter {
+public:
+    explicit Interpreter(InterpreterOptions options = {});
+    ~Interpreter();
+    Interpreter(const Interpreter&) = delete;
+    Interpreter& operator=(const Interpreter&) = delete;
+
+    // Runs a script file; "-" reads standard input (shown as <stdin>). Imports are
+    // relative to the file's folder.
+    RunResult run_file(const std::string& path, ErrorMode mode = ErrorMode::StopAtFirst);
+    // Runs script text shown under `name`; imports are relative to `directory`.
+    RunResult run_source(std::string name, std::string text,
+                         ErrorMode mode = ErrorMode::StopAtFirst,
+                         std::filesystem::path directory = ".");
+
+    // A new, empty file scope (for `imp eval` without a file, and for sessions).
+    ModuleId new_module(std::string name, std::filesystem::path directory = ".");
+    // Runs more statements in an existing module's scope. With `undo_on_error`, a
+    // failure removes every binding these statements made and keeps the previous
+    // last value, leaving the module as it was.
+    RunResult run_in_module(ModuleId module, std::string name, std::string text, bool undo_on_error);
+    // Evaluates one expression (the text named `name` in errors) in a module's scope.
+    EvalResult evaluate(ModuleId module, std::string name, std::string text);
+
+    // Parses text without running it (for showing its AST); the errors render with
+    // render() like any others.
+    ParseResult parse(std::string name, std::string text);
+
+    // A module's binding (imported ones included), or null.
+    const Value* lookup(ModuleId module, std::string_view name) const;
+    std::vector<std::string> binding_names(ModuleId module) const;
+    const std::optional<Value>& last_value(ModuleId module) const;
+    const std::string& module_name(ModuleId module) const;
+
+    // Calls a function value; used by builtins that take functions (CallContext::call).
+    Value call(const Value& function, std::vector<Value> args, Span call_span);
+
+    const SourceMap& sources() const { return sources_; }
+    const std::shared_ptr<Graph>& graph() const { return graph_; }
+    const BuiltinRegistry& builtins() const { return *builtins_; }
+    std::ostream& out() const { return *out_; }
+    void set_output(std::ostream& out) { out_ = &out; }
+
+    void render(std::ostream& out, const Diagnostic& d) const;
+    void render(std::ostream& out, const std::vector<Diagnostic>& ds) const;
+
+private:
+    struct Module;
+    struct CallArgs;
+    class RunScope;
+
+    ModuleId load_module(std::string name, std::string text, std::filesystem::path directory,
+                         std::string key);
+    void execute(Module& module, const Program& program);
+    void execute_statement(Module& module, const Stmt& stmt);
+    void import(Module& module, const ImportStmt& stmt);
+    void check_not_bound(const Environment& scope, const std::string& name, Span span);
+    void report(ScriptError& error);
+
+    Value eval(const Expr& expr, Environment& env);
+    Value eval_node(const NumberLiteral& n, const Expr& e, Environment& env);
+    Value eval_node(const StringLiteral& n, const Expr& e, Environment& env);
+    Value eval_node(const BoolLiteral& n, const Expr& e, Environment& env);
+    Value eval_node(const NameRef& n, const Expr& e, Environment& env);
+    Value eval_node(const VectorLiteral& n, const Expr& e, Environment& env);
+    Value eval_node(const QuadricLiteral& n, const Expr& e, Environment& env);
+    Value eval_node(const UnaryExpr& n, const Expr& e, Environment& env);
+    Value eval_node(const BinaryExpr& n, const Expr& e, Environment& env);
+    Value eval_node(const CallExpr& n, const Expr& e, Environment& env);
+    Value eval_node(const IndexExpr& n, const Expr& e, Environment& env);
+    Value eval_node(const IfExpr& n, const Expr& e, Environment& env);
+
+    Value call_value(const Value& callee, CallArgs& args, Span call_span);
+    Value call_user(const Function& fn, CallArgs& args, Span call_span);
+    Value call_builtin(const Builtin& builtin, CallArgs& args, Span call_span);
+    [[noreturn]] void unknown_name(const std::string& name, Span span, const Environment& env);
+
+    InterpreterOptions options_;
+    const BuiltinRegistry* builtins_;
+    std::ostream* out_;
+    SourceMap sources_;
+    std::shared_ptr<Graph> graph_;
+    std::shared_ptr<Environment> prelude_;
+    std::vector<std::unique_ptr<Module>> modules_;
+    std::vector<std::shared_ptr<const Program>> programs_;   // function bodies point into these
+    std::vector<ModuleId> loading_;                          // import chain being loaded
+
+    // State of the current run (set up by RunScope).
+    std::vector<Diagnostic>* errors_ = nullptr;
+    ErrorMode mode_ = ErrorMode::StopAtFirst;
+    StackLimit stack_limit_;
+    std::size_t call_depth_ = 0;
+    int run_depth_ = 0;
+};
+
+}  // namespace imp

@@ -1,0 +1,40 @@
+#include "eval/session.hpp"
+
+#include "parse/ast_printer.hpp"
+#include "parse/parser.hpp"
+#include "source/utf8.hpp"
+
+namespace imp {
+
+Session::Session(Interpreter& interpreter, std::string name)
+    : interpreter_(interpreter), name_(std::move(name)), module_(interpreter.new_module(name_)) {}
+
+Session::Outcome Session::submit(std::string text) {
+    Outcome outcome;
+    {
+        // Incomplete input is detected before running anything.
+        SourceFile probe(name_, text);
+        if (!find_text_problem(text)) {
+            ParseResult parsed = parse_program(probe, kNoFile);
+            if (!parsed.ok() && parsed.incomplete) {
+                outcome.incomplete = true;
+                return outcome;
+            }
+        }
+    }
+    RunResult result = interpreter_.run_in_module(module_, name_, std::move(text), true);
+    outcome.errors = std::move(result.errors);
+    outcome.value = std::move(result.value);
+    return outcome;
+}
+
+std::string Session::ast(std::string text, std::vector<Diagnostic>& errors) {
+    ParseResult parsed = interpreter_.parse(name_, std::move(text));
+    if (!parsed.ok()) {
+        errors = std::move(parsed.errors);
+        return {};
+    }
+    return print_ast(*parsed.program);
+}
+
+}  // namespace imp

@@ -1,0 +1,174 @@
+#include "eval/value.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace imp {
+
+std::string_view type_name(ValueType type) {
+    switch (type) {
+    case ValueType::Nil: return "nil";
+    case ValueType::Number: return "number";
+    case ValueType::Bool: return "bool";
+    case ValueType::String: return "string";
+    case ValueType::Vector: return "vector";
+    case ValueType::Function: return "function";
+    case ValueType::Field: return "field";
+    case ValueType::Shape: return "shape";
+    }
+    return "value";
+}
+
+Value Value::number(double v) {
+    Value out;
+    out.data_ = v;
+    return out;
+}
+
+Value Value::boolean(bool v) {
+    Value out;
+    out.data_ = v;
+    return out;
+}
+
+Value Value::string(std::string v) {
+    Value out;
+    out.data_ = std::make_shared<const std::string>(std::move(v));
+    return out;
+}
+
+Value Value::vector(std::vector<Value> items) {
+    Value out;
+    out.data_ = std::make_shared<const std::vector<Value>>(std::move(items));
+    return out;
+}
+
+Value Value::vec3(glm::dvec3 v) {
+    return vector({number(v.x), number(v.y), number(v.z)});
+}
+
+Value Value::function(std::shared_ptr<const Function> f) {
+    Value out;
+    out.data_ = std::move(f);
+    return out;
+}
+
+Value Value::field(Field f) {
+    Value out;
+    out.data_ = std::move(f);
+    return out;
+}
+
+Value Value::shape(Shape s) {
+    Value out;
+    out.data_ = std::make_shared<const Shape>(std::move(s));
+    return out;
+}
+
+std::optional<glm::dvec3> Value::to_vec3() const {
+    if (!is_vector()) return std::nullopt;
+    const auto& items = as_vector();
+    if (items.size() != 3) return std::nullopt;
+    for (const Value& v : items)
+        if (!v.is_number()) return std::nullopt;
+    return glm::dvec3(items[0].as_number(), items[1].as_number(), items[2].as_number());
+}
+
+std::string format_number(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (v == 0.0) return "0";   // also -0, which would only confuse
+    char buffer[64];
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, end);
+}
+
+namespace {
+
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"') out += "\\\"";
+        else if (c == '\\') out += "\\\\";
+        else if (c == '\n') out += "\\n";
+        else out += c;
+    }
+    return out + "\"";
+}
+
+std::string point_text(glm::dvec3 p) {
+    return "[" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z) + "]";
+}
+
+}  // namespace
+
+std::string shape_summary(const Shape& s) {
+    std::string out = (s.kind.empty() ? std::string("unnamed") : s.kind) + " shape, ";
+    std::size_t nodes = s.graph && s.node != kNoNode ? s.graph->count_reachable(s.node) : 0;
+    out += std::to_string(nodes) + (nodes == 1 ? " node, " : " nodes, ");
+    if (s.bounds.is_empty()) out += "empty";
+    else if (s.bounds.is_bounded()) out += "bounds [" + point_text(s.bounds.lo) + ", " + point_text(s.bounds.hi) + "]";
+    else out += "unbounded (" + s.bounds.open_axes() + ")";
+    return out;
+}
+
+std::string format_value(const Value& v) {
+    switch (v.type()) {
+    case ValueType::Nil: return "nil";
+    case ValueType::Number: return format_number(v.as_number());
+    case ValueType::Bool: return v.as_bool() ? "true" : "false";
+    case ValueType::String: return quoted(v.as_string());
+    case ValueType::Vector: {
+        std::string out = "[";
+        const auto& items = v.as_vector();
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            if (i) out += ", ";
+            out += format_value(items[i]);
+        }
+        return out + "]";
+    }
+    case ValueType::Function: {
+        const Function& f = v.as_function();
+        return (f.is_builtin() ? "<builtin " : "<function ") + f.name + ">";
+    }
+    case ValueType::Field: {
+        const Field& f = v.as_field();
+        std::size_t nodes = f.graph->count_reachable(f.node);
+        return "<field, " + std::to_string(nodes) + (nodes == 1 ? " node>" : " nodes>");
+    }
+    case ValueType::Shape: return "<" + shape_summary(v.as_shape()) + ">";
+    }
+    return "?";
+}
+
+std::string display_value(const Value& v) {
+    if (v.is_string()) return v.as_string();
+    if (v.is_shape()) return shape_summary(v.as_shape());
+    return format_value(v);
+}
+
+bool values_equal(const Value& a, const Value& b) {
+    if (a.type() != b.type()) return false;
+    switch (a.type()) {
+    case ValueType::Nil: return true;
+    case ValueType::Number: return a.as_number() == b.as_number();
+    case ValueType::Bool: return a.as_bool() == b.as_bool();
+    case ValueType::String: return a.as_string() == b.as_string();
+    case ValueType::Vector: {
+        const auto& x = a.as_vector();
+        const auto& y = b.as_vector();
+        if (x.size() != y.size()) return false;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (!values_equal(x[i], y[i])) return false;
+        return true;
+    }
+    case ValueType::Function: return a.function_ptr() == b.function_ptr();
+    case ValueType::Field:
+        return a.as_field().graph == b.as_field().graph && a.as_field().node == b.as_field().node;
+    case ValueType::Shape:
+        return a.as_shape().graph == b.as_shape().graph && a.as_shape().node == b.as_shape().node;
+    }
+    return false;
+}
+
+}  // namespace imp

@@ -1,0 +1,30 @@
+#include "parse/ast.hpp"
+
+namespace imp {
+
+std::string_view unary_op_symbol(UnaryOp op) {
+    return op == UnaryOp::Negate ? "-" : "!";
+}
+
+std::string_view binary_op_symbol(BinaryOp op) {
+    switch (op) {
+    case BinaryOp::Add: return "+";
+    case BinaryOp::Subtract: return "-";
+    case BinaryOp::Multiply: return "*";
+    case BinaryOp::Divide: return "/";
+    case BinaryOp::Modulo: return "%";
+    case BinaryOp::Intersect: return "&";
+    case BinaryOp::Union: return "|";
+    case BinaryOp::Equal: return "==";
+    case BinaryOp::NotEqual: return "!=";
+    case BinaryOp::Less: return "<";
+    case BinaryOp::LessEqual: return "<=";
+    case BinaryOp::Greater: return ">";
+    case BinaryOp::GreaterEqual: return ">=";
+    case BinaryOp::And: return "&&";
+    case BinaryOp::Or: return "||";
+    }
+    return "?";
+}
+
+}  // namespace imp

@@ -1,0 +1,537 @@
+#include "parse/parser.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "scan/scanner.hpp"
+
+namespace imp {
+
+namespace {
+
+// Thrown to abandon the current statement; caught at the statement boundary.
+struct SyntaxError {
+    Diagnostic diagnostic;
+    bool at_end = false;
+};
+
+// Thrown when nesting exceeds the limit; ends the whole parse.
+struct TooDeep {
+    Diagnostic diagnostic;
+};
+
+struct BinaryInfo {
+    BinaryOp op;
+    int precedence;
+};
+
+// Precedence, loosest first: || && comparisons | & (+ -) (* / %). Unary operators
+// and postfix forms bind tighter than all of these.
+std::optional<BinaryInfo> binary_info(TokenKind kind) {
+    switch (kind) {
+    case TokenKind::PipePipe: return BinaryInfo{BinaryOp::Or, 1};
+    case TokenKind::AmpAmp: return BinaryInfo{BinaryOp::And, 2};
+    case TokenKind::EqualEqual: return BinaryInfo{BinaryOp::Equal, 3};
+    case TokenKind::BangEqual: return BinaryInfo{BinaryOp::NotEqual, 3};
+    case TokenKind::Less: return BinaryInfo{BinaryOp::Less, 3};
+    case TokenKind::LessEqual: return BinaryInfo{BinaryOp::LessEqual, 3};
+    case TokenKind::Greater: return BinaryInfo{BinaryOp::Greater, 3};
+    case TokenKind::GreaterEqual: return BinaryInfo{BinaryOp::GreaterEqual, 3};
+    case TokenKind::Pipe: return BinaryInfo{BinaryOp::Union, 4};
+    case TokenKind::Amp: return BinaryInfo{BinaryOp::Intersect, 5};
+    case TokenKind::Plus: return BinaryInfo{BinaryOp::Add, 6};
+    case TokenKind::Minus: return BinaryInfo{BinaryOp::Subtract, 6};
+    case TokenKind::Star: return BinaryInfo{BinaryOp::Multiply, 7};
+    case TokenKind::Slash: return BinaryInfo{BinaryOp::Divide, 7};
+    case TokenKind::Percent: return BinaryInfo{BinaryOp::Modulo, 7};
+    default: return std::nullopt;
+    }
+}
+
+constexpr int kComparisonPrecedence = 3;
+
+class Parser {
+public:
+    Parser(const SourceFile& file, FileId id) : file_(file), tokens_(scan(file, id)) {
+        skip_soft();
+    }
+
+    ParseResult program() {
+        ParseResult result;
+        result.program = std::make_unique<Program>();
+        result.program->file = tokens_.front().span.file;
+        try {
+            while (true) {
+                skip_separators();
+                if (check(TokenKind::End)) break;
+                try {
+                    Stmt stmt = statement();
+                    expect_statement_end();
+                    result.program->statements.push_back(std::move(stmt));
+                } catch (SyntaxError& e) {
+                    if (!report(std::move(e))) break;
+                    synchronize();
+                }
+                if (errors_.size() >= kMaxSyntaxErrors) break;
+            }
+        } catch (TooDeep& e) {
+            report_fatal(std::move(e));
+        }
+        finish(result.errors, result.incomplete);
+        return result;
+    }
+
+    ExpressionParseResult single_expression() {
+        ExpressionParseResult result;
+        try {
+            skip_separators();
+            ExprPtr e = expression();
+            skip_separators();
+            if (!check(TokenKind::End)) throw error_here("the end of the expression");
+            result.expr = std::move(e);
+        } catch (SyntaxError& e) {
+            report(std::move(e));
+        } catch (TooDeep& e) {
+            report_fatal(std::move(e));
+        }
+        finish(result.errors, result.incomplete);
+        if (!result.errors.empty()) result.expr.reset();
+        return result;
+    }
+
+private:
+    // ---- Token access. pos_ always rests on a token that is not a soft newline.
+
+    const Token& peek() const { return tokens_[pos_]; }
+    bool check(TokenKind kind) const { return peek().kind == kind; }
+
+    // The significant token after the current one.
+    const Token& peek_next() const {
+        std::size_t i = pos_ + 1;
+        while (i < tokens_.size() && tokens_[i].kind == TokenKind::Newline && tokens_[i].soft) ++i;
+        return tokens_[std::min(i, tokens_.size() - 1)];
+    }
+
+    const Token& advance() {
+        const Token& t = tokens_[pos_];
+        previous_ = t.span;
+        if (t.kind != TokenKind::End) {
+            ++pos_;
+            skip_soft();
+        }
+        return t;
+    }
+
+    bool match(TokenKind kind) {
+        if (!check(kind)) return false;
+        advance();
+        return true;
+    }
+
+    void skip_soft() {
+        while (tokens_[pos_].kind == TokenKind::Newline && tokens_[pos_].soft) ++pos_;
+    }
+
+    void skip_separators() {
+        while (check(TokenKind::Newline) || check(TokenKind::Semicolon)) advance();
+    }
+
+    const Token& expect(TokenKind kind, std::string_view what) {
+        if (!check(kind)) throw error_here(what);
+        return advance();
+    }
+
+    // ---- Errors
+
+    SyntaxError error_at(Span span, std::string message) const {
+        return {Diagnostic::error(span, std::move(message)), false};
+    }
+
+    // "expected X, found Y" at the current token (or the scanner's own message when
+    // the current token is one it could not read).
+    SyntaxError error_here(std::string_view expected) const {
+        const Token& t = peek();
+        if (t.kind == TokenKind::Error) return {Diagnostic::error(t.span, t.text), false};
+        SyntaxError e{Diagnostic::error(t.span, fmt::format("expected {}, found {}", expected,
+                                                            describe_token(t))),
+                      t.kind == TokenKind::End};
+        return e;
+    }
+
+    SyntaxError unclosed(const Token& open, std::string_view close) const {
+        SyntaxError e = error_here(fmt::format("`{}` to close the `{}`", close,
+                                               file_.text().substr(open.span.begin, 1)));
+        e.diagnostic.notes.push_back(Diagnostic::note(open.span, "opened here"));
+        return e;
+    }
+
+    // Returns false once the error limit is reached.
+    bool report(SyntaxError e) {
+        if (errors_.empty()) incomplete_ = e.at_end;
+        errors_.push_back(std::move(e.diagnostic));
+        return errors_.size() < kMaxSyntaxErrors;
+    }
+
+    void report_fatal(TooDeep e) {
+        if (errors_.size() < kMaxSyntaxErrors) errors_.push_back(std::move(e.diagnostic));
+    }
+
+    void finish(std::vector<Diagnostic>& errors, bool& incomplete) {
+        if (errors_.size() >= kMaxSyntaxErrors)
+            errors_.back().notes.push_back(Diagnostic::note(
+                Span{}, fmt::format("stopped after {} errors", kMaxSyntaxErrors), false));
+        errors = std::move(errors_);
+        incomplete = incomplete_;
+    }
+
+    // Skips to the end of the broken statement, reporting any unreadable tokens on
+    // the way (each is a mistake of its own).
+    void synchronize() {
+        while (true) {
+            const Token& t = tokens_[pos_];
+            if (t.kind == TokenKind::End) return;
+            ++pos_;
+            if ((t.kind == TokenKind::Newline && !t.soft) || t.kind == TokenKind::Semicolon) break;
+            if (t.kind == TokenKind::Error && pos_ - 1 != last_reported_error_token()) {
+                if (!report({Diagnostic::error(t.span, t.text), false})) break;
+            }
+        }
+        skip_soft();
+    }
+
+    // The index of the token the last reported error was about, so that
+    // synchronize() does not report a scanner error twice.
+    std::size_t last_reported_error_token() const {
+        if (errors_.empty()) return ~std::size_t{0};
+        for (std::size_t i = 0; i < tokens_.size(); ++i)
+            if (tokens_[i].kind == TokenKind::Error && tokens_[i].span.begin == errors_.back().span.begin &&
+                tokens_[i].span.end == errors_.back().span.end)
+                return i;
+        return ~std::size_t{0};
+    }
+
+    // ---- Nesting limits
+
+    struct DepthGuard {
+        Parser& parser;
+        explicit DepthGuard(Parser& p) : parser(p) {
+            if (++parser.depth_ > kMaxNesting) {
+                --parser.depth_;
+                throw TooDeep{Diagnostic::error(
+                    parser.peek().span,
+                    fmt::format("expression is nested too deeply (more than {} levels)",
+                                kMaxNesting))};
+            }
+        }
+        ~DepthGuard() { --parser.depth_; }
+        DepthGuard(const DepthGuard&) = delete;
+        DepthGuard& operator=(const DepthGuard&) = delete;
+    };
+
+    template <typename Node>
+    ExprPtr make(Span span, Node node, std::initializer_list<const Expr*> children) {
+        auto e = std::make_unique<Expr>();
+        e->span = span;
+        e->node = std::move(node);
+        std::uint32_t below = 0;
+        for (const Expr* c : children)
+            if (c) below = std::max(below, c->height);
+        e->height = below + 1;
+        check_height(*e);
+        return e;
+    }
+
+    void check_height(const Expr& e) const {
+        if (e.height > kMaxNesting)
+            throw TooDeep{Diagnostic::error(
+                e.span, fmt::format("expression is nested too deeply (more than {} levels)",
+                                    kMaxNesting))};
+    }
+
+    static std::uint32_t max_height(const std::vector<ExprPtr>& items) {
+        std::uint32_t h = 0;
+        for (const auto& i : items) h = std::max(h, i->height);
+        return h;
+    }
+
+    // ---- Statements
+
+    Stmt statement() {
+        Span start = peek().span;
+        Stmt stmt;
+        if (check(TokenKind::Fn)) {
+            stmt.node = function_definition();
+        } else if (check(TokenKind::Import)) {
+            stmt.node = import_statement();
+        } else if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Equal) {
+            stmt.node = binding();
+        } else {
+            stmt.node = ExprStmt{expression()};
+        }
+        stmt.span = Span::cover(start, previous_);
+        return stmt;
+    }
+
+    void expect_statement_end() {
+        if (check(TokenKind::Newline) || check(TokenKind::Semicolon) || check(TokenKind::End)) return;
+        throw error_here("a line break or `;` after the statement");
+    }
+
+    LetStmt binding() {
+        const Token& name = advance();
+        advance();  // =
+        LetStmt let{name.text, name.span, nullptr};
+        let.value = expression();
+        return let;
+    }
+
+    FnStmt function_definition() {
+        advance();  // fn
+        const Token& name = expect(TokenKind::Identifier, "a function name after `fn`");
+        FnStmt fn{name.text, name.span, {}, nullptr};
+        const Token& open = expect(TokenKind::LeftParen, "`(` to start the parameter list");
+        bool seen_default = false;
+        while (!check(TokenKind::RightParen)) {
+            const Token& param = expect(TokenKind::Identifier, "a parameter name");
+            for (const Param& p : fn.params)
+                if (p.name == param.text) {
+                    SyntaxError e = error_at(param.span, fmt::format("parameter `{}` is declared twice",
+                                                                     param.text));
+                    e.diagnostic.notes.push_back(Diagnostic::note(p.span, "first declared here"));
+                    throw e;
+                }
+            Param p{param.text, param.span, nullptr};
+            if (match(TokenKind::Equal)) {
+                p.default_value = expression();
+                seen_default = true;
+            } else if (seen_default) {
+                throw error_at(param.span,
+                               fmt::format("parameter `{}` needs a default value, because an "
+                                           "earlier parameter has one",
+                                           param.text));
+            }
+            fn.params.push_back(std::move(p));
+            if (!match(TokenKind::Comma)) break;
+        }
+        if (!check(TokenKind::RightParen)) throw unclosed(open, ")");
+        advance();
+        expect(TokenKind::Equal, "`=` before the function body");
+        fn.body = expression();
+        return fn;
+    }
+
+    ImportStmt import_statement() {
+        advance();  // import
+        if (!check(TokenKind::String))
+            throw error_here("a file name in quotes after `import`, as in import \"parts.imp\"");
+        const Token& path = advance();
+        return ImportStmt{path.text, path.span};
+    }
+
+    // ---- Expressions
+
+    ExprPtr expression() { return binary(0); }
+
+    ExprPtr binary(int min_precedence) {
+        DepthGuard guard(*this);
+        ExprPtr left = unary();
+        bool left_is_comparison = false;
+        while (auto info = binary_info(peek().kind)) {
+            if (info->precedence < min_precedence) break;
+            bool comparison = info->precedence == kComparisonPrecedence;
+            if (comparison && left_is_comparison)
+                throw error_at(peek().span,
+                               "comparisons do not chain; write `a < b && b < c` instead");
+            Span op_span = advance().span;
+            ExprPtr right = binary(info->precedence + 1);
+            Span span = Span::cover(left->span, right->span);
+            const Expr* l = left.get();
+            const Expr* r = right.get();
+            left = make(span, BinaryExpr{info->op, op_span, std::move(left), std::move(right)}, {l, r});
+            left_is_comparison = comparison;
+        }
+        return left;
+    }
+
+    ExprPtr unary() {
+        if (check(TokenKind::Minus) || check(TokenKind::Bang)) {
+            DepthGuard guard(*this);
+            const Token& op = advance();
+            UnaryOp kind = op.kind == TokenKind::Minus ? UnaryOp::Negate : UnaryOp::Not;
+            Span op_span = op.span;
+            ExprPtr operand = unary();
+            Span span = Span::cover(op_span, operand->span);
+            const Expr* o = operand.get();
+            return make(span, UnaryExpr{kind, op_span, std::move(operand)}, {o});
+        }
+        return postfix();
+    }
+
+    ExprPtr postfix() {
+        ExprPtr e = primary();
+        while (true) {
+            if (check(TokenKind::LeftParen)) {
+                e = call(std::move(e), {}, false);
+            } else if (check(TokenKind::LeftBracket)) {
+                const Token& open = advance();
+                ExprPtr index = expression();
+                if (!check(TokenKind::RightBracket)) throw unclosed(open, "]");
+                Span span = Span::cover(e->span, advance().span);
+                const Expr* t = e.get();
+                const Expr* i = index.get();
+                e = make(span, IndexExpr{std::move(e), std::move(index)}, {t, i});
+            } else if (check(TokenKind::Dot)) {
+                advance();
+                const Token& name = expect(TokenKind::Identifier, "a function name after `.`");
+                if (!check(TokenKind::LeftParen))
+                    throw error_here(fmt::format("`(` after `.{0}`: `a.{0}(b)` calls {0}(a, b)",
+                                                 name.text));
+                ExprPtr callee = make(name.span, NameRef{name.text}, {});
+                std::vector<ExprPtr> receiver;
+                receiver.push_back(std::move(e));
+                e = call(std::move(callee), std::move(receiver), true);
+            } else {
+                return e;
+            }
+        }
+    }
+
+    // Parses `( args )` after a callee; `args` already holds a method receiver.
+    ExprPtr call(ExprPtr callee, std::vector<ExprPtr> args, bool method) {
+        Span start = method ? args.front()->span : callee->span;
+        const Token& open = advance();
+        std::vector<NamedArg> named;
+        while (!check(TokenKind::RightParen)) {
+            if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Colon) {
+                const Token& name = advance();
+                advance();  // :
+                for (const NamedArg& n : named)
+                    if (n.name == name.text) {
+                        SyntaxError e = error_at(name.span,
+                                                 fmt::format("argument `{}` is given twice", name.text));
+                        e.diagnostic.notes.push_back(Diagnostic::note(n.name_span, "first given here"));
+                        throw e;
+                    }
+                named.push_back({name.text, name.span, expression()});
+            } else {
+                Span at = peek().span;
+                ExprPtr value = expression();
+                if (!named.empty())
+                    throw error_at(Span::cover(at, value->span),
+                                   "positional arguments must come before named arguments");
+                args.push_back(std::move(value));
+            }
+            if (!match(TokenKind::Comma)) break;
+        }
+        if (!check(TokenKind::RightParen)) throw unclosed(open, ")");
+        Span span = Span::cover(start, advance().span);
+        std::uint32_t below = std::max(callee->height, max_height(args));
+        for (const NamedArg& n : named) below = std::max(below, n.value->height);
+        auto e = std::make_unique<Expr>();
+        e->span = span;
+        e->node = CallExpr{std::move(callee), std::move(args), std::move(named), method};
+        e->height = below + 1;
+        check_height(*e);
+        return e;
+    }
+
+    ExprPtr primary() {
+        const Token& t = peek();
+        switch (t.kind) {
+        case TokenKind::Number: advance(); return make(t.span, NumberLiteral{t.number}, {});
+        case TokenKind::String: advance(); return make(t.span, StringLiteral{t.text}, {});
+        case TokenKind::True: advance(); return make(t.span, BoolLiteral{true}, {});
+        case TokenKind::False: advance(); return make(t.span, BoolLiteral{false}, {});
+        case TokenKind::Identifier:
+            if (t.text == "quadric" && peek_next().kind == TokenKind::LeftBracket) return quadric();
+            advance();
+            return make(t.span, NameRef{t.text}, {});
+        case TokenKind::LeftParen: return parenthesized();
+        case TokenKind::LeftBracket: return vector();
+        case TokenKind::If: return conditional();
+        default: throw error_here("an expression");
+        }
+    }
+
+    ExprPtr parenthesized() {
+        DepthGuard guard(*this);
+        const Token& open = advance();
+        ExprPtr inner = expression();
+        if (!check(TokenKind::RightParen)) throw unclosed(open, ")");
+        inner->span = Span::cover(open.span, advance().span);
+        return inner;
+    }
+
+    // Parses `[a, b, ...]` (a trailing comma is allowed); returns the items and span.
+    std::pair<std::vector<ExprPtr>, Span> bracket_list() {
+        DepthGuard guard(*this);
+        const Token& open = advance();
+        std::vector<ExprPtr> items;
+        while (!check(TokenKind::RightBracket)) {
+            items.push_back(expression());
+            if (!match(TokenKind::Comma)) break;
+        }
+        if (!check(TokenKind::RightBracket)) throw unclosed(open, "]");
+        Span span = Span::cover(open.span, advance().span);
+        return {std::move(items), span};
+    }
+
+    ExprPtr vector() {
+        auto [items, span] = bracket_list();
+        std::uint32_t below = max_height(items);
+        auto e = std::make_unique<Expr>();
+        e->span = span;
+        e->node = VectorLiteral{std::move(items)};
+        e->height = below + 1;
+        check_height(*e);
+        return e;
+    }
+
+    ExprPtr quadric() {
+        Span keyword = advance().span;
+        auto [items, span] = bracket_list();
+        std::uint32_t below = max_height(items);
+        auto e = std::make_unique<Expr>();
+        e->span = Span::cover(keyword, span);
+        e->node = QuadricLiteral{std::move(items)};
+        e->height = below + 1;
+        check_height(*e);
+        return e;
+    }
+
+    ExprPtr conditional() {
+        DepthGuard guard(*this);
+        Span start = advance().span;  // if
+        ExprPtr condition = expression();
+        expect(TokenKind::Then, "`then` after the condition of `if`");
+        ExprPtr then_branch = expression();
+        expect(TokenKind::Else, "`else`: every `if` needs both branches");
+        ExprPtr else_branch = expression();
+        Span span = Span::cover(start, else_branch->span);
+        const Expr* c = condition.get();
+        const Expr* a = then_branch.get();
+        const Expr* b = else_branch.get();
+        return make(span, IfExpr{std::move(condition), std::move(then_branch), std::move(else_branch)},
+                    {c, a, b});
+    }
+
+    const SourceFile& file_;
+    std::vector<Token> tokens_;
+    std::size_t pos_ = 0;
+    Span previous_;
+    std::uint32_t depth_ = 0;
+    std::vector<Diagnostic> errors_;
+    bool incomplete_ = false;
+};
+
+}  // namespace
+
+ParseResult parse_program(const SourceFile& file, FileId id) { return Parser(file, id).program(); }
+
+ExpressionParseResult parse_expression(const SourceFile& file, FileId id) {
+    return Parser(file, id).single_expression();
+}
+
+}  // namespace imp

@@ -1,0 +1,250 @@
+#include "scan/scanner.hpp"
+
+#include <charconv>
+#include <optional>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "source/utf8.hpp"
+
+namespace imp {
+
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
+
+const std::unordered_map<std::string_view, TokenKind>& keywords() {
+    static const std::unordered_map<std::string_view, TokenKind> table{
+        {"fn", TokenKind::Fn},     {"import", TokenKind::Import}, {"if", TokenKind::If},
+        {"then", TokenKind::Then}, {"else", TokenKind::Else},     {"true", TokenKind::True},
+        {"false", TokenKind::False},
+    };
+    return table;
+}
+
+class Scanner {
+public:
+    Scanner(const SourceFile& file, FileId id) : text_(file.text()), file_(id) {}
+
+    std::vector<Token> run() {
+        while (true) {
+            skip_blanks();
+            if (pos_ >= text_.size()) break;
+            start_ = pos_;
+            scan_token();
+        }
+        start_ = pos_;
+        push(TokenKind::End);
+        return std::move(tokens_);
+    }
+
+private:
+    void skip_blanks() {
+        while (pos_ < text_.size()) {
+            char c = text_[pos_];
+            if (c == ' ' || c == '\t' || c == '\r') {
+                ++pos_;
+            } else if (c == '#') {
+                while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+            } else {
+                break;
+            }
+        }
+    }
+
+    void scan_token() {
+        char c = text_[pos_++];
+        switch (c) {
+        case '\n': return newline();
+        case '(': ++depth_; return push(TokenKind::LeftParen);
+        case '[': ++depth_; return push(TokenKind::LeftBracket);
+        case ')': close(); return push(TokenKind::RightParen);
+        case ']': close(); return push(TokenKind::RightBracket);
+        case ',': return push(TokenKind::Comma);
+        case ':': return push(TokenKind::Colon);
+        case ';': return push(TokenKind::Semicolon);
+        case '+': return push(TokenKind::Plus);
+        case '-': return push(TokenKind::Minus);
+        case '*': return push(TokenKind::Star);
+        case '/': return push(TokenKind::Slash);
+        case '%': return push(TokenKind::Percent);
+        case '&': return push(match('&') ? TokenKind::AmpAmp : TokenKind::Amp);
+        case '|': return push(match('|') ? TokenKind::PipePipe : TokenKind::Pipe);
+        case '!': return push(match('=') ? TokenKind::BangEqual : TokenKind::Bang);
+        case '=': return push(match('=') ? TokenKind::EqualEqual : TokenKind::Equal);
+        case '<': return push(match('=') ? TokenKind::LessEqual : TokenKind::Less);
+        case '>': return push(match('=') ? TokenKind::GreaterEqual : TokenKind::Greater);
+        case '"': return string();
+        case '.':
+            if (pos_ < text_.size() && is_digit(text_[pos_])) return number();
+            return push(TokenKind::Dot);
+        default: break;
+        }
+        if (is_digit(c)) return number();
+        if (is_name_start(c)) return name();
+        unexpected_character();
+    }
+
+    bool match(char expected) {
+        if (pos_ < text_.size() && text_[pos_] == expected) {
+            ++pos_;
+            return true;
+        }
+        return false;
+    }
+
+    void close() {
+        if (depth_ > 0) --depth_;
+    }
+
+    void newline() {
+        bool soft = depth_ > 0 || (last_ && continues_line(*last_));
+        if (soft && starts_statement(pos_)) {
+            soft = false;
+            depth_ = 0;
+        }
+        push(TokenKind::Newline);
+        tokens_.back().soft = soft;
+    }
+
+    // Whether the line starting at `at` (in column 1) can only be a new statement.
+    bool starts_statement(std::size_t at) const {
+        std::size_t end = at;
+        if (end >= text_.size() || !is_name_start(text_[end])) return false;
+        while (end < text_.size() && is_name_char(text_[end])) ++end;
+        std::string_view word = text_.substr(at, end - at);
+        if (word == "fn" || word == "import") return true;
+        while (end < text_.size() && (text_[end] == ' ' || text_[end] == '\t')) ++end;
+        return end < text_.size() && text_[end] == '=' &&
+               (end + 1 >= text_.size() || text_[end + 1] != '=');
+    }
+
+    void number() {
+        pos_ = start_;
+        while (pos_ < text_.size() && is_digit(text_[pos_])) ++pos_;
+        if (pos_ + 1 < text_.size() && text_[pos_] == '.' && is_digit(text_[pos_ + 1])) {
+            ++pos_;
+            while (pos_ < text_.size() && is_digit(text_[pos_])) ++pos_;
+        }
+        if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+            std::size_t mark = pos_++;
+            if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
+            if (pos_ >= text_.size() || !is_digit(text_[pos_])) {
+                pos_ = mark + 1;
+                while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
+                return error(fmt::format("malformed number `{}`: the exponent needs digits, "
+                                         "as in 2e-3",
+                                         lexeme()));
+            }
+            while (pos_ < text_.size() && is_digit(text_[pos_])) ++pos_;
+        }
+        if (pos_ < text_.size() && is_name_char(text_[pos_])) {
+            while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
+            return error(fmt::format("malformed number `{}`", lexeme()));
+        }
+        std::string_view digits = lexeme();
+        double value = 0.0;
+        auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        // from_chars does not accept a leading '.', so ".5" is read as "0.5".
+        if (digits[0] == '.') {
+            std::string padded = "0" + std::string(digits);
+            auto r = std::from_chars(padded.data(), padded.data() + padded.size(), value);
+            ec = r.ec;
+        }
+        if (ec == std::errc::result_out_of_range)
+            return error(fmt::format("number `{}` is out of range", digits));
+        push(TokenKind::Number);
+        tokens_.back().number = value;
+    }
+
+    void name() {
+        while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
+        std::string_view word = lexeme();
+        auto it = keywords().find(word);
+        if (it != keywords().end()) return push(it->second);
+        push(TokenKind::Identifier);
+        tokens_.back().text = std::string(word);
+    }
+
+    void string() {
+        std::string value;
+        while (true) {
+            if (pos_ >= text_.size() || text_[pos_] == '\n')
+                return error("unterminated string: a closing `\"` is missing on this line");
+            char c = text_[pos_++];
+            if (c == '"') break;
+            if (c != '\\') {
+                value += c;
+                continue;
+            }
+            if (pos_ >= text_.size() || text_[pos_] == '\n')
+                return error("unterminated string: a closing `\"` is missing on this line");
+            char e = text_[pos_++];
+            if (e == 'n') value += '\n';
+            else if (e == '"') value += '"';
+            else if (e == '\\') value += '\\';
+            else {
+                // Report the bad escape but keep scanning the string to its end.
+                std::size_t escape_at = pos_ - 2;
+                Utf8Step step = decode_utf8(text_, pos_ - 1);
+                std::string shown(text_.substr(pos_ - 1, step.length));
+                pos_ = pos_ - 1 + step.length;
+                Token bad{TokenKind::Error,
+                          {file_, static_cast<std::uint32_t>(escape_at),
+                           static_cast<std::uint32_t>(pos_)},
+                          fmt::format("unknown escape `\\{}` in string; the escapes are \\\", "
+                                      "\\\\ and \\n",
+                                      shown),
+                          0.0, false};
+                tokens_.push_back(std::move(bad));
+            }
+        }
+        push(TokenKind::String);
+        tokens_.back().text = std::move(value);
+    }
+
+    void unexpected_character() {
+        Utf8Step step = decode_utf8(text_, start_);
+        pos_ = start_ + step.length;
+        std::string shown;
+        if (!step.valid)
+            shown = fmt::format("byte 0x{:02x}", static_cast<unsigned char>(text_[start_]));
+        else if (step.code < 0x20 || step.code == 0x7F || step.code >= 0x80)
+            shown = fmt::format("character U+{:04X}", static_cast<std::uint32_t>(step.code));
+        else
+            shown = fmt::format("character `{}`", text_.substr(start_, step.length));
+        error(fmt::format("unexpected {}", shown));
+    }
+
+    std::string_view lexeme() const { return text_.substr(start_, pos_ - start_); }
+
+    void error(std::string message) {
+        push(TokenKind::Error);
+        tokens_.back().text = std::move(message);
+    }
+
+    void push(TokenKind kind) {
+        Token t;
+        t.kind = kind;
+        t.span = {file_, static_cast<std::uint32_t>(start_), static_cast<std::uint32_t>(pos_)};
+        tokens_.push_back(std::move(t));
+        if (kind != TokenKind::Newline && kind != TokenKind::Error) last_ = kind;
+    }
+
+    std::string_view text_;
+    FileId file_;
+    std::size_t pos_ = 0;
+    std::size_t start_ = 0;
+    std::size_t depth_ = 0;             // open brackets
+    std::optional<TokenKind> last_;     // last significant token
+    std::vector<Token> tokens_;
+};
+
+}  // namespace
+
+std::vector<Token> scan(const SourceFile& file, FileId id) { return Scanner(file, id).run(); }
+
+}  // namespace imp

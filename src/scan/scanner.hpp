@@ -1,0 +1,21 @@
+#pragma once
+// The scanner turns one source file into tokens. It never fails: problems become
+// Error tokens (the parser reports them), so one run can show every mistake.
+//
+// Line breaks become Newline tokens. A newline is soft (it does not end the
+// statement) while a bracket is open or when the line ends with a binary operator.
+// One exception keeps a forgotten `)` from swallowing the rest of the file: a line
+// that starts in column 1 with `fn`, `import` or `name =` always begins a new
+// statement, since none of those can continue an expression.
+
+#include <vector>
+
+#include "scan/token.hpp"
+#include "source/source.hpp"
+
+namespace imp {
+
+// The last token is always End.
+std::vector<Token> scan(const SourceFile& file, FileId id);
+
+}  // namespace imp

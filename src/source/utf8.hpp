@@ -1,0 +1,30 @@
+#pragma once
+// UTF-8 decoding with one rule everywhere: a byte that does not start a valid,
+// shortest-form sequence is one invalid character of its own. Columns, the source
+// checker and the error printer all agree because they all step with decode_utf8.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace imp {
+
+struct Utf8Step {
+    char32_t code = 0;         // the code point (meaningless when !valid)
+    std::size_t length = 1;    // bytes consumed, at least 1
+    bool valid = true;
+};
+
+Utf8Step decode_utf8(std::string_view text, std::size_t pos);
+std::size_t count_code_points(std::string_view text);
+std::string encode_utf8(char32_t code);
+
+// Why a file cannot be source text: invalid UTF-8 or a NUL byte (binary data).
+struct TextProblem {
+    std::size_t offset;
+    std::string message;
+};
+std::optional<TextProblem> find_text_problem(std::string_view text);
+
+}  // namespace imp
