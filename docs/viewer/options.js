@@ -3,13 +3,14 @@
 //   &colormap=NAME     start with this colormap instead of the file's
 //   &range=LO,HI       start with a fixed range instead of the file's
 //   &unlit=1           flat colours (no lighting): pixels show the colormap exactly
+//   &up=z|y            which model axis points up (default: z for imp's files, else y)
 // Malformed values are reported, not guessed at.
 
 import { colormapNames, isColormap } from './colormaps.js';
 
 export function readOptions(search) {
   const params = new URLSearchParams(search);
-  const options = { src: null, colormap: null, range: null, unlit: false, problems: [] };
+  const options = { src: null, colormap: null, range: null, unlit: false, up: null, problems: [] };
 
   const src = params.get('src');
   if (src) options.src = src;
@@ -32,6 +33,12 @@ export function readOptions(search) {
     if (['1', 'true', 'yes', ''].includes(unlit)) options.unlit = true;
     else if (['0', 'false', 'no'].includes(unlit)) options.unlit = false;
     else options.problems.push(`unlit must be 1 or 0, not "${unlit}"`);
+  }
+
+  const up = params.get('up');
+  if (up !== null) {
+    if (up === 'y' || up === 'z') options.up = up;
+    else options.problems.push(`up must be y or z, not "${up}"`);
   }
   return options;
 }

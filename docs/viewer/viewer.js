@@ -45,7 +45,7 @@ scene.add(camera);
 scene.add(new THREE.HemisphereLight(0xffffff, 0x3a3a44, 1.6));
 // A light that moves with the camera keeps the side facing the viewer lit.
 const headlight = new THREE.DirectionalLight(0xffffff, 1.6);
-headlight.position.set(0.4, 0.8, 1);
+headlight.position.set(0.25, 0.5, 1);
 camera.add(headlight);
 
 const controls = new OrbitControls(camera, ui.view);
@@ -101,11 +101,17 @@ async function open(name, readBuffer) {
 const openFile = (file) => open(file.name, () => file.arrayBuffer());
 const openUrl = (url) => open(url.split('/').pop() || url, () => fetchGlb(url));
 
+// Holds the model, turned so that its up axis is the view's (three.js is y-up).
+const holder = new THREE.Group();
+scene.add(holder);
+
 function show(model) {
   if (state.model) disposeModel(state.model);
   state.model = model;
   for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
-  scene.add(model.root);
+  holder.rotation.x = (options.up ?? model.upAxis) === 'z' ? -Math.PI / 2 : 0;
+  holder.add(model.root);
+  holder.updateMatrixWorld(true);
   document.body.dataset.hasModel = 'true';
 
   const canColour = model.surfaces.length > 0 && model.extras.kind !== 'none';
@@ -120,7 +126,7 @@ function show(model) {
   applyMaterials();
   if (canColour) recolourAll();
   else ui.legend.hidden = true;
-  frame(model.root);
+  frame(holder);
 
   const notes = [...model.extras.notes];
   if (!canColour) notes.push('no per-vertex curvature: showing the file\'s own colours');
@@ -136,7 +142,7 @@ function show(model) {
 }
 
 function disposeModel(model) {
-  scene.remove(model.root);
+  holder.remove(model.root);
   model.root.traverse((object) => {
     object.geometry?.dispose();
     for (const material of [object.material].flat()) material?.dispose();
@@ -174,8 +180,9 @@ function flatCopy(material) {
 
 function showRange() {
   const [lo, hi] = state.range;
-  ui['range-lo'].value = String(lo);
-  ui['range-hi'].value = String(hi);
+  // Six digits are plenty to read and to edit from; the file's own range stays exact.
+  ui['range-lo'].value = String(Number(lo.toPrecision(6)));
+  ui['range-hi'].value = String(Number(hi.toPrecision(6)));
   ui['range-lo'].disabled = ui['range-hi'].disabled = state.autoRange;
   ui['range-lo'].removeAttribute('aria-invalid');
   ui['range-hi'].removeAttribute('aria-invalid');
@@ -250,7 +257,7 @@ function updateReadout() {
     delete ui.readout.dataset.value;
     return;
   }
-  const { x, y, z } = hit.point;
+  const { x, y, z } = holder.worldToLocal(hit.point.clone()); // in the model's own axes
   const value = Number.isFinite(hit.value) ? hit.value.toPrecision(5) : 'undefined';
   ui.readout.textContent = `${model.extras.kindLabel} ${value}  at (${x.toFixed(3)}, ${y.toFixed(3)}, ${z.toFixed(3)})`;
   ui.readout.dataset.value = String(hit.value);

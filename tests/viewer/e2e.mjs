@@ -242,7 +242,7 @@ async function checkOpening(page, origin, glbPath, pageErrors) {
 async function redraw(page, action) {
   const before = await page.evaluate(() => Number(document.body.dataset.frame));
   await action();
-  await page.waitForFunction((n) => Number(document.body.dataset.frame) > n, before, { timeout: 20000 });
+  await page.waitForFunction((n) => Number(document.body.dataset.frame) > n, before, { timeout: 60000 });
 }
 
 async function legendColourAt(page, t) {

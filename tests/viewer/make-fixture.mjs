@@ -31,8 +31,8 @@ export function torusGlb() {
       const v = (2 * Math.PI * j) / tube;
       const k = i * tube + j;
       const ring = R + r * Math.cos(v);
-      positions.set([ring * Math.cos(u), r * Math.sin(v), -ring * Math.sin(u)], 3 * k);
-      normals.set([Math.cos(v) * Math.cos(u), Math.sin(v), -Math.cos(v) * Math.sin(u)], 3 * k);
+      positions.set([ring * Math.cos(u), ring * Math.sin(u), r * Math.sin(v)], 3 * k);
+      normals.set([Math.cos(v) * Math.cos(u), Math.cos(v) * Math.sin(u), Math.sin(v)], 3 * k);
       curvature[k] = meanCurvature(v);
       const srgb = sampleSrgb(colormap, normalizedValue(curvature[k], ...range));
       colours.set(srgb.map(srgbToLinear), 3 * k);
@@ -78,7 +78,7 @@ function assemble({ positions, normals, colours, curvature, indices, extras }) {
 
   const view = (i, target) => ({ buffer: 0, byteOffset: offsets[i], byteLength: parts[i].byteLength, target });
   const json = {
-    asset: { version: '2.0', generator: 'imp viewer test fixture', extras },
+    asset: { version: '2.0', generator: 'imp (viewer test fixture)', extras },
     scene: 0,
     scenes: [{ name: 'torus', nodes: [0] }],
     nodes: [{ name: 'surface', mesh: 0 }],

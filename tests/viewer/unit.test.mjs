@@ -82,7 +82,9 @@ test('sRGB decodes to linear light', () => {
 
 test('page options: src, colormap, range and unlit, with bad values reported', () => {
   const good = readOptions('?src=models/a.glb&colormap=viridis&range=-1,2.5&unlit=1');
-  assert.deepEqual(good, { src: 'models/a.glb', colormap: 'viridis', range: [-1, 2.5], unlit: true, problems: [] });
+  assert.deepEqual(good, { src: 'models/a.glb', colormap: 'viridis', range: [-1, 2.5], unlit: true, up: null, problems: [] });
+  assert.equal(readOptions('?up=z').up, 'z');
+  assert.match(readOptions('?up=x').problems[0], /up must be y or z/);
   const bad = readOptions('?colormap=rainbow&range=3,1&unlit=maybe');
   assert.equal(bad.colormap, null);
   assert.equal(bad.range, null);
@@ -113,6 +115,7 @@ test('a .glb is read: one curvature surface, the legend from extras, the data ex
   assert.equal(model.surfaces[0].curvature.count, 128 * 64);
   assert.equal(model.surfaces[0].undefinedMask, null);
   assert.deepEqual(model.extras.notes, []);
+  assert.equal(model.upAxis, 'z'); // written by imp
 });
 
 test('bytes that are not glTF give an error naming the file', async () => {
