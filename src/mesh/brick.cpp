@@ -44,9 +44,18 @@ public:
         auto start = Clock::now();
         sample();
         piece_.seconds_evaluate = seconds_since(start);
+        scratch_.edges.clear();
+        scratch_.triangles.clear();
+        if (!has_sign_change()) return std::move(piece_);
         start = Clock::now();
-        if (has_sign_change()) extract();
-        piece_.seconds_extract = seconds_since(start) - piece_.seconds_refine;
+        extract();
+        // The triangles were built in the thread's reused buffer; hand them over at
+        // their exact size.
+        piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        piece_.seconds_extract = seconds_since(start);
+        start = Clock::now();
+        place_vertices();
+        piece_.seconds_refine = seconds_since(start);
         return std::move(piece_);
     }
 
@@ -104,18 +113,26 @@ private:
 
     void extract() {
         scratch_.edge_vertex.assign(points_.count() * 3, -1);
+        scratch_.inside.resize(points_.count());
+        for (std::size_t p = 0; p < points_.count(); ++p)
+            scratch_.inside[p] = scratch_.values[p] < 0.0f ? 1 : 0;
         const auto& cases = cube_cases();
-        const auto& v = scratch_.values;
+        const std::uint8_t* in = scratch_.inside.data();
         for (std::int64_t k = 0; k < range_.cells[2]; ++k)
-            for (std::int64_t j = 0; j < range_.cells[1]; ++j)
+            for (std::int64_t j = 0; j < range_.cells[1]; ++j) {
+                // The four rows of grid points around this row of cells; corner c of a
+                // cell is offset (c & 1, c >> 1 & 1, c >> 2 & 1).
+                const std::uint8_t* r00 = in + points_.index(0, j, k);
+                const std::uint8_t* r10 = in + points_.index(0, j + 1, k);
+                const std::uint8_t* r01 = in + points_.index(0, j, k + 1);
+                const std::uint8_t* r11 = in + points_.index(0, j + 1, k + 1);
                 for (std::int64_t i = 0; i < range_.cells[0]; ++i) {
-                    int bits = 0;
-                    for (int c = 0; c < 8; ++c)
-                        if (v[points_.index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))] < 0.0f)
-                            bits |= 1 << c;
+                    const int bits = r00[i] | r00[i + 1] << 1 | r10[i] << 2 | r10[i + 1] << 3 |
+                                     r01[i] << 4 | r01[i + 1] << 5 | r11[i] << 6 | r11[i + 1] << 7;
                     if (bits == 0 || bits == 255) continue;
                     for (const auto& polygon : cases[bits].polygons) emit_polygon(i, j, k, polygon);
                 }
+            }
     }
 
     void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
@@ -124,31 +141,41 @@ private:
         for (std::size_t n = 0; n < polygon.size(); ++n) ids[n] = edge_vertex(i, j, k, polygon[n]);
         // A fan: the polygon's interior diagonals are never shared with another cell.
         for (std::size_t n = 1; n + 1 < polygon.size(); ++n) {
-            piece_.triangles.push_back(ids[0]);
-            piece_.triangles.push_back(ids[n]);
-            piece_.triangles.push_back(ids[n + 1]);
+            scratch_.triangles.push_back(ids[0]);
+            scratch_.triangles.push_back(ids[n]);
+            scratch_.triangles.push_back(ids[n + 1]);
         }
     }
 
-    // The vertex on edge `edge` of cell (i, j, k), computed on first use.
+    // The vertex on edge `edge` of cell (i, j, k): numbered on first use, placed later.
     std::uint32_t edge_vertex(std::int64_t i, std::int64_t j, std::int64_t k, int edge) {
-        const auto corners = edge_corners(edge);
-        const int axis = edge / 4;
-        const int c = corners[0];
+        const int c = edge_corners(edge)[0];
         const std::int64_t a[3] = {i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)};
-        std::int64_t b[3] = {a[0], a[1], a[2]};
-        ++b[axis];
+        const int axis = edge / 4;
         const std::size_t slot = points_.index(a[0], a[1], a[2]) * 3 + axis;
         std::int32_t& cached = scratch_.edge_vertex[slot];
         if (cached < 0) {
-            cached = static_cast<std::int32_t>(piece_.vertices.size());
-            piece_.vertices.push_back(place_vertex(a, b, axis));
+            cached = static_cast<std::int32_t>(scratch_.edges.size());
+            scratch_.edges.push_back(static_cast<std::uint32_t>(slot));
         }
         return static_cast<std::uint32_t>(cached);
     }
 
-    BrickVertex place_vertex(const std::int64_t a[3], const std::int64_t b[3], int axis) {
-        const auto start = Clock::now();
+    void place_vertices() {
+        piece_.vertices.resize(scratch_.edges.size());
+        for (std::size_t v = 0; v < scratch_.edges.size(); ++v) {
+            const std::uint32_t slot = scratch_.edges[v];
+            const std::int64_t point = slot / 3;
+            const int axis = static_cast<int>(slot % 3);
+            const std::int64_t a[3] = {point % points_.nx, point / points_.nx % points_.ny,
+                                       point / (points_.nx * points_.ny)};
+            piece_.vertices[v] = place_vertex(a, axis);
+        }
+    }
+
+    BrickVertex place_vertex(const std::int64_t a[3], int axis) {
+        std::int64_t b[3] = {a[0], a[1], a[2]};
+        ++b[axis];
         const float va = scratch_.values[points_.index(a[0], a[1], a[2])];
         const float vb = scratch_.values[points_.index(b[0], b[1], b[2])];
         const glm::dvec3 pa = global_point(a[0], a[1], a[2]);
@@ -165,10 +192,11 @@ private:
         const double t = std::clamp(s, keep, 1.0 - keep);
         BrickVertex vertex;
         vertex.key = edge_key(range_.first[0] + a[0], range_.first[1] + a[1], range_.first[2] + a[2], axis);
+        for (int other = 0; other < 3; ++other)
+            if (other != axis && (a[other] == 0 || a[other] == range_.cells[other])) vertex.shared = true;
         vertex.position = pa + t * (pb - pa);
         const Gradient at = t == s ? root.field : field_.gradient(vertex.position);
         vertex.normal = unit_or_zero(at.grad, vertex.has_normal);
-        piece_.seconds_refine += seconds_since(start);
         return vertex;
     }
 

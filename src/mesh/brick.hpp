@@ -26,6 +26,7 @@ struct BrickVertex {
     glm::dvec3 position{0.0};
     glm::vec3 normal{0.0f};
     bool has_normal = false;     // false where the gradient vanished
+    bool shared = false;         // on a face of the brick, so neighbours may have it too
 };
 
 struct BrickPiece {
@@ -53,7 +54,10 @@ struct VertexPlacement {
 // Reusable per-thread memory, so bricks do not allocate.
 struct BrickScratch {
     std::vector<float> xs, ys, zs, values;
+    std::vector<std::uint8_t> inside;        // per grid point: 1 where the sample is < 0
     std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1
+    std::vector<std::uint32_t> edges;        // local edge slot of each vertex, in order
+    std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
 };
 
 BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,

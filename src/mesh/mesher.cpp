@@ -112,7 +112,7 @@ public:
         MeshResult result;
         MeshStats& s = result.stats;
         const auto weld_start = Clock::now();
-        WeldResult welded = weld_pieces(pieces_);
+        WeldResult welded = arena.execute([&] { return weld_pieces(pieces_); });
         s.seconds_weld = seconds_since(weld_start);
         result.mesh = std::move(welded.mesh);
 

@@ -1,9 +1,41 @@
 #include "mesh/weld.hpp"
 
 #include <cmath>
-#include <unordered_map>
+#include <utility>
+
+#include <tbb/parallel_for.h>
 
 namespace imp {
+
+namespace {
+
+// Grid edge id -> vertex id, by open addressing: one allocation for all of them,
+// where a node-based map would allocate per vertex.
+class EdgeIdMap {
+public:
+    explicit EdgeIdMap(std::size_t expected) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected) capacity *= 2;
+        slots_.assign(capacity, {kEmpty, 0});
+        mask_ = capacity - 1;
+    }
+
+    // The id stored for key, or `id` after storing it there; `added` says which.
+    std::uint32_t find_or_add(std::uint64_t key, std::uint32_t id, bool& added) {
+        std::size_t at = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+        while (slots_[at].first != kEmpty && slots_[at].first != key) at = (at + 1) & mask_;
+        added = slots_[at].first == kEmpty;
+        if (added) slots_[at] = {key, id};
+        return slots_[at].second;
+    }
+
+private:
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};   // no edge id is all ones
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> slots_;
+    std::size_t mask_ = 0;
+};
+
+}  // namespace
 
 std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
     std::vector<glm::dvec3> sum(mesh.positions.size(), glm::dvec3(0.0));
@@ -23,57 +55,58 @@ std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
 }
 
 WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
-    std::size_t vertex_total = 0, index_total = 0;
-    for (const auto& p : pieces) {
-        vertex_total += p.vertices.size();
-        index_total += p.triangles.size();
+    // Pass 1, in merge order: number the vertices. Only those on brick faces can occur
+    // in more than one piece, so only they go through the map.
+    std::vector<std::vector<std::uint32_t>> ids(pieces.size());
+    std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
+    std::vector<std::uint32_t> first_new(pieces.size(), 0);   // ids at or past it are the piece's own
+    std::size_t shared_count = 0;
+    for (const auto& piece : pieces)
+        for (const auto& vertex : piece.vertices) shared_count += vertex.shared ? 1 : 0;
+    EdgeIdMap shared(shared_count);
+    std::uint32_t next = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const auto& vertices = pieces[p].vertices;
+        auto& id = ids[p];
+        id.resize(vertices.size());
+        first_new[p] = next;
+        for (std::size_t v = 0; v < vertices.size(); ++v) {
+            if (!vertices[v].shared) {
+                id[v] = next++;
+                continue;
+            }
+            bool added = false;
+            id[v] = shared.find_or_add(vertices[v].key, next, added);
+            if (added) ++next;
+        }
+        triangle_start[p + 1] = triangle_start[p] + pieces[p].triangles.size();
     }
 
-    // Pass 1: one vertex per key, numbered in merge order.
-    std::unordered_map<std::uint64_t, std::uint32_t> by_key;
-    by_key.reserve(vertex_total);
-    std::vector<const BrickVertex*> firsts;
-    firsts.reserve(vertex_total);
-    std::vector<std::uint32_t> indices;
-    indices.reserve(index_total);
-    std::vector<std::uint32_t> local;
-    for (const auto& piece : pieces) {
-        local.resize(piece.vertices.size());
-        for (std::size_t v = 0; v < piece.vertices.size(); ++v) {
-            const auto [it, added] =
-                by_key.try_emplace(piece.vertices[v].key, static_cast<std::uint32_t>(firsts.size()));
-            if (added) firsts.push_back(&piece.vertices[v]);
-            local[v] = it->second;
-        }
-        for (std::size_t t = 0; t + 2 < piece.triangles.size(); t += 3) {
-            const std::uint32_t a = local[piece.triangles[t]];
-            const std::uint32_t b = local[piece.triangles[t + 1]];
-            const std::uint32_t c = local[piece.triangles[t + 2]];
-            if (a == b || b == c || a == c) continue;   // collapsed onto a grid point
-            indices.insert(indices.end(), {a, b, c});
-        }
-    }
-
-    // Pass 2: keep only the vertices some triangle uses, in id order.
-    std::vector<std::uint32_t> renumber(firsts.size(), ~std::uint32_t{0});
+    // Pass 2, in parallel: each vertex is written by the piece that numbered it
+    // (where the neighbour's copy is identical anyway), each triangle by its piece.
     WeldResult result;
     Mesh& mesh = result.mesh;
-    std::vector<bool> has_normal;
-    std::vector<bool> referenced(firsts.size(), false);
-    for (std::uint32_t i : indices) referenced[i] = true;
-    for (std::uint32_t id = 0; id < firsts.size(); ++id) {
-        if (!referenced[id]) continue;
-        renumber[id] = static_cast<std::uint32_t>(mesh.positions.size());
-        mesh.positions.push_back(glm::vec3(firsts[id]->position));
-        mesh.normals.push_back(firsts[id]->normal);
-        has_normal.push_back(firsts[id]->has_normal);
-    }
-    for (std::uint32_t& i : indices) i = renumber[i];
-    mesh.indices = std::move(indices);
+    mesh.positions.resize(next);
+    mesh.normals.resize(next);
+    mesh.indices.resize(triangle_start.back());
+    std::vector<std::uint8_t> has_normal(next, 0);
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const auto& piece = pieces[p];
+        const auto& id = ids[p];
+        for (std::size_t v = 0; v < piece.vertices.size(); ++v) {
+            if (id[v] < first_new[p]) continue;   // an earlier piece's vertex
+            const BrickVertex& vertex = piece.vertices[v];
+            mesh.positions[id[v]] = glm::vec3(vertex.position);
+            mesh.normals[id[v]] = vertex.normal;
+            has_normal[id[v]] = vertex.has_normal;
+        }
+        std::uint32_t* out = mesh.indices.data() + triangle_start[p];
+        for (std::uint32_t local : piece.triangles) *out++ = id[local];
+    });
 
     // Pass 3: where the exact gradient vanished, fall back to the faces around.
     std::size_t missing = 0;
-    for (bool ok : has_normal) missing += ok ? 0 : 1;
+    for (std::uint8_t ok : has_normal) missing += ok ? 0 : 1;
     if (missing > 0) {
         const std::vector<glm::vec3> faces = face_normals_at_vertices(mesh);
         for (std::size_t v = 0; v < has_normal.size(); ++v) {

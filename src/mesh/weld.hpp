@@ -1,8 +1,8 @@
 #pragma once
-// Merging brick pieces into one indexed mesh: vertices with the same grid id become
-// one, triangles that collapse onto a repeated vertex are dropped, vertices no
-// triangle uses are removed, and vertices without a gradient normal get the
-// area-weighted normal of their triangles.
+// Merging brick pieces into one indexed mesh: vertices with the same grid edge id
+// become one, and vertices without a gradient normal get the area-weighted normal of
+// their triangles. Every vertex of a piece is used by one of its triangles, and no
+// triangle repeats a vertex (a polygon's edges are distinct), so nothing is dropped.
 
 #include <cstddef>
 #include <vector>
@@ -18,6 +18,7 @@ struct WeldResult {
 };
 
 // `pieces` must already be in merge order; the mesh depends only on that order.
+// Runs its second pass with TBB, in the caller's task arena.
 WeldResult weld_pieces(const std::vector<BrickPiece>& pieces);
 
 // The area-weighted average of the normals of the triangles around each vertex
