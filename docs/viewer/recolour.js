@@ -35,17 +35,52 @@ export function findUndefinedVertices(curvature, fileColours, colormap, range) {
   return mask;
 }
 
+// Recolouring a big mesh live calls for speed: each map is tabulated once in linear RGB,
+// finely enough that interpolating the table stays within 1e-6 of linearColour, well
+// below what a float colour attribute holds. The step count is a multiple of 160 so that
+// every corner of the maps (jet's eighths, hsv's fifths, the tables' 32nds) is a sample.
+const tableSteps = 5120;
+const tables = new Map();
+
+function linearTable(colormap) {
+  let table = tables.get(colormap);
+  if (!table) {
+    table = new Float64Array(3 * (tableSteps + 1));
+    for (let k = 0; k <= tableSteps; k++) {
+      table.set(sampleSrgb(colormap, k / tableSteps).map(srgbToLinear), 3 * k);
+    }
+    tables.set(colormap, table);
+  }
+  return table;
+}
+
+// linearColour through the table, into out[at..at+2].
+export function tabulatedLinearColour(value, colormap, range, out, at = 0) {
+  if (!Number.isFinite(value)) {
+    out[at] = undefinedLinear[0];
+    out[at + 1] = undefinedLinear[1];
+    out[at + 2] = undefinedLinear[2];
+    return out;
+  }
+  const table = linearTable(colormap);
+  const x = normalizedValue(value, range[0], range[1]) * tableSteps;
+  const k = Math.min(Math.floor(x), tableSteps - 1);
+  const f = x - k;
+  for (let c = 0; c < 3; c++) {
+    const a = table[3 * k + c];
+    out[at + c] = a + f * (table[3 * k + 3 + c] - a);
+  }
+  return out;
+}
+
 export function recolourSurface(surface, colormap, range) {
   const { mesh, curvature, undefinedMask } = surface;
   const geometry = mesh.geometry;
   const colour = ownColourAttribute(geometry, curvature.count);
   const out = colour.array;
   for (let i = 0; i < curvature.count; i++) {
-    const defined = !undefinedMask || undefinedMask[i] === 0;
-    const [r, g, b] = linearColour(curvature.getX(i), colormap, range, defined);
-    out[3 * i] = r;
-    out[3 * i + 1] = g;
-    out[3 * i + 2] = b;
+    const value = undefinedMask?.[i] ? NaN : curvature.getX(i);
+    tabulatedLinearColour(value, colormap, range, out, 3 * i);
   }
   colour.needsUpdate = true;
   for (const material of [mesh.material].flat()) {

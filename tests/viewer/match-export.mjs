@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
 import { parseGlb } from '../../docs/viewer/loader.js';
-import { linearColour } from '../../docs/viewer/recolour.js';
+import { recolourSurface } from '../../docs/viewer/recolour.js';
 
 function compareWithProgram(program) {
   const lines = execFileSync(program, { encoding: 'utf8', maxBuffer: 64 << 20 }).trim().split('\n');
@@ -51,18 +51,22 @@ async function compareWithFile(file) {
   let worstAt = '';
   let vertices = 0;
   let undefinedCount = 0;
-  for (const { mesh, curvature, undefinedMask } of model.surfaces) {
+  for (const surface of model.surfaces) {
+    const { mesh, curvature, undefinedMask } = surface;
+    const fileColours = mesh.geometry.getAttribute('color');
+    if (!fileColours) throw new Error(`${file}: a surface has _CURVATURE but no COLOR_0`);
+    // Recolour as the viewer does with the file's own colormap and range.
+    recolourSurface(surface, colormap, range);
     const colours = mesh.geometry.getAttribute('color');
-    if (!colours) throw new Error(`${file}: a surface has _CURVATURE but no COLOR_0`);
+    if (colours === fileColours) throw new Error('recolouring did not replace the file\'s colours');
     for (let i = 0; i < curvature.count; i++) {
-      const defined = !undefinedMask?.[i];
-      if (!defined) undefinedCount += 1;
-      const expected = linearColour(curvature.getX(i), colormap, range, defined);
-      const actual = [colours.getX(i), colours.getY(i), colours.getZ(i)];
-      const d = Math.max(...actual.map((c, k) => Math.abs(c - expected[k])));
+      if (undefinedMask?.[i]) undefinedCount += 1;
+      const written = [fileColours.getX(i), fileColours.getY(i), fileColours.getZ(i)];
+      const recoloured = [colours.getX(i), colours.getY(i), colours.getZ(i)];
+      const d = Math.max(...written.map((c, k) => Math.abs(c - recoloured[k])));
       if (d > worst) {
         worst = d;
-        worstAt = `vertex ${i}, curvature ${curvature.getX(i)}: file ${actual.join(', ')}, viewer ${expected.join(', ')}`;
+        worstAt = `vertex ${i}, curvature ${curvature.getX(i)}: file ${written.join(', ')}, viewer ${recoloured.join(', ')}`;
       }
       vertices += 1;
     }

@@ -9,7 +9,7 @@ import { formatValue } from '../../docs/viewer/legend.js';
 import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
 import { interpolateOnTriangle } from '../../docs/viewer/pick.js';
-import { findUndefinedVertices, linearColour, recolourSurface, undefinedSrgb } from '../../docs/viewer/recolour.js';
+import { findUndefinedVertices, linearColour, recolourSurface, tabulatedLinearColour, undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 
 const to8bit = (c) => c.map((v) => Math.round(255 * v));
@@ -170,4 +170,18 @@ test('curvature is interpolated barycentrically on the hit triangle', () => {
   const mask = new Uint8Array([0, 0, 1]);
   assert.ok(Math.abs(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.25, 0.25, 0), mask) - 4 / 3) < 1e-12);
   assert.ok(Number.isNaN(interpolateOnTriangle(geometry, attribute, face, new THREE.Vector3(0.25, 0.25, 0), new Uint8Array([1, 1, 1]))));
+});
+
+test('the tabulated colours recolouring uses stay within 1e-6 of the exact ones', () => {
+  for (const name of colormapNames) {
+    let worst = 0;
+    for (let i = 0; i <= 20000; i++) {
+      const v = -0.1 + (1.2 * i) / 20000; // past both ends of the range [0, 1] too
+      const exact = linearColour(v, name, [0, 1]);
+      const fast = tabulatedLinearColour(v, name, [0, 1], [0, 0, 0]);
+      worst = Math.max(worst, ...exact.map((c, k) => Math.abs(c - fast[k])));
+    }
+    assert.ok(worst < 1e-6, `${name}: ${worst}`);
+  }
+  assert.deepEqual(tabulatedLinearColour(NaN, 'jet', [0, 1], [0, 0, 0]), undefinedSrgb.map(srgbToLinear));
 });
