@@ -3,7 +3,7 @@
 // curvature) and indices, and the colour legend in asset.extras. It lets the viewer's
 // test run where no imp executable is at hand; the CMake test uses a real export.
 //
-//   node tests/viewer/make-fixture.mjs OUT.glb
+//   node tests/viewer/make-fixture.mjs OUT.glb [--lines] [--slice]
 
 import { writeFileSync } from 'node:fs';
 import { normalizedValue, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
@@ -17,7 +17,10 @@ const colormap = 'jet';
 // Mean curvature of the torus at tube angle v (outward normal; see the reference table).
 const meanCurvature = (v) => (1 / r + Math.cos(v) / (R + r * Math.cos(v))) / 2;
 
-export function torusGlb() {
+// options.lines: add a LINES primitive of normal vectors (with COLOR_0), as imp's
+// gradient display does; options.slice: add a square slice plane through z = 0 coloured
+// by its own COLOR_0 and without _CURVATURE. The viewer must leave both as they are.
+export function torusGlb(options = {}) {
   const count = around * tube;
   const positions = new Float32Array(3 * count);
   const normals = new Float32Array(3 * count);
@@ -52,57 +55,97 @@ export function torusGlb() {
     }
   }
 
-  return assemble({ positions, normals, colours, curvature, indices, extras: { curvature: 'mean', colormap, range, undefined_vertices: 0 } });
+  const parts = [{
+    name: 'surface',
+    mode: 4,
+    attributes: { POSITION: positions, NORMAL: normals, COLOR_0: colours, _CURVATURE: curvature },
+    indices,
+  }];
+
+  if (options.lines) {
+    const every = 97; // a sparse set of vertices
+    const m = Math.ceil(count / every);
+    const ends = new Float32Array(6 * m);
+    const lineColours = new Float32Array(6 * m).fill(0.8);
+    for (let i = 0, k = 0; k < count; i++, k += every) {
+      for (let axis = 0; axis < 3; axis++) {
+        ends[6 * i + axis] = positions[3 * k + axis];
+        ends[6 * i + 3 + axis] = positions[3 * k + axis] + 0.1 * normals[3 * k + axis];
+      }
+    }
+    parts.push({ name: 'gradients', mode: 1, attributes: { POSITION: ends, COLOR_0: lineColours } });
+  }
+
+  if (options.slice) {
+    const h = 1.6;
+    parts.push({
+      name: 'slice',
+      mode: 4,
+      attributes: {
+        POSITION: new Float32Array([-h, -h, 0, h, -h, 0, h, h, 0, -h, h, 0]),
+        NORMAL: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]),
+        COLOR_0: new Float32Array([0.1, 0.2, 0.9, 0.9, 0.2, 0.1, 0.1, 0.9, 0.2, 0.5, 0.5, 0.5]),
+      },
+      indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
+    });
+  }
+
+  return buildGlb(parts, { curvature: 'mean', colormap, range, undefined_vertices: 0 });
 }
 
-function assemble({ positions, normals, colours, curvature, indices, extras }) {
-  const parts = [positions, normals, colours, curvature, indices];
-  const offsets = [];
+// A .glb with one named node and mesh per part, all sharing one material.
+export function buildGlb(parts, extras) {
+  const chunks = [];
+  const bufferViews = [];
+  const accessors = [];
   let length = 0;
-  for (const part of parts) {
-    offsets.push(length);
-    length += part.byteLength; // every part is a multiple of 4 bytes
-  }
-  const bin = new Uint8Array(length);
-  parts.forEach((part, i) => bin.set(new Uint8Array(part.buffer), offsets[i]));
-
-  const count = curvature.length;
-  const lo = [Infinity, Infinity, Infinity];
-  const hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < count; i++) {
-    for (let axis = 0; axis < 3; axis++) {
-      lo[axis] = Math.min(lo[axis], positions[3 * i + axis]);
-      hi[axis] = Math.max(hi[axis], positions[3 * i + axis]);
+  const addAccessor = (data, type, target, withBounds) => {
+    bufferViews.push({ buffer: 0, byteOffset: length, byteLength: data.byteLength, target });
+    chunks.push(data);
+    length += data.byteLength; // every array here is of 4-byte elements
+    const width = { SCALAR: 1, VEC3: 3 }[type];
+    const accessor = {
+      bufferView: bufferViews.length - 1,
+      componentType: data instanceof Uint32Array ? 5125 : 5126,
+      count: data.length / width,
+      type,
+    };
+    if (withBounds) {
+      accessor.min = [0, 1, 2].map((axis) => Math.min(...data.filter((_, i) => i % 3 === axis)));
+      accessor.max = [0, 1, 2].map((axis) => Math.max(...data.filter((_, i) => i % 3 === axis)));
     }
-  }
+    accessors.push(accessor);
+    return accessors.length - 1;
+  };
 
-  const view = (i, target) => ({ buffer: 0, byteOffset: offsets[i], byteLength: parts[i].byteLength, target });
+  const meshes = parts.map((part) => {
+    const attributes = {};
+    for (const [name, data] of Object.entries(part.attributes)) {
+      attributes[name] = addAccessor(data, name === '_CURVATURE' ? 'SCALAR' : 'VEC3', 34962, name === 'POSITION');
+    }
+    const primitive = { mode: part.mode, attributes, material: 0 };
+    if (part.indices) primitive.indices = addAccessor(part.indices, 'SCALAR', 34963, false);
+    return { name: part.name, primitives: [primitive] };
+  });
+
   const json = {
     asset: { version: '2.0', generator: 'imp (viewer test fixture)', extras },
     scene: 0,
-    scenes: [{ name: 'torus', nodes: [0] }],
-    nodes: [{ name: 'surface', mesh: 0 }],
-    meshes: [{
-      name: 'surface',
-      primitives: [{
-        mode: 4,
-        attributes: { POSITION: 0, NORMAL: 1, COLOR_0: 2, _CURVATURE: 3 },
-        indices: 4,
-        material: 0,
-      }],
-    }],
+    scenes: [{ name: 'torus', nodes: parts.map((_, i) => i) }],
+    nodes: parts.map((part, i) => ({ name: part.name, mesh: i })),
+    meshes,
     materials: [{ name: 'curvature', pbrMetallicRoughness: { baseColorFactor: [1, 1, 1, 1], metallicFactor: 0, roughnessFactor: 0.8 } }],
     buffers: [{ byteLength: length }],
-    bufferViews: [view(0, 34962), view(1, 34962), view(2, 34962), view(3, 34962), view(4, 34963)],
-    accessors: [
-      { bufferView: 0, componentType: 5126, count, type: 'VEC3', min: lo, max: hi },
-      { bufferView: 1, componentType: 5126, count, type: 'VEC3' },
-      { bufferView: 2, componentType: 5126, count, type: 'VEC3' },
-      { bufferView: 3, componentType: 5126, count, type: 'SCALAR' },
-      { bufferView: 4, componentType: 5125, count: indices.length, type: 'SCALAR' },
-    ],
+    bufferViews,
+    accessors,
   };
 
+  const bin = new Uint8Array(length);
+  let at = 0;
+  for (const data of chunks) {
+    bin.set(new Uint8Array(data.buffer, data.byteOffset, data.byteLength), at);
+    at += data.byteLength;
+  }
   let text = JSON.stringify(json);
   while (text.length % 4 !== 0) text += ' ';
   const jsonBytes = new TextEncoder().encode(text);
@@ -125,8 +168,8 @@ function assemble({ positions, normals, colours, curvature, indices, extras }) {
 if (import.meta.url === `file://${process.argv[1]}`) {
   const target = process.argv[2];
   if (!target) {
-    console.error('usage: node make-fixture.mjs OUT.glb');
+    console.error('usage: node make-fixture.mjs OUT.glb [--lines] [--slice]');
     process.exit(2);
   }
-  writeFileSync(target, torusGlb());
+  writeFileSync(target, torusGlb({ lines: process.argv.includes('--lines'), slice: process.argv.includes('--slice') }));
 }

@@ -185,3 +185,20 @@ test('the tabulated colours recolouring uses stay within 1e-6 of the exact ones'
   }
   assert.deepEqual(tabulatedLinearColour(NaN, 'jet', [0, 1], [0, 0, 0]), undefinedSrgb.map(srgbToLinear));
 });
+
+test('gradient lines and a slice plane are shown but keep their own colours', async () => {
+  const model = await parseGlb(torusGlb({ lines: true, slice: true }).buffer, 'with-extras.glb');
+  assert.equal(model.surfaces.length, 1);
+  const byName = {};
+  model.root.traverse((object) => { if (object.geometry) byName[object.name] = object; });
+  assert.ok(byName.gradients?.isLineSegments, 'the LINES primitive becomes line segments');
+  assert.ok(byName.slice?.isMesh, 'the slice is a mesh');
+  const before = {
+    gradients: [...byName.gradients.geometry.getAttribute('color').array],
+    slice: [...byName.slice.geometry.getAttribute('color').array],
+  };
+  recolourSurface(model.surfaces[0], 'viridis', [0, 1]);
+  assert.deepEqual([...byName.gradients.geometry.getAttribute('color').array], before.gradients);
+  assert.deepEqual([...byName.slice.geometry.getAttribute('color').array], before.slice);
+  close(before.slice.slice(0, 3), [0.1, 0.2, 0.9], 1e-7, 'slice corner colour');
+});
