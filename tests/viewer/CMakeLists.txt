@@ -10,14 +10,27 @@ endif()
 add_test(NAME viewer.unit
   COMMAND ${IMP_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/unit.test.mjs)
 
-# The sample the browser opens: a real export when the imp executable is part of the
-# build, else (while it is not) a generated torus of the same layout.
+# The sample the browser opens: an example freshly exported by `imp mesh` once the imp
+# executable has that command (its mesh.cpp is built in), else a generated torus of the
+# same layout.
 set(viewer_sample ${CMAKE_CURRENT_BINARY_DIR}/viewer-sample.glb)
+set(viewer_example ${PROJECT_SOURCE_DIR}/examples/hello.imp)
+if(NOT EXISTS ${viewer_example})
+  set(viewer_example ${PROJECT_SOURCE_DIR}/examples/machined_part.imp)
+endif()
+set(imp_can_mesh OFF)
 if(TARGET imp)
+  get_target_property(imp_sources imp SOURCES)
+  list(FILTER imp_sources INCLUDE REGEX "(^|/)mesh\\.cpp$")
+  if(imp_sources)
+    set(imp_can_mesh ON)
+  endif()
+endif()
+if(imp_can_mesh)
   add_test(NAME viewer.export_sample
-    COMMAND $<TARGET_FILE:imp> mesh ${PROJECT_SOURCE_DIR}/examples/hello.imp -o ${viewer_sample})
+    COMMAND $<TARGET_FILE:imp> mesh ${viewer_example} -o ${viewer_sample})
 else()
-  message(STATUS "viewer e2e: no imp executable in this build, the browser test opens a generated torus")
+  message(STATUS "viewer tests: imp has no mesh command yet, the browser opens a generated torus")
   add_test(NAME viewer.export_sample
     COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/make-fixture.mjs ${viewer_sample})
 endif()

@@ -22,6 +22,7 @@ import {
   chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
   vendorIsPresent, viewerRoot, waitForViewer,
 } from './harness.mjs';
+import { undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 import { distanceToRamp, nearestOnRamp, objectPixels, readCanvas } from './pixels.mjs';
 
@@ -169,10 +170,11 @@ async function checkViewer(page, origin, args) {
   check(same === switchedObject.length, `"range from file" restores the file's range (${same} of ${switchedObject.length} pixels as before)`);
 }
 
-// Every sampled object pixel should be a colour of the map; a few at places where two
-// surfaces meet blend both and are let off.
+// Every sampled object pixel should be a colour of the map (or the grey of undefined
+// curvature); a few at places where two surfaces meet blend both and are let off.
 function checkOnRamp(pixels, colormap) {
-  const colours = ramp(colormap, 1024).map(to8bit);
+  // Vertices whose curvature imp found undefined are drawn in the undefined grey.
+  const colours = [...ramp(colormap, 1024), undefinedSrgb].map(to8bit);
   let exact = 0;
   let near = 0;
   for (const { rgb } of pixels) {
