@@ -105,7 +105,9 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
             case Op::Div: lanes2(o, a, b, [](float u, float v) { return u / v; }); break;
             case Op::Min: lanes2(o, a, b, min_lane); break;
             case Op::Max: lanes2(o, a, b, max_lane); break;
-            case Op::Atan2: lanes2(o, a, b, [](float u, float v) { return std::atan2(u, v); }); break;
+            case Op::Atan2:
+                lanes2(o, a, b, [](float u, float v) { return std::atan2(u, v); });
+                break;
             case Op::Pow: lanes2(o, a, b, [](float u, float v) { return std::pow(u, v); }); break;
             case Op::Mod:
                 lanes2(o, a, b, [](float u, float v) { return u - v * lane::floor(u / v); });

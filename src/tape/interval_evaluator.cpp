@@ -86,7 +86,8 @@ Interval sin_or_cos(Interval a, bool cosine) {
 
 Interval tan(Interval a) {
     // Increasing between the poles at pi/2 + k pi; a pole inside means anything.
-    if (!(a.hi - a.lo < kPi) || std::fabs(a.lo) > 1e15 || std::fabs(a.hi) > 1e15) return kEverything;
+    if (!(a.hi - a.lo < kPi) || std::fabs(a.lo) > 1e15 || std::fabs(a.hi) > 1e15)
+        return kEverything;
     const double k = std::ceil((a.lo - kPi / 2) / kPi - 1e-9);
     if (kPi / 2 + k * kPi <= a.hi + 1e-9 * std::max(1.0, std::fabs(a.hi))) return kEverything;
     return increasing(a, [](double v) { return std::tan(v); });

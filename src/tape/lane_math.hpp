@@ -72,7 +72,8 @@ inline SinCos sincos(float v) {
     const float r = ((x - k * kPiOver2A) - k * kPiOver2B) - k * kPiOver2C;   // |r| <~ pi/4
     const float r2 = r * r;
     // Taylor series to r^9 and r^10: truncation error below 2e-9 on |r| <= pi/4.
-    const float s = r + r * r2 * (-1.0f / 6 + r2 * (1.0f / 120 + r2 * (-1.0f / 5040 + r2 * (1.0f / 362880))));
+    const float s = r + r * r2 * (-1.0f / 6 + r2 * (1.0f / 120 + r2 * (-1.0f / 5040 +
+                                   r2 * (1.0f / 362880))));
     const float c = 1.0f + r2 * (-0.5f + r2 * (1.0f / 24 + r2 * (-1.0f / 720 +
                                    r2 * (1.0f / 40320 + r2 * (-1.0f / 3628800)))));
     // Quadrant q = k mod 4: sin x = (s, c, -s, -c)[q], cos x = (c, -s, -c, s)[q].

@@ -102,7 +102,8 @@ TEST(BatchEvaluator, LargeTapeWithSlotReuse) {
     NodeId f = g.constant(0.0);
     for (int i = 0; i < 200; ++i) {
         NodeId c = g.constant(0.01 * i);
-        NodeId term = g.unary(Op::Sin, g.add(g.mul(g.x(), c), g.mul(g.y(), g.constant(1.0 - 0.003 * i))));
+        NodeId slope = g.constant(1.0 - 0.003 * i);
+        NodeId term = g.unary(Op::Sin, g.add(g.mul(g.x(), c), g.mul(g.y(), slope)));
         f = g.binary(i % 3 == 0 ? Op::Max : Op::Add, f, g.mul(term, g.z()));
     }
     Tape t = Tape::compile(g, f);

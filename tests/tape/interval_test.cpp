@@ -20,11 +20,12 @@ std::vector<Box> boxes(unsigned seed) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> centre(-8.0, 8.0);
     std::uniform_int_distribution<int> scale(-3, 2);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<Box> out;
     for (int i = 0; i < 400; ++i) {
         glm::dvec3 lo, hi;
         for (int k = 0; k < 3; ++k) {
-            const double w = std::pow(10.0, scale(rng)) * std::uniform_real_distribution<double>(0, 1)(rng);
+            const double w = std::pow(10.0, scale(rng)) * unit(rng);
             lo[k] = centre(rng);
             hi[k] = lo[k] + w;
         }
@@ -94,7 +95,8 @@ TEST(IntervalEvaluator, EveryBinaryOpEnclosesSampledValues) {
         // Constant right operands take special paths (integer powers, mod by a constant).
         for (double c : {3.0, 2.0, -1.0, 0.5, 2.5, -2.0}) {
             Tape tc = Tape::compile(g, g.binary(op, g.x(), g.constant(c)));
-            expect_encloses(tc, boxes(5), std::string(op_name(op)) + " constant " + std::to_string(c));
+            const std::string name = std::string(op_name(op)) + " constant " + std::to_string(c);
+            expect_encloses(tc, boxes(5), name);
         }
         Tape tl = Tape::compile(g, g.binary(op, g.constant(2.0), g.x()));
         expect_encloses(tl, boxes(6), std::string(op_name(op)) + " constant left");
@@ -106,16 +108,17 @@ TEST(IntervalEvaluator, CompositeFieldsEncloseSampledValues) {
     NodeId x = g.x(), y = g.y(), z = g.z();
     auto sin = [&](NodeId a) { return g.unary(Op::Sin, a); };
     auto cos = [&](NodeId a) { return g.unary(Op::Cos, a); };
-    NodeId sphere = g.sub(g.sqrt(g.add(g.add(g.square(x), g.square(y)), g.square(z))), g.constant(2.0));
-    NodeId gyroid = g.add(g.add(g.mul(sin(x), cos(y)), g.mul(sin(y), cos(z))), g.mul(sin(z), cos(x)));
-    NodeId blend = g.div(g.unary(Op::Log, g.add(g.unary(Op::Exp, g.mul(g.constant(-4.0), sphere)),
-                                                g.unary(Op::Exp, g.mul(g.constant(-4.0), gyroid)))),
-                         g.constant(-4.0));
-    NodeId torus = g.sub(g.sqrt(g.add(g.square(g.sub(g.sqrt(g.add(g.square(x), g.square(y))), g.constant(3.0))),
-                                      g.square(z))),
-                         g.constant(1.0));
-    NodeId twisted = g.binary(Op::Pow, g.add(g.abs(g.unary(Op::Atan, g.mul(x, y))), g.constant(0.5)),
-                              g.add(g.constant(1.0), g.mul(g.constant(0.1), z)));
+    auto exp = [&](NodeId a) { return g.unary(Op::Exp, a); };
+    auto length = [&](NodeId a, NodeId b) { return g.sqrt(g.add(g.square(a), g.square(b))); };
+    auto k = [&](double v) { return g.constant(v); };
+    NodeId sphere = g.sub(g.sqrt(g.add(g.add(g.square(x), g.square(y)), g.square(z))), k(2.0));
+    NodeId gyroid =
+        g.add(g.add(g.mul(sin(x), cos(y)), g.mul(sin(y), cos(z))), g.mul(sin(z), cos(x)));
+    NodeId sum = g.add(exp(g.mul(k(-4.0), sphere)), exp(g.mul(k(-4.0), gyroid)));
+    NodeId blend = g.div(g.unary(Op::Log, sum), k(-4.0));
+    NodeId torus = g.sub(length(g.sub(length(x, y), k(3.0)), z), k(1.0));
+    NodeId base = g.add(g.abs(g.unary(Op::Atan, g.mul(x, y))), k(0.5));
+    NodeId twisted = g.binary(Op::Pow, base, g.add(k(1.0), g.mul(k(0.1), z)));
     NodeId polar = g.binary(Op::Atan2, g.sub(y, g.constant(0.5)), x);
     NodeId repeated = g.binary(Op::Mod, g.add(x, g.mul(y, y)), g.constant(1.5));
     const std::pair<const char*, NodeId> fields[] = {
