@@ -185,6 +185,7 @@ private:
             ? refine_edge_root(field_, pa, pb, va, vb, placement_.tolerance)
             : refine_edge_root(field_, pb, pa, vb, va, placement_.tolerance);
         const double s = a_inside ? root.s : 1.0 - root.s;   // from a towards b
+        piece_.refine_evaluations += root.evaluations;
 
         // A root at (or within rounding of) a grid point stays a hair inside its edge:
         // merging the vertices that meet there could pinch the surface.
@@ -195,7 +196,11 @@ private:
         for (int other = 0; other < 3; ++other)
             if (other != axis && (a[other] == 0 || a[other] == range_.cells[other])) vertex.shared = true;
         vertex.position = pa + t * (pb - pa);
-        const Gradient at = t == s ? root.field : field_.gradient(vertex.position);
+        Gradient at = root.field;
+        if (t != s) {
+            at = field_.gradient(vertex.position);
+            ++piece_.refine_evaluations;
+        }
         vertex.normal = unit_or_zero(at.grad, vertex.has_normal);
         return vertex;
     }

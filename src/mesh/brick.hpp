@@ -35,6 +35,7 @@ struct BrickPiece {
     std::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
     std::size_t points_evaluated = 0;
     std::size_t points_rechecked = 0;
+    std::size_t refine_evaluations = 0;
     double seconds_evaluate = 0.0;
     double seconds_extract = 0.0;
     double seconds_refine = 0.0;

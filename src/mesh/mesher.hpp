@@ -45,6 +45,7 @@ struct MeshStats {
     std::size_t interval_evaluations = 0;
     std::size_t grid_points_evaluated = 0;   // in float batches
     std::size_t grid_points_rechecked = 0;   // again in double, being within rounding of 0
+    std::size_t refine_evaluations = 0;      // double gradient evaluations placing vertices
     std::size_t vertices = 0;
     std::size_t triangles = 0;
     std::size_t normal_fallbacks = 0;    // vertices whose gradient vanished

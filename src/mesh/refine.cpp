@@ -19,7 +19,7 @@ EdgeRoot refine_edge_root(MeshField& field, glm::dvec3 inside, glm::dvec3 outsid
     EdgeRoot root;
     for (int step = 0; step < kMaxSteps; ++step) {
         const Gradient g = field.gradient(inside + s * dir);
-        root = {s, g};
+        root = {s, g, step + 1};
         const double f = g.value;
         if (std::fabs(f) <= tolerance * glm::length(g.grad)) break;
         if (f < 0.0) s_in = s; else s_out = s;   // NaN counts as outside, like the samples

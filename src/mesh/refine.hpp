@@ -12,6 +12,7 @@ namespace imp {
 struct EdgeRoot {
     double s = 0.0;      // 0 at the inside end, 1 at the outside end
     Gradient field;      // value and gradient at the returned point
+    int evaluations = 0; // gradient evaluations it took
 };
 
 // Finds the crossing on the segment from `inside` (sampled value v_in < 0) to
