@@ -55,9 +55,11 @@ function describe(gltf, name) {
   if (!root) throw new Error(`${name} has no scene to show`);
 
   const surfaces = [];
+  const meshes = [];
   let triangleCount = 0;
   root.traverse((object) => {
     if (!object.isMesh || !object.geometry) return;
+    meshes.push(object);
     const geometry = object.geometry;
     const index = geometry.index;
     triangleCount += (index ? index.count : geometry.attributes.position.count) / 3;
@@ -79,7 +81,7 @@ function describe(gltf, name) {
     surface.undefinedMask = findUndefinedVertices(surface.curvature, fileColours, extras.colormap, extras.range);
   }
   const extent = valueExtent(surfaces);
-  return { name, root, surfaces, extras, extent, triangleCount, upAxis };
+  return { name, root, surfaces, meshes, extras, extent, triangleCount, upAxis };
 }
 
 // The smallest and largest defined curvature over all surfaces.

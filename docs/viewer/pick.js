@@ -6,15 +6,16 @@ import * as THREE from 'three';
 
 const raycaster = new THREE.Raycaster();
 
-// pointer: normalised device coordinates (x, y in [-1, 1]). Returns null on a miss, else
-// { value, point (world), surface }.
-export function curvatureUnderPointer(pointer, camera, surfaces) {
+// pointer: normalised device coordinates (x, y in [-1, 1]). `meshes` are all the model's
+// meshes, so that one without curvature (a slice plane) in front hides what is behind.
+// Returns null unless the nearest hit is a surface, else { value, point (world), surface }.
+export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfaces.map((s) => s.mesh)) {
   if (surfaces.length === 0) return null;
   raycaster.setFromCamera(pointer, camera);
-  const meshes = surfaces.map((s) => s.mesh);
   const hit = raycaster.intersectObjects(meshes, false).find((h) => h.face);
   if (!hit) return null;
   const surface = surfaces.find((s) => s.mesh === hit.object);
+  if (!surface) return null;
   const local = hit.object.worldToLocal(hit.point.clone());
   const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local, surface.undefinedMask);
   return { value, point: hit.point, surface };

@@ -251,7 +251,7 @@ function updateReadout() {
     ((event.clientX - rect.left) / rect.width) * 2 - 1,
     -((event.clientY - rect.top) / rect.height) * 2 + 1,
   );
-  const hit = curvatureUnderPointer(pointer, camera, model.surfaces);
+  const hit = curvatureUnderPointer(pointer, camera, model.surfaces, model.meshes);
   if (!hit) {
     ui.readout.hidden = true;
     delete ui.readout.dataset.value;
