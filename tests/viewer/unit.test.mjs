@@ -202,3 +202,34 @@ test('gradient lines and a slice plane are shown but keep their own colours', as
   assert.deepEqual([...byName.slice.geometry.getAttribute('color').array], before.slice);
   close(before.slice.slice(0, 3), [0.1, 0.2, 0.9], 1e-7, 'slice corner colour');
 });
+
+test('the test server serves its folder and the extra files, and nothing else', async () => {
+  const { mkdtempSync, writeFileSync, rmSync } = await import('node:fs');
+  const os = await import('node:os');
+  const path = await import('node:path');
+  const { startServer } = await import('./harness.mjs');
+  const folder = mkdtempSync(path.join(os.tmpdir(), 'imp-server-'));
+  const outside = mkdtempSync(path.join(os.tmpdir(), 'imp-outside-'));
+  writeFileSync(path.join(folder, 'index.html'), '<p>hi</p>');
+  writeFileSync(path.join(outside, 'secret.txt'), 'secret');
+  writeFileSync(path.join(outside, 'model.glb'), 'glb');
+  const server = await startServer(folder, { '/sample.glb': path.join(outside, 'model.glb') });
+  try {
+    const get = (p, init) => fetch(server.origin + p, init);
+    const index = await get('/');
+    assert.equal(index.status, 200);
+    assert.match(index.headers.get('content-type'), /text\/html/);
+    assert.equal(await index.text(), '<p>hi</p>');
+    const sample = await get('/sample.glb');
+    assert.equal(sample.headers.get('content-type'), 'model/gltf-binary');
+    assert.equal(await sample.text(), 'glb');
+    const escape = `/..%2f${path.basename(outside)}%2fsecret.txt`;
+    assert.notEqual((await get(escape)).status, 200);
+    assert.equal((await get('/missing.js')).status, 404);
+    assert.equal((await get('/', { method: 'POST' })).status, 405);
+  } finally {
+    await server.close();
+    rmSync(folder, { recursive: true, force: true });
+    rmSync(outside, { recursive: true, force: true });
+  }
+});
