@@ -88,13 +88,17 @@ function showError(err) {
 
 // --- Opening files ----------------------------------------------------------------
 
+// Opening is asynchronous; only the latest request may show its model or its error.
+let latestOpen = 0;
+
 async function open(name, readBuffer) {
+  const request = ++latestOpen;
   setState('loading', `Opening ${name}\u2026`);
   try {
     const model = await parseGlb(await readBuffer(), name);
-    show(model);
+    if (request === latestOpen) show(model);
   } catch (err) {
-    showError(err);
+    if (request === latestOpen) showError(err);
   }
 }
 
@@ -147,7 +151,9 @@ function disposeModel(model) {
     object.geometry?.dispose();
     for (const material of [object.material].flat()) material?.dispose();
   });
-  for (const surface of model.surfaces) surface.flatMaterial?.dispose();
+  for (const surface of model.surfaces) {
+    for (const material of [surface.litMaterial, surface.flatMaterial].flat()) material?.dispose();
+  }
 }
 
 // --- Colouring --------------------------------------------------------------------
