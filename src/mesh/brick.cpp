@@ -45,17 +45,21 @@ public:
         sample();
         piece_.seconds_evaluate = seconds_since(start);
         scratch_.edges.clear();
+        scratch_.polygon_sizes.clear();
+        scratch_.polygon_vertices.clear();
         scratch_.triangles.clear();
         if (!has_sign_change()) return std::move(piece_);
         start = Clock::now();
         extract();
-        // The triangles were built in the thread's reused buffer; hand them over at
-        // their exact size.
-        piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
         piece_.seconds_extract = seconds_since(start);
         start = Clock::now();
         place_vertices();
         piece_.seconds_refine = seconds_since(start);
+        start = Clock::now();
+        triangulate();
+        // Built in the thread's reused buffer; handed over at its exact size.
+        piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        piece_.seconds_extract += seconds_since(start);
         return std::move(piece_);
     }
 
@@ -137,14 +141,46 @@ private:
 
     void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
                       const std::vector<std::uint8_t>& polygon) {
-        std::uint32_t ids[12];
-        for (std::size_t n = 0; n < polygon.size(); ++n) ids[n] = edge_vertex(i, j, k, polygon[n]);
-        // A fan: the polygon's interior diagonals are never shared with another cell.
-        for (std::size_t n = 1; n + 1 < polygon.size(); ++n) {
-            scratch_.triangles.push_back(ids[0]);
-            scratch_.triangles.push_back(ids[n]);
-            scratch_.triangles.push_back(ids[n + 1]);
+        scratch_.polygon_sizes.push_back(static_cast<std::uint8_t>(polygon.size()));
+        for (std::uint8_t edge : polygon) scratch_.polygon_vertices.push_back(edge_vertex(i, j, k, edge));
+    }
+
+    // Each polygon becomes a fan. Its diagonals are private to its cell, so any apex
+    // keeps the mesh watertight; the apex whose worst triangle is the least thin wins
+    // (the first such, so the choice is deterministic).
+    void triangulate() {
+        const std::uint32_t* ids = scratch_.polygon_vertices.data();
+        for (std::uint8_t size : scratch_.polygon_sizes) {
+            int apex = 0;
+            if (size > 3) {
+                double best = -1.0;
+                for (int a = 0; a < size; ++a) {
+                    double worst = 1.0;
+                    for (int n = 1; n + 1 < size; ++n)
+                        worst = std::min(worst, quality(ids[a], ids[(a + n) % size], ids[(a + n + 1) % size]));
+                    if (worst > best) {
+                        best = worst;
+                        apex = a;
+                    }
+                }
+            }
+            for (int n = 1; n + 1 < size; ++n) {
+                scratch_.triangles.push_back(ids[apex]);
+                scratch_.triangles.push_back(ids[(apex + n) % size]);
+                scratch_.triangles.push_back(ids[(apex + n + 1) % size]);
+            }
+            ids += size;
         }
+    }
+
+    // 1 for an equilateral triangle, towards 0 as it thins.
+    double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+        const glm::dvec3 pa = piece_.vertices[a].position;
+        const glm::dvec3 ab = piece_.vertices[b].position - pa;
+        const glm::dvec3 ac = piece_.vertices[c].position - pa;
+        const glm::dvec3 bc = ac - ab;
+        const double squares = glm::dot(ab, ab) + glm::dot(ac, ac) + glm::dot(bc, bc);
+        return squares > 0.0 ? 2.0 * std::sqrt(3.0) * glm::length(glm::cross(ab, ac)) / squares : 0.0;
     }
 
     // The vertex on edge `edge` of cell (i, j, k): numbered on first use, placed later.

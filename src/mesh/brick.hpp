@@ -58,6 +58,8 @@ struct BrickScratch {
     std::vector<std::uint8_t> inside;        // per grid point: 1 where the sample is < 0
     std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1
     std::vector<std::uint32_t> edges;        // local edge slot of each vertex, in order
+    std::vector<std::uint8_t> polygon_sizes;        // the cells' polygons, in order...
+    std::vector<std::uint32_t> polygon_vertices;    // ...and their vertices, concatenated
     std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
 };
 
