@@ -74,6 +74,11 @@ QueryResult<double> mean_curvature_discrete(const Shape& s, glm::dvec3 p, double
         }
         return g;
     };
+    // No level set passes regularly through a point where the gradient vanishes.
+    const double here = glm::length(central_gradient(p));
+    if (!std::isfinite(here) || here <= kVanishingGradient)
+        return QueryResult<double>::undefined("curvature is undefined at " + describe_point(p) +
+                                              ": the gradient vanishes there");
     double divergence = 0.0;
     for (int i = 0; i < 3; ++i) {
         glm::dvec3 step(0.0);

@@ -14,6 +14,7 @@ namespace {
 
 struct Box {
     glm::dvec3 lo, hi;
+    double lower_bound = 0.0;   // of f over the box, from interval arithmetic
     double size() const { return std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}); }
     glm::dvec3 center() const { return 0.5 * (lo + hi); }
 };
@@ -32,43 +33,75 @@ public:
     };
     std::optional<Side> search(int axis, int sign, bool open) {
         auto key = [&](const Box& b) { return sign > 0 ? b.hi[axis] : -b.lo[axis]; };
-        // Furthest out first; among equals the smallest, so the search dives.
+        auto depth = [&](const Box& b) { return b.hi[axis] - b.lo[axis]; };
+        // Furthest out first; among equals the thinnest, so the search dives.
         auto later = [&](const Box& a, const Box& b) {
             if (key(a) != key(b)) return key(a) < key(b);
-            return a.size() > b.size();
+            return depth(a) > depth(b);
         };
         std::priority_queue<Box, std::vector<Box>, decltype(later)> queue(later);
         if (candidate(region_)) queue.push(region_);
         const double end = key(region_);
-        const double open_size = region_.size() / 1024.0;
+        const double open_depth = depth(region_) / 1024.0;
         for (std::size_t splits = 0; !queue.empty(); ++splits) {
             const Box b = queue.top();
             const bool at_end = key(b) >= end;
-            const double enough = std::max(options_.resolution * hull_size(),
-                                           1e-12 * region_.size());
-            if (splits >= options_.max_splits || b.size() <= enough ||
-                (open && at_end && b.size() <= open_size))
+            // Thin enough: a fraction of the shape's size, or of the distance from the
+            // origin where that is less (a half-space's closed side is as big as the
+            // domain, but its position is known to a fraction of a unit).
+            const double scale = std::min(hull_size(), std::max(1.0, std::fabs(key(b))));
+            const double enough = std::max(options_.resolution * scale, 1e-12 * region_.size());
+            if (splits >= options_.max_splits || depth(b) <= enough ||
+                (open && at_end && depth(b) <= open_depth))
                 return Side{sign > 0 ? b.hi[axis] : b.lo[axis], at_end};
             queue.pop();
-            for (int child = 0; child < 8; ++child) {
-                Box c;
-                const glm::dvec3 mid = b.center();
-                for (int i = 0; i < 3; ++i) {
-                    const bool upper = (child >> i) & 1;
-                    c.lo[i] = upper ? mid[i] : b.lo[i];
-                    c.hi[i] = upper ? b.hi[i] : mid[i];
-                }
-                if (candidate(c)) queue.push(c);
-            }
+            for (const Box& c : split(b, axis)) queue.push(c);
         }
         return std::nullopt;
     }
 
 private:
-    // Might the box hold an inside point? Also grows the hull of known inside points
-    // (box centres with f < 0), which sets the scale the search stops at.
-    bool candidate(const Box& b) {
-        if (intervals_.eval(b.lo, b.hi).lo > 0.0) return false;
+    // Halves b along one axis and returns the halves that may hold inside points. The
+    // axis is the one whose split tells most: first one that rules a half out (the
+    // searched axis tried first); else the one that raises a half's interval lower
+    // bound the most; else the longest. Only the searched axis and axes at least an
+    // eighth of the longest compete on gain, so that small gains along an already
+    // thin axis cannot starve the others. Splitting only where the field varies keeps
+    // a half-space's search one-dimensional instead of a growing octree.
+    std::vector<Box> split(const Box& b, int search_axis) {
+        std::vector<Box> kept[3];
+        double gain[3] = {0.0, 0.0, 0.0};
+        const glm::dvec3 extent = b.hi - b.lo;
+        const double longest_extent = std::max({extent.x, extent.y, extent.z});
+        for (int k = 0; k < 3; ++k) {
+            const int a = (search_axis + k) % 3;
+            const double mid = 0.5 * (b.lo[a] + b.hi[a]);
+            Box lower = b, upper = b;
+            lower.hi[a] = mid;
+            upper.lo[a] = mid;
+            for (Box* half : {&lower, &upper}) {
+                if (!candidate(*half)) continue;
+                kept[a].push_back(*half);
+                gain[a] = std::max(gain[a], half->lower_bound - b.lower_bound);
+            }
+            if (kept[a].size() < 2) return kept[a];
+        }
+        int best = -1, longest = search_axis;
+        for (int k = 0; k < 3; ++k) {
+            const int a = (search_axis + k) % 3;
+            if (extent[a] > extent[longest]) longest = a;
+            const bool competes = a == search_axis || extent[a] >= longest_extent / 8.0;
+            if (competes && gain[a] > 0.0 && (best < 0 || gain[a] > gain[best])) best = a;
+        }
+        return kept[best >= 0 ? best : longest];
+    }
+
+    // Might the box hold an inside point? Records the box's interval lower bound, and
+    // grows the hull of known inside points (box centres with f < 0), which sets the
+    // scale the search stops at.
+    bool candidate(Box& b) {
+        b.lower_bound = intervals_.eval(b.lo, b.hi).lo;
+        if (b.lower_bound > 0.0) return false;
         const glm::dvec3 c = b.center();
         if (points_.value(c) < 0.0) {
             hull_lo_ = glm::min(hull_lo_, c);

@@ -4,9 +4,9 @@
 // sphere minus most of itself gets the box of what is left, and a custom field
 // shape(expr), which has no rule box, gets one at all.
 //
-// Each of the six sides is found by a best-first octree search: boxes whose interval
+// Each of the six sides is found by a best-first k-d search: boxes whose interval
 // lower bound is > 0 are certainly outside and dropped, and the box reaching furthest
-// out along that side is split next. When the furthest box is small enough, its outer
+// out along that side is split next. When the furthest box is thin enough, its outer
 // face is the answer. Sides the rules leave open are searched out to +-domain; if
 // inside-candidate boxes still reach that end, the side stays open (infinite).
 

@@ -1,1 +1,9 @@
-# Tests for query.
+# Tests for query: exact gradients and curvature against closed forms, the discrete
+# operators' convergence, interval-tightened bounds, batch curvature and the cache.
+add_executable(imp_query_tests
+  curvature_test.cpp
+  gradient_test.cpp
+  bounds_query_test.cpp
+)
+target_link_libraries(imp_query_tests PRIVATE imp_query imp_field GTest::gtest_main)
+gtest_discover_tests(imp_query_tests)
