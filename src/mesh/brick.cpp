@@ -225,7 +225,7 @@ private:
 
         // A root at (or within rounding of) a grid point stays a hair inside its edge:
         // merging the vertices that meet there could pinch the surface.
-        const double keep = placement_.margin / grid_.cell;
+        const double keep = std::min(0.25, placement_.margin / glm::length(pb - pa));
         const double t = std::clamp(s, keep, 1.0 - keep);
         BrickVertex vertex;
         vertex.key = edge_key(range_.first[0] + a[0], range_.first[1] + a[1], range_.first[2] + a[2], axis);

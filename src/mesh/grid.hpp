@@ -10,13 +10,20 @@
 
 namespace imp {
 
+// Cells are cubes of side `cell` from the origin, except the last along each axis,
+// which ends exactly at `end` (between half a cell and one and a half cells thick), so
+// the grid covers a box exactly.
 struct Grid {
     glm::dvec3 origin{0.0};
-    double cell = 1.0;                 // edge length of a cubic cell
+    glm::dvec3 end{1.0};               // the last grid plane along each axis
+    double cell = 1.0;                 // edge length of a regular cell
     std::array<std::int64_t, 3> cells{1, 1, 1};   // cells along x, y, z
 
+    double coordinate(int axis, std::int64_t i) const {
+        return i >= cells[axis] ? end[axis] : origin[axis] + cell * double(i);
+    }
     glm::dvec3 point(std::int64_t i, std::int64_t j, std::int64_t k) const {
-        return origin + cell * glm::dvec3(double(i), double(j), double(k));
+        return {coordinate(0, i), coordinate(1, j), coordinate(2, k)};
     }
 };
 

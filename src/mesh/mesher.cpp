@@ -31,9 +31,10 @@ double seconds_since(Clock::time_point start) {
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("mesh: " + what); }
 
-// The grid over the box: cubic cells from the box's low corner, enough of them to
-// reach its high corner. Capping adds half a cell all round, so that the outermost
-// grid points lie strictly outside the box and the cap's faces fall inside cells.
+// The grid over the box: cubic cells from the box's low corner, the last along each
+// axis stretched or shrunk to end on the box's high corner. Capping grows the box by
+// half a cell all round, so that the outermost grid points lie strictly outside the
+// box and the cap's faces fall inside cells.
 Grid make_grid(const MeshOptions& o) {
     const Bounds& box = o.box;
     if (!box.is_bounded()) fail("the box must be finite (open along " + box.open_axes() + ")");
@@ -52,18 +53,19 @@ Grid make_grid(const MeshOptions& o) {
     }
     Grid grid;
     grid.cell = cell;
-    grid.origin = box.lo;
+    const double grow = o.cap ? 0.5 * cell : 0.0;
+    grid.origin = box.lo - glm::dvec3(grow);
+    grid.end = box.hi + glm::dvec3(grow);
     for (int a = 0; a < 3; ++a) {
-        // A hair of tolerance, so that a box of exactly n cells gets n, not n + 1.
-        const double n = std::ceil(extent[a] / cell - 1e-9);
+        const double span = grid.end[a] - grid.origin[a];
+        // A hair of tolerance, so that a span of exactly n cells gets n, not n + 1; and
+        // a last cell thinner than half a cell joins the one before it.
+        double n = std::ceil(span / cell - 1e-9);
+        if (n > 1.0 && span - (n - 1.0) * cell < 0.5 * cell) n -= 1.0;
         if (!(n <= double(kMaxGridCells) - 1.0))
             fail("the grid would have " + std::to_string(n) + " cells along an axis (at most " +
                  std::to_string(kMaxGridCells - 1) + ")");
         grid.cells[a] = std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
-    }
-    if (o.cap) {
-        grid.origin -= glm::dvec3(0.5 * cell);
-        for (auto& n : grid.cells) n += 1;
     }
     return grid;
 }
@@ -103,7 +105,9 @@ public:
 
     MeshResult run() {
         const auto start = Clock::now();
-        const int threads = options_.threads > 0 ? options_.threads : tbb::info::default_concurrency();
+        // More threads than cores would only queue; TBB caps them anyway.
+        const int cores = tbb::info::default_concurrency();
+        const int threads = options_.threads > 0 ? std::min(options_.threads, cores) : cores;
         tbb::task_arena arena(threads);
         arena.execute([&] { visit(Node{{0, 0, 0}, bricks_}, tape_); });
 
