@@ -19,5 +19,7 @@ using AddCommand = void (*)(CLI::App& app, CommandAction& action);
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_check_command(CLI::App& app, CommandAction& action);
 void add_eval_command(CLI::App& app, CommandAction& action);
+void add_mesh_command(CLI::App& app, CommandAction& action);
+void add_repl_command(CLI::App& app, CommandAction& action);
 
 }  // namespace imp::cli

@@ -18,7 +18,9 @@ using namespace imp::cli;
 constexpr AddCommand kCommands[] = {
     add_run_command,
     add_check_command,
+    add_mesh_command,
     add_eval_command,
+    add_repl_command,
 };
 
 }  // namespace

@@ -1,0 +1,104 @@
+#pragma once
+// The REPL: a session of statements and expressions over one interpreter, plus the
+// commands of commands.hpp. It reads from any LineReader (a terminal through
+// libedit, or a pipe), so the same loop runs interactively and in golden tests.
+//
+// Each input runs in the session's one scope. An expression prints its value as
+// `imp eval` does (nil, what print() returns, prints nothing); a binding prints
+// nothing; an input that fails prints its errors and leaves the session as it was.
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "eval/interpreter.hpp"
+#include "eval/session.hpp"
+#include "repl/completion.hpp"
+#include "repl/line_reader.hpp"
+
+namespace imp {
+
+// What :mesh runs: mesh `shape` with the words after :mesh's shape (OUT [options]),
+// parsed exactly as `imp mesh` parses its own. Returns an exit status (0: written).
+using MeshCommand = std::function<int(const Shape& shape, const std::vector<std::string>& arguments,
+                                      std::ostream& out, std::ostream& err)>;
+
+struct ReplOptions {
+    std::ostream* out = nullptr;   // values and tables; null: std::cout
+    std::ostream* err = nullptr;   // errors; null: std::cerr
+    MeshCommand mesh;              // unset: :mesh reports that meshing is not available
+    std::string greeting;          // printed when the reader is interactive
+};
+
+inline constexpr std::string_view kPrompt = "imp> ";
+inline constexpr std::string_view kContinuationPrompt = "...> ";
+
+class Repl {
+public:
+    explicit Repl(ReplOptions options = {});
+    ~Repl();
+    Repl(const Repl&) = delete;
+    Repl& operator=(const Repl&) = delete;
+
+    // Runs a script and adds its bindings to the session (imp repl FILE, :load).
+    // Loading a script already loaded reloads the session. False (errors printed)
+    // when it could not be read or failed; the session is then unchanged.
+    bool load(const std::string& path);
+    // Runs the session's scripts again from their files, in a fresh scope, then the
+    // inputs typed since that made bindings, in order (any that fail now are dropped,
+    // with their errors shown). If a script fails, the session is kept as it was.
+    bool reload();
+
+    // Reads and runs inputs until :quit or the end of input; returns the exit status
+    // (0, even when inputs failed: errors are part of a session).
+    int run(LineReader& reader);
+
+    // One whole input, as `run` would handle it (a command line, or statements).
+    // Returns false for :quit. Incomplete statements are reported as errors.
+    bool handle(std::string_view input);
+
+    // What Tab offers for the text before the cursor.
+    Completion complete(std::string_view before_cursor) const;
+
+    Interpreter& interpreter() const;
+    ModuleId module() const;
+
+private:
+    struct State;
+    struct Replay {
+        bool is_load;
+        std::string text;   // a script's path, or an input that made bindings
+    };
+    enum class Submitted { Done, Incomplete };
+
+    std::unique_ptr<State> make_state() const;
+    Submitted submit(const std::string& text, bool at_end);
+    bool import_script(State& state, const std::string& path);
+    bool run_command(std::string_view line);
+    void print_errors(const std::vector<Diagnostic>& errors) const;
+    void error(std::string_view message) const;
+
+    void command_help(std::string_view topic);
+    void command_load(std::string_view arguments);
+    void command_list();
+    void command_ast(std::string_view text);
+    void command_at(std::string_view arguments);
+    void command_mesh(std::string_view arguments);
+    // The shape (or field, as a shape) an expression typed after a command gives.
+    std::optional<Shape> shape_of(std::string_view expression, std::string_view command);
+
+    ReplOptions options_;
+    std::ostream& out_;
+    std::ostream& err_;
+    std::unique_ptr<State> state_;
+    std::vector<Replay> replay_;
+};
+
+// How a multi-line input is kept in history: joined into one line when no line has a
+// comment (the line breaks inside an open bracket carry no meaning), else line by line.
+std::vector<std::string> history_entries(const std::vector<std::string>& lines);
+
+}  // namespace imp

@@ -1,0 +1,40 @@
+#include "repl/run_repl.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include "repl/edit_line_reader.hpp"
+#include "repl/history_file.hpp"
+#include "repl/stream_line_reader.hpp"
+#include "source/read_file.hpp"
+
+namespace imp {
+
+int run_repl(const ReplLaunch& launch) {
+    if (launch.file) {
+        // A file that is not there is a mistake on the command line, not in a script.
+        FileContents contents = read_source_file(*launch.file);
+        if (!contents.text) {
+            std::cerr << "imp: error: cannot read `" << *launch.file << "`: " << contents.error << '\n';
+            return 2;
+        }
+    }
+    ReplOptions options;
+    options.mesh = launch.mesh;
+    options.greeting = launch.greeting;
+    Repl repl(std::move(options));
+    // A script with errors still opens the session (without its bindings), so that
+    // the errors can be looked into.
+    if (launch.file) repl.load(*launch.file);
+
+    if (!isatty(STDIN_FILENO)) {
+        StreamLineReader reader(std::cin);
+        return repl.run(reader);
+    }
+    EditLineReader reader(
+        "imp", [&repl](std::string_view before_cursor) { return repl.complete(before_cursor); }, history_path());
+    return repl.run(reader);
+}
+
+}  // namespace imp

@@ -1,0 +1,33 @@
+#pragma once
+// Small text helpers for the REPL's command lines.
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace imp {
+
+std::string_view trim(std::string_view text);
+
+// The lines of one input, with their line breaks put back.
+std::string join_lines(const std::vector<std::string>& lines);
+
+// ":at a 1 0 0" -> (":at", "a 1 0 0"), the rest trimmed.
+std::pair<std::string_view, std::string_view> split_first_word(std::string_view text);
+
+// Words separated by spaces; "double" or 'single' quotes keep spaces in a word
+// (file names), and are removed.
+std::vector<std::string> split_words(std::string_view text);
+
+// The arguments of :at: a shape expression, then a point written either as three
+// words (x y z, each an expression without spaces) or as one bracketed vector at the
+// end. `point` has three items or one (the vector); both parts are empty when the
+// text has neither form.
+struct PointSplit {
+    std::string shape;
+    std::vector<std::string> point;
+};
+PointSplit split_point(std::string_view text);
+
+}  // namespace imp
