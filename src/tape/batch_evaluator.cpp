@@ -90,10 +90,13 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
                 lanes1(o, a, [](float v) { return lane::sincos(v).c; });
                 trig_fallback(o, a, [](float v) { return std::cos(v); });
                 break;
-            case Op::Tan: lanes1(o, a, [](float v) { return std::tan(v); }); break;
-            case Op::Asin: lanes1(o, a, [](float v) { return std::asin(v); }); break;
-            case Op::Acos: lanes1(o, a, [](float v) { return std::acos(v); }); break;
-            case Op::Atan: lanes1(o, a, [](float v) { return std::atan(v); }); break;
+            case Op::Tan:
+                lanes1(o, a, lane::tan);
+                trig_fallback(o, a, [](float v) { return std::tan(v); });
+                break;
+            case Op::Asin: lanes1(o, a, lane::asin); break;
+            case Op::Acos: lanes1(o, a, lane::acos); break;
+            case Op::Atan: lanes1(o, a, lane::atan); break;
             case Op::Exp: lanes1(o, a, lane::exp); break;
             case Op::Log: lanes1(o, a, lane::log); break;
             case Op::Floor: lanes1(o, a, lane::floor); break;
@@ -105,9 +108,7 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
             case Op::Div: lanes2(o, a, b, [](float u, float v) { return u / v; }); break;
             case Op::Min: lanes2(o, a, b, min_lane); break;
             case Op::Max: lanes2(o, a, b, max_lane); break;
-            case Op::Atan2:
-                lanes2(o, a, b, [](float u, float v) { return std::atan2(u, v); });
-                break;
+            case Op::Atan2: lanes2(o, a, b, lane::atan2); break;
             case Op::Pow: lanes2(o, a, b, [](float u, float v) { return std::pow(u, v); }); break;
             case Op::Mod:
                 lanes2(o, a, b, [](float u, float v) { return u - v * lane::floor(u / v); });

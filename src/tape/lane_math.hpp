@@ -7,6 +7,7 @@
 // stated per function; outside them the caller falls back to libm.
 
 #include <bit>
+#include <numbers>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -27,12 +28,14 @@ inline float round_even(float v) {
     return (v + kMagic) - kMagic;
 }
 
-// Truncation toward zero through int32 (cvttps2dq); the input is zeroed first where
-// it would not fit, so the conversion is always defined, and then passed through.
+// Truncation toward zero through int32 (cvttps2dq). Where v would not fit, c is 0 (so
+// the conversion is always defined) and v - c adds v back: such floats are integers
+// already, and inf and NaN pass through. copysign keeps trunc(-0.5) = -0. (Written
+// with arithmetic rather than a second select, which GCC would not vectorise for AVX2.)
 inline float trunc(float v) {
-    const bool small = std::fabs(v) < kIntegral;
-    const float t = static_cast<float>(static_cast<std::int32_t>(small ? v : 0.0f));
-    return small ? t : v;   // also passes inf and NaN through
+    const float c = std::fabs(v) < kIntegral ? v : 0.0f;
+    const float t = static_cast<float>(static_cast<std::int32_t>(c));
+    return std::copysign(t + (v - c), v);
 }
 
 inline float floor(float v) {
@@ -82,6 +85,57 @@ inline SinCos sincos(float v) {
     const float cos_abs = (q & 1) ? s : c;
     return {(q & 2) ? -sin_abs : sin_abs, ((q + 1) & 2) ? -cos_abs : cos_abs};
 }
+
+// tan x = sin x / cos x. Near a pole the reduced argument makes the small one of them
+// (sin or cos of r) accurate relative to itself, so the ratio keeps its precision.
+inline float tan(float v) {
+    const SinCos sc = sincos(v);
+    return sc.s / sc.c;
+}
+
+// atan a for 0 <= a <= 1: reduced to |u| <= tan(pi/8) by atan a = pi/4 + atan u,
+// u = (a - 1) / (a + 1), then the Taylor series to u^19 (error below 5e-10).
+inline float atan_unit(float a) {
+    constexpr float kTanPiOver8 = 0.414213562373095049f;
+    constexpr float kPiOver4 = std::numbers::pi_v<float> / 4;
+    const bool reduce = a > kTanPiOver8;
+    const float u = reduce ? (a - 1.0f) / (a + 1.0f) : a;
+    const float u2 = u * u;
+    float p = 1.0f / 19;
+    p = p * -u2 + 1.0f / 17;
+    p = p * -u2 + 1.0f / 15;
+    p = p * -u2 + 1.0f / 13;
+    p = p * -u2 + 1.0f / 11;
+    p = p * -u2 + 1.0f / 9;
+    p = p * -u2 + 1.0f / 7;
+    p = p * -u2 + 1.0f / 5;
+    p = p * -u2 + 1.0f / 3;
+    p = p * -u2 + 1.0f;
+    return (reduce ? kPiOver4 : 0.0f) + u * p;
+}
+
+// atan2(y, x) with std::atan2's results for signed zeros and infinities: the smaller of
+// |x|, |y| over the larger goes through atan_unit, then the octant is restored.
+inline float atan2(float y, float x) {
+    constexpr float kPi = std::numbers::pi_v<float>;
+    const float ax = std::fabs(x), ay = std::fabs(y);
+    const bool steep = ay > ax;
+    const float lo = steep ? ax : ay, hi = steep ? ay : ax;
+    // 0/0 is the angle 0, inf/inf the angle pi/4 (then mirrored below).
+    const float ratio = hi == 0.0f ? 0.0f : (lo == hi ? 1.0f : lo / hi);
+    float r = atan_unit(ratio);
+    r = steep ? kPi / 2 - r : r;
+    r = std::signbit(x) ? kPi - r : r;
+    r = std::copysign(r, y);
+    return (x != x || y != y) ? kNaN : r;
+}
+
+inline float atan(float v) { return atan2(v, 1.0f); }
+
+// asin and acos through atan2; (1 - v)(1 + v) is exact enough near +-1, and outside
+// [-1, 1] the square root is NaN, as asin and acos are.
+inline float asin(float v) { return atan2(v, std::sqrt((1.0f - v) * (1.0f + v))); }
+inline float acos(float v) { return atan2(std::sqrt((1.0f - v) * (1.0f + v)), v); }
 
 // e^v for every float v (overflow to inf, underflow through the subnormals to 0, NaN).
 inline float exp(float v) {

@@ -38,7 +38,10 @@ TEST(LaneMath, RoundingFunctionsAreExact) {
         EXPECT_EQ(lane::floor(v), std::floor(v)) << v;
         EXPECT_EQ(lane::ceil(v), std::ceil(v)) << v;
         EXPECT_EQ(lane::round(v), std::round(v)) << v;
+        EXPECT_EQ(std::signbit(lane::floor(v)), std::signbit(std::floor(v))) << v;
+        EXPECT_EQ(std::signbit(lane::ceil(v)), std::signbit(std::ceil(v))) << v;
         EXPECT_EQ(std::signbit(lane::round(v)), std::signbit(std::round(v))) << v;
+        EXPECT_EQ(std::signbit(lane::trunc(v)), std::signbit(std::trunc(v))) << v;
     }
 }
 
@@ -89,11 +92,35 @@ TEST(LaneMath, SinCosAreAccurateWithinTheirRange) {
         EXPECT_NEAR(lane::sincos(v).s, std::sin(static_cast<double>(v)), 1e-6 * std::fabs(v)) << v;
 }
 
+TEST(LaneMath, Atan2MatchesLibmIncludingSignedZerosAndInfinities) {
+    const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, 3.5f, -3.5f, 1e-30f, -1e-30f, 1e30f,
+                             -1e30f, kInf, -kInf};
+    for (float y : special)
+        for (float x : special) {
+            // Rounded to float: 1e-30 / 1e30 underflows to 0.
+            const float want = static_cast<float>(
+                std::atan2(static_cast<double>(y), static_cast<double>(x)));
+            const float got = lane::atan2(y, x);
+            EXPECT_NEAR(got, want, 1e-6 * std::fabs(want)) << "atan2(" << y << ", " << x << ")";
+            EXPECT_EQ(std::signbit(got), std::signbit(want)) << "atan2(" << y << ", " << x << ")";
+        }
+    EXPECT_TRUE(std::isnan(lane::atan2(std::numeric_limits<float>::quiet_NaN(), 1.0f)));
+    EXPECT_TRUE(std::isnan(lane::atan2(1.0f, std::numeric_limits<float>::quiet_NaN())));
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<float> d(-5.0f, 5.0f);
+    for (int i = 0; i < 100000; ++i) {
+        const float y = d(rng), x = d(rng);
+        const double want = std::atan2(static_cast<double>(y), static_cast<double>(x));
+        EXPECT_NEAR(lane::atan2(y, x), want, 1e-6 * std::fabs(want)) << y << ", " << x;
+    }
+}
+
 // Through the batch evaluator, including the libm fallback past kTrigLimit.
 TEST(LaneMath, BatchTranscendentalsMatchDouble) {
     const std::vector<float> xs = inputs(1e6f);
     const std::vector<float> zero(xs.size(), 0.0f);
-    for (Op op : {Op::Sin, Op::Cos, Op::Exp, Op::Log, Op::Floor, Op::Ceil, Op::Round}) {
+    for (Op op : {Op::Sin, Op::Cos, Op::Tan, Op::Asin, Op::Acos, Op::Atan, Op::Exp, Op::Log,
+                  Op::Floor, Op::Ceil, Op::Round}) {
         Graph g;
         Tape t = Tape::compile(g, g.unary(op, g.x()));
         BatchEvaluator be(t);
@@ -110,7 +137,8 @@ TEST(LaneMath, BatchTranscendentalsMatchDouble) {
                 EXPECT_NEAR(out[i], 0.0, 2e-45) << op_name(op) << " " << xs[i];
             } else {
                 const bool trig = op == Op::Sin || op == Op::Cos;
-                const double tol = trig ? 2e-7 : 1e-6 * std::fabs(want) + 2e-45;
+                const double rel = op == Op::Tan ? 2e-6 : 1e-6;
+                const double tol = trig ? 2e-7 : rel * std::fabs(want) + 2e-45;
                 EXPECT_NEAR(out[i], want, tol) << op_name(op) << " " << xs[i];
             }
         }
