@@ -42,10 +42,10 @@ BuiltinFn extremum(Op op) {
         if (values.size() == 1 && values[0].is_vector()) {
             values = values[0].as_vector();
             spans.assign(values.size(), args.rest_span(0));
-        }
-        if (values.size() < 2 && !(values.size() == 1 && args.rest().front().is_vector()))
+            if (values.empty()) ctx.error(fmt::format("`{}` of an empty vector", ctx.builtin().name));
+        } else if (values.size() < 2) {
             ctx.error(fmt::format("`{}` needs two or more values, or one vector of them", ctx.builtin().name));
-        if (values.empty()) ctx.error(fmt::format("`{}` of an empty vector", ctx.builtin().name));
+        }
         Value best = values[0];
         for (std::size_t i = 0; i < values.size(); ++i) {
             if (!is_scalar(values[i]))

@@ -4,7 +4,9 @@
 // unwinds and hands it to whoever ran the script.
 
 #include <exception>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "source/diagnostic.hpp"
 
@@ -22,9 +24,11 @@ public:
     // Set when the problem was already reported (an import that failed, a name whose
     // definition failed); the statement stops without a second message.
     bool already_reported = false;
-    // Calls not listed as notes, to keep long recursions brief.
-    std::size_t omitted_frames = 0;
-    std::size_t listed_frames = 0;
+    // The calls the error passed through, innermost first. Only a few inner ones
+    // and the outermost are kept, so that a runaway recursion stays brief.
+    std::vector<Diagnostic> inner_calls;
+    std::optional<Diagnostic> outermost_call;
+    std::size_t omitted_calls = 0;
 };
 
 }  // namespace imp

@@ -69,8 +69,8 @@ private:
 
 namespace {
 
-// At most this many calls are listed under a runtime error.
-constexpr std::size_t kListedFrames = 4;
+// Calls listed under a runtime error, besides the outermost one.
+constexpr std::size_t kListedInnerCalls = 3;
 
 Diagnostic internal_failure(Span span, const std::exception& e) {
     if (dynamic_cast<const std::bad_alloc*>(&e))
@@ -301,10 +301,12 @@ void Interpreter::execute(Module& module, const Program& program) {
 
 void Interpreter::report(ScriptError& e) {
     if (e.already_reported) return;
-    if (e.omitted_frames > 0)
+    for (Diagnostic& call : e.inner_calls) e.diagnostic.notes.push_back(std::move(call));
+    if (e.omitted_calls > 0)
         e.diagnostic.notes.push_back(Diagnostic::note(
-            Span{}, fmt::format("... and {} more {}", e.omitted_frames, e.omitted_frames == 1 ? "call" : "calls"),
+            Span{}, fmt::format("... and {} more {}", e.omitted_calls, e.omitted_calls == 1 ? "call" : "calls"),
             false));
+    if (e.outermost_call) e.diagnostic.notes.push_back(std::move(*e.outermost_call));
     errors_->push_back(std::move(e.diagnostic));
 }
 
@@ -601,11 +603,12 @@ Value Interpreter::call_user(const Function& fn, CallArgs& args, Span call_span)
         return eval(*decl.body, *frame);
     } catch (ScriptError& e) {
         if (!e.already_reported) {
-            if (e.listed_frames < kListedFrames) {
-                e.diagnostic.notes.push_back(Diagnostic::note(call_span, fmt::format("in `{}`, called here", fn.name), false));
-                ++e.listed_frames;
+            Diagnostic here = Diagnostic::note(call_span, fmt::format("in `{}`, called here", fn.name), false);
+            if (e.inner_calls.size() < kListedInnerCalls) {
+                e.inner_calls.push_back(std::move(here));
             } else {
-                ++e.omitted_frames;
+                if (e.outermost_call) ++e.omitted_calls;
+                e.outermost_call = std::move(here);
             }
         }
         throw;

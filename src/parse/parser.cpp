@@ -455,8 +455,9 @@ private:
         }
     }
 
+    // Brackets and `if` need no depth guard of their own: each nests through
+    // expression(), which has one.
     ExprPtr parenthesized() {
-        DepthGuard guard(*this);
         const Token& open = advance();
         ExprPtr inner = expression();
         if (!check(TokenKind::RightParen)) throw unclosed(open, ")");
@@ -466,7 +467,6 @@ private:
 
     // Parses `[a, b, ...]` (a trailing comma is allowed); returns the items and span.
     std::pair<std::vector<ExprPtr>, Span> bracket_list() {
-        DepthGuard guard(*this);
         const Token& open = advance();
         std::vector<ExprPtr> items;
         while (!check(TokenKind::RightBracket)) {
@@ -502,7 +502,6 @@ private:
     }
 
     ExprPtr conditional() {
-        DepthGuard guard(*this);
         Span start = advance().span;  // if
         ExprPtr condition = expression();
         expect(TokenKind::Then, "`then` after the condition of `if`");

@@ -1,1 +1,12 @@
-# Tests for eval.
+add_executable(eval_tests
+  eval_helpers.cpp
+  value_test.cpp
+  interpreter_test.cpp
+  operators_test.cpp
+  builtins_test.cpp
+  registry_test.cpp
+  imports_test.cpp
+  session_test.cpp
+)
+target_link_libraries(eval_tests PRIVATE imp_eval GTest::gtest_main)
+gtest_discover_tests(eval_tests)

@@ -1,1 +1,6 @@
-# Tests for parse.
+add_executable(parse_tests
+  precedence_test.cpp
+  parser_test.cpp
+)
+target_link_libraries(parse_tests PRIVATE imp_parse GTest::gtest_main)
+gtest_discover_tests(parse_tests)

@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "eval/session.hpp"
+
+namespace imp {
+namespace {
+
+class SessionTest : public ::testing::Test {
+protected:
+    std::ostringstream out_;
+    Interpreter in_{{&out_}};
+    Session session_{in_};
+};
+
+TEST_F(SessionTest, StatementsAccumulate) {
+    EXPECT_TRUE(session_.submit("a = 2").ok());
+    EXPECT_TRUE(session_.submit("fn f(v) = v * a").ok());
+    Session::Outcome o = session_.submit("f(21)");
+    ASSERT_TRUE(o.ok());
+    EXPECT_EQ(o.value->as_number(), 42.0);
+    ASSERT_NE(in_.lookup(session_.module(), "a"), nullptr);
+}
+
+TEST_F(SessionTest, AFailedInputLeavesTheStateUnchanged) {
+    ASSERT_TRUE(session_.submit("a = 1").ok());
+    Session::Outcome bad = session_.submit("b = 2; c = nope; d = 4");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.errors[0].message, "unknown name `nope`");
+    EXPECT_EQ(in_.lookup(session_.module(), "b"), nullptr);
+    EXPECT_EQ(in_.lookup(session_.module(), "c"), nullptr);
+    EXPECT_EQ(in_.binding_names(session_.module()), std::vector<std::string>{"a"});
+    // b can now be bound: the failed input left nothing behind.
+    EXPECT_TRUE(session_.submit("b = 5").ok());
+    EXPECT_FALSE(session_.submit("a = 3").ok());   // still bound once only
+    EXPECT_EQ(in_.lookup(session_.module(), "a")->as_number(), 1.0);
+}
+
+TEST_F(SessionTest, IncompleteInputAsksForMore) {
+    Session::Outcome o = session_.submit("a = (1 +");
+    EXPECT_TRUE(o.incomplete);
+    EXPECT_TRUE(o.errors.empty());
+    EXPECT_EQ(in_.lookup(session_.module(), "a"), nullptr);
+    Session::Outcome done = session_.submit("a = (1 +\n 2)");
+    EXPECT_TRUE(done.ok());
+    EXPECT_EQ(in_.lookup(session_.module(), "a")->as_number(), 3.0);
+}
+
+TEST_F(SessionTest, SyntaxErrorsRenderAgainstTheInput) {
+    Session::Outcome o = session_.submit("a = )");
+    ASSERT_FALSE(o.ok());
+    std::ostringstream err;
+    in_.render(err, o.errors);
+    EXPECT_EQ(err.str(), "<repl>:1:5: error: expected an expression, found `)`\n 1 | a = )\n   |     ^\n");
+}
+
+TEST_F(SessionTest, AstPrintsWithoutRunning) {
+    std::vector<Diagnostic> errors;
+    EXPECT_EQ(session_.ast("a | b & c - d\nprint(1)", errors), "(| a (& b (- c d)))\n(call print 1)\n");
+    EXPECT_TRUE(errors.empty());
+    EXPECT_EQ(out_.str(), "");
+    EXPECT_EQ(session_.ast("(", errors), "");
+    EXPECT_EQ(errors.size(), 1u);
+}
+
+TEST_F(SessionTest, PrintOutputGoesToTheInterpretersStream) {
+    session_.submit("print(\"hi\", 1 + 1)");
+    EXPECT_EQ(out_.str(), "hi 2\n");
+}
+
+}  // namespace
+}  // namespace imp

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include "scan/scanner.hpp"
+
+namespace imp {
+namespace {
+
+std::vector<Token> lex(const std::string& text) {
+    SourceFile file("t.imp", text);
+    return scan(file, 0);
+}
+
+std::vector<TokenKind> kinds(const std::string& text) {
+    std::vector<TokenKind> out;
+    for (const Token& t : lex(text)) out.push_back(t.kind);
+    return out;
+}
+
+using K = TokenKind;
+
+TEST(Scanner, Numbers) {
+    auto tokens = lex("1 1.5 .5 2e-3 10E+2 0.25");
+    ASSERT_EQ(tokens.size(), 7u);
+    double expected[] = {1, 1.5, 0.5, 0.002, 1000, 0.25};
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_EQ(tokens[i].kind, K::Number);
+        EXPECT_DOUBLE_EQ(tokens[i].number, expected[i]);
+    }
+}
+
+TEST(Scanner, MalformedNumbersAreErrors) {
+    auto bad = lex("2e");
+    EXPECT_EQ(bad[0].kind, K::Error);
+    EXPECT_NE(bad[0].text.find("exponent"), std::string::npos);
+    EXPECT_EQ(lex("3abc")[0].kind, K::Error);
+    EXPECT_EQ(lex("1e999")[0].kind, K::Error);
+}
+
+TEST(Scanner, DotAfterNumberIsAMethodCall) {
+    EXPECT_EQ(kinds("2.max(3)"), (std::vector<K>{K::Number, K::Dot, K::Identifier, K::LeftParen, K::Number,
+                                                 K::RightParen, K::End}));
+}
+
+TEST(Scanner, StringsWithEscapes) {
+    auto tokens = lex(R"("a\"b\\c\nd")");
+    EXPECT_EQ(tokens[0].kind, K::String);
+    EXPECT_EQ(tokens[0].text, "a\"b\\c\nd");
+}
+
+TEST(Scanner, BadEscapeAndUnterminatedString) {
+    auto tokens = lex(R"("a\qb")");
+    EXPECT_EQ(tokens[0].kind, K::Error);
+    EXPECT_NE(tokens[0].text.find("unknown escape `\\q`"), std::string::npos);
+    EXPECT_EQ(tokens[1].kind, K::String);   // the string itself still ends
+    auto open = lex("\"abc\nx");
+    EXPECT_EQ(open[0].kind, K::Error);
+    EXPECT_NE(open[0].text.find("unterminated"), std::string::npos);
+}
+
+TEST(Scanner, KeywordsIdentifiersAndBooleans) {
+    EXPECT_EQ(kinds("fn import if then else true false quadric _a1"),
+              (std::vector<K>{K::Fn, K::Import, K::If, K::Then, K::Else, K::True, K::False, K::Identifier,
+                              K::Identifier, K::End}));
+}
+
+TEST(Scanner, OperatorsLongestMatch) {
+    EXPECT_EQ(kinds("&& & || | == = != ! <= < >= > + - * / % : ; , ."),
+              (std::vector<K>{K::AmpAmp, K::Amp, K::PipePipe, K::Pipe, K::EqualEqual, K::Equal, K::BangEqual,
+                              K::Bang, K::LessEqual, K::Less, K::GreaterEqual, K::Greater, K::Plus, K::Minus,
+                              K::Star, K::Slash, K::Percent, K::Colon, K::Semicolon, K::Comma, K::Dot, K::End}));
+}
+
+TEST(Scanner, CommentsRunToEndOfLine) {
+    EXPECT_EQ(kinds("a # b c\nd"), (std::vector<K>{K::Identifier, K::Newline, K::Identifier, K::End}));
+}
+
+TEST(Scanner, NewlinesInsideBracketsAreSoft) {
+    auto tokens = lex("f(1,\n2)\ng");
+    ASSERT_EQ(tokens[4].kind, K::Newline);
+    EXPECT_TRUE(tokens[4].soft);
+    ASSERT_EQ(tokens[7].kind, K::Newline);
+    EXPECT_FALSE(tokens[7].soft);
+}
+
+TEST(Scanner, NewlineAfterBinaryOperatorIsSoft) {
+    auto tokens = lex("a = 1 +\n2\nb");
+    EXPECT_EQ(tokens[4].kind, K::Newline);
+    EXPECT_TRUE(tokens[4].soft);
+    EXPECT_EQ(tokens[6].kind, K::Newline);
+    EXPECT_FALSE(tokens[6].soft);
+}
+
+TEST(Scanner, StatementStartInColumnOneEndsAForgottenBracket) {
+    auto tokens = lex("a = f(1\nb = 2\n");
+    // a = f ( 1 NEWLINE(hard) b = 2 NEWLINE
+    ASSERT_EQ(tokens[5].kind, K::Newline);
+    EXPECT_FALSE(tokens[5].soft);
+    auto indented = lex("a = f(1\n  b = 2)\n");
+    EXPECT_TRUE(indented[5].soft);
+    auto fn = lex("a = [1,\nfn g() = 1\n");
+    EXPECT_FALSE(fn[6].soft);
+}
+
+TEST(Scanner, UnexpectedCharactersAreNamed) {
+    auto tokens = lex("@ \u00e9 \x01");
+    EXPECT_EQ(tokens[0].text, "unexpected character `@`");
+    EXPECT_EQ(tokens[1].text, "unexpected character U+00E9");
+    EXPECT_EQ(tokens[2].text, "unexpected character U+0001");
+}
+
+TEST(Scanner, SpansPointAtTheText) {
+    auto tokens = lex("ab  12.5");
+    EXPECT_EQ(tokens[0].span.begin, 0u);
+    EXPECT_EQ(tokens[0].span.end, 2u);
+    EXPECT_EQ(tokens[1].span.begin, 4u);
+    EXPECT_EQ(tokens[1].span.end, 8u);
+}
+
+TEST(Scanner, EmptyInputIsJustEnd) { EXPECT_EQ(kinds(""), (std::vector<K>{K::End})); }
+
+}  // namespace
+}  // namespace imp
