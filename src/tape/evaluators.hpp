@@ -2,7 +2,7 @@
 // The evaluators of a Tape. Each owns its scratch memory, so use one per thread.
 //   PointEvaluator     value at a point, in double (queries)
 //   GradientEvaluator  value and exact gradient by forward-mode AD, in double (normals,
-//                      root refinement): a Jet without the Hessian, several times cheaper
+//                      root refinement): a Jet without the Hessian, about half the cost
 //   JetEvaluator       value, exact gradient and Hessian by forward-mode AD (queries,
 //                      normals, curvature)
 //   IntervalEvaluator  a conservative range of f over a box (bounds, pruning), and which
@@ -85,7 +85,8 @@ public:
     // where the field is defined (no instruction yields NaN), the point evaluator's
     // value lies in it. Bounds are never NaN; where an op is undefined over the whole
     // operand range the result widens to [-inf, inf]. Partly undefined ops (sqrt, log,
-    // asin, acos, pow of a partly negative range) enclose the defined part only.
+    // asin, acos, pow of a partly negative range) enclose the defined part only. A box
+    // with lo > hi (or NaN corners) on some axis gives [-inf, inf].
     Interval eval(glm::dvec3 lo, glm::dvec3 hi);
 
     // After eval: for each min/max instruction in tape order, which operand the box

@@ -196,6 +196,19 @@ TEST(IntervalEvaluator, NeverNaNEvenWithInfiniteBoxes) {
     }
 }
 
+TEST(IntervalEvaluator, InvertedOrNaNBoxesGiveEverything) {
+    Graph g;
+    Tape t = Tape::compile(g, g.add(g.x(), g.y()));
+    IntervalEvaluator ie(t);
+    const Interval inverted = ie.eval({1, 0, 0}, {0, 1, 1});
+    EXPECT_EQ(inverted.lo, -kInf);
+    EXPECT_EQ(inverted.hi, kInf);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Interval undefined = ie.eval({0, nan, 0}, {1, 1, 1});
+    EXPECT_EQ(undefined.lo, -kInf);
+    EXPECT_EQ(undefined.hi, kInf);
+}
+
 TEST(IntervalEvaluator, RecordsWhichBranchOfMinAndMaxWins) {
     Graph g;
     // max(min(x, y + 10), -x - 5): over x, y in [0, 1], min is x (left), and x beats
