@@ -47,6 +47,7 @@ public:
         scratch_.edges.clear();
         scratch_.polygon_sizes.clear();
         scratch_.polygon_vertices.clear();
+        scratch_.polygon_edges.clear();
         scratch_.triangles.clear();
         if (!has_sign_change()) return std::move(piece_);
         start = Clock::now();
@@ -142,34 +143,84 @@ private:
     void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
                       const std::vector<std::uint8_t>& polygon) {
         scratch_.polygon_sizes.push_back(static_cast<std::uint8_t>(polygon.size()));
-        for (std::uint8_t edge : polygon) scratch_.polygon_vertices.push_back(edge_vertex(i, j, k, edge));
+        for (std::uint8_t edge : polygon) {
+            scratch_.polygon_vertices.push_back(edge_vertex(i, j, k, edge));
+            scratch_.polygon_edges.push_back(edge);
+        }
     }
 
-    // Each polygon becomes a fan. Its diagonals are private to its cell, so any apex
-    // keeps the mesh watertight; the apex whose worst triangle is the least thin wins
-    // (the first such, so the choice is deterministic).
+    // Each polygon is triangulated once its vertices are placed. The triangulation's
+    // diagonals are private to the cell, with one exception to avoid: a diagonal
+    // between two vertices on the same cell face lies in that face, and the neighbour
+    // across it could draw the same one, which would put that edge in four
+    // triangles. Among the triangulations without such diagonals, the one whose worst
+    // triangle is the least thin wins (the first found, so the choice is
+    // deterministic).
     void triangulate() {
         const std::uint32_t* ids = scratch_.polygon_vertices.data();
+        const std::uint8_t* edges = scratch_.polygon_edges.data();
         for (std::uint8_t size : scratch_.polygon_sizes) {
-            int apex = 0;
-            if (size > 3) {
-                double best = -1.0;
-                for (int a = 0; a < size; ++a) {
-                    double worst = 1.0;
-                    for (int n = 1; n + 1 < size; ++n)
-                        worst = std::min(worst, quality(ids[a], ids[(a + n) % size], ids[(a + n + 1) % size]));
-                    if (worst > best) {
-                        best = worst;
-                        apex = a;
+            if (size == 3) {
+                scratch_.triangles.insert(scratch_.triangles.end(), {ids[0], ids[1], ids[2]});
+            } else {
+                triangulate_polygon(ids, edges, size);
+            }
+            ids += size;
+            edges += size;
+        }
+    }
+
+    // Dynamic programming over the sub-polygons i..j (at most 12 vertices):
+    // best[i][j] is the best worst-quality of triangulating vertices i..j with the
+    // chord (i, j) closing them, -1 where no allowed triangulation exists.
+    void triangulate_polygon(const std::uint32_t* ids, const std::uint8_t* edges, int size) {
+        double best[12][12];
+        int apex[12][12];
+        std::fill(&apex[0][0], &apex[0][0] + 12 * 12, -1);
+        auto chord_allowed = [&](int i, int j) {
+            const bool side = j == i + 1 || (i == 0 && j == size - 1);
+            return side || !edges_share_face(edges[i], edges[j]);
+        };
+        for (int i = 0; i + 1 < size; ++i) best[i][i + 1] = 2.0;   // no triangle yet
+        for (int span = 2; span < size; ++span)
+            for (int i = 0; i + span < size; ++i) {
+                const int j = i + span;
+                best[i][j] = -1.0;
+                if (!chord_allowed(i, j)) continue;
+                for (int m = i + 1; m < j; ++m) {
+                    if (best[i][m] < 0.0 || best[m][j] < 0.0) continue;
+                    const double q = std::min({best[i][m], best[m][j], quality(ids[i], ids[m], ids[j])});
+                    if (q > best[i][j]) {
+                        best[i][j] = q;
+                        apex[i][j] = m;
                     }
                 }
             }
-            for (int n = 1; n + 1 < size; ++n) {
-                scratch_.triangles.push_back(ids[apex]);
-                scratch_.triangles.push_back(ids[(apex + n) % size]);
-                scratch_.triangles.push_back(ids[(apex + n + 1) % size]);
-            }
-            ids += size;
+        if (apex[0][size - 1] < 0) {
+            // Not expected from marching-cubes polygons; a plain fan keeps the piece whole.
+            for (int n = 1; n + 1 < size; ++n)
+                scratch_.triangles.insert(scratch_.triangles.end(), {ids[0], ids[n], ids[n + 1]});
+            ++piece_.fallback_triangulations;
+            return;
+        }
+        // Emit (i, m, j) in increasing order, which keeps the polygon's winding.
+        int stack[2 * 12][2];
+        int top = 0;
+        stack[top][0] = 0;
+        stack[top][1] = size - 1;
+        ++top;
+        while (top > 0) {
+            --top;
+            const int i = stack[top][0], j = stack[top][1];
+            if (j - i < 2) continue;
+            const int m = apex[i][j];
+            scratch_.triangles.insert(scratch_.triangles.end(), {ids[i], ids[m], ids[j]});
+            stack[top][0] = i;
+            stack[top][1] = m;
+            ++top;
+            stack[top][0] = m;
+            stack[top][1] = j;
+            ++top;
         }
     }
 

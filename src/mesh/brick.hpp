@@ -36,6 +36,7 @@ struct BrickPiece {
     std::size_t points_evaluated = 0;
     std::size_t points_rechecked = 0;
     std::size_t refine_evaluations = 0;
+    std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule
     double seconds_evaluate = 0.0;
     double seconds_extract = 0.0;
     double seconds_refine = 0.0;
@@ -59,7 +60,8 @@ struct BrickScratch {
     std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1
     std::vector<std::uint32_t> edges;        // local edge slot of each vertex, in order
     std::vector<std::uint8_t> polygon_sizes;        // the cells' polygons, in order...
-    std::vector<std::uint32_t> polygon_vertices;    // ...and their vertices, concatenated
+    std::vector<std::uint32_t> polygon_vertices;    // ...their vertices, concatenated...
+    std::vector<std::uint8_t> polygon_edges;        // ...and the cube edges they lie on
     std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
 };
 

@@ -35,6 +35,18 @@ int edge_between(int a, int b) {
     return axis * 4 + rest;
 }
 
+bool edges_share_face(int a, int b) {
+    if (a == b) return false;
+    const auto ca = edge_corners(a), cb = edge_corners(b);
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            bool all = true;
+            for (int c : {ca[0], ca[1], cb[0], cb[1]}) all = all && (c >> axis & 1) == side;
+            if (all) return true;
+        }
+    return false;
+}
+
 namespace {
 
 // The four corners of each face, counter-clockwise seen from outside the cube.

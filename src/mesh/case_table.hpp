@@ -35,4 +35,7 @@ std::array<int, 2> edge_corners(int edge);
 // The edge joining corners a and b (which must differ in exactly one bit).
 int edge_between(int a, int b);
 
+// Whether two distinct edges lie on a common face of the cube.
+bool edges_share_face(int a, int b);
+
 }  // namespace imp

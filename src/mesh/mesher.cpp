@@ -138,6 +138,7 @@ public:
             s.seconds_extract += p.seconds_extract;
             s.seconds_refine += p.seconds_refine;
             s.refine_evaluations += p.refine_evaluations;
+            s.fallback_triangulations += p.fallback_triangulations;
         }
         s.seconds_evaluate += evaluate_of_empty_;
         s.seconds_total = seconds_since(start);

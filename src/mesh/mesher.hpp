@@ -49,6 +49,7 @@ struct MeshStats {
     std::size_t vertices = 0;
     std::size_t triangles = 0;
     std::size_t normal_fallbacks = 0;    // vertices whose gradient vanished
+    std::size_t fallback_triangulations = 0;   // polygons with no face-safe triangulation (expected 0)
     // Seconds, summed over threads (the phases overlap across bricks).
     double seconds_prune = 0.0;      // interval evaluation and tape simplification
     double seconds_evaluate = 0.0;   // sampling grid points

@@ -437,7 +437,26 @@ TEST(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
         EXPECT_TRUE(t.closed_manifold()) << describe(t);
         EXPECT_GT(t.signed_volume, 0.0);
         EXPECT_GT(r.mesh.triangle_count(), 100u);
+        EXPECT_EQ(r.stats.fallback_triangulations, 0u);
         for (const glm::vec3& n : r.mesh.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+    }
+}
+
+TEST(MesherStress, CloudsOfSpheresAreClosedManifolds) {
+    // Cells whose polygon crosses an ambiguous face twice must not triangulate across
+    // that face: the neighbour could draw the same diagonal.
+    for (unsigned seed : {12345u, 777u, 4242u}) {
+        SCOPED_TRACE(seed);
+        const test::Field f = test::sphere_cloud(200, seed);
+        MeshOptions o;
+        o.box = Bounds::box(glm::dvec3(-1.2), glm::dvec3(1.2));
+        o.resolution = 64;
+        o.brick_cells = 8;   // a deeper octree, so bricks get short tapes
+        const MeshResult r = mesh_tape(f.tape, o);
+        const TopologyReport t = analyze_topology(r.mesh);
+        EXPECT_TRUE(t.closed_manifold()) << describe(t);
+        EXPECT_GT(t.components, 20u);
+        EXPECT_EQ(r.stats.fallback_triangulations, 0u);
     }
 }
 

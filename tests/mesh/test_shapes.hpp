@@ -103,4 +103,23 @@ inline Field ellipsoid(double a, double b, double c) {
     return f;
 }
 
+// The union of `count` spheres with pseudo-random centres in [-0.9, 0.9]^3 and radii
+// in [0.05, 0.15]: many tangles, near-touches and thin necks, and a long tape.
+inline Field sphere_cloud(int count, unsigned seed) {
+    Field f;
+    Graph& g = *f.graph;
+    auto next = [&seed] {
+        seed = seed * 1103515245u + 12345u;
+        return double(seed >> 8 & 0xffff) / 65535.0;
+    };
+    f.root = kNoNode;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 c(next() * 1.8 - 0.9, next() * 1.8 - 0.9, next() * 1.8 - 0.9);
+        const NodeId s = sphere_node(g, c, 0.05 + 0.1 * next());
+        f.root = f.root == kNoNode ? s : g.min(f.root, s);
+    }
+    f.compile();
+    return f;
+}
+
 }  // namespace imp::test
