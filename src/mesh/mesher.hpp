@@ -10,7 +10,11 @@
 // with the case table of case_table.hpp, and refines each vertex onto the surface
 // with the exact double field. Vertices are named by their grid edge, so bricks weld
 // into one indexed mesh; the bricks are merged in index order, so the mesh is the same
-// for every thread count.
+// for every thread count, and with or without pruning.
+//
+// For a shape that closes inside the box (or with cap) the mesh is a closed,
+// consistently oriented 2-manifold: every edge in two triangles, used in opposite
+// directions, counter-clockwise seen from outside. No two vertices coincide.
 
 #include <array>
 #include <cstddef>
@@ -30,7 +34,7 @@ struct MeshOptions {
     int threads = 0;              // 0: all cores
     bool cap = false;             // close shapes cut by the box on its faces
     bool prune = true;            // skip boxes whose interval excludes 0
-    bool simplify = true;         // simplify the tape per surviving octree node
+    bool simplify = true;         // with prune: simplify the tape per surviving node
     int brick_cells = 16;         // cells along a brick's side
     // Called with the fraction of the grid decided so far (0..1, increasing), from the
     // worker threads, one call at a time.
