@@ -256,7 +256,7 @@ TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
 TEST(Mesher, PruningNeverChangesTheMesh) {
     const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
                                        test::pierced_cube(0.5, 0.25), test::two_spheres(Csg::Difference),
-                                       test::cube(0.5)};
+                                       test::cube(0.5), test::sphere_cloud(30, 99)};
     for (std::size_t i = 0; i < fields.size(); ++i) {
         SCOPED_TRACE(i);
         for (int brick : {2, 4, 7}) {
