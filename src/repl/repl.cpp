@@ -9,6 +9,7 @@
 #include "repl/help.hpp"
 #include "repl/point_report.hpp"
 #include "repl/words.hpp"
+#include "parse/parser.hpp"
 #include "source/read_file.hpp"
 #include "source/suggest.hpp"
 
@@ -160,6 +161,7 @@ Repl::Submitted Repl::submit(const std::string& text, bool at_end) {
     }
     if (!outcome.ok()) {
         print_errors(outcome.errors);
+        if (has_import(text)) recover();
         return Submitted::Done;
     }
     if (state_->binding_count() > bindings_before) replay_.push_back({false, text});
@@ -203,9 +205,67 @@ bool Repl::load(const std::string& path) {
     std::string key = canonical(path);
     for (const Replay& r : replay_)
         if (r.is_load && canonical(r.text) == key) return reload();
-    if (!import_script(*state_, path)) return false;
+    if (!import_script(*state_, path)) {
+        recover();
+        return false;
+    }
     replay_.push_back({true, path});
     return true;
+}
+
+bool Repl::has_import(const std::string& text) {
+    SourceFile file(kSessionName, text);
+    ParseResult parsed = parse_program(file, kNoFile);
+    for (const Stmt& stmt : parsed.program->statements)
+        if (std::holds_alternative<ImportStmt>(stmt.node)) return true;
+    return false;
+}
+
+// A failed import leaves marks that outlast the session's undo: the interpreter keeps
+// the failed file (a second import of it, once fixed, would fail without a word) and
+// stops reporting unknown names in the importing scope. Rebuilding the session from
+// what it ran gets rid of both.
+void Repl::recover() {
+    Rebuilt rebuilt = rebuild();
+    if (!rebuilt.state) return;   // a script no longer loads: keep what there is
+    state_ = std::move(rebuilt.state);
+    replay_ = std::move(rebuilt.kept);
+    report_dropped(rebuilt);
+}
+
+Repl::Rebuilt Repl::rebuild() {
+    Rebuilt rebuilt;
+    std::unique_ptr<State> fresh = make_state();
+    std::ostringstream muted;   // replayed inputs printed their output the first time
+    for (const Replay& r : replay_) {
+        if (r.is_load) {
+            FileContents contents = read_source_file(r.text);
+            if (!contents.text) {
+                error("cannot read `" + r.text + "`: " + contents.error + "; the session is unchanged");
+                return {};
+            }
+            if (!import_script(*fresh, r.text)) {
+                error("`" + r.text + "` failed to load; the session is unchanged");
+                return {};
+            }
+            rebuilt.kept.push_back(r);
+            continue;
+        }
+        fresh->interpreter->set_output(muted);
+        Session::Outcome outcome = fresh->session->submit(r.text);
+        fresh->interpreter->set_output(out_);
+        if (outcome.ok()) rebuilt.kept.push_back(r);
+        else rebuilt.dropped.push_back({r.text, std::move(outcome.errors)});
+    }
+    rebuilt.state = std::move(fresh);
+    return rebuilt;
+}
+
+void Repl::report_dropped(const Rebuilt& rebuilt) const {
+    for (const Rebuilt::Dropped& d : rebuilt.dropped) {
+        error("after the reload, this earlier input fails and was dropped: " + d.text);
+        print_errors(d.errors);
+    }
 }
 
 bool Repl::import_script(State& state, const std::string& path) {
@@ -219,45 +279,18 @@ bool Repl::import_script(State& state, const std::string& path) {
 }
 
 bool Repl::reload() {
-    bool any_script = std::any_of(replay_.begin(), replay_.end(), [](const Replay& r) { return r.is_load; });
-    if (!any_script) {
+    std::vector<std::string> scripts;
+    for (const Replay& r : replay_)
+        if (r.is_load) scripts.push_back(r.text);
+    if (scripts.empty()) {
         error("nothing to reload: no script has been loaded (:load FILE)");
         return false;
     }
-    std::unique_ptr<State> fresh = make_state();
-    std::vector<Replay> kept;
-    struct Dropped {
-        std::string text;
-        std::vector<Diagnostic> errors;
-    };
-    std::vector<Dropped> dropped;
-    std::ostringstream muted;   // replayed inputs printed their output the first time
-    for (const Replay& r : replay_) {
-        if (r.is_load) {
-            FileContents contents = read_source_file(r.text);
-            if (!contents.text) {
-                error("cannot read `" + r.text + "`: " + contents.error + "; the session is unchanged");
-                return false;
-            }
-            if (!import_script(*fresh, r.text)) {
-                error("`" + r.text + "` failed to load; the session is unchanged");
-                return false;
-            }
-            kept.push_back(r);
-            continue;
-        }
-        fresh->interpreter->set_output(muted);
-        Session::Outcome outcome = fresh->session->submit(r.text);
-        fresh->interpreter->set_output(out_);
-        if (outcome.ok()) kept.push_back(r);
-        else dropped.push_back({r.text, std::move(outcome.errors)});
-    }
-    state_ = std::move(fresh);
-    replay_ = std::move(kept);
-    for (const Dropped& d : dropped) {
-        error("after the reload, this earlier input fails and was dropped: " + d.text);
-        print_errors(d.errors);
-    }
+    Rebuilt rebuilt = rebuild();
+    if (!rebuilt.state) return false;
+    state_ = std::move(rebuilt.state);
+    replay_ = std::move(rebuilt.kept);
+    report_dropped(rebuilt);
     return true;
 }
 
@@ -292,7 +325,7 @@ bool Repl::run_command(std::string_view line) {
         switch (command.id) {
         case CommandId::Help: command_help(arguments); break;
         case CommandId::Load: command_load(arguments); break;
-        case CommandId::Reload: reload(); break;
+        case CommandId::Reload: command_reload(); break;
         case CommandId::List: command_list(); break;
         case CommandId::Ast: command_ast(arguments); break;
         case CommandId::At: command_at(arguments); break;
@@ -340,6 +373,15 @@ void Repl::command_load(std::string_view arguments) {
         if (after < before) out_ << ", was " << before;
         out_ << ")\n";
     }
+}
+
+void Repl::command_reload() {
+    if (!reload()) return;
+    std::size_t count = state_->binding_count();
+    std::string scripts;
+    for (const Replay& r : replay_)
+        if (r.is_load) scripts += (scripts.empty() ? "" : ", ") + r.text;
+    out_ << "reloaded " << scripts << " (" << count << (count == 1 ? " binding" : " bindings") << ")\n";
 }
 
 void Repl::command_list() {

@@ -74,7 +74,22 @@ private:
     };
     enum class Submitted { Done, Incomplete };
 
+    // A fresh session that has run the scripts and inputs of replay_ again.
+    struct Rebuilt {
+        struct Dropped {
+            std::string text;
+            std::vector<Diagnostic> errors;
+        };
+        std::unique_ptr<State> state;   // none: a script failed (its errors are shown)
+        std::vector<Replay> kept;
+        std::vector<Dropped> dropped;   // inputs that fail now
+    };
+
     std::unique_ptr<State> make_state() const;
+    Rebuilt rebuild();
+    void recover();
+    void report_dropped(const Rebuilt& rebuilt) const;
+    static bool has_import(const std::string& text);
     Submitted submit(const std::string& text, bool at_end);
     bool import_script(State& state, const std::string& path);
     bool run_command(std::string_view line);
@@ -83,6 +98,7 @@ private:
 
     void command_help(std::string_view topic);
     void command_load(std::string_view arguments);
+    void command_reload();
     void command_list();
     void command_ast(std::string_view text);
     void command_at(std::string_view arguments);

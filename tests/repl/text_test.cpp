@@ -1,0 +1,80 @@
+// Command-line words, :at's point forms, history entries and the history file's place.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "repl/history_file.hpp"
+#include "repl/repl.hpp"
+#include "repl/words.hpp"
+
+namespace imp {
+namespace {
+
+using Words = std::vector<std::string>;
+
+TEST(Words, TrimAndSplit) {
+    EXPECT_EQ(trim("  a b \t"), "a b");
+    EXPECT_EQ(split_words("  out.glb --resolution  64 "), (Words{"out.glb", "--resolution", "64"}));
+    EXPECT_EQ(split_words("'my file.glb' \"x y\"z"), (Words{"my file.glb", "x yz"}));
+    EXPECT_TRUE(split_words("   ").empty());
+    auto [name, rest] = split_first_word("  :at  s 1 2 3 ");
+    EXPECT_EQ(name, ":at");
+    EXPECT_EQ(rest, "s 1 2 3");
+    EXPECT_EQ(join_lines({"[1,", "2]"}), "[1,\n2]");
+}
+
+TEST(Words, PointAsThreeWords) {
+    PointSplit s = split_point("a | b  1 -2.5 r/2");
+    EXPECT_EQ(s.shape, "a | b");
+    EXPECT_EQ(s.point, (Words{"1", "-2.5", "r/2"}));
+}
+
+TEST(Words, PointAsVector) {
+    PointSplit s = split_point("f(x, [1, 2]) [0, [1][0], 2]");
+    EXPECT_EQ(s.shape, "f(x, [1, 2])");
+    EXPECT_EQ(s.point, Words{"[0, [1][0], 2]"});
+}
+
+TEST(Words, PointMissing) {
+    EXPECT_TRUE(split_point("a 1 2").shape.empty());
+    EXPECT_TRUE(split_point("[1, 2, 3]").shape.empty());
+    EXPECT_TRUE(split_point("a 1 2]").point.empty());
+    EXPECT_TRUE(split_point("").point.empty());
+}
+
+TEST(History, MultiLineInputIsOneEntry) {
+    EXPECT_EQ(history_entries({"[1,", "  2]"}), Words{"[1, 2]"});
+    EXPECT_EQ(history_entries({"f(", "1,", "2", ")"}), Words{"f(1, 2)"});
+    EXPECT_EQ(history_entries({"a = 1"}), Words{"a = 1"});
+}
+
+TEST(History, CommentsKeepLinesApart) {
+    // Joined, the comment would swallow the second line.
+    EXPECT_EQ(history_entries({"[1, # one", "2]"}), (Words{"[1, # one", "2]"}));
+    // A # inside a string is not a comment.
+    EXPECT_EQ(history_entries({"[\"#\",", "2]"}), Words{"[\"#\", 2]"});
+}
+
+const char* fake_env(const char* name, const char* history, const char* home) {
+    if (std::strcmp(name, "IMP_HISTORY") == 0) return history;
+    if (std::strcmp(name, "HOME") == 0) return home;
+    return nullptr;
+}
+
+TEST(HistoryFile, HomeByDefault) {
+    auto path = history_path([](const char* n) { return fake_env(n, nullptr, "/home/ada"); });
+    ASSERT_TRUE(path);
+    EXPECT_EQ(*path, std::filesystem::path("/home/ada/.imp_history"));
+}
+
+TEST(HistoryFile, OverrideAndOff) {
+    auto path = history_path([](const char* n) { return fake_env(n, "/tmp/h", "/home/ada"); });
+    ASSERT_TRUE(path);
+    EXPECT_EQ(*path, std::filesystem::path("/tmp/h"));
+    EXPECT_FALSE(history_path([](const char* n) { return fake_env(n, "", "/home/ada"); }));
+    EXPECT_FALSE(history_path([](const char* n) { return fake_env(n, nullptr, nullptr); }));
+}
+
+}  // namespace
+}  // namespace imp
