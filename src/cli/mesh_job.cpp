@@ -1,0 +1,138 @@
+#include "cli/mesh_job.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "cli/progress_bar.hpp"
+#include "cli/scene_extras.hpp"
+#include "export/export_error.hpp"
+#include "export/export_file.hpp"
+#include "mesh/mesher.hpp"
+#include "query/curvature_batch.hpp"
+#include "query/tape_cache.hpp"
+#include "query/tighten_bounds.hpp"
+
+namespace imp::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double longest_side(const Bounds& b) {
+    glm::dvec3 d = b.hi - b.lo;
+    return std::max({d.x, d.y, d.z});
+}
+
+double pick(const Curvatures& c, ColorBy by) {
+    switch (by) {
+    case ColorBy::mean: return c.mean;
+    case ColorBy::gauss: return c.gauss;
+    case ColorBy::kmax: return c.k1;
+    case ColorBy::kmin: return c.k2;
+    case ColorBy::none: break;
+    }
+    return 0.0;
+}
+
+std::vector<double> vertex_curvature(const Shape& shape, const Mesh& mesh, ColorBy by) {
+    std::vector<double> out;
+    if (by == ColorBy::none) return out;
+    auto curvatures = curvatures_at(shape, std::span<const glm::vec3>(mesh.positions));
+    out.reserve(curvatures.size());
+    for (const auto& c : curvatures) out.push_back(c ? pick(*c, by) : std::nan(""));
+    return out;
+}
+
+}  // namespace
+
+MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
+    auto cell_for = [&](const Bounds& b) {
+        return request.cell > 0.0 ? request.cell : longest_side(b) / request.resolution;
+    };
+    if (request.bounds) return {*request.bounds, cell_for(*request.bounds)};
+    if (shape.meshing_box) return {*shape.meshing_box, cell_for(*shape.meshing_box)};
+
+    Bounds b = tightened_bounds(shape);
+    if (b.is_empty())
+        throw std::invalid_argument("nothing to mesh: the shape is empty (its field is positive everywhere)");
+    if (!b.is_bounded())
+        throw std::invalid_argument(fmt::format(
+            "the shape is unbounded along {}: give --bounds X0,Y0,Z0,X1,Y1,Z1, or wrap it in "
+            "bounded(s, [x0, y0, z0], [x1, y1, z1]) in the script",
+            b.open_axes()));
+    // A shape with no thickness along an axis still needs cells around it.
+    double size = longest_side(b);
+    if (!(size > 0.0)) size = 1.0;
+    const double cell = request.cell > 0.0 ? request.cell : size / request.resolution;
+    return {b.padded(2.0 * cell), cell};
+}
+
+int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
+                 std::ostream& err, double parse_seconds) {
+    try {
+        // Check the output's format before any work, so a typo costs nothing.
+        file_format_for(request.output);
+
+        auto start = Clock::now();
+        MeshBox where = choose_mesh_box(shape, request);
+        auto tape = tape_for(shape);
+        double compile_seconds = seconds_since(start);
+
+        ProgressBar bar("meshing", !request.quiet);
+        MeshOptions options;
+        options.box = where.box;
+        options.cell_size = where.cell;
+        options.threads = request.threads;
+        options.cap = request.cap;
+        if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
+        MeshResult result = mesh_tape(*tape, options);
+        bar.finish();
+
+        start = Clock::now();
+        std::vector<double> curvature = vertex_curvature(shape, result.mesh, request.coloring.by);
+        ExportScene scene;
+        scene.unlit = request.unlit;
+        if (request.gradients)
+            scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
+        const std::size_t vertices = result.mesh.positions.size();
+        const std::size_t triangles = result.mesh.triangle_count();
+        scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
+        if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
+        double colour_seconds = seconds_since(start);
+
+        start = Clock::now();
+        write_scene(request.output, scene);
+        double write_seconds = seconds_since(start);
+
+        if (request.stats) {
+            const MeshStats& s = result.stats;
+            fmt::print(out, "grid           {} x {} x {} cells of {:.6g}\n", s.cells[0], s.cells[1], s.cells[2], s.cell_size);
+            fmt::print(out, "grid points    {} evaluated ({} of {} bricks sampled)\n", s.grid_points_evaluated, s.bricks_sampled, s.bricks);
+            fmt::print(out, "vertices       {}\n", vertices);
+            fmt::print(out, "triangles      {}\n", triangles);
+            fmt::print(out, "time           parse {:.3f} s, compile {:.3f} s, evaluate {:.3f} s, extract {:.3f} s, colour {:.3f} s, write {:.3f} s\n",
+                       parse_seconds, compile_seconds, s.seconds_prune + s.seconds_evaluate,
+                       s.seconds_extract + s.seconds_refine + s.seconds_weld, colour_seconds, write_seconds);
+            fmt::print(out, "meshing wall   {:.3f} s on {} threads\n", s.seconds_total, request.threads == 0 ? std::string("all") : std::to_string(request.threads));
+        }
+        return 0;
+    } catch (const ExportError& e) {
+        err << "imp: error: " << e.what() << '\n';
+    } catch (const std::invalid_argument& e) {
+        err << "imp: error: " << e.what() << '\n';
+    } catch (const std::bad_alloc&) {
+        err << "imp: error: out of memory while meshing; try a coarser --resolution or --cell\n";
+    }
+    return 1;
+}
+
+}  // namespace imp::cli

@@ -1,0 +1,28 @@
+#pragma once
+// The work of `imp mesh` once the script has run: choose the box, mesh the shape,
+// colour it by curvature, add the requested extras and write the file atomically.
+// The REPL's `:mesh` calls the same function.
+
+#include <iosfwd>
+
+#include "cli/mesh_request.hpp"
+#include "field/shape.hpp"
+
+namespace imp::cli {
+
+// Meshes `shape` and writes request.output. Errors are printed to `err` as
+// "imp: error: ..." and give a non-zero exit code; `out` receives --stats.
+// `parse_seconds` is the time the caller spent reading and running the script.
+int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
+                 std::ostream& err, double parse_seconds = 0.0);
+
+// The box to mesh and its cell size: --bounds, then the shape's bounded() box, then
+// its field bounds padded by two cells. Throws std::invalid_argument for an unbounded
+// or empty shape, naming the open axes.
+struct MeshBox {
+    Bounds box;
+    double cell = 0.0;
+};
+MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request);
+
+}  // namespace imp::cli

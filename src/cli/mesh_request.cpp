@@ -1,0 +1,115 @@
+#include "cli/mesh_request.hpp"
+
+#include <charconv>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "export/color_by.hpp"
+#include "export/colormap.hpp"
+#include "export/export_error.hpp"
+
+namespace imp::cli {
+
+namespace {
+
+constexpr int kDefaultGradientCount = 500;
+
+std::optional<double> parse_double(std::string_view s) {
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+    double v = 0.0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+    return v;
+}
+
+std::vector<std::string_view> split(std::string_view s, char sep) {
+    std::vector<std::string_view> parts;
+    std::size_t start = 0;
+    while (true) {
+        std::size_t at = s.find(sep, start);
+        parts.push_back(s.substr(start, at == std::string_view::npos ? at : at - start));
+        if (at == std::string_view::npos) return parts;
+        start = at + 1;
+    }
+}
+
+Bounds parse_bounds(const std::string& text) {
+    auto parts = split(text, ',');
+    if (parts.size() != 6)
+        throw std::invalid_argument(fmt::format(
+            "--bounds needs six numbers X0,Y0,Z0,X1,Y1,Z1, got {} in `{}`", parts.size(), text));
+    double v[6];
+    for (int i = 0; i < 6; ++i) {
+        auto d = parse_double(parts[i]);
+        if (!d || !std::isfinite(*d))
+            throw std::invalid_argument(fmt::format("--bounds: `{}` is not a number", parts[i]));
+        v[i] = *d;
+    }
+    Bounds b = Bounds::box({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
+    for (int i = 0; i < 3; ++i)
+        if (!(b.lo[i] < b.hi[i]))
+            throw std::invalid_argument(fmt::format(
+                "--bounds: the box is empty along {} ({} is not below {})", "xyz"[i], b.lo[i], b.hi[i]));
+    return b;
+}
+
+SliceRequest parse_slice(const std::string& text) {
+    auto eq = text.find('=');
+    std::string axis = text.substr(0, eq);
+    if (eq == std::string::npos || axis.size() != 1 || axis.find_first_of("xyz") != 0)
+        throw std::invalid_argument(fmt::format("--slice needs AXIS=VALUE such as z=0, got `{}`", text));
+    auto v = parse_double(std::string_view(text).substr(eq + 1));
+    if (!v || !std::isfinite(*v))
+        throw std::invalid_argument(fmt::format("--slice: `{}` is not a number", text.substr(eq + 1)));
+    return {axis[0] - 'x', *v};
+}
+
+}  // namespace
+
+void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text) {
+    app.add_option("-o,--output", request.output, "Output file: .glb, .gltf, .stl, .obj or .ply")->required();
+    app.add_option("--shape", request.shape_name, "Mesh the binding NAME instead of the script's value");
+    auto* res = app.add_option("--resolution", request.resolution, "Cells along the longest side of the bounds")
+                    ->capture_default_str()->check(CLI::Range(1, 1 << 15));
+    app.add_option("--cell", request.cell, "Cell size (the sampling distance); overrides --resolution")
+        ->check(CLI::PositiveNumber)->excludes(res);
+    app.add_option("--bounds", text.bounds, "Meshing box X0,Y0,Z0,X1,Y1,Z1");
+    app.add_option("--color", text.color, "Colour by: mean, gauss, kmax, kmin or none")->capture_default_str();
+    app.add_option("--colormap", text.colormap, "jet, hsv, viridis, coolwarm or gray")->capture_default_str();
+    app.add_option("--range", text.range, "Colour range: auto or LO,HI")->capture_default_str();
+    app.add_flag("--unlit", request.unlit, "Add KHR_materials_unlit (colours shown as they are)");
+    app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
+    app.add_option("--threads", request.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+    app.add_flag("--stats", request.stats, "Print counts and time per phase");
+    app.add_flag("--quiet", request.quiet, "No progress bar");
+    app.add_option("--gradients", text.gradients, "Add gradient vectors at N vertices (default 500)")
+        ->expected(0, 1)->default_str("default");
+    app.add_option("--gradient-scale", request.gradient_scale, "Scale the gradient lines (length 0.1 |grad f| times this)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--slice", text.slice, "Add a plane AXIS=VALUE coloured by the field's value, e.g. z=0");
+}
+
+void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
+    try {
+        request.coloring.by = parse_color_by(text.color);
+        request.coloring.colormap = parse_colormap(text.colormap);
+        request.coloring.range = parse_range(text.range);
+    } catch (const ExportError& e) {
+        throw std::invalid_argument(e.what());
+    }
+    if (!text.bounds.empty()) request.bounds = parse_bounds(text.bounds);
+    if (!text.slice.empty()) request.slice = parse_slice(text.slice);
+    if (text.gradients == "default" ) {
+        request.gradients = kDefaultGradientCount;
+    } else if (!text.gradients.empty()) {
+        auto n = parse_double(text.gradients);
+        if (!n || *n < 1 || *n != std::floor(*n) || *n > 1e7)
+            throw std::invalid_argument(fmt::format("--gradients needs a whole number of vertices, got `{}`", text.gradients));
+        request.gradients = static_cast<int>(*n);
+    }
+}
+
+}  // namespace imp::cli

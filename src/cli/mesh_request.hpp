@@ -1,0 +1,52 @@
+#pragma once
+// The options of `imp mesh` (and of the REPL's `:mesh`, which parses the same ones):
+// what to mesh, where, how finely, how to colour it and what to add beside it.
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "export/surface_colors.hpp"
+#include "field/shape.hpp"
+
+namespace imp::cli {
+
+struct SliceRequest {
+    int axis = 2;          // 0 x, 1 y, 2 z
+    double value = 0.0;    // the plane is axis = value
+};
+
+struct MeshRequest {
+    std::string output;
+    std::string shape_name;                 // empty: the script's value
+    int resolution = 128;                   // cells along the longest side
+    double cell = 0.0;                      // cell size; overrides resolution when > 0
+    std::optional<Bounds> bounds;           // --bounds
+    SurfaceColoring coloring;
+    bool unlit = false;
+    bool cap = false;
+    int threads = 0;                        // 0: all cores
+    bool stats = false;
+    bool quiet = false;
+    std::optional<int> gradients;           // --gradients[=N]: lines at N vertices
+    double gradient_scale = 1.0;
+    std::optional<SliceRequest> slice;      // --slice AXIS=VALUE
+};
+
+// The text options, kept as given so they can be checked after parsing with messages
+// of imp's own.
+struct MeshOptionText {
+    std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice;
+    std::string gradients;   // "" absent; "default" for a bare --gradients
+};
+
+// Declares every option of a mesh request on `app` (OUT as -o/--output; FILE is the
+// caller's). `text` must outlive the parse.
+void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text);
+
+// Turns the text options into the request. Throws std::invalid_argument with a message
+// for the user ("--bounds needs six numbers X0,Y0,Z0,X1,Y1,Z1, got 4").
+void finish_mesh_request(MeshRequest& request, const MeshOptionText& text);
+
+}  // namespace imp::cli
