@@ -5,10 +5,14 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "eval/stack.hpp"
+#include "source/suggest.hpp"
 
 namespace {
 
@@ -23,6 +27,23 @@ constexpr AddCommand kCommands[] = {
     add_repl_command,
 };
 
+// "unknown command `rn`; did you mean `run`?" for a first word that names no
+// subcommand (CLI11 would only say that a subcommand is required).
+std::optional<std::string> unknown_command(CLI::App& app, int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+    std::string word = argv[1];
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        if (sub->get_name() == word) return std::nullopt;
+        names.push_back(sub->get_name());
+    }
+    std::string message = "unknown command `" + word + "`";
+    if (auto near = imp::nearest_name(word, names)) return message + "; did you mean `" + *near + "`?";
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    return message + "; the commands are " + list;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -34,6 +55,11 @@ int main(int argc, char** argv) {
     CommandAction action;
     for (AddCommand add : kCommands) add(app, action);
 
+    if (auto message = unknown_command(app, argc, argv)) {
+        print_usage_error(*message);
+        std::cerr << "Run `imp --help` for usage.\n";
+        return kExitUsage;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
