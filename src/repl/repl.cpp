@@ -62,6 +62,11 @@ std::string describe_binding(const Value& v) {
     return text;
 }
 
+// "1 binding", "3 bindings".
+std::string count_text(std::size_t n, std::string_view noun) {
+    return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
 bool has_comment(std::string_view line) {
     bool in_string = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
@@ -366,13 +371,17 @@ void Repl::command_load(std::string_view arguments) {
         error("`:load` needs one file: :load FILE");
         return;
     }
-    std::size_t before = state_->binding_count();
-    if (load(words[0])) {
-        std::size_t after = state_->binding_count();
-        out_ << "loaded " << words[0] << " (" << after << (after == 1 ? " binding" : " bindings");
-        if (after < before) out_ << ", was " << before;
-        out_ << ")\n";
+    bool again = std::any_of(replay_.begin(), replay_.end(),
+                             [&](const Replay& r) { return r.is_load && canonical(r.text) == canonical(words[0]); });
+    if (again) {
+        command_reload();
+        return;
     }
+    std::size_t before = state_->binding_count();
+    if (!load(words[0])) return;
+    std::size_t added = state_->binding_count() - before;
+    out_ << "loaded " << words[0] << ": " << count_text(added, "binding") << " added, "
+         << state_->binding_count() << " in the session\n";
 }
 
 void Repl::command_reload() {
@@ -381,7 +390,7 @@ void Repl::command_reload() {
     std::string scripts;
     for (const Replay& r : replay_)
         if (r.is_load) scripts += (scripts.empty() ? "" : ", ") + r.text;
-    out_ << "reloaded " << scripts << " (" << count << (count == 1 ? " binding" : " bindings") << ")\n";
+    out_ << "reloaded " << scripts << ": " << count_text(count, "binding") << " in the session\n";
 }
 
 void Repl::command_list() {

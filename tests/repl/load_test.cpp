@@ -34,7 +34,7 @@ protected:
 TEST_F(LoadTest, BindingsJoinTheSession) {
     std::string path = write("a.imp", "r = 2\nfn area(s) = s * s\n");
     auto t = test::run_session(":load " + path + "\narea(r) + 1\n");
-    EXPECT_EQ(t.out, "loaded " + path + " (2 bindings)\n5\n");
+    EXPECT_EQ(t.out, "loaded " + path + ": 2 bindings added, 2 in the session\n5\n");
     EXPECT_EQ(t.err, "");
 }
 
@@ -42,7 +42,7 @@ TEST_F(LoadTest, ImportsAreRelativeToTheScript) {
     write("lib/unit.imp", "unit = 1\n");
     std::string path = write("main.imp", "import \"lib/unit.imp\"\ntwo = unit + 1\n");
     auto t = test::run_session(":load " + path + "\n[unit, two]\n");
-    EXPECT_EQ(t.out, "loaded " + path + " (2 bindings)\n[1, 2]\n");
+    EXPECT_EQ(t.out, "loaded " + path + ": 2 bindings added, 2 in the session\n[1, 2]\n");
     EXPECT_EQ(t.err, "");
 }
 
@@ -75,7 +75,7 @@ TEST_F(LoadTest, ReloadReadsTheFileAgainAndKeepsTypedBindings) {
     EXPECT_TRUE(repl.handle(":reload"));
     EXPECT_TRUE(repl.handle("[size, double]"));
     // The typed binding was recomputed from the new size; print() did not run again.
-    EXPECT_EQ(out.str(), "typed\nreloaded " + path + " (2 bindings)\n[5, 10]\n");
+    EXPECT_EQ(out.str(), "typed\nreloaded " + path + ": 2 bindings in the session\n[5, 10]\n");
     EXPECT_EQ(err.str(), "");
 }
 
@@ -172,7 +172,7 @@ TEST_F(LoadTest, ReloadWithNothingLoaded) {
 TEST_F(LoadTest, PathWithQuotesAndSpaces) {
     std::string path = write("my \"odd\" file.imp", "odd = 9\n");
     auto t = test::run_session(":load '" + path + "'\nodd\n");
-    EXPECT_EQ(t.out, "loaded " + path + " (1 binding)\n9\n");
+    EXPECT_EQ(t.out, "loaded " + path + ": 1 binding added, 1 in the session\n9\n");
     EXPECT_EQ(t.err, "");
 }
 

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# An interactive `imp repl` under tmux: types keys into a detached session of fixed
+# size and reads the screen back. Checks Tab completion, history recall (in the
+# session and from the history file in the next one), a multi-line vector literal
+# with its continuation prompt, Ctrl-C abandoning an input, :quit and Ctrl-D.
+# Usage: tmux_session.sh IMP. Exits 77 (skipped) when tmux is not installed.
+set -u
+imp=$1
+command -v tmux >/dev/null 2>&1 || { echo "tmux is not installed; skipping"; exit 77; }
+
+work=$(mktemp -d)
+socket=$work/tmux.sock
+tm() { tmux -S "$socket" -f /dev/null "$@"; }
+cleanup() { tm kill-server >/dev/null 2>&1; rm -rf "$work"; }
+trap cleanup EXIT
+
+fail() {
+    echo "FAIL: $1"
+    echo "--- screen ---"
+    tm capture-pane -p -t repl 2>/dev/null
+    exit 1
+}
+screen() { tm capture-pane -p -t repl; }
+type_text() { tm send-keys -t repl -l "$1"; }
+press() { tm send-keys -t repl "$@"; }
+
+# Polls the screen (up to 10 s) until `grep -E PATTERN` finds at least COUNT lines.
+wait_for() {
+    local pattern=$1 count=${2:-1}
+    for _ in $(seq 1 200); do
+        [ "$(screen | grep -cE -- "$pattern")" -ge "$count" ] && return 0
+        sleep 0.05
+    done
+    fail "timed out waiting for ${count}x /$pattern/"
+}
+# The last line of the screen that has text on it.
+last_line() { screen | sed '/^$/d' | tail -n 1; }
+wait_for_last() {
+    for _ in $(seq 1 200); do
+        [[ "$(last_line)" =~ $1 ]] && return 0
+        sleep 0.05
+    done
+    fail "timed out waiting for the last line to match /$1/"
+}
+wait_for_exit() {
+    for _ in $(seq 1 200); do
+        [ -f "$work/exit" ] && return 0
+        sleep 0.05
+    done
+    fail "imp repl did not exit"
+}
+
+start() {
+    rm -f "$work/exit"
+    tm new-session -d -x 100 -y 40 -s repl \
+        "cd '$work' && HOME='$work' IMP_HISTORY='$work/history' '$imp' repl; echo \$? > '$work/exit'"
+    wait_for_last '^imp>$'
+}
+
+# ---- First session
+start
+
+# Tab completes a builtin's prefix.
+type_text "sph"
+press Tab
+wait_for_last '^imp> sphere$'
+type_text "(1)"
+press Enter
+wait_for '^sphere shape, '
+
+# Up recalls the previous line.
+type_text "6 * 7"
+press Enter
+wait_for '^42$'
+press Up
+wait_for_last '^imp> 6 \* 7$'
+press Enter
+wait_for '^42$' 2
+
+# A vector literal over two lines, with the continuation prompt between.
+type_text "[1,"
+press Enter
+wait_for_last '^\.\.\.>$'
+type_text "2]"
+press Enter
+wait_for '^\[1, 2\]$'
+screen | grep -qE '^\.\.\.> 2\]$' || fail "the second line was not typed at the continuation prompt"
+
+# Ctrl-C abandons a partial line...
+type_text "[3, 4"
+wait_for_last '^imp> \[3, 4$'
+press C-c
+wait_for_last '^imp>$'
+type_text "100 + 1"
+press Enter
+wait_for '^101$'
+# ... and a multi-line input, back to the main prompt.
+type_text "[5,"
+press Enter
+wait_for_last '^\.\.\.>$'
+press C-c
+wait_for_last '^imp>$'
+type_text "2 + 2"
+press Enter
+wait_for '^4$'
+screen | grep -q 'error' && fail "an abandoned input was run"
+
+type_text ":quit"
+press Enter
+wait_for_exit
+[ "$(cat "$work/exit")" = 0 ] || fail ":quit exited with $(cat "$work/exit")"
+[ -s "$work/history" ] || fail "no history file was written"
+
+# ---- Second session: history comes back from the file; Ctrl-D leaves.
+start
+press Up
+wait_for_last '^imp> :quit$'
+press Up
+wait_for_last '^imp> 2 \+ 2$'
+press Up
+wait_for_last '^imp> 100 \+ 1$'
+press Up
+wait_for_last '^imp> \[1, 2\]$'   # the two lines of the vector, as one entry
+press C-u
+wait_for_last '^imp>$'
+press C-d
+wait_for_exit
+[ "$(cat "$work/exit")" = 0 ] || fail "Ctrl-D exited with $(cat "$work/exit")"
+
+echo "ok: completion, history, multi-line input, Ctrl-C, :quit and Ctrl-D"
