@@ -27,10 +27,23 @@ NodeId length(Graph& g, std::initializer_list<NodeId> parts) {
     return g.sqrt(sum_of_squares(g, parts));
 }
 
-NodeId length_away_from_zero(Graph& g, std::initializer_list<NodeId> parts) {
-    // 1e-200 moves the value by 1e-100 at most, far below any tolerance, and keeps
-    // sqrt's second derivative at it (-1/(4 u^1.5)) finite, so that 0 times it is 0.
-    return g.sqrt(g.max(sum_of_squares(g, parts), g.constant(1e-200)));
+NodeId slab_distance(Graph& g, std::initializer_list<NodeId> q) {
+    // The textbook form is min(max q_i, 0) + |max(q, 0)|. Exactly on a face both terms
+    // have a kink (max q_i = 0 and |max(q, 0)| = sqrt(0)), and derivatives there would
+    // be 0 or 0/0. So the square root is kept away from 0 (the sum never drops below
+    // 1e-200, which also keeps sqrt's second derivative finite) and the inside term
+    // switches at 1e-100 instead of 0, where the outside term is the constant 1e-100:
+    // on a face the inside term is the one that moves, with the face's normal. Values
+    // move by 2e-100 at most.
+    constexpr double kTiny = 1e-100;
+    const NodeId zero = g.constant(0.0);
+    NodeId largest = kNoNode, sum = zero;
+    for (NodeId qi : q) {
+        largest = largest == kNoNode ? qi : g.max(largest, qi);
+        sum = g.add(sum, g.square(g.max(qi, zero)));
+    }
+    const NodeId outside = g.sqrt(g.max(sum, g.constant(kTiny * kTiny)));
+    return g.add(g.min(largest, g.constant(kTiny)), outside);
 }
 
 Shape make_shape(std::shared_ptr<Graph> g, NodeId node, Bounds bounds, double growth,

@@ -21,9 +21,10 @@ NodeId linear(Graph& g, glm::dvec3 c, double k);
 // sqrt(a^2 + b^2 [+ c^2]).
 NodeId length(Graph& g, std::initializer_list<NodeId> parts);
 
-// Like length, but the square root never sees an exact 0: used where whole regions
-// have every part 0 (inside a box), so that derivatives there are 0 rather than 0/0.
-NodeId length_away_from_zero(Graph& g, std::initializer_list<NodeId> parts);
+// The exact distance to a box-like solid from the signed distances q_i to its slabs
+// (|x| - half-width for a box): outside, the length of the positive q_i; inside, the
+// largest q_i. See field_builders.cpp for how it stays differentiable on the surface.
+NodeId slab_distance(Graph& g, std::initializer_list<NodeId> q);
 
 // A shape value around a finished node.
 Shape make_shape(std::shared_ptr<Graph> g, NodeId node, Bounds bounds, double growth,

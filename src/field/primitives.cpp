@@ -9,7 +9,6 @@
 namespace imp {
 
 using build::length;
-using build::length_away_from_zero;
 using build::make_shape;
 using build::require_finite;
 using build::require_positive;
@@ -28,16 +27,11 @@ Shape centred(Shape s, glm::dvec3 center) {
     return center == glm::dvec3(0.0) ? s : move_shape(s, center);
 }
 
-// The exact box distance for half-extents h: outside, the length of the positive
-// parts of q = |p| - h; inside, the largest (least negative) component of q.
+// The exact box distance for half-extents h: q = |p| - h per axis.
 NodeId box_distance(Graph& g, glm::dvec3 half) {
-    const NodeId zero = g.constant(0.0);
-    const NodeId qx = g.sub(g.abs(g.x()), g.constant(half.x));
-    const NodeId qy = g.sub(g.abs(g.y()), g.constant(half.y));
-    const NodeId qz = g.sub(g.abs(g.z()), g.constant(half.z));
-    const NodeId outside = length_away_from_zero(g, {g.max(qx, zero), g.max(qy, zero), g.max(qz, zero)});
-    const NodeId inside = g.min(g.max(qx, g.max(qy, qz)), zero);
-    return g.add(outside, inside);
+    return build::slab_distance(g, {g.sub(g.abs(g.x()), g.constant(half.x)),
+                                    g.sub(g.abs(g.y()), g.constant(half.y)),
+                                    g.sub(g.abs(g.z()), g.constant(half.z))});
 }
 
 }  // namespace
@@ -85,12 +79,9 @@ Shape make_capped_cylinder(std::shared_ptr<Graph> g, double r, double h) {
     require_positive(r, "radius");
     require_positive(h, "height");
     Graph& gr = *g;
-    const NodeId zero = gr.constant(0.0);
     const NodeId radial = gr.sub(length(gr, {gr.x(), gr.y()}), gr.constant(r));
     const NodeId axial = gr.sub(gr.abs(gr.z()), gr.constant(h / 2.0));
-    const NodeId outside = length_away_from_zero(gr, {gr.max(radial, zero), gr.max(axial, zero)});
-    const NodeId inside = gr.min(gr.max(radial, axial), zero);
-    return make_shape(g, gr.add(outside, inside), Bounds::box({-r, -r, -h / 2}, {r, r, h / 2}),
+    return make_shape(g, build::slab_distance(gr, {radial, axial}), Bounds::box({-r, -r, -h / 2}, {r, r, h / 2}),
                       1.0, "cylinder");
 }
 

@@ -65,6 +65,28 @@ TEST_F(Gradient, NormalIsTheUnitGradient) {
     EXPECT_FALSE(gradient(make_sphere(g, 1.0), {0, 0, 0}));
 }
 
+TEST_F(Gradient, BoxesAndCappedCylindersHaveNormalsExactlyOnTheirFaces) {
+    const Shape b = make_box(g, {2, 4, 6});
+    EXPECT_VEC_NEAR(*normal(b, {1, 0.2, -0.5}), glm::dvec3(1, 0, 0), 1e-15);
+    EXPECT_VEC_NEAR(*normal(b, {0.3, -2, 1}), glm::dvec3(0, -1, 0), 1e-15);
+    EXPECT_VEC_NEAR(*normal(b, {0, 0, 3}), glm::dvec3(0, 0, 1), 1e-15);
+    // Just inside and just outside agree with the face.
+    EXPECT_VEC_NEAR(*gradient(b, {0.999, 0.2, 0}), glm::dvec3(1, 0, 0), 1e-15);
+    EXPECT_VEC_NEAR(*gradient(b, {1.001, 0.2, 0}), glm::dvec3(1, 0, 0), 1e-15);
+    // Deep inside the gradient is the nearest face's, outside a corner it points away.
+    EXPECT_VEC_NEAR(*gradient(b, {0.1, 0.2, 2.5}), glm::dvec3(0, 0, 1), 1e-15);
+    EXPECT_VEC_NEAR(*gradient(b, {2, 3, 4}), glm::normalize(glm::dvec3(1, 1, 1)), 1e-15);
+    const Shape c = make_capped_cylinder(g, 1.0, 2.0);
+    EXPECT_VEC_NEAR(*normal(c, {0.3, 0.2, 1}), glm::dvec3(0, 0, 1), 1e-15);
+    EXPECT_VEC_NEAR(*normal(c, {0, -1, 0.4}), glm::dvec3(0, -1, 0), 1e-15);
+    const Shape r = make_rounded_box(g, {2, 2, 2}, 0.25);
+    EXPECT_VEC_NEAR(*normal(r, {1, 0, 0}), glm::dvec3(1, 0, 0), 1e-15);
+    // Curvature on a flat face is 0, on the rounded edge 1/(2 * 0.25).
+    EXPECT_NEAR(curvatures(r, {0, 0, 1})->mean, 0.0, 1e-12);
+    const glm::dvec3 on_edge = glm::dvec3(0.75, 0.75, 0) + 0.25 * glm::normalize(glm::dvec3(1, 1, 0));
+    EXPECT_NEAR(curvatures(r, on_edge)->mean, 2.0, 1e-9);
+}
+
 TEST_F(Gradient, CentralDifferenceIsExactForQuadrics) {
     const Shape q = make_quadric(g, {1, -0.5, 0.25, 2, 3, 0.75, -1, -2, 0.5, -4});
     const glm::dvec3 p(0.4, 0.1, -0.6);
