@@ -1,15 +1,66 @@
-// imp repl [FILE]: the interactive session (src/repl), with :mesh running the same
+// imp repl [FILE]: the interactive session (src/repl). Its :mesh runs the same
 // option parser and mesh job as `imp mesh`.
 
+#include <algorithm>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/mesh_job.hpp"
+#include "cli/mesh_request.hpp"
 #include "repl/run_repl.hpp"
 
 namespace imp::cli {
+
+namespace {
+
+// :mesh SHAPE OUT [options]: `arguments` are the words after SHAPE. OUT is what
+// `imp mesh` takes as -o OUT; a first word that is an option (`--help`, `-o x.glb`)
+// means OUT was left out and the options say everything.
+int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments, std::ostream& out,
+                   std::ostream& err) {
+    MeshRequest request;
+    MeshOptionText text;
+    CLI::App app{"Mesh a shape of the session and write it, with the options of `imp mesh`.", ":mesh SHAPE OUT"};
+    add_mesh_options(app, request, text);
+
+    std::vector<std::string> words;
+    if (!arguments.empty() && !arguments.front().starts_with('-')) {
+        words = {"-o", arguments.front()};
+        words.insert(words.end(), arguments.begin() + 1, arguments.end());
+    } else {
+        words = arguments;
+    }
+    std::reverse(words.begin(), words.end());   // CLI11 takes the last word first
+    try {
+        app.parse(words);
+    } catch (const CLI::CallForHelp&) {
+        out << app.help();
+        return kExitOk;
+    } catch (const CLI::ParseError& e) {
+        err << "error: " << e.what() << '\n';
+        return kExitUsage;
+    }
+    if (!request.shape_name.empty()) {
+        err << "error: --shape has no meaning here: :mesh takes the shape as its first word\n";
+        return kExitUsage;
+    }
+    try {
+        finish_mesh_request(request, text);
+    } catch (const std::invalid_argument& e) {
+        err << "error: " << e.what() << '\n';
+        return kExitUsage;
+    }
+    int status = run_mesh_job(shape, request, out, err);
+    if (status == kExitOk && !request.quiet) out << "wrote " << request.output << '\n';
+    return status;
+}
+
+}  // namespace
 
 void add_repl_command(CLI::App& app, CommandAction& action) {
     auto file = std::make_shared<std::string>();
@@ -19,6 +70,7 @@ void add_repl_command(CLI::App& app, CommandAction& action) {
         action = [file] {
             ReplLaunch launch;
             if (!file->empty()) launch.file = *file;
+            launch.mesh = mesh_from_repl;
             launch.greeting = std::string("imp ") + IMP_VERSION +
                               ". Type :help for commands and builtins, :quit or Ctrl-D to leave.";
             return run_repl(launch);

@@ -38,8 +38,9 @@ constexpr std::array kCommands = {
             ArgumentKind::Expression},
     Command{CommandId::Mesh, "mesh", "SHAPE OUT [options]",
             "mesh a shape and write it, with the options of `imp mesh`",
-            "SHAPE is a bound name; OUT is the file to write (.glb, .gltf, .obj, .ply, .stl). "
-            "The options are exactly those of `imp mesh`; `:mesh x out.glb --help` lists them.",
+            "SHAPE is a bound name (or an expression without spaces); OUT is the file to write "
+            "(.glb, .gltf, .obj, .ply, .stl). The options are exactly those of `imp mesh`; "
+            "`:mesh SHAPE --help` lists them.",
             ArgumentKind::MeshArguments},
     Command{CommandId::Quit, "quit", "",
             "leave the REPL (so does Ctrl-D)",

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# One golden REPL transcript: runs `imp repl [ARGS]` in the golden folder with
-# NAME.in on standard input (so not a terminal: no prompt, no editing), and compares
+# One golden REPL transcript: runs `imp repl [ARGS]` in a scratch copy of the golden
+# folder (so that files it writes, such as :mesh's, go away after) with NAME.in on
+# standard input (so not a terminal: no prompt, no editing), and compares
 # standard output, standard error and the exit status with NAME.stdout, NAME.stderr
 # and NAME.code (a missing file means empty output, or status 0). NAME.args holds the
 # command-line arguments, if any.
@@ -15,7 +16,9 @@ args=()
 [ -f "$name.args" ] && read -r -a args < "$name.args"
 actual=$(mktemp -d)
 trap 'rm -rf "$actual"' EXIT
-"$imp" repl "${args[@]}" < "$name.in" > "$actual/stdout" 2> "$actual/stderr"
+mkdir "$actual/run"
+cp -R . "$actual/run"
+(cd "$actual/run" && "$imp" repl "${args[@]}" < "$name.in" > "$actual/stdout" 2> "$actual/stderr")
 echo $? > "$actual/code"
 
 if [ -n "${IMP_UPDATE_GOLDEN:-}" ]; then
