@@ -35,7 +35,7 @@ int run_eval(const EvalOptions& options) {
         std::string name = count == 1 ? "<expr>" : "<expr " + std::to_string(i + 1) + ">";
         EvalResult result = interpreter->evaluate(module, name, options.expressions[i]);
         if (result.ok()) {
-            std::cout << display_value(*result.value) << '\n';
+            std::cout << display_value(*result.value) << '\n' << std::flush;
         } else {
             print_errors(*interpreter, result.errors);
             status = kExitScriptError;
