@@ -129,5 +129,7 @@ function readExtras(raw, dataExtent) {
     if (range[0] === range[1]) range = [range[0] - 1, range[1] + 1];
   }
 
-  return { kind, kindLabel: curvatureKinds[kind] ?? String(kind), colormap, range: [...range], notes };
+  // How many vertices imp left undefined, when it says.
+  const undefinedVertices = Number.isInteger(extras.undefined_vertices) ? extras.undefined_vertices : undefined;
+  return { kind, kindLabel: curvatureKinds[kind] ?? String(kind), colormap, range: [...range], undefinedVertices, notes };
 }

@@ -14,10 +14,9 @@ add_test(NAME viewer.unit
 # executable has that command (its mesh.cpp is built in), else a generated torus of the
 # same layout.
 set(viewer_sample ${CMAKE_CURRENT_BINARY_DIR}/viewer-sample.glb)
-set(viewer_example ${PROJECT_SOURCE_DIR}/examples/hello.imp)
-if(NOT EXISTS ${viewer_example})
-  set(viewer_example ${PROJECT_SOURCE_DIR}/examples/machined_part.imp)
-endif()
+# A part with flat faces, fillets and holes: curvature of both signs, and some vertices
+# where it is undefined.
+set(viewer_example ${PROJECT_SOURCE_DIR}/examples/machined_part.imp)
 set(imp_can_mesh OFF)
 if(TARGET imp)
   get_target_property(imp_sources imp SOURCES)
@@ -36,23 +35,26 @@ else()
 endif()
 set_tests_properties(viewer.export_sample PROPERTIES FIXTURES_SETUP viewer_sample)
 
-add_test(NAME viewer.e2e
-  COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs
-          --glb ${viewer_sample} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-set_tests_properties(viewer.e2e PROPERTIES
-  FIXTURES_REQUIRED viewer_sample
-  SKIP_RETURN_CODE 77
-  TIMEOUT 300)
-
 # The viewer's colours must be the exporter's, sample for sample: compare its colormaps
 # with the C++ ones, and recolour the exported sample to see it reproduce its COLOR_0.
+# The browser test holds pixels to the C++ colormaps too.
+set(viewer_reference)
 if(TARGET imp_export)
   add_executable(viewer_colormap_samples colormap_samples.cpp)
   target_link_libraries(viewer_colormap_samples PRIVATE imp_export)
   add_test(NAME viewer.colormaps_match_export
     COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs
             --samples $<TARGET_FILE:viewer_colormap_samples>)
+  set(viewer_reference --colormap-samples $<TARGET_FILE:viewer_colormap_samples>)
 endif()
+
+add_test(NAME viewer.e2e
+  COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs
+          --glb ${viewer_sample} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/e2e ${viewer_reference})
+set_tests_properties(viewer.e2e PROPERTIES
+  FIXTURES_REQUIRED viewer_sample
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300)
 add_test(NAME viewer.colours_match_export
   COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs --glb ${viewer_sample})
 set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)

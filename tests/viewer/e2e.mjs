@@ -17,7 +17,6 @@
 import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { ramp, normalizedValue, sampleSrgb } from '../../docs/viewer/colormaps.js';
 import {
   chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
   vendorIsPresent, viewerRoot, waitForViewer,
@@ -25,30 +24,36 @@ import {
 import { undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 import { distanceToRamp, nearestOnRamp, objectPixels, readCanvas } from './pixels.mjs';
+import { loadReference, to8bit } from './reference.mjs';
 
 const viewport = { width: 960, height: 640 };
 const background = [0x1c, 0x1e, 0x22];
-// Vertex colours are interpolated across each triangle (in linear light), so a pixel is
-// a blend of nearby colormap colours: on the ramp to within rounding where the map is
-// straight, a little inside it where a triangle spans one of the map's corners (jet's
-// cyan and yellow). Where two surfaces overlap, antialiasing mixes both.
-const exactTolerance = 4;     // 8-bit units, per channel
-const exactShare = 0.9;       // share of object pixels on the ramp within exactTolerance
-const nearTolerance = 16;
-const nearShare = 0.99;       // ... and within nearTolerance
-
+// Vertex colours are interpolated across each triangle (in linear light). Where the
+// curvature changes little from vertex to vertex, a pixel is a colour of the map to
+// within rounding (jet's sharp corners at cyan and yellow bend it by a few units more);
+// where it jumps (a fillet meeting a flat face) a pixel blends two distant colours of
+// the map and lies off it. So colours are held to the map where the picture is smooth:
+// at pixels whose 5 x 5 neighbourhood differs from them by at most smoothStep.
+const smoothStep = 6;           // 8-bit units, per channel
+const smoothTolerance = 8;      // a smooth pixel's largest distance from the map
+const smoothShare = 0.995;      // share of smooth pixels that must be that close
+const smoothMinimum = 0.4;      // smooth pixels, as a share of the object's
+const exactTolerance = 4;       // and over all object pixels, blends included,
+const exactShare = 0.8;         // this share must lie that close to the map
 function parseArguments(argv) {
-  const args = { glb: process.env.IMP_VIEWER_GLB || null, artifacts: null, fixture: false };
+  const args = { glb: process.env.IMP_VIEWER_GLB || null, artifacts: null, fixture: false, samples: null };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--glb') args.glb = argv[++i];
     else if (argv[i] === '--artifacts') args.artifacts = argv[++i];
     else if (argv[i] === '--fixture') args.fixture = true;
+    else if (argv[i] === '--colormap-samples') args.samples = argv[++i];
     else throw new Error(`unknown argument "${argv[i]}"`);
   }
   return args;
 }
 
 const failures = [];
+let reference = null; // the colormaps pixels are held to (reference.mjs)
 function check(condition, message) {
   console.log(`${condition ? 'ok  ' : 'FAIL'} ${message}`);
   if (!condition) failures.push(message);
@@ -74,7 +79,8 @@ async function main() {
   if (!args.glb) throw new Error('no .glb to open: pass --glb FILE (or --fixture)');
   if (!existsSync(args.glb)) throw new Error(`${args.glb} does not exist`);
   if (args.artifacts) mkdirSync(args.artifacts, { recursive: true });
-  console.log(`opening ${args.glb}`);
+  reference = loadReference(args.samples);
+  console.log(`opening ${args.glb}; colours are checked against ${reference.name}`);
 
   const server = await startServer(viewerRoot, { '/sample.glb': path.resolve(args.glb) });
   const browser = await launchChromium(playwright);
@@ -129,7 +135,7 @@ async function checkViewer(page, origin, args) {
   await save(page, args, `flat-${fileColormap}.png`);
   const flatObject = objectPixels(flat, background, 2);
   check(flatObject.length > 0.03 * flat.width * flat.height, `flat mode still shows the object (${flatObject.length} interior pixels)`);
-  checkOnRamp(flatObject, fileColormap);
+  checkOnRamp(flat, flatObject, fileColormap);
   await checkReadout(page, flat, flatObject, fileColormap);
 
   // 3. Another colormap: the same pixels change, to the new map's colours.
@@ -138,19 +144,19 @@ async function checkViewer(page, origin, args) {
   const switched = await readCanvas(page);
   await save(page, args, `flat-${otherColormap}.png`);
   const switchedObject = objectPixels(switched, background, 2);
-  checkOnRamp(switchedObject, otherColormap);
+  checkOnRamp(switched, switchedObject, otherColormap);
   const changed = flatObject.filter(({ x, y, rgb }) => {
     const now = switched.at(x, y);
     return Math.max(...rgb.map((c, i) => Math.abs(c - now[i]))) > 12;
   }).length;
   check(changed > 0.9 * flatObject.length,
     `switching ${fileColormap} -> ${otherColormap} changes the object's colours (${changed} of ${flatObject.length} pixels)`);
-  const oldRamp = ramp(fileColormap, 1024).map(to8bit);
+  const oldRamp = reference.ramp(fileColormap);
   const stillOld = switchedObject.filter(({ rgb }) => distanceToRamp(rgb, oldRamp) <= exactTolerance).length;
   check(stillOld < 0.5 * switchedObject.length,
     `the ${otherColormap} pixels are not ${fileColormap} colours (${stillOld} of ${switchedObject.length} would pass as both)`);
   const legendTitle = await legendColourAt(page, 0.5);
-  const expectedLegend = to8bit(sampleSrgb(otherColormap, 0.5));
+  const expectedLegend = to8bit(reference.at(otherColormap, 0.5));
   check(maxDifference(legendTitle, expectedLegend) <= 3,
     `the legend shows ${otherColormap}: its middle is ${legendTitle} (expected ${expectedLegend})`);
 
@@ -160,31 +166,39 @@ async function checkViewer(page, origin, args) {
   await redraw(page, () => page.fill('#range-hi', '-1000000'));
   const capped = await readCanvas(page);
   const cappedObject = objectPixels(capped, background, 2);
-  const top = to8bit(sampleSrgb(otherColormap, 1));
-  const atTop = cappedObject.filter(({ rgb }) => maxDifference(rgb, top) <= 2).length;
-  check(cappedObject.length > 0 && atTop >= 0.995 * cappedObject.length,
-    `range [-2e6, -1e6] colours every pixel with ${otherColormap}'s top colour ${top} (${atTop} of ${cappedObject.length})`);
+  const top = to8bit(reference.at(otherColormap, 1));
+  checkColours(capped, cappedObject, [top, to8bit(undefinedSrgb)],
+    `${otherColormap}'s top colour ${top} for the range [-2e6, -1e6]`);
   await redraw(page, () => page.check('#range-auto'));
   const restored = await readCanvas(page);
   const same = switchedObject.filter(({ x, y, rgb }) => maxDifference(restored.at(x, y), rgb) <= 1).length;
   check(same === switchedObject.length, `"range from file" restores the file's range (${same} of ${switchedObject.length} pixels as before)`);
 }
 
-// Every sampled object pixel should be a colour of the map (or the grey of undefined
-// curvature); a few at places where two surfaces meet blend both and are let off.
-function checkOnRamp(pixels, colormap) {
-  // Vertices whose curvature imp found undefined are drawn in the undefined grey.
-  const colours = [...ramp(colormap, 1024), undefinedSrgb].map(to8bit);
-  let exact = 0;
-  let near = 0;
-  for (const { rgb } of pixels) {
-    const d = distanceToRamp(rgb, colours);
-    if (d <= exactTolerance) exact += 1;
-    if (d <= nearTolerance) near += 1;
-  }
+// The object's pixels should be colours of the map (or the grey of undefined curvature).
+function checkOnRamp(image, pixels, colormap) {
+  const colours = [...reference.ramp(colormap), to8bit(undefinedSrgb)];
+  checkColours(image, pixels, colours, `${colormap} colours`);
+}
+
+function checkColours(image, pixels, colours, what) {
   const n = pixels.length;
-  check(n > 0 && exact >= exactShare * n && near >= nearShare * n,
-    `object pixels are ${colormap} colours: ${exact} of ${n} within ${exactTolerance}, ${near} within ${nearTolerance}`);
+  const smooth = pixels.filter((p) => isSmooth(image, p));
+  const distances = smooth.map(({ rgb }) => distanceToRamp(rgb, colours));
+  const close = distances.filter((d) => d <= smoothTolerance).length;
+  const exact = pixels.filter(({ rgb }) => distanceToRamp(rgb, colours) <= exactTolerance).length;
+  check(n > 0 && smooth.length >= smoothMinimum * n && close >= smoothShare * smooth.length && exact >= exactShare * n,
+    `object pixels are ${what}: ${close} of ${smooth.length} smooth pixels within ${smoothTolerance} ` +
+    `(worst ${distances.reduce((a, b) => Math.max(a, b), 0)}); ${exact} of all ${n} within ${exactTolerance}`);
+}
+
+function isSmooth(image, { x, y, rgb }) {
+  for (let dy = -2; dy <= 2; dy++) {
+    for (let dx = -2; dx <= 2; dx++) {
+      if (maxDifference(image.at(x + dx, y + dy), rgb) > smoothStep) return false;
+    }
+  }
+  return true;
 }
 
 // Hovering a pixel shows the curvature there; the colormap at that value should be the
@@ -193,7 +207,7 @@ async function checkReadout(page, image, pixels, colormap) {
   const lo = Number(await page.inputValue('#range-lo'));
   const hi = Number(await page.inputValue('#range-hi'));
   // Pixels spread over the map: ordered by where their colour sits on the ramp.
-  const colours = ramp(colormap, 256).map(to8bit);
+  const colours = reference.ramp(colormap);
   const placed = pixels.map((p) => ({ ...p, t: nearestOnRamp(p.rgb, colours) })).sort((a, b) => a.t - b.t);
   const picks = [0.1, 0.3, 0.5, 0.7, 0.9].map((f) => placed[Math.floor(f * (placed.length - 1))]);
   const view = await page.locator('#view').boundingBox();
@@ -203,7 +217,7 @@ async function checkReadout(page, image, pixels, colormap) {
     await page.mouse.move(view.x + x + 0.5, view.y + y + 0.5);
     const value = await page.waitForFunction(() => document.getElementById('readout').dataset.value, null, { timeout: 10000 })
       .then((handle) => handle.jsonValue());
-    const expected = to8bit(sampleSrgb(colormap, normalizedValue(Number(value), lo, hi)));
+    const expected = to8bit(reference.at(colormap, (Number(value) - lo) / (hi - lo)));
     const difference = maxDifference(rgb, expected);
     if (difference <= 12) agree += 1;
     report.push(`${Number(value).toPrecision(4)}: ${rgb} vs ${expected}`);
@@ -262,7 +276,6 @@ async function save(page, args, name) {
   if (args.artifacts) await page.locator('#view').screenshot({ path: path.join(args.artifacts, name) });
 }
 
-const to8bit = (srgb) => srgb.map((c) => Math.round(255 * c));
 const maxDifference = (a, b) => Math.max(...a.map((c, i) => Math.abs(c - b[i])));
 
 main().then(

@@ -73,6 +73,10 @@ async function compareWithFile(file) {
   }
   console.log(`${vertices} vertices of ${file} (${colormap}, range ${range.join(' .. ')}, ` +
     `${undefinedCount} undefined) recoloured; largest difference from COLOR_0 ${worst.toExponential(2)}`);
+  const declared = model.extras.undefinedVertices;
+  if (declared !== undefined && declared !== undefinedCount) {
+    throw new Error(`${file} declares ${declared} undefined vertices; the viewer finds ${undefinedCount}`);
+  }
   // _CURVATURE is stored as float while the exporter coloured from doubles: allow for that.
   if (worst > 2e-5) throw new Error(`recolouring ${file} does not reproduce its COLOR_0: ${worstAt}`);
 }
