@@ -75,9 +75,10 @@ EditLineReader::EditLineReader(const char* program, Completer completer,
     el_set(el_, EL_EDITOR, "emacs");
     el_set(el_, EL_PROMPT, &EditLineReader::prompt_of);
     el_set(el_, EL_HIST, history, history_);
+    el_source(el_, nullptr);   // the user's ~/.editrc, if any
+    // After the user's settings, which may choose another keymap (`bind -v`).
     el_set(el_, EL_ADDFN, "imp-complete", "complete a name, command or file", &EditLineReader::complete);
     el_set(el_, EL_BIND, "^I", "imp-complete", nullptr);
-    el_source(el_, nullptr);   // the user's ~/.editrc, if any
 }
 
 EditLineReader::~EditLineReader() {

@@ -5,7 +5,7 @@
 # with its continuation prompt, Ctrl-C abandoning an input, :quit and Ctrl-D.
 # Usage: tmux_session.sh IMP. Exits 77 (skipped) when tmux is not installed.
 set -u
-imp=$1
+imp=$(realpath "$1") || exit 1
 command -v tmux >/dev/null 2>&1 || { echo "tmux is not installed; skipping"; exit 77; }
 
 work=$(mktemp -d)
@@ -18,9 +18,13 @@ fail() {
     echo "FAIL: $1"
     echo "--- screen ---"
     tm capture-pane -p -t repl 2>/dev/null
+    [ -f "$work/exit" ] && echo "(imp repl exited with status $(cat "$work/exit"))"
     exit 1
 }
-screen() { tm capture-pane -p -t repl; }
+screen() {
+    tm has-session -t repl 2>/dev/null || fail "the tmux session ended (did imp repl start?)"
+    tm capture-pane -p -t repl
+}
 type_text() { tm send-keys -t repl -l "$1"; }
 press() { tm send-keys -t repl "$@"; }
 
