@@ -3,7 +3,7 @@
 // freshly meshed example to make the README's picture.
 //
 //   node tests/viewer/screenshot.mjs --glb FILE.glb --out PICTURE.png
-//        [--size 1200x720] [--colormap NAME] [--unlit]
+//        [--size 1280x800] [--colormap NAME] [--unlit]
 
 import { existsSync, mkdirSync } from 'node:fs';
 import path from 'node:path';
@@ -12,7 +12,7 @@ import {
 } from './harness.mjs';
 
 function parseArguments(argv) {
-  const args = { glb: null, out: null, width: 1200, height: 720, colormap: null, unlit: false };
+  const args = { glb: null, out: null, width: 1280, height: 800, colormap: null, unlit: false };
   for (let i = 0; i < argv.length; i++) {
     const flag = argv[i];
     if (flag === '--glb') args.glb = argv[++i];
@@ -21,7 +21,7 @@ function parseArguments(argv) {
     else if (flag === '--unlit') args.unlit = true;
     else if (flag === '--size') {
       const match = /^(\d+)x(\d+)$/.exec(argv[++i] ?? '');
-      if (!match) throw new Error('--size takes WIDTHxHEIGHT, e.g. 1200x720');
+      if (!match) throw new Error('--size takes WIDTHxHEIGHT, e.g. 1280x800');
       [args.width, args.height] = [Number(match[1]), Number(match[2])];
     } else throw new Error(`unknown argument "${flag}"`);
   }
@@ -37,13 +37,15 @@ async function main() {
   if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
   if (!existsSync(args.glb)) throw new Error(`${args.glb} does not exist`);
 
-  const server = await startServer(viewerRoot, { '/model.glb': path.resolve(args.glb) });
+  // Served under its own name, which the page shows.
+  const served = `/${encodeURIComponent(path.basename(args.glb))}`;
+  const server = await startServer(viewerRoot, { [decodeURIComponent(served)]: path.resolve(args.glb) });
   const browser = await launchChromium(playwright);
   try {
     const context = await browser.newContext({ viewport: { width: args.width, height: args.height }, deviceScaleFactor: 1 });
     const outside = await guardNetwork(context, server.origin);
     const page = await context.newPage();
-    const query = new URLSearchParams({ src: '/model.glb' });
+    const query = new URLSearchParams({ src: served });
     if (args.colormap) query.set('colormap', args.colormap);
     if (args.unlit) query.set('unlit', '1');
     await page.goto(`${server.origin}/index.html?${query}`);
