@@ -126,33 +126,58 @@ private:
 
 }  // namespace
 
-Bounds tightened_bounds(const Shape& s, const BoundsSearch& options) {
-    const Bounds& rule = s.bounds;
-    if (rule.is_empty()) return Bounds::nothing();
-    // Open sides are searched out to +-domain (further when a finite side lies beyond).
+namespace {
+
+// One search of all six sides over +-domain along the rule box's open sides.
+// Sides the rules leave open and candidates reach the end of stay infinite.
+std::optional<Bounds> search_sides(const Tape& tape, const Bounds& rule, const BoundsSearch& options,
+                                   double domain) {
     Box region;
     bool open_lo[3], open_hi[3];
     for (int i = 0; i < 3; ++i) {
         open_lo[i] = !std::isfinite(rule.lo[i]);
         open_hi[i] = !std::isfinite(rule.hi[i]);
-        region.lo[i] = open_lo[i] ? std::min(-options.domain,
-                                             open_hi[i] ? -options.domain : rule.hi[i] - options.domain)
+        // Further out than the domain when a finite side lies beyond it.
+        region.lo[i] = open_lo[i] ? std::min(-domain, open_hi[i] ? -domain : rule.hi[i] - domain)
                                   : rule.lo[i];
-        region.hi[i] = open_hi[i] ? std::max(options.domain, region.lo[i] + options.domain)
-                                  : rule.hi[i];
+        region.hi[i] = open_hi[i] ? std::max(domain, region.lo[i] + domain) : rule.hi[i];
     }
-    const auto tape = tape_for(s);
-    SideSearch search(*tape, options, region);
+    SideSearch search(tape, options, region);
     Bounds out;
+    const double inf = std::numeric_limits<double>::infinity();
     for (int axis = 0; axis < 3; ++axis) {
         for (int sign : {-1, 1}) {
             const bool open = sign > 0 ? open_hi[axis] : open_lo[axis];
             const auto side = search.search(axis, sign, open);
-            if (!side) return Bounds::nothing();
-            const double inf = std::numeric_limits<double>::infinity();
-            const double v = open && side->reaches_end ? sign * inf : side->coordinate;
-            (sign > 0 ? out.hi : out.lo)[axis] = v;
+            if (!side) return std::nullopt;
+            (sign > 0 ? out.hi : out.lo)[axis] = open && side->reaches_end ? sign * inf : side->coordinate;
         }
+    }
+    return out;
+}
+
+}  // namespace
+
+Bounds tightened_bounds(const Shape& s, const BoundsSearch& options) {
+    const Bounds& rule = s.bounds;
+    if (rule.is_empty()) return Bounds::nothing();
+    const auto tape = tape_for(s);
+    const auto found = search_sides(*tape, rule, options, options.domain);
+    if (!found) return Bounds::nothing();
+    Bounds out = *found;
+    if (out.is_bounded()) return out;
+    // Something reaches the end of the domain, so a side found closed may only be
+    // closed inside it: x^2 + y^2 < z stays within |x| < 1000 while z < 1e6. Search
+    // again a thousand times further out; a side that moves with the domain is open.
+    const auto wider = search_sides(*tape, rule, options, options.domain * 1e3);
+    if (!wider) return out;
+    const double inf = std::numeric_limits<double>::infinity();
+    auto moved = [](double near, double far) {
+        return std::isfinite(near) && std::fabs(far) > 2.0 * std::fabs(near) + 1.0;
+    };
+    for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(rule.lo[i]) && moved(out.lo[i], wider->lo[i])) out.lo[i] = -inf;
+        if (!std::isfinite(rule.hi[i]) && moved(out.hi[i], wider->hi[i])) out.hi[i] = inf;
     }
     return out;
 }

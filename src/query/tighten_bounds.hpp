@@ -8,7 +8,9 @@
 // lower bound is > 0 are certainly outside and dropped, and the box reaching furthest
 // out along that side is split next. When the furthest box is thin enough, its outer
 // face is the answer. Sides the rules leave open are searched out to +-domain; if
-// inside-candidate boxes still reach that end, the side stays open (infinite).
+// inside-candidate boxes still reach that end, the side stays open (infinite). When
+// some side is open, the others are searched again 1000 times further out, and those
+// that move with the domain are open too (a paraboloid is open along x, y and +z).
 
 #include <cstddef>
 

@@ -58,6 +58,12 @@ TEST_F(Query, NamesTheOpenAxesOfUnboundedFields) {
     EXPECT_GE(half.hi.z, 1.0);
     EXPECT_LE(half.hi.z, 1.1);
     EXPECT_EQ(tightened_bounds(make_gyroid(g, 1.0, 0.1)).open_axes(), "x, y, z");
+    // x^2 + y^2 - z: inside the domain |x| stays below sqrt(1e6), but it grows with z.
+    const NodeId bowl = gr.sub(gr.add(gr.square(gr.x()), gr.square(gr.y())), gr.z());
+    const Bounds p = tightened_bounds(custom(bowl));
+    EXPECT_EQ(p.open_axes(), "x, y, +z");
+    EXPECT_LE(p.lo.z, 0.0);
+    EXPECT_GE(p.lo.z, -0.01);
     // A cylinder from the rules stays open along z only, with its x and y sides.
     const Bounds c = tightened_bounds(make_infinite_cylinder(g, 2.0));
     EXPECT_EQ(c.open_axes(), "z");
