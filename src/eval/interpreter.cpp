@@ -54,7 +54,11 @@ public:
         in_.mode_ = mode;
     }
     ~RunScope() {
-        --in_.run_depth_;
+        // A file that failed was reported in this run. Forget it, so that importing
+        // it again in a later run (a REPL input, after fixing it) reads it afresh.
+        if (--in_.run_depth_ == 0)
+            for (auto& m : in_.modules_)
+                if (m->failed) m->key.clear();
         in_.errors_ = saved_errors_;
         in_.mode_ = saved_mode_;
     }
@@ -153,6 +157,7 @@ RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string 
     Module& module = *modules_[id];
     std::size_t bindings_before = module.scope->size();
     std::optional<Value> value_before = module.last_value;
+    bool failed_before = module.failed, failed_import_before = module.failed_import;
     module.last_value.reset();
 
     FileId file = sources_.add(std::move(name), std::move(text));
@@ -172,6 +177,8 @@ RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string 
     if (!result.errors.empty() && undo_on_error) {
         module.scope->truncate(bindings_before);
         module.last_value = value_before;
+        module.failed = failed_before;
+        module.failed_import = failed_import_before;
     } else if (!module.last_value) {
         module.last_value = value_before;
     } else {
@@ -300,7 +307,12 @@ void Interpreter::execute(Module& module, const Program& program) {
 }
 
 void Interpreter::report(ScriptError& e) {
-    if (e.already_reported) return;
+    if (e.already_reported) {
+        // Never fail without a word, even if the first report went elsewhere.
+        if (errors_->empty())
+            errors_->push_back(Diagnostic::error(e.diagnostic.span, "this failed because of an earlier error"));
+        return;
+    }
     for (Diagnostic& call : e.inner_calls) e.diagnostic.notes.push_back(std::move(call));
     if (e.omitted_calls > 0)
         e.diagnostic.notes.push_back(Diagnostic::note(

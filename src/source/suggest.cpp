@@ -39,6 +39,8 @@ std::optional<std::string> nearest_name(std::string_view name,
                        std::tolower(static_cast<unsigned char>(y));
             });
         if (same_ignoring_case) d = 1;
+        // Replacing every character of a short name is not a typo: `k` is not `x`.
+        else if (d >= name.size() || d >= candidate.size()) continue;
         if (d < best_distance || (d == best_distance && best && candidate < *best)) {
             best = candidate;
             best_distance = d;

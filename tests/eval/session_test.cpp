@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "eval/session.hpp"
@@ -67,6 +69,45 @@ TEST_F(SessionTest, AstPrintsWithoutRunning) {
 TEST_F(SessionTest, PrintOutputGoesToTheInterpretersStream) {
     session_.submit("print(\"hi\", 1 + 1)");
     EXPECT_EQ(out_.str(), "hi 2\n");
+}
+
+}  // namespace
+}  // namespace imp
+
+namespace imp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Imports in a session: a failed one is undone completely, so that fixing the file
+// and importing it again works, and later unknown names are still reported.
+class SessionImportTest : public SessionTest {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("imp-session-test-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    void write(const std::string& text) { std::ofstream(dir_ / "part.imp") << text; }
+    std::string import_line() const { return "import \"" + (dir_ / "part.imp").string() + "\""; }
+
+    fs::path dir_;
+};
+
+TEST_F(SessionImportTest, AFixedFileCanBeImportedAgain) {
+    write("k = nope\n");
+    Session::Outcome bad = session_.submit(import_line());
+    ASSERT_EQ(bad.errors.size(), 1u);
+    EXPECT_EQ(bad.errors[0].message, "unknown name `nope`");
+    // Unknown names in the session are reported again after the undo.
+    Session::Outcome unknown = session_.submit("k + 1");
+    ASSERT_EQ(unknown.errors.size(), 1u);
+    EXPECT_EQ(unknown.errors[0].message, "unknown name `k`");
+    write("k = 41\n");
+    Session::Outcome fixed = session_.submit(import_line());
+    ASSERT_TRUE(fixed.ok()) << fixed.errors[0].message;
+    EXPECT_EQ(session_.submit("k + 1").value->as_number(), 42.0);
 }
 
 }  // namespace

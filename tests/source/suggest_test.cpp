@@ -20,6 +20,9 @@ TEST(NearestName, SuggestsOnlyPlausibleTypos) {
     EXPECT_EQ(nearest_name("Box", names), "box");
     EXPECT_EQ(nearest_name("banana", names), std::nullopt);
     EXPECT_EQ(nearest_name("sphere", {"sphere"}), std::nullopt);
+    EXPECT_EQ(nearest_name("k", {"x", "y", "z"}), std::nullopt);
+    EXPECT_EQ(nearest_name("X", {"x", "y", "z"}), "x");
+    EXPECT_EQ(nearest_name("ab", {"ac"}), "ac");
 }
 
 }  // namespace
