@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "eval/builtins.hpp"
@@ -202,6 +204,26 @@ TEST(QueryBuiltins, EveryShapeAndQueryBuiltinIsDocumented) {
             EXPECT_FALSE(b->example.empty()) << b->name;
         }
     }
+}
+
+TEST(QueryBuiltins, EveryExampleRuns) {
+    for (const char* category : {"shapes", "operators", "transforms", "queries"})
+        for (const Builtin* b : default_builtins().list(category)) {
+            const std::string result = eval(b->example);
+            EXPECT_NE(result.rfind("error", 0), 0u) << b->name << ": " << b->example << " gives " << result;
+        }
+}
+
+TEST(QueryBuiltins, LanguageDocsShowEverySignature) {
+    std::ifstream in(std::string(IMP_SOURCE_DIR) + "/docs/language.md");
+    ASSERT_TRUE(in) << "docs/language.md is missing";
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string docs = text.str();
+    for (const char* category : {"shapes", "operators", "transforms", "queries"})
+        for (const Builtin* b : default_builtins().list(category))
+            EXPECT_NE(docs.find("`" + b->signature + "`"), std::string::npos)
+                << "docs/language.md does not show `" << b->signature << "`";
 }
 
 }  // namespace
