@@ -94,6 +94,7 @@ char* EditLineReader::prompt_of(editline* el) {
 
 ReadResult EditLineReader::read_line(std::string_view prompt) {
     prompt_ = std::string(prompt);
+    el_resize(el_);   // the window may have changed size since the last line
     int count = 0;
     const char* line = nullptr;
     {

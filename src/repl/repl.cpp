@@ -155,6 +155,16 @@ bool Repl::handle(std::string_view input) {
 }
 
 Repl::Submitted Repl::submit(const std::string& text, bool at_end) {
+    try {
+        return submit_unguarded(text, at_end);
+    } catch (const std::exception& e) {
+        // The interpreter reports script errors itself; this is a failure of imp.
+        error(std::string("internal error (please report it): ") + e.what());
+        return Submitted::Done;
+    }
+}
+
+Repl::Submitted Repl::submit_unguarded(const std::string& text, bool at_end) {
     std::size_t bindings_before = state_->binding_count();
     Session::Outcome outcome = state_->session->submit(text);
     if (outcome.incomplete) {

@@ -91,6 +91,7 @@ private:
     void report_dropped(const Rebuilt& rebuilt) const;
     static bool has_import(const std::string& text);
     Submitted submit(const std::string& text, bool at_end);
+    Submitted submit_unguarded(const std::string& text, bool at_end);
     bool import_script(State& state, const std::string& path);
     bool run_command(std::string_view line);
     void print_errors(const std::vector<Diagnostic>& errors) const;

@@ -7,6 +7,7 @@ add_executable(repl_tests
   completion_test.cpp
   text_test.cpp
   point_report_test.cpp
+  loop_test.cpp
 )
 target_link_libraries(repl_tests PRIVATE imp_repl GTest::gtest_main)
 gtest_discover_tests(repl_tests)
