@@ -12,6 +12,10 @@
 namespace imp {
 
 int run_repl(const ReplLaunch& launch) {
+    if (launch.file && *launch.file == "-") {
+        std::cerr << "imp: error: `imp repl` reads its inputs from standard input, so FILE cannot be `-`\n";
+        return 2;
+    }
     if (launch.file) {
         // A file that is not there is a mistake on the command line, not in a script.
         FileContents contents = read_source_file(*launch.file);
