@@ -68,7 +68,9 @@ Shape blended(const Shape& a, NodeId node, Bounds box, double growth, const char
 // The union of two blended shapes reaches `reach` field units beyond both boxes.
 Shape blended_union(const Shape& a, const Shape& b, NodeId node, double reach, const char* kind) {
     const double growth = std::min(a.growth, b.growth);
-    return blended(a, node, grown_bounds(a.bounds.united(b.bounds), growth, reach), growth, kind);
+    Shape out = blended(a, node, grown_bounds(a.bounds.united(b.bounds), growth, reach), growth, kind);
+    if (auto box = combined_meshing_box(a, b, Combine::Union)) out.meshing_box = box->padded(reach);
+    return out;
 }
 
 }  // namespace
@@ -87,8 +89,10 @@ Shape shape_smooth_intersection(const Shape& a, const Shape& other, double k) {
     Graph& g = *a.graph;
     // It is >= max(a, b): inside it lies inside both.
     const Shape sharp = shape_intersection(a, b);
-    return blended(a, g.neg(smooth_min(g, g.neg(a.node), g.neg(b.node), k)), sharp.bounds,
-                   sharp.growth, "smooth_intersection");
+    Shape out = blended(a, g.neg(smooth_min(g, g.neg(a.node), g.neg(b.node), k)), sharp.bounds,
+                        sharp.growth, "smooth_intersection");
+    out.meshing_box = sharp.meshing_box;
+    return out;
 }
 
 Shape shape_smooth_difference(const Shape& a, const Shape& other, double k) {
@@ -96,8 +100,10 @@ Shape shape_smooth_difference(const Shape& a, const Shape& other, double k) {
     if (k == 0.0) return shape_difference(a, other);
     const Shape b = adopt(other, a.graph);
     Graph& g = *a.graph;
-    return blended(a, g.neg(smooth_min(g, g.neg(a.node), b.node, k)), a.bounds, a.growth,
-                   "smooth_difference");
+    Shape out = blended(a, g.neg(smooth_min(g, g.neg(a.node), b.node, k)), a.bounds, a.growth,
+                        "smooth_difference");
+    out.meshing_box = combined_meshing_box(a, b, Combine::Difference);
+    return out;
 }
 
 namespace {
@@ -116,16 +122,20 @@ Shape shape_blend_intersection(const Shape& a, const Shape& other, double p) {
     const Shape b = adopt(other, a.graph);
     Graph& g = *a.graph;
     const Shape sharp = shape_intersection(a, b);
-    return blended(a, g.neg(blend_min(g, g.neg(a.node), g.neg(b.node), p)), sharp.bounds,
-                   sharp.growth, "blend_intersection");
+    Shape out = blended(a, g.neg(blend_min(g, g.neg(a.node), g.neg(b.node), p)), sharp.bounds,
+                        sharp.growth, "blend_intersection");
+    out.meshing_box = sharp.meshing_box;
+    return out;
 }
 
 Shape shape_blend_difference(const Shape& a, const Shape& other, double p) {
     require_sharpness(p);
     const Shape b = adopt(other, a.graph);
     Graph& g = *a.graph;
-    return blended(a, g.neg(blend_min(g, g.neg(a.node), b.node, p)), a.bounds, a.growth,
-                   "blend_difference");
+    Shape out = blended(a, g.neg(blend_min(g, g.neg(a.node), b.node, p)), a.bounds, a.growth,
+                        "blend_difference");
+    out.meshing_box = combined_meshing_box(a, b, Combine::Difference);
+    return out;
 }
 
 }  // namespace imp

@@ -31,6 +31,14 @@ Shape fold(std::span<const Shape> shapes, Op op, const char* name) {
 
 double intersection_growth(double a, double b) { return std::min(a, b) / std::sqrt(2.0); }
 
+std::optional<Bounds> combined_meshing_box(const Shape& a, const Shape& b, Combine how) {
+    if (!a.meshing_box && !b.meshing_box) return std::nullopt;
+    const Bounds ma = a.meshing_box.value_or(a.bounds), mb = b.meshing_box.value_or(b.bounds);
+    Bounds box = how == Combine::Union ? ma.united(mb) : how == Combine::Intersection ? ma.intersected(mb) : ma;
+    if (!box.is_bounded() || box.is_empty()) return std::nullopt;
+    return box;
+}
+
 namespace {
 // max(a, b) >= a, so when a's box is the whole intersection box a's own rate holds.
 double growth_of_intersection(const Shape& a, const Shape& b, const Bounds& box) {
@@ -44,23 +52,29 @@ double growth_of_intersection(const Shape& a, const Shape& b, const Bounds& box)
 
 Shape shape_union(const Shape& a, const Shape& other) {
     const Shape b = adopt(other, a.graph);
-    return combined(a, a.graph->min(a.node, b.node), a.bounds.united(b.bounds),
-                    std::min(a.growth, b.growth), "union");
+    Shape out = combined(a, a.graph->min(a.node, b.node), a.bounds.united(b.bounds),
+                         std::min(a.growth, b.growth), "union");
+    out.meshing_box = combined_meshing_box(a, b, Combine::Union);
+    return out;
 }
 
 Shape shape_intersection(const Shape& a, const Shape& other) {
     const Shape b = adopt(other, a.graph);
     const Bounds box = a.bounds.intersected(b.bounds);
-    return combined(a, a.graph->max(a.node, b.node), box, growth_of_intersection(a, b, box),
-                    "intersection");
+    Shape out = combined(a, a.graph->max(a.node, b.node), box, growth_of_intersection(a, b, box),
+                         "intersection");
+    out.meshing_box = combined_meshing_box(a, b, Combine::Intersection);
+    return out;
 }
 
 Shape shape_difference(const Shape& a, const Shape& other) {
     const Shape b = adopt(other, a.graph);
     // Removing material never grows a shape, so a's box still bounds it, and
     // max(a, -b) >= a keeps a's growth rate.
-    return combined(a, a.graph->max(a.node, a.graph->neg(b.node)), a.bounds, a.growth,
-                    "difference");
+    Shape out = combined(a, a.graph->max(a.node, a.graph->neg(b.node)), a.bounds, a.growth,
+                         "difference");
+    out.meshing_box = combined_meshing_box(a, b, Combine::Difference);
+    return out;
 }
 
 Shape shape_complement(const Shape& a) {

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "field/adopt.hpp"
+#include "field/bounded.hpp"
 #include "field/csg.hpp"
 #include "field/primitives.hpp"
 #include "field_eval.hpp"
@@ -81,6 +82,22 @@ TEST(Csg, IntersectionGrowthKeepsTheTighterOperand) {
     EXPECT_EQ(shape_intersection(box, cylinder).growth, 1.0);
     const Shape sphere = make_sphere(g, 1.0, {0.5, 0, 0});
     EXPECT_NEAR(shape_intersection(box, sphere).growth, 1.0 / std::sqrt(2.0), 1e-15);
+}
+
+TEST(Csg, MeshingBoxesCombine) {
+    auto g = std::make_shared<Graph>();
+    const Shape plane = bounded_shape(make_plane(g, {0, 0, 1}, 0), {-2, -2, -2}, {2, 2, 2});
+    const Shape ball = make_sphere(g, 1.0, {3, 0, 0});
+    const Shape u = shape_union(plane, ball);
+    ASSERT_TRUE(u.meshing_box.has_value());
+    EXPECT_EQ(u.meshing_box->hi, glm::dvec3(4, 2, 2));
+    const Shape i = shape_intersection(plane, make_sphere(g, 1.0));
+    ASSERT_TRUE(i.meshing_box.has_value());
+    EXPECT_EQ(i.meshing_box->lo, glm::dvec3(-1, -1, -1));
+    EXPECT_EQ(shape_difference(plane, ball).meshing_box->hi, glm::dvec3(2, 2, 2));
+    // Without any meshing box, none; with an unbounded partner, none either.
+    EXPECT_FALSE(shape_union(ball, make_sphere(g, 1.0)).meshing_box.has_value());
+    EXPECT_FALSE(shape_union(plane, make_plane(g, {1, 0, 0}, 0)).meshing_box.has_value());
 }
 
 }  // namespace
