@@ -13,6 +13,7 @@
 #include "export/export_error.hpp"
 #include "export/export_file.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/topology.hpp"
 #include "query/curvature_batch.hpp"
 #include "query/tape_cache.hpp"
 #include "query/tighten_bounds.hpp"
@@ -105,6 +106,12 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();
         const std::size_t triangles = result.mesh.triangle_count();
+        // Checking the topology costs a pass over the mesh: only for --stats.
+        std::string topology;
+        if (request.stats) {
+            TopologyReport report = analyze_topology(result.mesh);
+            topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
+        }
         scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
         if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
         double colour_seconds = seconds_since(start);
@@ -119,10 +126,20 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "grid points    {} evaluated ({} of {} bricks sampled)\n", s.grid_points_evaluated, s.bricks_sampled, s.bricks);
             fmt::print(out, "vertices       {}\n", vertices);
             fmt::print(out, "triangles      {}\n", triangles);
-            fmt::print(out, "time           parse {:.3f} s, compile {:.3f} s, evaluate {:.3f} s, extract {:.3f} s, colour {:.3f} s, write {:.3f} s\n",
-                       parse_seconds, compile_seconds, s.seconds_prune + s.seconds_evaluate,
-                       s.seconds_extract + s.seconds_refine + s.seconds_weld, colour_seconds, write_seconds);
-            fmt::print(out, "meshing wall   {:.3f} s on {} threads\n", s.seconds_total, request.threads == 0 ? std::string("all") : std::to_string(request.threads));
+            fmt::print(out, "topology       {}\n", topology);
+            // Evaluate and extract overlap across bricks, so they are CPU seconds summed
+            // over the threads; the meshing wall time is what they took together.
+            fmt::print(out, "time parse     {:.3f} s\n", parse_seconds);
+            fmt::print(out, "time compile   {:.3f} s\n", compile_seconds);
+            fmt::print(out, "time evaluate  {:.3f} s cpu (interval pruning {:.3f}, grid points {:.3f})\n",
+                       s.seconds_prune + s.seconds_evaluate, s.seconds_prune, s.seconds_evaluate);
+            fmt::print(out, "time extract   {:.3f} s cpu (triangles {:.3f}, vertex refinement {:.3f}, weld {:.3f})\n",
+                       s.seconds_extract + s.seconds_refine + s.seconds_weld, s.seconds_extract,
+                       s.seconds_refine, s.seconds_weld);
+            fmt::print(out, "time mesh      {:.3f} s wall, {} threads\n", s.seconds_total,
+                       request.threads == 0 ? std::string("all") : std::to_string(request.threads));
+            fmt::print(out, "time colour    {:.3f} s\n", colour_seconds);
+            fmt::print(out, "time write     {:.3f} s\n", write_seconds);
         }
         return 0;
     } catch (const ExportError& e) {
