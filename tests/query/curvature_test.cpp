@@ -138,6 +138,17 @@ TEST_F(Curvature, TransformedCopies) {
     // Uniform scale by k divides curvature by k.
     expect_curvature(scale_shape(make_torus(g, R, r), {2, 2, 2}), 2.0 * local,
                      {torus.mean / 2, torus.gauss / 4});
+    // A non-uniformly scaled paraboloid stays a quadric: x^2/4 + y^2 - z/3 (A = 1/4,
+    // E = 1, I = -1/6), with the same curvature as that literal everywhere.
+    const Shape squashed = scale_shape(make_paraboloid(g), {2, 1, 3});
+    const Shape literal = make_quadric(g, {0.25, 0, 0, 0, 1, 0, 0, 0, -1.0 / 6, 0});
+    ASSERT_TRUE(squashed.quadric.has_value());
+    for (glm::dvec3 q : {glm::dvec3(1, 0.5, 0.6), glm::dvec3(-2, 1, 2), glm::dvec3(0.3, -0.2, 0.1)}) {
+        const auto a = curvatures(squashed, q), b = curvatures(literal, q);
+        ASSERT_TRUE(a && b);
+        EXPECT_NEAR(a->mean, b->mean, kTol);
+        EXPECT_NEAR(a->gauss, b->gauss, kTol);
+    }
     // A rotated paraboloid keeps the reference values at the rotated point.
     const Shape turned = rotate_shape(make_paraboloid(g), {1, 0, 0}, 90);
     expect_curvature(turned, {1, -1, 0}, {0.536656314600, 0.16});
