@@ -58,6 +58,8 @@ Shape make_shape(std::shared_ptr<Graph> g, NodeId node, Bounds bounds, double gr
 }
 
 std::string show(double v) {
+    if (std::isnan(v)) return "nan";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
     std::ostringstream out;
     out.precision(12);
     out << v;

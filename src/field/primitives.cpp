@@ -121,10 +121,12 @@ Shape make_torus(std::shared_ptr<Graph> g, double R, double r) {
 Shape make_plane(std::shared_ptr<Graph> g, glm::dvec3 normal, double offset) {
     require_finite(normal, "normal");
     require_finite(offset, "offset");
-    const double len = glm::length(normal);
-    if (!(len > 0.0)) throw ShapeError("normal must not be the zero vector");
-    const glm::dvec3 n = normal / len;
-    const double d = offset / len;
+    // Scaled by the largest component first, so that |normal| cannot overflow.
+    const double largest = std::max({std::fabs(normal.x), std::fabs(normal.y), std::fabs(normal.z)});
+    if (!(largest > 0.0)) throw ShapeError("normal must not be the zero vector");
+    const double len = glm::length(normal / largest);
+    const glm::dvec3 n = normal / largest / len;
+    const double d = offset / largest / len;
     Bounds box = Bounds::everything();
     // Only a plane facing along an axis closes a side of an axis-aligned box.
     for (int i = 0; i < 3; ++i) {

@@ -31,9 +31,11 @@ std::pair<double, double> cos_sin_degrees(double degrees) {
 
 glm::dvec3 unit(glm::dvec3 v, const char* what) {
     build::require_finite(v, what);
-    const double len = glm::length(v);
-    if (!(len > 0.0)) throw ShapeError(std::string(what) + " must not be the zero vector");
-    return v / len;
+    // Divide by the largest component first, so that |v| cannot overflow (1e308, 1e308, 0).
+    const double largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    if (!(largest > 0.0)) throw ShapeError(std::string(what) + " must not be the zero vector");
+    const glm::dvec3 w = v / largest;
+    return w / glm::length(w);
 }
 
 }  // namespace

@@ -137,6 +137,13 @@ TEST(Plane, IsTheSignedDistanceForAnyNormalLength) {
     EXPECT_NEAR(field_at(d, {1, 1, 0}), std::sqrt(2.0), kTol);
     EXPECT_EQ(d.bounds.open_axes(), "x, y, z");
     EXPECT_THROW(make_plane(g, {0, 0, 0}, 1), ShapeError);
+    const Shape huge = make_plane(g, {0, 1e308, 1e308}, 1e308);   // y + z <= 1
+    EXPECT_NEAR(field_at(huge, {0, 1, 0}), 0.0, 1e-12);
+    try {
+        make_sphere(g, std::nan(""));
+    } catch (const ShapeError& e) {
+        EXPECT_STREQ(e.what(), "radius must be a positive number (got nan)");
+    }
 }
 
 }  // namespace

@@ -129,6 +129,13 @@ TEST(Transform, GrowthShrinksWithTheLargestStretch) {
     EXPECT_NEAR(move_shape(make_sphere(g, 1.0), {1, 1, 1}).growth, 1.0, 1e-12);
 }
 
+TEST(Transform, HugeAxesStillGiveRotations) {
+    const glm::dmat4 r = rotation_matrix({1e308, 1e308, 0}, 90);
+    const glm::dmat4 same = rotation_matrix({1, 1, 0}, 90);
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(r[c][k], same[c][k], 1e-15);
+}
+
 TEST(Transform, RejectsSingularAndNonAffineMatrices) {
     auto g = std::make_shared<Graph>();
     const Shape s = make_sphere(g, 1.0);
