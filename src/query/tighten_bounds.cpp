@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <queue>
 #include <vector>
 
@@ -123,10 +125,6 @@ private:
     glm::dvec3 hull_lo_{std::numeric_limits<double>::infinity()};
     glm::dvec3 hull_hi_{-std::numeric_limits<double>::infinity()};
 };
-
-}  // namespace
-
-namespace {
 
 // One search of all six sides over +-domain along the rule box's open sides.
 // Sides the rules leave open and candidates reach the end of stay infinite.
