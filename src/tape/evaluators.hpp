@@ -8,6 +8,8 @@
 //   IntervalEvaluator  a conservative range of f over a box (bounds, pruning), and which
 //                      min/max branches the box decides (for Tape::simplified)
 //   BatchEvaluator     values at many points in float, structure of arrays (meshing)
+//   BatchGradientEvaluator  values and gradients at many points in float, structure of
+//                      arrays (placing mesh vertices and their normals)
 //
 // An evaluator keeps a reference to its tape: the tape must outlive it (constructing
 // one from a temporary tape does not compile). Constructing one from an empty tape
@@ -110,6 +112,23 @@ public:
 private:
     const Tape& tape_;
     std::vector<float> slots_;   // slot_count() * kBatch, slot-major
+};
+
+// The gradient evaluator's rules (including its choices where an op is not
+// differentiable), run in float over lanes like the batch evaluator's.
+class BatchGradientEvaluator {
+public:
+    static constexpr std::size_t kBatch = 64;
+    explicit BatchGradientEvaluator(const Tape& tape);
+    explicit BatchGradientEvaluator(const Tape&&) = delete;
+    // For i < n: value[i] = f(p_i) and (gx, gy, gz)[i] = grad f(p_i), p_i = (xs, ys,
+    // zs)[i]; any n (processed kBatch at a time).
+    void eval(const float* xs, const float* ys, const float* zs, std::size_t n, float* value,
+              float* gx, float* gy, float* gz);
+
+private:
+    const Tape& tape_;
+    std::vector<float> slots_;   // per slot: value, d/dx, d/dy, d/dz rows of kBatch lanes
 };
 
 }  // namespace imp

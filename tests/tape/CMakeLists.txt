@@ -4,6 +4,7 @@ add_executable(imp_tape_tests
   compile_test.cpp
   point_test.cpp
   batch_test.cpp
+  batch_gradient_test.cpp
   jet_test.cpp
   interval_test.cpp
   simplify_test.cpp
