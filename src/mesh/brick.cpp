@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "mesh/case_table.hpp"
-#include "mesh/refine.hpp"
 
 namespace imp {
 
@@ -248,40 +247,61 @@ private:
         return static_cast<std::uint32_t>(cached);
     }
 
+    // All the brick's vertices are refined together, in float batches.
     void place_vertices() {
-        piece_.vertices.resize(scratch_.edges.size());
-        for (std::size_t v = 0; v < scratch_.edges.size(); ++v) {
-            const std::uint32_t slot = scratch_.edges[v];
-            const std::int64_t point = slot / 3;
-            const int axis = static_cast<int>(slot % 3);
-            const std::int64_t a[3] = {point % points_.nx, point / points_.nx % points_.ny,
-                                       point / (points_.nx * points_.ny)};
-            piece_.vertices[v] = place_vertex(a, axis);
+        const std::size_t n = scratch_.edges.size();
+        scratch_.crossings.resize(n);
+        scratch_.roots.resize(n);
+        for (std::size_t v = 0; v < n; ++v) {
+            const Edge e = edge_of(scratch_.edges[v]);
+            const float va = scratch_.values[points_.index(e.a[0], e.a[1], e.a[2])];
+            const float vb = scratch_.values[points_.index(e.b[0], e.b[1], e.b[2])];
+            const glm::dvec3 pa = global_point(e.a[0], e.a[1], e.a[2]);
+            const glm::dvec3 pb = global_point(e.b[0], e.b[1], e.b[2]);
+            scratch_.crossings[v] = va < 0.0f ? EdgeCrossing{pa, pb, va, vb} : EdgeCrossing{pb, pa, vb, va};
         }
+        refine_edge_roots(field_, scratch_.crossings, scratch_.roots, placement_.tolerance,
+                          scratch_.refine);
+        piece_.vertices.resize(n);
+        for (std::size_t v = 0; v < n; ++v) piece_.vertices[v] = finish_vertex(v);
     }
 
-    BrickVertex place_vertex(const std::int64_t a[3], int axis) {
-        std::int64_t b[3] = {a[0], a[1], a[2]};
-        ++b[axis];
-        const float va = scratch_.values[points_.index(a[0], a[1], a[2])];
-        const float vb = scratch_.values[points_.index(b[0], b[1], b[2])];
-        const glm::dvec3 pa = global_point(a[0], a[1], a[2]);
-        const glm::dvec3 pb = global_point(b[0], b[1], b[2]);
-        const bool a_inside = va < 0.0f;
-        const EdgeRoot root = a_inside
-            ? refine_edge_root(field_, pa, pb, va, vb, placement_.tolerance)
-            : refine_edge_root(field_, pb, pa, vb, va, placement_.tolerance);
+    // A cell edge of the brick: its lower grid point a, its upper one b, its axis.
+    struct Edge {
+        std::int64_t a[3], b[3];
+        int axis;
+    };
+
+    Edge edge_of(std::uint32_t slot) const {
+        const std::int64_t point = slot / 3;
+        Edge e;
+        e.axis = static_cast<int>(slot % 3);
+        e.a[0] = point % points_.nx;
+        e.a[1] = point / points_.nx % points_.ny;
+        e.a[2] = point / (points_.nx * points_.ny);
+        for (int k = 0; k < 3; ++k) e.b[k] = e.a[k] + (k == e.axis ? 1 : 0);
+        return e;
+    }
+
+    BrickVertex finish_vertex(std::size_t v) {
+        const Edge e = edge_of(scratch_.edges[v]);
+        const EdgeRoot& root = scratch_.roots[v];
+        const glm::dvec3 pa = global_point(e.a[0], e.a[1], e.a[2]);
+        const glm::dvec3 pb = global_point(e.b[0], e.b[1], e.b[2]);
+        const bool a_inside = scratch_.values[points_.index(e.a[0], e.a[1], e.a[2])] < 0.0f;
         const double s = a_inside ? root.s : 1.0 - root.s;   // from a towards b
         piece_.refine_evaluations += root.evaluations;
+        piece_.refined_in_double += root.in_double ? 1 : 0;
 
         // A root at (or within rounding of) a grid point stays a hair inside its edge:
         // merging the vertices that meet there could pinch the surface.
         const double keep = std::min(0.25, placement_.margin / glm::length(pb - pa));
         const double t = std::clamp(s, keep, 1.0 - keep);
         BrickVertex vertex;
-        vertex.key = edge_key(range_.first[0] + a[0], range_.first[1] + a[1], range_.first[2] + a[2], axis);
+        vertex.key = edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
+                              range_.first[2] + e.a[2], e.axis);
         for (int other = 0; other < 3; ++other)
-            if (other != axis && (a[other] == 0 || a[other] == range_.cells[other])) vertex.shared = true;
+            if (other != e.axis && (e.a[other] == 0 || e.a[other] == range_.cells[other])) vertex.shared = true;
         vertex.position = pa + t * (pb - pa);
         Gradient at = root.field;
         if (t != s) {

@@ -12,6 +12,7 @@
 
 #include "mesh/grid.hpp"
 #include "mesh/mesh_field.hpp"
+#include "mesh/refine.hpp"
 
 namespace imp {
 
@@ -36,6 +37,7 @@ struct BrickPiece {
     std::size_t points_evaluated = 0;
     std::size_t points_rechecked = 0;
     std::size_t refine_evaluations = 0;
+    std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule
     double seconds_evaluate = 0.0;
     double seconds_extract = 0.0;
@@ -44,7 +46,7 @@ struct BrickPiece {
 
 // How grid points are classified and vertices placed.
 struct VertexPlacement {
-    double tolerance = 1e-6;   // refine until |f| <= tolerance * |grad f| (world units)
+    RootTolerance tolerance;   // how close to the surface vertices must come (world units)
     // Vertices keep at least this distance from the ends of their edge, so that no two
     // vertices coincide and no triangle collapses, even once written as floats.
     double margin = 0.0;
@@ -63,6 +65,9 @@ struct BrickScratch {
     std::vector<std::uint32_t> polygon_vertices;    // ...their vertices, concatenated...
     std::vector<std::uint8_t> polygon_edges;        // ...and the cube edges they lie on
     std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
+    std::vector<EdgeCrossing> crossings;     // per vertex: its edge, inside end first
+    std::vector<EdgeRoot> roots;             // per vertex: where the crossing was found
+    RootScratch refine;
 };
 
 BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,

@@ -25,7 +25,7 @@ Interval box_field_range(const Bounds& box, glm::dvec3 lo, glm::dvec3 hi) {
 }
 
 MeshField::MeshField(const Tape& tape, std::optional<Bounds> cap)
-    : cap_(cap), batch_(tape), point_(tape), gradient_(tape) {}
+    : cap_(cap), batch_(tape), batch_gradient_(tape), point_(tape), gradient_(tape) {}
 
 void MeshField::values(const float* xs, const float* ys, const float* zs, float* out,
                        std::size_t n) {
@@ -35,6 +35,26 @@ void MeshField::values(const float* xs, const float* ys, const float* zs, float*
         const float b = static_cast<float>(box_field(*cap_, {xs[i], ys[i], zs[i]}));
         // NaN (undefined field) stays NaN, which reads as outside anyway.
         if (out[i] < b) out[i] = b;
+    }
+}
+
+void MeshField::gradients(const float* xs, const float* ys, const float* zs, std::size_t n,
+                          float* value, float* gx, float* gy, float* gz) {
+    batch_gradient_.eval(xs, ys, zs, n, value, gx, gy, gz);
+    if (!cap_) return;
+    // As gradient() below: the box's face takes over where its field is the larger.
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::dvec3 p(xs[i], ys[i], zs[i]);
+        const glm::dvec3 d = glm::max(cap_->lo - p, p - cap_->hi);
+        int axis = 0;
+        if (d.y > d[axis]) axis = 1;
+        if (d.z > d[axis]) axis = 2;
+        const float box = static_cast<float>(d[axis]);
+        if (value[i] >= box || value[i] != value[i]) continue;
+        value[i] = box;
+        float* g[3] = {gx + i, gy + i, gz + i};
+        for (int a = 0; a < 3; ++a) *g[a] = 0.0f;
+        *g[axis] = (cap_->lo[axis] - p[axis] > p[axis] - cap_->hi[axis]) ? -1.0f : 1.0f;
     }
 }
 

@@ -26,6 +26,9 @@ public:
 
     // Values at many points, in float (structure of arrays).
     void values(const float* xs, const float* ys, const float* zs, float* out, std::size_t n);
+    // Values and gradients at many points, in float (structure of arrays).
+    void gradients(const float* xs, const float* ys, const float* zs, std::size_t n, float* value,
+                   float* gx, float* gy, float* gz);
     // Value in double.
     double value(glm::dvec3 p);
     // Value and exact gradient, in double.
@@ -34,6 +37,7 @@ public:
 private:
     std::optional<Bounds> cap_;
     BatchEvaluator batch_;
+    BatchGradientEvaluator batch_gradient_;
     PointEvaluator point_;
     GradientEvaluator gradient_;
 };

@@ -96,7 +96,10 @@ public:
         if (tape.empty()) fail("the shape has no field to mesh");
         brick_ = options.brick_cells;
         for (int a = 0; a < 3; ++a) bricks_[a] = (grid_.cells[a] + brick_ - 1) / brick_;
-        placement_.tolerance = 1e-6 * grid_.cell;
+        // The mesh needs vertices within 1e-4 cells of the surface; float steps aim ten
+        // times closer, the double fallback a hundred.
+        placement_.tolerance.batch = 1e-5 * grid_.cell;
+        placement_.tolerance.exact = 1e-6 * grid_.cell;
         placement_.margin = vertex_margin(grid_);
         placement_.recheck = 1e-4 * grid_.cell;
         if (options.cap) cap_ = options.box;
@@ -138,6 +141,7 @@ public:
             s.seconds_extract += p.seconds_extract;
             s.seconds_refine += p.seconds_refine;
             s.refine_evaluations += p.refine_evaluations;
+            s.refined_in_double += p.refined_in_double;
             s.fallback_triangulations += p.fallback_triangulations;
         }
         s.seconds_evaluate += evaluate_of_empty_;

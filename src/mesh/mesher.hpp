@@ -7,8 +7,8 @@
 // interval arithmetic whether the surface can pass through each node and skips the
 // nodes that cannot; nodes that survive get a tape simplified for their box. Each
 // surviving brick samples its grid points once, in float batches, extracts triangles
-// with the case table of case_table.hpp, and refines each vertex onto the surface
-// with the exact double field. Vertices are named by their grid edge, so bricks weld
+// with the case table of case_table.hpp, and refines its vertices onto the surface
+// together, in float batches (double Newton for the few that float cannot settle). Vertices are named by their grid edge, so bricks weld
 // into one indexed mesh; the bricks are merged in index order, so the mesh is the same
 // for every thread count, and with or without pruning.
 //
@@ -49,7 +49,8 @@ struct MeshStats {
     std::size_t interval_evaluations = 0;
     std::size_t grid_points_evaluated = 0;   // in float batches
     std::size_t grid_points_rechecked = 0;   // again in double, being within rounding of 0
-    std::size_t refine_evaluations = 0;      // double gradient evaluations placing vertices
+    std::size_t refine_evaluations = 0;      // field evaluations placing vertices
+    std::size_t refined_in_double = 0;       // vertices the float steps left to double Newton
     std::size_t vertices = 0;
     std::size_t triangles = 0;
     std::size_t normal_fallbacks = 0;    // vertices whose gradient vanished
