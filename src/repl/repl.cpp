@@ -9,7 +9,6 @@
 #include "repl/help.hpp"
 #include "repl/point_report.hpp"
 #include "repl/words.hpp"
-#include "parse/parser.hpp"
 #include "source/read_file.hpp"
 #include "source/suggest.hpp"
 
@@ -176,7 +175,6 @@ Repl::Submitted Repl::submit_unguarded(const std::string& text, bool at_end) {
     }
     if (!outcome.ok()) {
         print_errors(outcome.errors);
-        if (has_import(text)) recover();
         return Submitted::Done;
     }
     if (state_->binding_count() > bindings_before) replay_.push_back({false, text});
@@ -220,32 +218,9 @@ bool Repl::load(const std::string& path) {
     std::string key = canonical(path);
     for (const Replay& r : replay_)
         if (r.is_load && canonical(r.text) == key) return reload();
-    if (!import_script(*state_, path)) {
-        recover();
-        return false;
-    }
+    if (!import_script(*state_, path)) return false;
     replay_.push_back({true, path});
     return true;
-}
-
-bool Repl::has_import(const std::string& text) {
-    SourceFile file(kSessionName, text);
-    ParseResult parsed = parse_program(file, kNoFile);
-    for (const Stmt& stmt : parsed.program->statements)
-        if (std::holds_alternative<ImportStmt>(stmt.node)) return true;
-    return false;
-}
-
-// A failed import leaves marks that outlast the session's undo: the interpreter keeps
-// the failed file (a second import of it, once fixed, would fail without a word) and
-// stops reporting unknown names in the importing scope. Rebuilding the session from
-// what it ran gets rid of both.
-void Repl::recover() {
-    Rebuilt rebuilt = rebuild();
-    if (!rebuilt.state) return;   // a script no longer loads: keep what there is
-    state_ = std::move(rebuilt.state);
-    replay_ = std::move(rebuilt.kept);
-    report_dropped(rebuilt);
 }
 
 Repl::Rebuilt Repl::rebuild() {

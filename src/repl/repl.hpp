@@ -87,9 +87,7 @@ private:
 
     std::unique_ptr<State> make_state() const;
     Rebuilt rebuild();
-    void recover();
     void report_dropped(const Rebuilt& rebuilt) const;
-    static bool has_import(const std::string& text);
     Submitted submit(const std::string& text, bool at_end);
     Submitted submit_unguarded(const std::string& text, bool at_end);
     bool import_script(State& state, const std::string& path);
