@@ -1,11 +1,9 @@
 #pragma once
 // The standard builtins, assembled once from every module's register function.
 //
-// To add builtins from another part of imp, write a register function in its own
-// file in src/eval and call it from default_builtins() in builtins.cpp:
-//
-//   void register_shape_builtins(BuiltinRegistry& registry);    // builtins_shapes.cpp
-//   void register_query_builtins(BuiltinRegistry& registry);    // builtins_queries.cpp
+// To add a group of builtins, write a register function in its own file in
+// src/eval (builtins_<group>.cpp), declare it here, call it from default_builtins()
+// in builtins.cpp and list the file in CMakeLists.txt.
 
 #include "eval/builtin_registry.hpp"
 

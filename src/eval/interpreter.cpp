@@ -359,6 +359,7 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
 void Interpreter::import(Module& module, const ImportStmt& stmt) {
     std::filesystem::path path = (module.directory / stmt.path).lexically_normal();
     std::string shown = path.string();
+    if (shown == "-") shown = "./-";   // a file named "-", not standard input
     std::error_code ec;
     std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
 
