@@ -55,28 +55,18 @@ public:
         }
     }
 
-    // Flushes, closes and renames over the target.
+    // Closes and renames over the target. No fsync: the rename alone makes the switch
+    // atomic for every reader, and waiting for the disk (tens of MB per second here)
+    // would cost more than meshing; a crash of the machine itself may lose the file.
     void commit() {
-        if (::fsync(fd_) != 0) throw write_error(target_, errno);
         const int fd = fd_;
         fd_ = -1;
         if (::close(fd) != 0) throw write_error(target_, errno);
         if (::rename(path_.c_str(), target_.c_str()) != 0) throw write_error(target_, errno);
         committed_ = true;
-        sync_directory();
     }
 
 private:
-    // Makes the rename itself durable; a failure here loses nothing already written.
-    void sync_directory() const {
-        const std::filesystem::path dir =
-            target_.has_parent_path() ? target_.parent_path() : std::filesystem::path(".");
-        const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-        if (dfd < 0) return;
-        ::fsync(dfd);
-        ::close(dfd);
-    }
-
     std::filesystem::path target_;
     std::filesystem::path path_;
     int fd_ = -1;

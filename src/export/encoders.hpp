@@ -10,11 +10,15 @@
 
 #include <string>
 
+#include "export/atomic_file.hpp"
 #include "export/scene.hpp"
 
 namespace imp {
 
 std::string encode_glb(const ExportScene& scene);
+// The same bytes, handed to `sink` piece by piece: the mesh's arrays go to it as they
+// are, without a copy.
+void encode_glb(const ExportScene& scene, const ByteSink& sink);
 std::string encode_gltf(const ExportScene& scene);
 std::string encode_stl(const ExportScene& scene);
 std::string encode_obj(const ExportScene& scene);

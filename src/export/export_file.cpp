@@ -59,6 +59,28 @@ std::string encode_scene(const ExportScene& scene, FileFormat format) {
 
 void write_scene(const std::filesystem::path& path, const ExportScene& scene) {
     const FileFormat format = file_format_for(path);
+    if (format == FileFormat::glb) {
+        // Streamed, so the mesh goes to the file without a copy in memory. The file's
+        // own errors already name it; the encoder's get the name here.
+        write_file_atomically(path, [&](const ByteSink& sink) {
+            bool writing_failed = false;
+            const ByteSink watched = [&](std::string_view piece) {
+                try {
+                    sink(piece);
+                } catch (...) {
+                    writing_failed = true;
+                    throw;
+                }
+            };
+            try {
+                encode_glb(scene, watched);
+            } catch (const ExportError& e) {
+                if (writing_failed) throw;
+                throw ExportError(cannot_write(path) + e.what());
+            }
+        });
+        return;
+    }
     std::string bytes;
     try {
         bytes = encode_scene(scene, format);

@@ -1,14 +1,21 @@
 // glTF 2.0 (.glb and .gltf) through tinygltf. Every part becomes a named node with a
 // named mesh of one primitive and its own material; all data lives in one buffer,
 // one tightly packed bufferView per accessor, each starting 4-byte aligned.
+//
+// The buffer is never assembled for .glb: tinygltf writes the JSON, and the BIN chunk
+// goes to the sink straight from the scene's arrays. A mesh of millions of triangles
+// is then written without a copy in memory (each copy of fresh memory costs about as
+// much as meshing did).
 
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <span>
 #include <sstream>
 
 #include <tiny_gltf.h>
 
+#include "export/atomic_file.hpp"
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
 #include "export/prepared.hpp"
@@ -53,7 +60,7 @@ public:
         primitive.mode = TINYGLTF_MODE_TRIANGLES;
         primitive.attributes["POSITION"] = add_vec3(part.mesh.positions, true);
         primitive.attributes["NORMAL"] = add_vec3(prepared.normals, false);
-        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(to_linear(part.colors), false);
+        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(keep(to_linear(part.colors)), false);
         if (!prepared.curvature.empty()) primitive.attributes["_CURVATURE"] = add_scalars(prepared.curvature);
         primitive.indices = add_indices(part.mesh.indices, part.mesh.positions.size());
         primitive.material = add_material(part.name, part.base_color, part.double_sided);
@@ -64,7 +71,7 @@ public:
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_LINE;
         primitive.attributes["POSITION"] = add_vec3(part.positions, true);
-        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(to_linear(part.colors), false);
+        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(keep(to_linear(part.colors)), false);
         primitive.material = add_material(part.name, part.base_color, false);
         add_node(part.name, std::move(primitive), part.legend);
     }
@@ -86,19 +93,40 @@ public:
         return std::move(model_);
     }
 
+    // The buffer's bytes: each view's data at its offset, zeros between.
+    std::size_t buffer_size() const { return buffer_size_; }
+    void write_buffer(const ByteSink& sink) const {
+        static constexpr char kZeros[4] = {0, 0, 0, 0};
+        std::size_t at = 0;
+        for (const ViewBytes& v : views_) {
+            if (v.offset > at) sink(std::string_view(kZeros, v.offset - at));
+            sink(std::string_view(reinterpret_cast<const char*>(v.bytes), v.size));
+            at = v.offset + v.size;
+        }
+        if (buffer_size_ > at) sink(std::string_view(kZeros, buffer_size_ - at));
+    }
+
 private:
+    // Records a view of `bytes`, which must stay alive until the buffer is written.
     int add_view(const void* bytes, std::size_t size, int target) {
-        std::vector<unsigned char>& data = model_.buffers[0].data;
-        data.resize((data.size() + 3) / 4 * 4, 0);   // each view 4-byte aligned
+        const std::size_t offset = (buffer_size_ + 3) / 4 * 4;   // each view 4-byte aligned
         tinygltf::BufferView view;
         view.buffer = 0;
-        view.byteOffset = data.size();
+        view.byteOffset = offset;
         view.byteLength = size;
         view.target = target;
-        const auto* p = static_cast<const unsigned char*>(bytes);
-        data.insert(data.end(), p, p + size);
+        views_.push_back({static_cast<const unsigned char*>(bytes), size, offset});
+        buffer_size_ = (offset + size + 3) / 4 * 4;
         model_.bufferViews.push_back(std::move(view));
         return static_cast<int>(model_.bufferViews.size() - 1);
+    }
+
+    // Arrays made here (linear colours, 16-bit indices), kept for the views into them.
+    template <class T>
+    std::span<const T> keep(std::vector<T> values) {
+        auto& kept = kept_.emplace_back(values.size() * sizeof(T));
+        if (!values.empty()) std::memcpy(kept.data(), values.data(), kept.size());
+        return {reinterpret_cast<const T*>(kept.data()), values.size()};
     }
 
     int add_accessor(int view, int component_type, std::size_t count, int type,
@@ -148,8 +176,8 @@ private:
         int view = -1;
         int component = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
         if (vertex_count <= 65535) {
-            std::vector<std::uint16_t> shorts(indices.begin(), indices.end());
-            view = add_view(shorts.data(), shorts.size() * sizeof(std::uint16_t), kElementArrayBuffer);
+            const auto shorts = keep(std::vector<std::uint16_t>(indices.begin(), indices.end()));
+            view = add_view(shorts.data(), shorts.size_bytes(), kElementArrayBuffer);
             component = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
         } else {
             view = add_view(indices.data(), indices.size_bytes(), kElementArrayBuffer);
@@ -183,21 +211,87 @@ private:
         model_.nodes.push_back(std::move(node));
     }
 
+    struct ViewBytes {
+        const unsigned char* bytes;
+        std::size_t size;
+        std::size_t offset;   // in the buffer
+    };
+
     tinygltf::Model model_;
     bool unlit_;
+    std::vector<ViewBytes> views_;
+    std::size_t buffer_size_ = 0;
+    std::deque<std::vector<unsigned char>> kept_;   // a deque: adding keeps the others in place
 };
 
-std::string encode(const ExportScene& scene, bool binary) {
+// The model's JSON without its buffer, which the caller describes.
+std::string json_without_buffers(tinygltf::Model model) {
+    model.buffers.clear();
+    std::ostringstream out;
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/false, /*writeBinary=*/false) || !out) {
+        throw ExportError("the glTF encoder failed");
+    }
+    return std::move(out).str();
+}
+
+void put_u32_le(char* at, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) at[k] = static_cast<char>((v >> (8 * k)) & 0xffu);
+}
+
+// A .glb: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk.
+void write_glb(const ExportScene& scene, const ByteSink& sink) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
     check_lines(scene);
     GltfBuilder builder(scene.unlit);
     for (const PreparedSurface& s : surfaces) builder.add_surface(s);
     for (const LinePart& l : scene.lines) builder.add_lines(l);
-    tinygltf::Model model = builder.finish(scene);
+    const std::size_t bin_size = builder.buffer_size();
 
-    std::ostringstream out(std::ios::binary);
+    // The JSON is one object: its buffer goes in as the last member.
+    std::string text = json_without_buffers(builder.finish(scene));
+    const std::size_t close = text.find_last_of('}');
+    if (close == std::string::npos) throw ExportError("the glTF encoder failed");
+    text.replace(close, std::string::npos, ",\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}");
+    text.resize((text.size() + 3) / 4 * 4, ' ');
+    if (text.size() + bin_size + 28 > std::numeric_limits<std::uint32_t>::max()) {
+        throw ExportError("the mesh is too large for a .glb file (4 GiB at most)");
+    }
+
+    const std::size_t total = 12 + 8 + text.size() + (bin_size > 0 ? 8 + bin_size : 0);
+    std::string head(20, '\0');
+    put_u32_le(&head[0], 0x46546C67u);   // "glTF"
+    put_u32_le(&head[4], 2u);
+    put_u32_le(&head[8], static_cast<std::uint32_t>(total));
+    put_u32_le(&head[12], static_cast<std::uint32_t>(text.size()));
+    put_u32_le(&head[16], 0x4E4F534Au);   // "JSON"
+    head += text;
+    if (bin_size > 0) {
+        char bin[8];
+        put_u32_le(bin, static_cast<std::uint32_t>(bin_size));
+        put_u32_le(bin + 4, 0x004E4942u);   // "BIN"
+        head.append(bin, 8);
+    }
+    sink(head);
+    builder.write_buffer(sink);
+}
+
+// A .gltf: JSON with the buffer embedded as a base64 data URI.
+std::string encode_text(const ExportScene& scene) {
+    const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
+    check_lines(scene);
+    GltfBuilder builder(scene.unlit);
+    for (const PreparedSurface& s : surfaces) builder.add_surface(s);
+    for (const LinePart& l : scene.lines) builder.add_lines(l);
+    std::vector<unsigned char> data;
+    data.reserve(builder.buffer_size());
+    builder.write_buffer([&data](std::string_view bytes) { data.insert(data.end(), bytes.begin(), bytes.end()); });
+    tinygltf::Model model = builder.finish(scene);
+    model.buffers[0].data = std::move(data);
+
+    std::ostringstream out;
     tinygltf::TinyGLTF gltf;
-    if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary) || !out) {
+    if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/true, /*writeBinary=*/false) || !out) {
         throw ExportError("the glTF encoder failed");
     }
     return std::move(out).str();
@@ -205,7 +299,14 @@ std::string encode(const ExportScene& scene, bool binary) {
 
 }  // namespace
 
-std::string encode_glb(const ExportScene& scene) { return encode(scene, true); }
-std::string encode_gltf(const ExportScene& scene) { return encode(scene, false); }
+void encode_glb(const ExportScene& scene, const ByteSink& sink) { write_glb(scene, sink); }
+
+std::string encode_glb(const ExportScene& scene) {
+    std::string bytes;
+    write_glb(scene, [&bytes](std::string_view piece) { bytes += piece; });
+    return bytes;
+}
+
+std::string encode_gltf(const ExportScene& scene) { return encode_text(scene); }
 
 }  // namespace imp
