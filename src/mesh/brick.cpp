@@ -26,6 +26,24 @@ struct LocalPoints {
     std::size_t count() const { return static_cast<std::size_t>(nx * ny * nz); }
 };
 
+// The case table's edge facts, as tables: they are asked for every polygon vertex.
+struct EdgeTables {
+    std::array<std::uint8_t, 12> low_corner;               // edge_corners(e)[0]
+    std::array<std::array<bool, 12>, 12> share_face;       // edges_share_face(a, b)
+};
+
+const EdgeTables& edge_tables() {
+    static const EdgeTables tables = [] {
+        EdgeTables t;
+        for (int a = 0; a < 12; ++a) {
+            t.low_corner[a] = static_cast<std::uint8_t>(edge_corners(a)[0]);
+            for (int b = 0; b < 12; ++b) t.share_face[a][b] = a != b && edges_share_face(a, b);
+        }
+        return t;
+    }();
+    return tables;
+}
+
 glm::vec3 unit_or_zero(glm::dvec3 g, bool& ok) {
     const double len = glm::length(g);
     ok = std::isfinite(len) && len > 0.0;
@@ -37,7 +55,16 @@ public:
     BrickMesher(const Grid& grid, const BrickRange& range, MeshField& field,
                 const VertexPlacement& placement, BrickScratch& scratch)
         : grid_(grid), range_(range), field_(field), placement_(placement), scratch_(scratch),
-          points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1} {}
+          points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1},
+          tables_(edge_tables()) {
+        // The grid planes through the brick, once per axis.
+        for (int a = 0; a < 3; ++a) {
+            auto& c = scratch_.coordinates[a];
+            c.resize(static_cast<std::size_t>(range.cells[a] + 1));
+            for (std::size_t i = 0; i < c.size(); ++i)
+                c[i] = grid.coordinate(a, range.first[a] + static_cast<std::int64_t>(i));
+        }
+    }
 
     BrickPiece run() {
         auto start = Clock::now();
@@ -71,15 +98,19 @@ private:
         scratch_.ys.resize(n);
         scratch_.zs.resize(n);
         scratch_.values.resize(n);
+        float cx[kMaxBrickPoints];
+        const auto& c = scratch_.coordinates;
+        for (std::int64_t i = 0; i < points_.nx; ++i) cx[i] = static_cast<float>(c[0][i]);
         std::size_t at = 0;
-        for (std::int64_t k = 0; k < points_.nz; ++k)
-            for (std::int64_t j = 0; j < points_.ny; ++j)
-                for (std::int64_t i = 0; i < points_.nx; ++i, ++at) {
-                    const glm::dvec3 p = global_point(i, j, k);
-                    scratch_.xs[at] = static_cast<float>(p.x);
-                    scratch_.ys[at] = static_cast<float>(p.y);
-                    scratch_.zs[at] = static_cast<float>(p.z);
-                }
+        for (std::int64_t k = 0; k < points_.nz; ++k) {
+            const float z = static_cast<float>(c[2][k]);
+            for (std::int64_t j = 0; j < points_.ny; ++j, at += points_.nx) {
+                const float y = static_cast<float>(c[1][j]);
+                std::copy(cx, cx + points_.nx, &scratch_.xs[at]);
+                std::fill_n(&scratch_.ys[at], points_.nx, y);
+                std::fill_n(&scratch_.zs[at], points_.nx, z);
+            }
+        }
         field_.values(scratch_.xs.data(), scratch_.ys.data(), scratch_.zs.data(),
                       scratch_.values.data(), n);
         piece_.points_evaluated = n;
@@ -91,20 +122,20 @@ private:
     // a shared point agrees.
     void recheck_near_zero() {
         const float limit = static_cast<float>(placement_.recheck);
-        std::size_t at = 0;
-        for (std::int64_t k = 0; k < points_.nz; ++k)
-            for (std::int64_t j = 0; j < points_.ny; ++j)
-                for (std::int64_t i = 0; i < points_.nx; ++i, ++at) {
-                    float& v = scratch_.values[at];
-                    if (!(std::fabs(v) <= limit)) continue;
-                    const double d = field_.value(global_point(i, j, k));
-                    const float f = static_cast<float>(d);
-                    // Keep the double's sign even where the float rounds to (-)0.
-                    v = d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
-                        : d >= 0.0 ? std::max(f, 0.0f)
-                                   : f;
-                    ++piece_.points_rechecked;
-                }
+        const std::size_t n = points_.count();
+        for (std::size_t at = 0; at < n; ++at) {
+            float& v = scratch_.values[at];
+            if (!(std::fabs(v) <= limit)) continue;
+            const std::int64_t p = static_cast<std::int64_t>(at);
+            const double d = field_.value(global_point(p % points_.nx, p / points_.nx % points_.ny,
+                                                       p / (points_.nx * points_.ny)));
+            const float f = static_cast<float>(d);
+            // Keep the double's sign even where the float rounds to (-)0.
+            v = d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
+                : d >= 0.0 ? std::max(f, 0.0f)
+                           : f;
+            ++piece_.points_rechecked;
+        }
     }
 
     bool has_sign_change() const {
@@ -116,7 +147,8 @@ private:
     }
 
     void extract() {
-        scratch_.edge_vertex.assign(points_.count() * 3, -1);
+        // Every entry is -1 between bricks: each brick resets the ones it used.
+        if (scratch_.edge_vertex.size() < points_.count() * 3) scratch_.edge_vertex.resize(points_.count() * 3, -1);
         scratch_.inside.resize(points_.count());
         for (std::size_t p = 0; p < points_.count(); ++p)
             scratch_.inside[p] = scratch_.values[p] < 0.0f ? 1 : 0;
@@ -137,6 +169,7 @@ private:
                     for (const auto& polygon : cases[bits].polygons) emit_polygon(i, j, k, polygon);
                 }
             }
+        for (std::uint32_t slot : scratch_.edges) scratch_.edge_vertex[slot] = -1;
     }
 
     void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
@@ -161,11 +194,30 @@ private:
         for (std::uint8_t size : scratch_.polygon_sizes) {
             if (size == 3) {
                 scratch_.triangles.insert(scratch_.triangles.end(), {ids[0], ids[1], ids[2]});
+            } else if (size == 4) {
+                triangulate_quad(ids, edges);
             } else {
                 triangulate_polygon(ids, edges, size);
             }
             ids += size;
             edges += size;
+        }
+    }
+
+    // What triangulate_polygon does for four vertices, without the tables: of the two
+    // diagonals, the allowed one whose worse triangle is the better (1-3 on a tie),
+    // emitted in the same order.
+    void triangulate_quad(const std::uint32_t* ids, const std::uint8_t* edges) {
+        const bool use13 = !tables_.share_face[edges[1]][edges[3]];
+        const bool use02 = !tables_.share_face[edges[0]][edges[2]];
+        const double q13 = use13 ? std::min(quality(ids[0], ids[1], ids[3]), quality(ids[1], ids[2], ids[3])) : -1.0;
+        const double q02 = use02 ? std::min(quality(ids[0], ids[2], ids[3]), quality(ids[0], ids[1], ids[2])) : -1.0;
+        if (use13 && !(use02 && q02 > q13)) {
+            scratch_.triangles.insert(scratch_.triangles.end(), {ids[0], ids[1], ids[3], ids[1], ids[2], ids[3]});
+        } else if (use02) {
+            scratch_.triangles.insert(scratch_.triangles.end(), {ids[0], ids[2], ids[3], ids[0], ids[1], ids[2]});
+        } else {
+            triangulate_polygon(ids, edges, 4);   // neither: its fallback
         }
     }
 
@@ -178,7 +230,7 @@ private:
         std::fill(&apex[0][0], &apex[0][0] + 12 * 12, -1);
         auto chord_allowed = [&](int i, int j) {
             const bool side = j == i + 1 || (i == 0 && j == size - 1);
-            return side || !edges_share_face(edges[i], edges[j]);
+            return side || !tables_.share_face[edges[i]][edges[j]];
         };
         for (int i = 0; i + 1 < size; ++i) best[i][i + 1] = 2.0;   // no triangle yet
         for (int span = 2; span < size; ++span)
@@ -235,7 +287,7 @@ private:
 
     // The vertex on edge `edge` of cell (i, j, k): numbered on first use, placed later.
     std::uint32_t edge_vertex(std::int64_t i, std::int64_t j, std::int64_t k, int edge) {
-        const int c = edge_corners(edge)[0];
+        const int c = tables_.low_corner[edge];
         const std::int64_t a[3] = {i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)};
         const int axis = edge / 4;
         const std::size_t slot = points_.index(a[0], a[1], a[2]) * 3 + axis;
@@ -313,7 +365,8 @@ private:
     }
 
     glm::dvec3 global_point(std::int64_t i, std::int64_t j, std::int64_t k) const {
-        return grid_.point(range_.first[0] + i, range_.first[1] + j, range_.first[2] + k);
+        const auto& c = scratch_.coordinates;
+        return {c[0][i], c[1][j], c[2][k]};
     }
 
     const Grid& grid_;
@@ -322,6 +375,7 @@ private:
     const VertexPlacement& placement_;
     BrickScratch& scratch_;
     LocalPoints points_;
+    const EdgeTables& tables_;
     BrickPiece piece_;
 };
 

@@ -55,11 +55,16 @@ struct VertexPlacement {
     double recheck = 0.0;
 };
 
+// Bricks have at most this many grid points along an axis (MeshOptions::brick_cells
+// is at most 128).
+inline constexpr std::size_t kMaxBrickPoints = 129;
+
 // Reusable per-thread memory, so bricks do not allocate.
 struct BrickScratch {
+    std::array<std::vector<double>, 3> coordinates;   // the brick's grid planes per axis
     std::vector<float> xs, ys, zs, values;
     std::vector<std::uint8_t> inside;        // per grid point: 1 where the sample is < 0
-    std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1
+    std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1 (all -1 between bricks)
     std::vector<std::uint32_t> edges;        // local edge slot of each vertex, in order
     std::vector<std::uint8_t> polygon_sizes;        // the cells' polygons, in order...
     std::vector<std::uint32_t> polygon_vertices;    // ...their vertices, concatenated...
