@@ -74,9 +74,22 @@ TEST(ArgumentChecking, ArityAndNamesOfBuiltins) {
     EXPECT_EQ(eval("assert(true, \"m\", 3)"), "error: `assert` takes at most 2 arguments, got 3");
 }
 
-TEST(QuadricLiteral, NeedsTheQuadricBuiltin) {
-    if (default_builtins().find("quadric")) GTEST_SKIP() << "quadric is provided by the shape builtins";
-    EXPECT_EQ(eval("quadric[1, 0, 0, 0, 1, 0, 0, 1, 0, -1]"), "error: quadric is not available in this build of imp");
+TEST(QuadricLiteral, NeedsAQuadricBuiltin) {
+    // A registry without `quadric`: the literal says so instead of failing oddly.
+    BuiltinRegistry math_only;
+    register_math_builtins(math_only);
+    std::ostringstream out;
+    InterpreterOptions options;
+    options.out = &out;
+    options.builtins = &math_only;
+    Interpreter in(options);
+    RunResult r = in.run_source("t.imp", "quadric[1, 0, 0, 0, 1, 0, 0, 1, 0, -1]");
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].message, "quadric is not available in this build of imp");
+}
+
+TEST(QuadricLiteral, CallsTheDefaultQuadricBuiltin) {
+    EXPECT_EQ(eval("quadric[1, 0, 0, 0, 1, 0, 0, 1, 0, -1] == quadric([1, 0, 0, 0, 1, 0, 0, 1, 0, -1])"), "true");
 }
 
 }  // namespace
