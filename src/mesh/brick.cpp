@@ -44,10 +44,9 @@ const EdgeTables& edge_tables() {
     return tables;
 }
 
-glm::vec3 unit_or_zero(glm::dvec3 g, bool& ok) {
+glm::vec3 unit_or_zero(glm::dvec3 g) {
     const double len = glm::length(g);
-    ok = std::isfinite(len) && len > 0.0;
-    return ok ? glm::vec3(g / len) : glm::vec3(0.0f);
+    return std::isfinite(len) && len > 0.0 ? glm::vec3(g / len) : glm::vec3(0.0f);
 }
 
 class BrickMesher {
@@ -278,8 +277,8 @@ private:
     // 1 for an equilateral triangle, towards 0 as it thins.
     double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
         const glm::dvec3 pa = piece_.vertices[a].position;
-        const glm::dvec3 ab = piece_.vertices[b].position - pa;
-        const glm::dvec3 ac = piece_.vertices[c].position - pa;
+        const glm::dvec3 ab = glm::dvec3(piece_.vertices[b].position) - pa;
+        const glm::dvec3 ac = glm::dvec3(piece_.vertices[c].position) - pa;
         const glm::dvec3 bc = ac - ab;
         const double squares = glm::dot(ab, ab) + glm::dot(ac, ac) + glm::dot(bc, bc);
         return squares > 0.0 ? 2.0 * std::sqrt(3.0) * glm::length(glm::cross(ab, ac)) / squares : 0.0;
@@ -314,8 +313,8 @@ private:
         }
         refine_edge_roots(field_, scratch_.crossings, scratch_.roots, placement_.tolerance,
                           scratch_.refine);
-        piece_.vertices.resize(n);
-        for (std::size_t v = 0; v < n; ++v) piece_.vertices[v] = finish_vertex(v);
+        piece_.vertices.reserve(n);
+        for (std::size_t v = 0; v < n; ++v) piece_.vertices.push_back(finish_vertex(v));
     }
 
     // A cell edge of the brick: its lower grid point a, its upper one b, its axis.
@@ -349,19 +348,21 @@ private:
         // merging the vertices that meet there could pinch the surface.
         const double keep = std::min(0.25, placement_.margin / glm::length(pb - pa));
         const double t = std::clamp(s, keep, 1.0 - keep);
-        BrickVertex vertex;
-        vertex.key = edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
-                              range_.first[2] + e.a[2], e.axis);
+        bool on_face = false;
         for (int other = 0; other < 3; ++other)
-            if (other != e.axis && (e.a[other] == 0 || e.a[other] == range_.cells[other])) vertex.shared = true;
-        vertex.position = pa + t * (pb - pa);
+            if (other != e.axis && (e.a[other] == 0 || e.a[other] == range_.cells[other])) on_face = true;
+        if (on_face) {
+            piece_.shared.push_back({static_cast<std::uint32_t>(v),
+                                     edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
+                                              range_.first[2] + e.a[2], e.axis)});
+        }
+        const glm::dvec3 position = pa + t * (pb - pa);
         Gradient at = root.field;
         if (t != s) {
-            at = field_.gradient(vertex.position);
+            at = field_.gradient(position);
             ++piece_.refine_evaluations;
         }
-        vertex.normal = unit_or_zero(at.grad, vertex.has_normal);
-        return vertex;
+        return {glm::vec3(position), unit_or_zero(at.grad)};
     }
 
     glm::dvec3 global_point(std::int64_t i, std::int64_t j, std::int64_t k) const {

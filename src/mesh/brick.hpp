@@ -23,16 +23,20 @@ struct BrickRange {
 };
 
 struct BrickVertex {
-    std::uint64_t key = 0;       // edge_key() of the grid edge it lies on
-    glm::dvec3 position{0.0};
-    glm::vec3 normal{0.0f};
-    bool has_normal = false;     // false where the gradient vanished
-    bool shared = false;         // on a face of the brick, so neighbours may have it too
+    glm::vec3 position;
+    glm::vec3 normal;            // unit, or zero where the gradient vanished
+};
+
+// A vertex on a face of the brick, which neighbours may have too: they weld by key.
+struct SharedVertex {
+    std::uint32_t index;         // into the piece's vertices
+    std::uint64_t key;           // edge_key() of the grid edge it lies on
 };
 
 struct BrickPiece {
     std::uint64_t order = 0;                // bricks merge in this order
     std::vector<BrickVertex> vertices;
+    std::vector<SharedVertex> shared;       // in increasing index order
     std::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
     std::size_t points_evaluated = 0;
     std::size_t points_rechecked = 0;

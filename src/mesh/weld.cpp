@@ -61,25 +61,23 @@ WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
     std::vector<std::uint32_t> first_new(pieces.size(), 0);   // ids at or past it are the piece's own
     std::size_t shared_count = 0;
-    for (const auto& piece : pieces)
-        for (const auto& vertex : piece.vertices) shared_count += vertex.shared ? 1 : 0;
+    for (const auto& piece : pieces) shared_count += piece.shared.size();
     EdgeIdMap shared(shared_count);
     std::uint32_t next = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const auto& vertices = pieces[p].vertices;
+        const BrickPiece& piece = pieces[p];
         auto& id = ids[p];
-        id.resize(vertices.size());
+        id.resize(piece.vertices.size());
         first_new[p] = next;
-        for (std::size_t v = 0; v < vertices.size(); ++v) {
-            if (!vertices[v].shared) {
-                id[v] = next++;
-                continue;
-            }
+        std::size_t v = 0;
+        for (const SharedVertex& s : piece.shared) {
+            while (v < s.index) id[v++] = next++;
             bool added = false;
-            id[v] = shared.find_or_add(vertices[v].key, next, added);
+            id[v++] = shared.find_or_add(s.key, next, added);
             if (added) ++next;
         }
-        triangle_start[p + 1] = triangle_start[p] + pieces[p].triangles.size();
+        while (v < id.size()) id[v++] = next++;
+        triangle_start[p + 1] = triangle_start[p] + piece.triangles.size();
     }
 
     // Pass 2, in parallel: each vertex is written by the piece that numbered it
@@ -89,28 +87,27 @@ WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
     mesh.positions.resize(next);
     mesh.normals.resize(next);
     mesh.indices.resize(triangle_start.back());
-    std::vector<std::uint8_t> has_normal(next, 0);
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const auto& piece = pieces[p];
         const auto& id = ids[p];
         for (std::size_t v = 0; v < piece.vertices.size(); ++v) {
             if (id[v] < first_new[p]) continue;   // an earlier piece's vertex
-            const BrickVertex& vertex = piece.vertices[v];
-            mesh.positions[id[v]] = glm::vec3(vertex.position);
-            mesh.normals[id[v]] = vertex.normal;
-            has_normal[id[v]] = vertex.has_normal;
+            mesh.positions[id[v]] = piece.vertices[v].position;
+            mesh.normals[id[v]] = piece.vertices[v].normal;
         }
         std::uint32_t* out = mesh.indices.data() + triangle_start[p];
         for (std::uint32_t local : piece.triangles) *out++ = id[local];
     });
 
-    // Pass 3: where the exact gradient vanished, fall back to the faces around.
+    // Pass 3: where the exact gradient vanished (a zero normal), fall back to the
+    // faces around.
+    const glm::vec3 none(0.0f);
     std::size_t missing = 0;
-    for (std::uint8_t ok : has_normal) missing += ok ? 0 : 1;
+    for (const glm::vec3& n : mesh.normals) missing += n == none ? 1 : 0;
     if (missing > 0) {
         const std::vector<glm::vec3> faces = face_normals_at_vertices(mesh);
-        for (std::size_t v = 0; v < has_normal.size(); ++v) {
-            if (has_normal[v]) continue;
+        for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+            if (mesh.normals[v] != none) continue;
             // A vertex whose triangles have no area has no direction at all; any unit
             // vector keeps the normals valid.
             mesh.normals[v] = glm::length(faces[v]) > 0.0f ? faces[v] : glm::vec3(0.0f, 0.0f, 1.0f);
