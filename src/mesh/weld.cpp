@@ -1,9 +1,11 @@
 #include "mesh/weld.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <utility>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 namespace imp {
 
@@ -55,56 +57,71 @@ std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
 }
 
 WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
-    // Pass 1, in merge order: number the vertices. Only those on brick faces can occur
-    // in more than one piece, so only they go through the map.
-    std::vector<std::vector<std::uint32_t>> ids(pieces.size());
+    std::vector<std::size_t> vertex_start(pieces.size() + 1, 0);
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
-    std::vector<std::uint32_t> first_new(pieces.size(), 0);   // ids at or past it are the piece's own
     std::size_t shared_count = 0;
-    for (const auto& piece : pieces) shared_count += piece.shared.size();
-    EdgeIdMap shared(shared_count);
-    std::uint32_t next = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const BrickPiece& piece = pieces[p];
-        auto& id = ids[p];
-        id.resize(piece.vertices.size());
-        first_new[p] = next;
-        std::size_t v = 0;
-        for (const SharedVertex& s : piece.shared) {
-            while (v < s.index) id[v++] = next++;
-            bool added = false;
-            id[v++] = shared.find_or_add(s.key, next, added);
-            if (added) ++next;
-        }
-        while (v < id.size()) id[v++] = next++;
-        triangle_start[p + 1] = triangle_start[p] + piece.triangles.size();
+        vertex_start[p + 1] = vertex_start[p] + pieces[p].vertices.size();
+        triangle_start[p + 1] = triangle_start[p] + pieces[p].triangles.size();
+        shared_count += pieces[p].shared.size();
     }
+
+    // Pass 1, in merge order: number the vertices. Only those on brick faces can occur
+    // in more than one piece, so only they go through the map. Meanwhile other
+    // threads size the mesh's arrays: their memory is fresh, and touching it first
+    // costs as much as the numbering. The vertex arrays are sized for every piece's
+    // vertices, welded or not, and trimmed after.
+    std::vector<std::uint32_t> ids(vertex_start.back());   // per piece vertex, concatenated
+    std::vector<std::uint32_t> first_new(pieces.size(), 0);   // ids at or past it are the piece's own
+    std::uint32_t next = 0;
+    WeldResult result;
+    Mesh& mesh = result.mesh;
+    tbb::parallel_invoke(
+        [&] {
+            EdgeIdMap shared(shared_count);
+            for (std::size_t p = 0; p < pieces.size(); ++p) {
+                const BrickPiece& piece = pieces[p];
+                std::uint32_t* id = ids.data() + vertex_start[p];
+                const std::size_t n = piece.vertices.size();
+                first_new[p] = next;
+                std::size_t v = 0;
+                for (const SharedVertex& s : piece.shared) {
+                    while (v < s.index) id[v++] = next++;
+                    bool added = false;
+                    id[v++] = shared.find_or_add(s.key, next, added);
+                    if (added) ++next;
+                }
+                while (v < n) id[v++] = next++;
+            }
+        },
+        [&] { mesh.positions.resize(vertex_start.back()); },
+        [&] { mesh.normals.resize(vertex_start.back()); },
+        [&] { mesh.indices.resize(triangle_start.back()); });
+    mesh.positions.resize(next);
+    mesh.normals.resize(next);
 
     // Pass 2, in parallel: each vertex is written by the piece that numbered it
     // (where the neighbour's copy is identical anyway), each triangle by its piece.
-    WeldResult result;
-    Mesh& mesh = result.mesh;
-    mesh.positions.resize(next);
-    mesh.normals.resize(next);
-    mesh.indices.resize(triangle_start.back());
+    std::atomic<std::size_t> missing{0};   // normals where the exact gradient vanished
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const auto& piece = pieces[p];
-        const auto& id = ids[p];
+        const std::uint32_t* id = ids.data() + vertex_start[p];
+        std::size_t zero_normals = 0;
         for (std::size_t v = 0; v < piece.vertices.size(); ++v) {
             if (id[v] < first_new[p]) continue;   // an earlier piece's vertex
             mesh.positions[id[v]] = piece.vertices[v].position;
             mesh.normals[id[v]] = piece.vertices[v].normal;
+            zero_normals += piece.vertices[v].normal == glm::vec3(0.0f) ? 1 : 0;
         }
         std::uint32_t* out = mesh.indices.data() + triangle_start[p];
         for (std::uint32_t local : piece.triangles) *out++ = id[local];
+        if (zero_normals > 0) missing += zero_normals;
     });
 
     // Pass 3: where the exact gradient vanished (a zero normal), fall back to the
     // faces around.
-    const glm::vec3 none(0.0f);
-    std::size_t missing = 0;
-    for (const glm::vec3& n : mesh.normals) missing += n == none ? 1 : 0;
     if (missing > 0) {
+        const glm::vec3 none(0.0f);
         const std::vector<glm::vec3> faces = face_normals_at_vertices(mesh);
         for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
             if (mesh.normals[v] != none) continue;
