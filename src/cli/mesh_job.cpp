@@ -80,9 +80,6 @@ MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
                  std::ostream& err, double parse_seconds) {
     try {
-        // Check the output's format before any work, so a typo costs nothing.
-        file_format_for(request.output);
-
         auto start = Clock::now();
         MeshBox where = choose_mesh_box(shape, request);
         auto tape = tape_for(shape);

@@ -9,6 +9,7 @@
 #include "export/color_by.hpp"
 #include "export/colormap.hpp"
 #include "export/export_error.hpp"
+#include "export/export_file.hpp"
 
 namespace imp::cli {
 
@@ -85,8 +86,9 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("--threads", request.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
     app.add_flag("--quiet", request.quiet, "No progress bar");
-    app.add_option("--gradients", text.gradients, "Add gradient vectors at N vertices (default 500)")
-        ->expected(0, 1)->default_str("default");
+    // A bare --gradients takes the default_str as its value.
+    app.add_option("--gradients", text.gradients, "Add gradient vectors at N vertices (--gradients alone: 500)")
+        ->expected(0, 1)->type_name("N")->default_str(std::to_string(kDefaultGradientCount));
     app.add_option("--gradient-scale", request.gradient_scale, "Scale the gradient lines (length 0.1 |grad f| times this)")
         ->check(CLI::PositiveNumber);
     app.add_option("--slice", text.slice, "Add a plane AXIS=VALUE coloured by the field's value, e.g. z=0");
@@ -97,14 +99,13 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
         request.coloring.by = parse_color_by(text.color);
         request.coloring.colormap = parse_colormap(text.colormap);
         request.coloring.range = parse_range(text.range);
+        file_format_for(request.output);   // an unknown extension is a usage error
     } catch (const ExportError& e) {
         throw std::invalid_argument(e.what());
     }
     if (!text.bounds.empty()) request.bounds = parse_bounds(text.bounds);
     if (!text.slice.empty()) request.slice = parse_slice(text.slice);
-    if (text.gradients == "default" ) {
-        request.gradients = kDefaultGradientCount;
-    } else if (!text.gradients.empty()) {
+    if (!text.gradients.empty()) {
         auto n = parse_double(text.gradients);
         if (!n || *n < 1 || *n != std::floor(*n) || *n > 1e7)
             throw std::invalid_argument(fmt::format("--gradients needs a whole number of vertices, got `{}`", text.gradients));

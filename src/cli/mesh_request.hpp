@@ -38,7 +38,7 @@ struct MeshRequest {
 // of imp's own.
 struct MeshOptionText {
     std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice;
-    std::string gradients;   // "" absent; "default" for a bare --gradients
+    std::string gradients;   // "" when absent
 };
 
 // Declares every option of a mesh request on `app` (OUT as -o/--output; FILE is the
