@@ -5,6 +5,7 @@ add_library(imp_tape
   point_evaluator.cpp
   batch_evaluator.cpp
   batch_gradient_evaluator.cpp
+  batch_jet_evaluator.cpp
   gradient_evaluator.cpp
   jet_evaluator.cpp
   interval_evaluator.cpp
@@ -17,5 +18,5 @@ target_compile_options(imp_tape PRIVATE -fno-math-errno)
 # Nothing reads floating-point exception flags either; without this GCC will not turn
 # the selects of lane_math.hpp into packed blends (it may not speculate an arm that
 # could raise a flag), and the transcendental lane loops stay scalar. Values unchanged.
-set_source_files_properties(batch_evaluator.cpp batch_gradient_evaluator.cpp
+set_source_files_properties(batch_evaluator.cpp batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
   PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

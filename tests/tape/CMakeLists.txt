@@ -5,6 +5,7 @@ add_executable(imp_tape_tests
   point_test.cpp
   batch_test.cpp
   batch_gradient_test.cpp
+  batch_jet_test.cpp
   jet_test.cpp
   interval_test.cpp
   simplify_test.cpp
