@@ -7,8 +7,9 @@ const Binding* Environment::find_local(std::string_view name) const {
         auto it = index_.find(std::string(name));
         return it == index_.end() ? nullptr : &bindings_[it->second];
     }
-    for (const Binding& b : bindings_)
-        if (b.name == name) return &b;
+    // The newest binding of a name wins: REPL sessions may bind a name again.
+    for (auto it = bindings_.rbegin(); it != bindings_.rend(); ++it)
+        if (it->name == name) return &*it;
     return nullptr;
 }
 
@@ -21,16 +22,24 @@ const Binding* Environment::find(std::string_view name) const {
 void Environment::define(Binding binding) {
     bindings_.push_back(std::move(binding));
     if (!index_.empty()) {
-        index_.emplace(bindings_.back().name, bindings_.size() - 1);
+        index_[bindings_.back().name] = bindings_.size() - 1;
     } else if (bindings_.size() >= kIndexFrom) {
-        for (std::size_t i = 0; i < bindings_.size(); ++i) index_.emplace(bindings_[i].name, i);
+        for (std::size_t i = 0; i < bindings_.size(); ++i) index_[bindings_[i].name] = i;
     }
 }
 
 void Environment::truncate(std::size_t size) {
     while (bindings_.size() > size) {
-        index_.erase(bindings_.back().name);
+        std::string name = std::move(bindings_.back().name);
         bindings_.pop_back();
+        if (index_.empty()) continue;
+        index_.erase(name);
+        // An older binding of the same name is visible again.
+        for (std::size_t i = bindings_.size(); i-- > 0;)
+            if (bindings_[i].name == name) {
+                index_.emplace(name, i);
+                break;
+            }
     }
 }
 

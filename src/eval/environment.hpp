@@ -36,8 +36,11 @@ public:
     // Looks in this scope only / in this scope and then its parents.
     const Binding* find_local(std::string_view name) const;
     const Binding* find(std::string_view name) const;
-    void define(Binding binding);   // the name must not be bound in this scope yet
+    // Adds a binding. A name bound again (only REPL sessions allow it) hides the older
+    // binding until truncate() removes the newer one.
+    void define(Binding binding);
 
+    // In the order they were made; a name bound again appears once per binding.
     const std::vector<Binding>& bindings() const { return bindings_; }
     std::size_t size() const { return bindings_.size(); }
     void truncate(std::size_t size);

@@ -26,6 +26,7 @@ struct Interpreter::Module {
     std::optional<Value> last_value;
     bool failed = false;
     bool failed_import = false;        // unknown names may stem from it: don't report them
+    bool rebindable = false;           // a REPL session: binding a name again replaces it
 };
 
 struct Interpreter::CallArgs {
@@ -150,6 +151,8 @@ ModuleId Interpreter::new_module(std::string name, std::filesystem::path directo
     return static_cast<ModuleId>(modules_.size() - 1);
 }
 
+void Interpreter::allow_rebinding(ModuleId module) { modules_[module]->rebindable = true; }
+
 RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string text, bool undo_on_error) {
     RunResult result;
     result.module = id;
@@ -241,7 +244,9 @@ const Value* Interpreter::lookup(ModuleId id, std::string_view name) const {
 
 std::vector<std::string> Interpreter::binding_names(ModuleId id) const {
     std::vector<std::string> out;
-    for (const Binding& b : modules_[id]->scope->bindings()) out.push_back(b.name);
+    const Environment& scope = *modules_[id]->scope;
+    for (const Binding& b : scope.bindings())
+        if (scope.find_local(b.name) == &b) out.push_back(b.name);   // newest binding only
     return out;
 }
 
@@ -322,8 +327,9 @@ void Interpreter::report(ScriptError& e) {
     errors_->push_back(std::move(e.diagnostic));
 }
 
-void Interpreter::check_not_bound(const Environment& scope, const std::string& name, Span span) {
-    const Binding* previous = scope.find_local(name);
+void Interpreter::check_not_bound(const Module& module, const std::string& name, Span span) {
+    if (module.rebindable) return;
+    const Binding* previous = module.scope->find_local(name);
     if (!previous) return;
     ScriptError e(span, fmt::format("`{}` is already defined; a name can be bound only once in a file", name));
     if (previous->span.has_file()) e.diagnostic.notes.push_back(Diagnostic::note(previous->span, "first defined here"));
@@ -337,11 +343,11 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
             using T = std::decay_t<decltype(node)>;
             ModuleId self = m->id;
             if constexpr (std::is_same_v<T, LetStmt>) {
-                check_not_bound(*m->scope, node.name, node.name_span);
+                check_not_bound(*m, node.name, node.name_span);
                 Value v = eval(*node.value, *m->scope);
                 m->scope->define({node.name, std::move(v), node.name_span, self, false});
             } else if constexpr (std::is_same_v<T, FnStmt>) {
-                check_not_bound(*m->scope, node.name, node.name_span);
+                check_not_bound(*m, node.name, node.name_span);
                 auto f = std::make_shared<Function>();
                 f->name = node.name;
                 f->decl = &node;
@@ -400,6 +406,10 @@ void Interpreter::import(Module& module, const ImportStmt& stmt) {
             bool same = existing->origin == b.origin && existing->span.file == b.span.file &&
                         existing->span.begin == b.span.begin;
             if (same) continue;   // the same definition, reached through two imports
+            if (module.rebindable) {
+                module.scope->define(b);   // a session takes the imported definition
+                continue;
+            }
             ScriptError e(stmt.path_span, fmt::format("importing `{}` would bind `{}` a second time", shown, b.name));
             if (existing->span.has_file())
                 e.diagnostic.notes.push_back(Diagnostic::note(existing->span, fmt::format("`{}` is already defined here", b.name)));

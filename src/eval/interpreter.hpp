@@ -74,6 +74,9 @@ public:
 
     // A new, empty file scope (for `imp eval` without a file, and for sessions).
     ModuleId new_module(std::string name, std::filesystem::path directory = ".");
+    // Lets a module bind a name again, replacing what it meant (REPL sessions, where
+    // trying a variation of `r = 1` is the point). Files keep the once-only rule.
+    void allow_rebinding(ModuleId module);
     // Runs more statements in an existing module's scope. With `undo_on_error`, a
     // failure removes every binding these statements made and keeps the previous
     // last value, leaving the module as it was.
@@ -113,7 +116,7 @@ private:
     void execute(Module& module, const Program& program);
     void execute_statement(Module& module, const Stmt& stmt);
     void import(Module& module, const ImportStmt& stmt);
-    void check_not_bound(const Environment& scope, const std::string& name, Span span);
+    void check_not_bound(const Module& module, const std::string& name, Span span);
     void report(ScriptError& error);
 
     Value eval(const Expr& expr, Environment& env);

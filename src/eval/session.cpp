@@ -7,7 +7,9 @@
 namespace imp {
 
 Session::Session(Interpreter& interpreter, std::string name)
-    : interpreter_(interpreter), name_(std::move(name)), module_(interpreter.new_module(name_)) {}
+    : interpreter_(interpreter), name_(std::move(name)), module_(interpreter.new_module(name_)) {
+    interpreter_.allow_rebinding(module_);
+}
 
 Session::Outcome Session::submit(std::string text) {
     Outcome outcome;

@@ -35,8 +35,36 @@ TEST_F(SessionTest, AFailedInputLeavesTheStateUnchanged) {
     EXPECT_EQ(in_.binding_names(session_.module()), std::vector<std::string>{"a"});
     // b can now be bound: the failed input left nothing behind.
     EXPECT_TRUE(session_.submit("b = 5").ok());
-    EXPECT_FALSE(session_.submit("a = 3").ok());   // still bound once only
+    // A failed rebinding leaves the old value in place.
+    EXPECT_FALSE(session_.submit("a = 3; oops").ok());
     EXPECT_EQ(in_.lookup(session_.module(), "a")->as_number(), 1.0);
+}
+
+// Trying a variation is what a session is for: a name bound again replaces its
+// value, for later inputs and for functions that use it, and lists once.
+TEST_F(SessionTest, ANameCanBeBoundAgain) {
+    ASSERT_TRUE(session_.submit("r = 1").ok());
+    ASSERT_TRUE(session_.submit("fn area() = pi * r * r").ok());
+    ASSERT_TRUE(session_.submit("r = 2").ok());
+    EXPECT_EQ(in_.lookup(session_.module(), "r")->as_number(), 2.0);
+    Session::Outcome o = session_.submit("area()");
+    ASSERT_TRUE(o.ok());
+    EXPECT_DOUBLE_EQ(o.value->as_number(), 4.0 * 3.141592653589793);
+    EXPECT_EQ(in_.binding_names(session_.module()), (std::vector<std::string>{"area", "r"}));
+    ASSERT_TRUE(session_.submit("fn area() = 0").ok());
+    EXPECT_EQ(session_.submit("area()").value->as_number(), 0.0);
+}
+
+// With many bindings the scope keeps an index; undoing a rebinding must bring the
+// older binding back into it.
+TEST_F(SessionTest, UndoingARebindingInALargeScopeRestoresTheOlderValue) {
+    for (int i = 0; i < 20; ++i) ASSERT_TRUE(session_.submit("v" + std::to_string(i) + " = " + std::to_string(i)).ok());
+    EXPECT_FALSE(session_.submit("v3 = 300; v4 = 400; nope").ok());
+    EXPECT_EQ(in_.lookup(session_.module(), "v3")->as_number(), 3.0);
+    EXPECT_EQ(in_.lookup(session_.module(), "v4")->as_number(), 4.0);
+    ASSERT_TRUE(session_.submit("v3 = 30").ok());
+    EXPECT_EQ(in_.lookup(session_.module(), "v3")->as_number(), 30.0);
+    EXPECT_EQ(in_.binding_names(session_.module()).size(), 20u);
 }
 
 TEST_F(SessionTest, IncompleteInputAsksForMore) {
