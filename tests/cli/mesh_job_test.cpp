@@ -1,0 +1,145 @@
+// `imp mesh`'s job end to end: mesh a shape, colour it by curvature, write a .glb,
+// and read the file back to check what a viewer will see.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <tiny_gltf.h>
+
+#include "cli/mesh_job.hpp"
+#include "field/shapes.hpp"
+#include "query/curvature.hpp"
+
+namespace imp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class MeshJobTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("imp_mesh_job_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    tinygltf::Model run_and_load(const Shape& s, MeshRequest request) {
+        std::ostringstream out, err;
+        request.quiet = true;
+        EXPECT_EQ(run_mesh_job(s, request, out, err), 0) << err.str();
+        tinygltf::Model model;
+        tinygltf::TinyGLTF loader;
+        std::string error, warning;
+        EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &error, &warning, request.output)) << error;
+        return model;
+    }
+
+    // The float values of an accessor (tightly packed, as imp writes them).
+    static std::vector<float> floats(const tinygltf::Model& m, int accessor_index) {
+        const auto& a = m.accessors[accessor_index];
+        const auto& view = m.bufferViews[a.bufferView];
+        const auto& buffer = m.buffers[view.buffer];
+        int components = tinygltf::GetNumComponentsInType(a.type);
+        std::vector<float> out(a.count * components);
+        std::memcpy(out.data(), buffer.data.data() + view.byteOffset + a.byteOffset, out.size() * sizeof(float));
+        return out;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(MeshJobTest, SphereCurvatureIsOneOverRAtEveryVertex) {
+    auto g = std::make_shared<Graph>();
+    const double r = 2.0;
+    MeshRequest request;
+    request.output = (dir_ / "sphere.glb").string();
+    request.resolution = 64;
+    tinygltf::Model m = run_and_load(make_sphere(g, r), request);
+
+    ASSERT_EQ(m.meshes.size(), 1u);
+    const auto& attributes = m.meshes[0].primitives[0].attributes;
+    ASSERT_TRUE(attributes.count("_CURVATURE"));
+    ASSERT_TRUE(attributes.count("POSITION"));
+    std::vector<float> curvature = floats(m, attributes.at("_CURVATURE"));
+    std::vector<float> positions = floats(m, attributes.at("POSITION"));
+    ASSERT_EQ(curvature.size() * 3, positions.size());
+    ASSERT_GT(curvature.size(), 1000u);
+    for (std::size_t i = 0; i < curvature.size(); ++i) {
+        ASSERT_NEAR(curvature[i], 1.0 / r, 1e-6) << "vertex " << i;
+        double radius = std::sqrt(positions[3 * i] * positions[3 * i] + positions[3 * i + 1] * positions[3 * i + 1] +
+                                  positions[3 * i + 2] * positions[3 * i + 2]);
+        ASSERT_NEAR(radius, r, 1e-5) << "vertex " << i;
+    }
+    // The legend a viewer draws: the kind, the map and the range, from the asset.
+    ASSERT_TRUE(m.asset.extras.Has("curvature"));
+    EXPECT_EQ(m.asset.extras.Get("curvature").Get<std::string>(), "mean");
+    EXPECT_EQ(m.asset.extras.Get("colormap").Get<std::string>(), "coolwarm");
+}
+
+TEST_F(MeshJobTest, GaussianCurvatureOfATorusMatchesTheClosedForm) {
+    auto g = std::make_shared<Graph>();
+    const double R = 1.0, r = 0.4;
+    MeshRequest request;
+    request.output = (dir_ / "torus.glb").string();
+    request.resolution = 48;
+    request.coloring.by = ColorBy::gauss;
+    tinygltf::Model m = run_and_load(make_torus(g, R, r), request);
+    const auto& attributes = m.meshes[0].primitives[0].attributes;
+    std::vector<float> curvature = floats(m, attributes.at("_CURVATURE"));
+    std::vector<float> p = floats(m, attributes.at("POSITION"));
+    bool saw_negative = false, saw_positive = false;
+    for (std::size_t i = 0; i < curvature.size(); ++i) {
+        // K = cos t / (r (R + r cos t)) with cos t = (rho - R) / r.
+        double rho = std::hypot(p[3 * i], p[3 * i + 1]);
+        double cos_t = (rho - R) / r;
+        double expected = cos_t / (r * (R + r * cos_t));
+        ASSERT_NEAR(curvature[i], expected, 2e-3) << "vertex " << i;
+        saw_negative |= curvature[i] < -0.5;
+        saw_positive |= curvature[i] > 0.5;
+    }
+    EXPECT_TRUE(saw_negative && saw_positive);
+    EXPECT_EQ(m.asset.extras.Get("curvature").Get<std::string>(), "gauss");
+}
+
+TEST_F(MeshJobTest, AFailedRunKeepsTheExistingFile) {
+    auto g = std::make_shared<Graph>();
+    fs::path target = dir_ / "keep.glb";
+    { std::ofstream(target) << "precious"; }
+    MeshRequest request;
+    request.output = target.string();
+    request.quiet = true;
+    std::ostringstream out, err;
+    // A plane is unbounded: the job fails before writing anything.
+    EXPECT_EQ(run_mesh_job(make_plane(g, {0, 0, 1}, 0), request, out, err), 1);
+    EXPECT_NE(err.str().find("unbounded along x, y, -z"), std::string::npos) << err.str();
+    std::ifstream in(target);
+    std::string kept((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(kept, "precious");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(MeshJobTest, BoundsComeFromTheFieldPaddedByTwoCells) {
+    auto g = std::make_shared<Graph>();
+    MeshRequest request;
+    request.resolution = 100;
+    MeshBox where = choose_mesh_box(make_sphere(g, 1.0), request);
+    EXPECT_NEAR(where.cell, 0.02, 2e-4);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_LE(where.box.lo[i], -1.0 - 2 * where.cell + 1e-12);
+        EXPECT_GE(where.box.hi[i], 1.0 + 2 * where.cell - 1e-12);
+        EXPECT_LT(where.box.hi[i], 1.1);
+    }
+    request.bounds = Bounds::box({-3, -1, -1}, {3, 1, 1});
+    where = choose_mesh_box(make_sphere(g, 1.0), request);
+    EXPECT_DOUBLE_EQ(where.cell, 6.0 / 100);
+    EXPECT_EQ(where.box.lo.x, -3.0);
+}
+
+}  // namespace
+}  // namespace imp::cli
