@@ -4,7 +4,7 @@
 import { sampleSrgb } from './colormaps.js';
 
 const layout = {
-  width: 150,
+  width: 196,
   height: 260,
   barLeft: 12,
   barWidth: 18,
