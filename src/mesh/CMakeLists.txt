@@ -1,4 +1,5 @@
-# mesh stage: marching cubes over bricks, welding, and mesh topology checks.
+# mesh stage: marching cubes over bricks, welding, mesh topology checks, and curvature at
+# vertices for colouring.
 add_library(imp_mesh
   case_table.cpp
   mesh_field.cpp
@@ -7,6 +8,7 @@ add_library(imp_mesh
   weld.cpp
   mesher.cpp
   topology.cpp
+  vertex_curvature.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb)
+target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb PRIVATE imp_query)

@@ -18,5 +18,9 @@ target_compile_options(imp_tape PRIVATE -fno-math-errno)
 # Nothing reads floating-point exception flags either; without this GCC will not turn
 # the selects of lane_math.hpp into packed blends (it may not speculate an arm that
 # could raise a flag), and the transcendental lane loops stay scalar. Values unchanged.
-set_source_files_properties(batch_evaluator.cpp batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
-  PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(batch_evaluator.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The derivative evaluators' lane loops read and write several rows of one slot, which
+# GCC cannot prove apart; -O2's very cheap cost model will not add the one runtime
+# overlap check per loop that vectorising them needs, the dynamic one does.
+set_source_files_properties(batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fvect-cost-model=dynamic")

@@ -37,6 +37,7 @@ inline float max_lane(float a, float b) { return (a > b || b != b) ? a : b; }
 // meshing it almost never finds a lane to redo.
 template <class F>
 inline void trig_fallback(float* __restrict out, const float* __restrict a, F f) {
+    if (lane::beyond_trig_range(a, kLanes) == 0) return;
     for (std::size_t i = 0; i < kLanes; ++i)
         if (!(std::fabs(a[i]) <= lane::kTrigLimit)) out[i] = f(a[i]);
 }

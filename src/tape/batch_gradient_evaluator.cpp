@@ -35,14 +35,14 @@ struct ConstRows {
 // constant that is 0 in float.
 template <class F>
 inline void chain1(Rows o, ConstRows a, F f) {
-    float k[kLanes];
-    float* __restrict ov = o.v;
+    float value[kLanes], k[kLanes];
     const float* __restrict av = a.v;
     for (std::size_t i = 0; i < kLanes; ++i) {
         const auto r = f(av[i]);
-        ov[i] = r.value;
+        value[i] = r.value;
         k[i] = r.slope;
     }
+    std::copy(value, value + kLanes, o.v);
     for (int axis = 0; axis < 3; ++axis) {
         float* __restrict od = o.d[axis];
         const float* __restrict ad = a.d[axis];
@@ -54,10 +54,28 @@ struct ValueSlope {
     float value, slope;
 };
 
+// As chain1, for ops whose value and slope vectorise only in loops of their own (the
+// trigonometric ones: one loop producing both of lane::sincos's results does not).
+// slope(u, f) is given the op's value f too.
+template <class Value, class Slope>
+inline void chain1_split(Rows o, ConstRows a, Value value, Slope slope) {
+    float f[kLanes], k[kLanes];
+    const float* __restrict av = a.v;
+    for (std::size_t i = 0; i < kLanes; ++i) f[i] = value(av[i]);
+    for (std::size_t i = 0; i < kLanes; ++i) k[i] = slope(av[i], f[i]);
+    std::copy(f, f + kLanes, o.v);
+    for (int axis = 0; axis < 3; ++axis) {
+        float* __restrict od = o.d[axis];
+        const float* __restrict ad = a.d[axis];
+        for (std::size_t i = 0; i < kLanes; ++i) od[i] = ad[i] == 0.0f ? 0.0f : k[i] * ad[i];
+    }
+}
+
 // Lanes whose argument is beyond lane::sincos's range (or inf or NaN) are redone with
 // libm, as in the batch evaluator.
 template <class F>
 inline void trig_fallback(Rows o, ConstRows a, F f) {
+    if (lane::beyond_trig_range(a.v, kLanes) == 0) return;
     for (std::size_t i = 0; i < kLanes; ++i) {
         if (std::fabs(a.v[i]) <= lane::kTrigLimit) continue;
         const ValueSlope r = f(a.v[i]);
@@ -186,20 +204,6 @@ inline void power(Rows o, ConstRows a, ConstRows b) {
     }
 }
 
-ValueSlope sin_slope(float v) {
-    const lane::SinCos sc = lane::sincos(v);
-    return {sc.s, sc.c};
-}
-ValueSlope cos_slope(float v) {
-    const lane::SinCos sc = lane::sincos(v);
-    return {sc.c, -sc.s};
-}
-ValueSlope tan_slope(float v) {
-    const lane::SinCos sc = lane::sincos(v);
-    const float t = sc.s / sc.c;
-    return {t, 1.0f + t * t};
-}
-
 }  // namespace
 
 BatchGradientEvaluator::BatchGradientEvaluator(const Tape& tape)
@@ -255,15 +259,17 @@ void BatchGradientEvaluator::eval(const float* xs, const float* ys, const float*
                 });
                 break;
             case Op::Sin:
-                chain1(o, a, sin_slope);
+                chain1_split(o, a, [](float u) { return lane::sincos(u).s; },
+                             [](float u, float) { return lane::sincos(u).c; });
                 trig_fallback(o, a, [](float u) { return ValueSlope{std::sin(u), std::cos(u)}; });
                 break;
             case Op::Cos:
-                chain1(o, a, cos_slope);
+                chain1_split(o, a, [](float u) { return lane::sincos(u).c; },
+                             [](float u, float) { return -lane::sincos(u).s; });
                 trig_fallback(o, a, [](float u) { return ValueSlope{std::cos(u), -std::sin(u)}; });
                 break;
             case Op::Tan:
-                chain1(o, a, tan_slope);
+                chain1_split(o, a, lane::tan, [](float, float t) { return 1.0f + t * t; });
                 trig_fallback(o, a, [](float u) {
                     const float t = std::tan(u);
                     return ValueSlope{t, 1.0f + t * t};

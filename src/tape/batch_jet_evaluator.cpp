@@ -69,23 +69,24 @@ inline void unary(Rows o, Rows a, Rule rule) {
     apply_unary(o, a, f, d1, d2);
 }
 
-// Trigonometric ops: the lane polynomials, and libm for lanes beyond their range.
-template <class Rule, class Libm>
-inline void trig(Rows o, Rows a, Rule rule, Libm libm) {
+// Trigonometric ops: the lane polynomials, each result in a loop of its own (one loop
+// producing both of lane::sincos's results does not vectorise), then libm for lanes
+// beyond their range. slope(u, f) and curve(f, d1) get the results before them.
+template <class Value, class Slope, class Curve, class Libm>
+inline void trig(Rows o, Rows a, Value value, Slope slope, Curve curve, Libm libm) {
     float f[kLanes], d1[kLanes], d2[kLanes];
     const float* __restrict u = a.v();
-    for (std::size_t l = 0; l < kLanes; ++l) {
-        const Slopes s = rule(u[l]);
-        f[l] = s.f;
-        d1[l] = s.d1;
-        d2[l] = s.d2;
-    }
-    for (std::size_t l = 0; l < kLanes; ++l) {
-        if (std::fabs(u[l]) <= lane::kTrigLimit) continue;
-        const Slopes s = libm(u[l]);
-        f[l] = s.f;
-        d1[l] = s.d1;
-        d2[l] = s.d2;
+    for (std::size_t l = 0; l < kLanes; ++l) f[l] = value(u[l]);
+    for (std::size_t l = 0; l < kLanes; ++l) d1[l] = slope(u[l], f[l]);
+    for (std::size_t l = 0; l < kLanes; ++l) d2[l] = curve(f[l], d1[l]);
+    if (lane::beyond_trig_range(u, kLanes) > 0) {
+        for (std::size_t l = 0; l < kLanes; ++l) {
+            if (std::fabs(u[l]) <= lane::kTrigLimit) continue;
+            const Slopes s = libm(u[l]);
+            f[l] = s.f;
+            d1[l] = s.d1;
+            d2[l] = s.d2;
+        }
     }
     apply_unary(o, a, f, d1, d2);
 }
@@ -247,19 +248,6 @@ inline void power(Rows o, Rows a, Rows b) {
     apply_binary(o, a, b, p);
 }
 
-Slopes sin_slopes(float u) {
-    const lane::SinCos sc = lane::sincos(u);
-    return {sc.s, sc.c, -sc.s};
-}
-Slopes cos_slopes(float u) {
-    const lane::SinCos sc = lane::sincos(u);
-    return {sc.c, -sc.s, -sc.c};
-}
-Slopes tan_slopes(float u) {
-    const lane::SinCos sc = lane::sincos(u);
-    const float t = sc.s / sc.c, sec2 = 1.0f + t * t;
-    return {t, sec2, 2.0f * t * sec2};
-}
 template <class F>
 Slopes libm_slopes(F f, float u) {
     const rules::Unary r = f(u);
@@ -323,13 +311,19 @@ void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, 
                 });
                 break;
             case Op::Sin:
-                trig(o, a, sin_slopes, [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Sin, v); }, u); });
+                trig(o, a, [](float u) { return lane::sincos(u).s; },
+                     [](float u, float) { return lane::sincos(u).c; }, [](float f, float) { return -f; },
+                     [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Sin, v); }, u); });
                 break;
             case Op::Cos:
-                trig(o, a, cos_slopes, [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Cos, v); }, u); });
+                trig(o, a, [](float u) { return lane::sincos(u).c; },
+                     [](float u, float) { return -lane::sincos(u).s; }, [](float f, float) { return -f; },
+                     [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Cos, v); }, u); });
                 break;
             case Op::Tan:
-                trig(o, a, tan_slopes, [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Tan, v); }, u); });
+                trig(o, a, lane::tan, [](float, float t) { return 1.0f + t * t; },
+                     [](float t, float sec2) { return 2.0f * t * sec2; },
+                     [](float u) { return libm_slopes([](double v) { return rules::unary(Op::Tan, v); }, u); });
                 break;
             case Op::Asin: case Op::Acos: {
                 const float sign = ins.op == Op::Asin ? 1.0f : -1.0f;

@@ -9,6 +9,7 @@
 #include <bit>
 #include <numbers>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -59,6 +60,14 @@ inline float round(float v) {
 // Below this magnitude sin and cos reduce accurately with a three-part pi/2 (each part
 // has few enough bits that k * part is exact for k < 2^13).
 inline constexpr float kTrigLimit = 8192.0f;
+
+// How many of the n arguments lie beyond kTrigLimit (or are inf or NaN): a loop that
+// vectorises, so the lanes that need libm are looked for one by one only when some do.
+inline int beyond_trig_range(const float* v, std::size_t n) {
+    int count = 0;
+    for (std::size_t i = 0; i < n; ++i) count += std::fabs(v[i]) <= kTrigLimit ? 0 : 1;
+    return count;
+}
 
 struct SinCos {
     float s, c;

@@ -1,0 +1,74 @@
+#include "mesh/vertex_curvature.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "query/curvature.hpp"
+#include "tape/evaluators.hpp"
+
+namespace imp {
+
+namespace {
+
+double pick(const Curvatures& c, CurvatureKind kind) {
+    switch (kind) {
+    case CurvatureKind::mean: return c.mean;
+    case CurvatureKind::gauss: return c.gauss;
+    case CurvatureKind::max: return c.k1;
+    case CurvatureKind::min: return c.k2;
+    }
+    return c.mean;
+}
+
+// One worker's evaluator and buffers, reused across its blocks of points.
+struct Worker {
+    explicit Worker(const Tape& tape) : jets(tape) {}
+    BatchJetEvaluator jets;
+    std::vector<float> xs, ys, zs;
+    std::vector<Jet> out;
+};
+
+}  // namespace
+
+std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                      CurvatureKind kind, int threads) {
+    if (threads < 0) throw std::invalid_argument("vertex curvature: the thread count must not be negative");
+    std::vector<double> result(points.size());
+    if (points.empty()) return result;
+    const int cores = tbb::info::default_concurrency();
+    tbb::task_arena arena(threads > 0 ? std::min(threads, cores) : cores);
+    tbb::enumerable_thread_specific<Worker> workers([&tape] { return Worker(tape); });
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4096),
+                          [&](const tbb::blocked_range<std::size_t>& block) {
+            Worker& w = workers.local();
+            const std::size_t n = block.size();
+            w.xs.resize(n);
+            w.ys.resize(n);
+            w.zs.resize(n);
+            w.out.resize(n);
+            for (std::size_t k = 0; k < n; ++k) {
+                const glm::vec3 p = points[block.begin() + k];
+                w.xs[k] = p.x;
+                w.ys[k] = p.y;
+                w.zs[k] = p.z;
+            }
+            w.jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data());
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::size_t i = block.begin() + k;
+                const auto c = curvatures_from_jet(w.out[k], glm::dvec3(points[i]));
+                result[i] = c ? pick(*c, kind) : std::numeric_limits<double>::quiet_NaN();
+            }
+        });
+    });
+    return result;
+}
+
+}  // namespace imp
