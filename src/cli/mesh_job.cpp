@@ -14,7 +14,7 @@
 #include "export/export_file.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
-#include "query/curvature_batch.hpp"
+#include "mesh/vertex_curvature.hpp"
 #include "query/tape_cache.hpp"
 #include "query/tighten_bounds.hpp"
 
@@ -33,24 +33,21 @@ double longest_side(const Bounds& b) {
     return std::max({d.x, d.y, d.z});
 }
 
-double pick(const Curvatures& c, ColorBy by) {
+CurvatureKind kind_of(ColorBy by) {
     switch (by) {
-    case ColorBy::mean: return c.mean;
-    case ColorBy::gauss: return c.gauss;
-    case ColorBy::kmax: return c.k1;
-    case ColorBy::kmin: return c.k2;
-    case ColorBy::none: break;
+    case ColorBy::gauss: return CurvatureKind::gauss;
+    case ColorBy::kmax: return CurvatureKind::max;
+    case ColorBy::kmin: return CurvatureKind::min;
+    case ColorBy::mean: case ColorBy::none: break;
     }
-    return 0.0;
+    return CurvatureKind::mean;
 }
 
-std::vector<double> vertex_curvature(const Shape& shape, const Mesh& mesh, ColorBy by) {
-    std::vector<double> out;
-    if (by == ColorBy::none) return out;
-    auto curvatures = curvatures_at(shape, std::span<const glm::vec3>(mesh.positions));
-    out.reserve(curvatures.size());
-    for (const auto& c : curvatures) out.push_back(c ? pick(*c, by) : std::nan(""));
-    return out;
+// In float batches on all cores: colours need no more, and a mesh has millions of
+// vertices (NaN where curvature is undefined).
+std::vector<double> vertex_curvature(const Tape& tape, const Mesh& mesh, ColorBy by, int threads) {
+    if (by == ColorBy::none) return {};
+    return vertex_curvatures(tape, mesh.positions, kind_of(by), threads);
 }
 
 }  // namespace
@@ -96,7 +93,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         bar.finish();
 
         start = Clock::now();
-        std::vector<double> curvature = vertex_curvature(shape, result.mesh, request.coloring.by);
+        std::vector<double> curvature = vertex_curvature(*tape, result.mesh, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         if (request.gradients)
