@@ -72,11 +72,31 @@ std::optional<double> percentile(std::span<const double> values, double pct) {
     return percentile_of_sorted(sorted, pct);
 }
 
+namespace {
+
+// What percentile_of_sorted(sorted_finite(values), pct) gives, with two selections
+// instead of a sort (a mesh has millions of values). `finite` is reordered.
+double percentile_by_selection(std::vector<double>& finite, double pct) {
+    const double x = std::clamp(pct, 0.0, 100.0) / 100.0 * static_cast<double>(finite.size() - 1);
+    const auto i = static_cast<std::size_t>(std::floor(x));
+    const auto at = finite.begin() + static_cast<std::ptrdiff_t>(std::min(i, finite.size() - 1));
+    std::nth_element(finite.begin(), at, finite.end());
+    if (i + 1 >= finite.size()) return *at;
+    const double next = *std::min_element(at + 1, finite.end());
+    return *at + (x - static_cast<double>(i)) * (next - *at);
+}
+
+}  // namespace
+
 ColorRange auto_range(std::span<const double> values) {
-    const std::vector<double> sorted = sorted_finite(values);
-    if (sorted.empty()) return {-1.0, 1.0};
-    double lo = percentile_of_sorted(sorted, 2.0);
-    double hi = percentile_of_sorted(sorted, 98.0);
+    std::vector<double> finite;
+    finite.reserve(values.size());
+    for (double v : values) {
+        if (std::isfinite(v)) finite.push_back(v);
+    }
+    if (finite.empty()) return {-1.0, 1.0};
+    double lo = percentile_by_selection(finite, 2.0);
+    double hi = percentile_by_selection(finite, 98.0);
     const double m = std::max(std::abs(lo), std::abs(hi));
     // Equal up to rounding: there is no spread to show, only a sign.
     if (hi - lo <= 1e-9 * m) {

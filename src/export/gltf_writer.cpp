@@ -122,11 +122,10 @@ private:
     }
 
     // Arrays made here (linear colours, 16-bit indices), kept for the views into them.
-    template <class T>
-    std::span<const T> keep(std::vector<T> values) {
-        auto& kept = kept_.emplace_back(values.size() * sizeof(T));
-        if (!values.empty()) std::memcpy(kept.data(), values.data(), kept.size());
-        return {reinterpret_cast<const T*>(kept.data()), values.size()};
+    // Deques: adding one keeps the others in place.
+    std::span<const glm::vec3> keep(std::vector<glm::vec3> values) { return kept_vec3_.emplace_back(std::move(values)); }
+    std::span<const std::uint16_t> keep(std::vector<std::uint16_t> values) {
+        return kept_shorts_.emplace_back(std::move(values));
     }
 
     int add_accessor(int view, int component_type, std::size_t count, int type,
@@ -221,7 +220,8 @@ private:
     bool unlit_;
     std::vector<ViewBytes> views_;
     std::size_t buffer_size_ = 0;
-    std::deque<std::vector<unsigned char>> kept_;   // a deque: adding keeps the others in place
+    std::deque<std::vector<glm::vec3>> kept_vec3_;
+    std::deque<std::vector<std::uint16_t>> kept_shorts_;
 };
 
 // The model's JSON without its buffer, which the caller describes.
