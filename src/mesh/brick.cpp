@@ -122,6 +122,11 @@ private:
     void recheck_near_zero() {
         const float limit = static_cast<float>(placement_.recheck);
         const std::size_t n = points_.count();
+        // Most bricks have none: a loop that vectorises looks first.
+        const float* values = scratch_.values.data();
+        int candidates = 0;
+        for (std::size_t at = 0; at < n; ++at) candidates += std::fabs(values[at]) <= limit ? 1 : 0;
+        if (candidates == 0) return;
         for (std::size_t at = 0; at < n; ++at) {
             float& v = scratch_.values[at];
             if (!(std::fabs(v) <= limit)) continue;
@@ -161,11 +166,16 @@ private:
                 const std::uint8_t* r10 = in + points_.index(0, j + 1, k);
                 const std::uint8_t* r01 = in + points_.index(0, j, k + 1);
                 const std::uint8_t* r11 = in + points_.index(0, j + 1, k + 1);
-                for (std::int64_t i = 0; i < range_.cells[0]; ++i) {
-                    const int bits = r00[i] | r00[i + 1] << 1 | r10[i] << 2 | r10[i + 1] << 3 |
-                                     r01[i] << 4 | r01[i + 1] << 5 | r11[i] << 6 | r11[i + 1] << 7;
-                    if (bits == 0 || bits == 255) continue;
-                    for (const auto& polygon : cases[bits].polygons) emit_polygon(i, j, k, polygon);
+                // The row's case numbers in a loop that vectorises, then the few cells
+                // the surface crosses.
+                std::uint8_t bits[kMaxBrickPoints];
+                const std::int64_t cells = range_.cells[0];
+                for (std::int64_t i = 0; i < cells; ++i)
+                    bits[i] = static_cast<std::uint8_t>(r00[i] | r00[i + 1] << 1 | r10[i] << 2 | r10[i + 1] << 3 |
+                                                        r01[i] << 4 | r01[i + 1] << 5 | r11[i] << 6 | r11[i + 1] << 7);
+                for (std::int64_t i = 0; i < cells; ++i) {
+                    if (bits[i] == 0 || bits[i] == 255) continue;
+                    for (const auto& polygon : cases[bits[i]].polygons) emit_polygon(i, j, k, polygon);
                 }
             }
         for (std::uint32_t slot : scratch_.edges) scratch_.edge_vertex[slot] = -1;

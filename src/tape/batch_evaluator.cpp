@@ -75,7 +75,7 @@ void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, flo
             const float* const a = slot(ins.a);
             const float* const b = slot(ins.b);
             switch (ins.op) {
-            case Op::Const: std::fill(o, o + kBatch, static_cast<float>(ins.constant)); break;
+            case Op::Const: std::fill(o, o + kBatch, lane::constant(ins.constant)); break;
             case Op::X: std::copy(in_x, in_x + kBatch, o); break;
             case Op::Y: std::copy(in_y, in_y + kBatch, o); break;
             case Op::Z: std::copy(in_z, in_z + kBatch, o); break;

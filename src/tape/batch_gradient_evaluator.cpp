@@ -243,7 +243,7 @@ void BatchGradientEvaluator::eval(const float* xs, const float* ys, const float*
             const ConstRows a = const_rows(ins.a);
             const ConstRows b = const_rows(ins.b);
             switch (ins.op) {
-            case Op::Const: fill(o, static_cast<float>(ins.constant), 0.0f, 0.0f, 0.0f); break;
+            case Op::Const: fill(o, lane::constant(ins.constant), 0.0f, 0.0f, 0.0f); break;
             case Op::X: coordinate(o, in_x, 0); break;
             case Op::Y: coordinate(o, in_y, 1); break;
             case Op::Z: coordinate(o, in_z, 2); break;

@@ -286,7 +286,7 @@ void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, 
             const Rows b = rows(ins.b);
             switch (ins.op) {
             case Op::Const:
-                std::fill(o.v(), o.v() + kLanes, static_cast<float>(ins.constant));
+                std::fill(o.v(), o.v() + kLanes, lane::constant(ins.constant));
                 for (int row = 1; row < kRows; ++row) std::fill(o.r[row], o.r[row] + kLanes, 0.0f);
                 break;
             case Op::X: case Op::Y: case Op::Z: {

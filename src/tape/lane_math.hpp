@@ -18,6 +18,17 @@ namespace imp::lane {
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// A tape constant as a float lane value. Constants too small for a normal float keep
+// their sign as the smallest normal float instead of becoming 0: fields use such
+// constants (1e-100, say) to keep a term off a kink, which works in float only if the
+// constant stays on the same side of 0. Values move by 1.2e-38 at most.
+inline float constant(double c) {
+    const float f = static_cast<float>(c);
+    return (c != 0.0 && std::fabs(f) < std::numeric_limits<float>::min())
+               ? std::copysign(std::numeric_limits<float>::min(), f)
+               : f;
+}
+
 // Floats at or above 2^23 in magnitude are integers already.
 inline constexpr float kIntegral = 8388608.0f;
 

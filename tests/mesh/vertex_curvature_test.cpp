@@ -54,6 +54,37 @@ TEST(VertexCurvature, TorusAgreesWithTheDoubleQuery) {
     EXPECT_GT(negative_gauss, mean.size() / 5);
 }
 
+TEST(VertexCurvature, FlatFacesOfABoxDistanceHaveNoCurvature) {
+    // The shape library's box distance, which keeps its terms off their kinks with
+    // constants of 1e-100 and 1e-200: min(max q, 1e-100) + sqrt(max(sum max(q, 0)^2,
+    // 1e-200)), q = |p| - h per axis. In float those constants must not vanish.
+    test::Field f;
+    Graph& g = *f.graph;
+    const NodeId zero = g.constant(0.0);
+    NodeId largest = kNoNode, sum = zero;
+    for (NodeId c : {g.x(), g.y(), g.z()}) {
+        const NodeId q = g.sub(g.abs(c), g.constant(0.5));
+        largest = largest == kNoNode ? q : g.max(largest, q);
+        sum = g.add(sum, g.square(g.max(q, zero)));
+    }
+    f.root = g.add(g.min(largest, g.constant(1e-100)), g.sqrt(g.max(sum, g.constant(1e-200))));
+    f.compile();
+    const MeshResult r = mesh_of(f, 0.8, 32);
+    const auto mean = vertex_curvatures(f.tape, r.mesh.positions, CurvatureKind::mean);
+    std::size_t on_faces = 0;
+    for (std::size_t v = 0; v < mean.size(); ++v) {
+        const glm::vec3 p = glm::abs(r.mesh.positions[v]);
+        // Away from the edges, on a face.
+        if (std::max({p.x, p.y, p.z}) - std::min({p.x, p.y, p.z}) < 0.1f) continue;
+        const float second = p.x + p.y + p.z - std::max({p.x, p.y, p.z}) - std::min({p.x, p.y, p.z});
+        if (second > 0.4f) continue;
+        ++on_faces;
+        EXPECT_EQ(mean[v], 0.0) << "at " << p.x << ", " << p.y << ", " << p.z;
+    }
+    EXPECT_GT(on_faces, 500u);
+    EXPECT_EQ(r.stats.normal_fallbacks, 0u);
+}
+
 TEST(VertexCurvature, UndefinedWhereTheGradientVanishesAndTheSameForAnyThreadCount) {
     const test::Field f = test::sphere(1.0);
     // The centre (no gradient direction) among ordinary points.

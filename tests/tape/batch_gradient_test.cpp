@@ -163,6 +163,21 @@ TEST(BatchGradientEvaluator, FlatOperandOfAnInfiniteSlopeStaysFlat) {
     EXPECT_EQ(gx[1], 1.0f);
 }
 
+TEST(BatchGradientEvaluator, TinyConstantsKeepTheirSideOfZero) {
+    // min(x, 1e-100) at x = 0 is x in double; in float 1e-100 must not become 0 (a tie,
+    // which could take either side), or fields that step off a kink this way lose it.
+    Graph g;
+    Tape t = Tape::compile(g, g.add(g.min(g.constant(1e-100), g.x()), g.min(g.y(), g.constant(-1e-100))));
+    float xs[] = {0.0f}, ys[] = {0.0f}, zs[] = {0.0f}, v[1], gx[1], gy[1], gz[1];
+    BatchGradientEvaluator(t).eval(xs, ys, zs, 1, v, gx, gy, gz);
+    EXPECT_EQ(gx[0], 1.0f);
+    EXPECT_EQ(gy[0], 0.0f);
+    float out[1];
+    BatchEvaluator(t).eval(xs, ys, zs, out, 1);
+    EXPECT_LT(out[0], 0.0f);
+    EXPECT_GT(out[0], -1e-37f);
+}
+
 TEST(BatchGradientEvaluator, EmptyTapeIsAnError) {
     Tape empty;
     EXPECT_THROW(BatchGradientEvaluator{empty}, std::invalid_argument);
