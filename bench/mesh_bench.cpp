@@ -1,9 +1,11 @@
 // imp_bench: meshing the benchmark scenes at 128, 256 and 512 cells on two threads
-// (wall-clock time), and the batch evaluator's throughput on each scene's tape (one
-// thread, counted as instructions x points per second).
+// (wall-clock time), the same at 512 on one thread and two (how meshing scales), and
+// the batch evaluator's throughput on each scene's tape (one thread, counted as
+// instructions x points per second).
 //
 //   imp_bench                                  everything
 //   imp_bench --benchmark_filter=Throughput    the evaluator alone
+//   imp_bench --benchmark_filter=Threads       one thread against two
 
 #include <benchmark/benchmark.h>
 
@@ -22,12 +24,13 @@ namespace {
 // The mesher's thread count: the machine the goals are stated for has two cores.
 constexpr int kMeshThreads = 2;
 
+// range(0): cells along the box's longest side; range(1): the mesher's threads.
 void mesh_scene(benchmark::State& state, const Scene& scene) {
     const Tape tape = Tape::compile(*scene.shape.graph, scene.shape.node);
     MeshOptions options;
     options.box = scene.box;
     options.resolution = static_cast<int>(state.range(0));
-    options.threads = kMeshThreads;
+    options.threads = static_cast<int>(state.range(1));
     MeshStats stats;
     for (auto _ : state) {
         MeshResult result = mesh_tape(tape, options);
@@ -89,7 +92,16 @@ void register_all() {
         // Issue 4's three scenes; the blended slab is only measured by scripts/bench.
         if (scene.name != "blended_slab") {
             benchmark::RegisterBenchmark(("Mesh/" + scene.name).c_str(), mesh_scene, scene)
-                ->Arg(128)->Arg(256)->Arg(512)
+                ->ArgNames({"cells", "threads"})
+                ->Args({128, kMeshThreads})->Args({256, kMeshThreads})->Args({512, kMeshThreads})
+                ->UseRealTime()
+                ->Unit(benchmark::kMillisecond)
+                ->Iterations(1)
+                ->Repetitions(5)
+                ->ReportAggregatesOnly(true);
+            benchmark::RegisterBenchmark(("Threads/" + scene.name).c_str(), mesh_scene, scene)
+                ->ArgNames({"cells", "threads"})
+                ->Args({512, 1})->Args({512, 2})
                 ->UseRealTime()
                 ->Unit(benchmark::kMillisecond)
                 ->Iterations(1)
