@@ -13,6 +13,8 @@
 #include <span>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tiny_gltf.h>
 
 #include "export/atomic_file.hpp"
@@ -38,10 +40,14 @@ tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quant
     return tinygltf::Value(std::move(o));
 }
 
+// On all cores: three pow per vertex add up over millions of vertices.
 std::vector<glm::vec3> to_linear(std::span<const glm::vec3> srgb) {
-    std::vector<glm::vec3> out;
-    out.reserve(srgb.size());
-    for (glm::vec3 c : srgb) out.emplace_back(srgb_to_linear(glm::dvec3(c)));
+    std::vector<glm::vec3> out(srgb.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, srgb.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& block) {
+                          for (std::size_t i = block.begin(); i != block.end(); ++i)
+                              out[i] = glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])));
+                      });
     return out;
 }
 

@@ -1,8 +1,12 @@
 #include "export/prepared.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "export/export_error.hpp"
 
@@ -45,18 +49,30 @@ std::optional<glm::vec3> unit_in_float(glm::dvec3 n) {
 }
 
 std::vector<glm::vec3> unit_normals(const Mesh& mesh) {
+    // On all cores; a NaN marks the vertices whose own normal is missing or degenerate,
+    // which then take the faces' normals.
+    const glm::vec3 unset(std::numeric_limits<float>::quiet_NaN());
     std::vector<glm::vec3> out(mesh.positions.size());
-    std::vector<glm::dvec3> fallback;
-    for (std::size_t v = 0; v < out.size(); ++v) {
-        std::optional<glm::vec3> n;
-        if (v < mesh.normals.size() && finite(mesh.normals[v])) {
-            n = unit_in_float(glm::dvec3(mesh.normals[v]));
+    std::atomic<bool> any_unset{false};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& block) {
+                          bool unset_here = false;
+                          for (std::size_t v = block.begin(); v != block.end(); ++v) {
+                              std::optional<glm::vec3> n;
+                              if (v < mesh.normals.size() && finite(mesh.normals[v])) {
+                                  n = unit_in_float(glm::dvec3(mesh.normals[v]));
+                              }
+                              out[v] = n.value_or(unset);
+                              unset_here = unset_here || !n;
+                          }
+                          if (unset_here) any_unset = true;
+                      });
+    if (any_unset) {
+        const std::vector<glm::dvec3> fallback = face_normal_sums(mesh);
+        for (std::size_t v = 0; v < out.size(); ++v) {
+            if (out[v].x == out[v].x) continue;
+            out[v] = unit_in_float(fallback[v]).value_or(glm::vec3(0.0f, 0.0f, 1.0f));   // an isolated vertex
         }
-        if (!n) {
-            if (fallback.empty()) fallback = face_normal_sums(mesh);
-            n = unit_in_float(fallback[v]);
-        }
-        out[v] = n.value_or(glm::vec3(0.0f, 0.0f, 1.0f));   // an isolated vertex
     }
     return out;
 }

@@ -5,18 +5,25 @@
 #include <limits>
 #include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "export/export_error.hpp"
 
 namespace imp {
 
 std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
                                   const ColorRange& range) {
-    std::vector<glm::vec3> out;
-    out.reserve(values.size());
-    for (double v : values) {
-        out.push_back(std::isfinite(v) ? glm::vec3(colormap_srgb(map, range_position(range, v)))
-                                       : kUndefinedGray);
-    }
+    // On all cores: a mesh has millions of vertices, and each colour is independent.
+    std::vector<glm::vec3> out(values.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& block) {
+                          for (std::size_t i = block.begin(); i != block.end(); ++i) {
+                              const double v = values[i];
+                              out[i] = std::isfinite(v) ? glm::vec3(colormap_srgb(map, range_position(range, v)))
+                                                        : kUndefinedGray;
+                          }
+                      });
     return out;
 }
 
