@@ -150,6 +150,28 @@ TEST(Mesher, BoxFacesOnGridPlanesStayManifold) {
     }
 }
 
+TEST(Mesher, VerticesSettleInFloatBatches) {
+    // A sphere, and a cube whose faces lie on grid planes (roots exactly at the outside
+    // end of an edge): the float steps place every vertex within 1e-4 cells of the
+    // surface, and none is left to double Newton. On the sphere that takes under three
+    // evaluations a vertex (the cube's face vertices take one more, at the point kept a
+    // hair inside the edge).
+    const Field sphere = test::sphere(0.8, {0.1, -0.05, 0.02});
+    const Field cube = test::cube(0.75);
+    for (const Field* f : {&sphere, &cube}) {
+        MeshOptions o;
+        o.box = cube_box(1.0);
+        o.cell_size = 0.05;
+        const MeshResult r = mesh_tape(f->tape, o);
+        ASSERT_GT(r.stats.vertices, 1000u);
+        EXPECT_EQ(r.stats.refined_in_double, 0u);
+        EXPECT_LT(worst_refinement(*f, r), 1e-4);
+        if (f == &sphere) {
+            EXPECT_LT(double(r.stats.refine_evaluations), 3.0 * double(r.stats.vertices));
+        }
+    }
+}
+
 TEST(Mesher, PlanesThroughGridPointsStayManifold) {
     // Two spheres touching the grid in many points, and a slab whose faces lie on grid
     // planes, at several brick sizes so some sheets of zeros fall on brick faces.
