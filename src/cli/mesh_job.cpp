@@ -91,6 +91,13 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(*tape, options);
         bar.finish();
+        // Checking the topology costs a pass over the mesh: only for --stats,
+        // and outside the timed phases.
+        std::string topology;
+        if (request.stats) {
+            TopologyReport report = analyze_topology(result.mesh);
+            topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
+        }
 
         start = Clock::now();
         std::vector<double> curvature = vertex_curvature(*tape, result.mesh, request.coloring.by, request.threads);
@@ -100,12 +107,6 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();
         const std::size_t triangles = result.mesh.triangle_count();
-        // Checking the topology costs a pass over the mesh: only for --stats.
-        std::string topology;
-        if (request.stats) {
-            TopologyReport report = analyze_topology(result.mesh);
-            topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
-        }
         scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
         if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
         double colour_seconds = seconds_since(start);
