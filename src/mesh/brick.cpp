@@ -66,16 +66,13 @@ public:
     }
 
     BrickPiece run() {
-        auto start = Clock::now();
-        sample();
-        piece_.seconds_evaluate = seconds_since(start);
         scratch_.edges.clear();
         scratch_.polygon_sizes.clear();
         scratch_.polygon_vertices.clear();
         scratch_.polygon_edges.clear();
         scratch_.triangles.clear();
         if (!has_sign_change()) return std::move(piece_);
-        start = Clock::now();
+        auto start = Clock::now();
         extract();
         piece_.seconds_extract = seconds_since(start);
         start = Clock::now();
@@ -90,58 +87,6 @@ public:
     }
 
 private:
-    // Every grid point of the brick, its boundary included, evaluated once.
-    void sample() {
-        const std::size_t n = points_.count();
-        scratch_.xs.resize(n);
-        scratch_.ys.resize(n);
-        scratch_.zs.resize(n);
-        scratch_.values.resize(n);
-        float cx[kMaxBrickPoints];
-        const auto& c = scratch_.coordinates;
-        for (std::int64_t i = 0; i < points_.nx; ++i) cx[i] = static_cast<float>(c[0][i]);
-        std::size_t at = 0;
-        for (std::int64_t k = 0; k < points_.nz; ++k) {
-            const float z = static_cast<float>(c[2][k]);
-            for (std::int64_t j = 0; j < points_.ny; ++j, at += points_.nx) {
-                const float y = static_cast<float>(c[1][j]);
-                std::copy(cx, cx + points_.nx, &scratch_.xs[at]);
-                std::fill_n(&scratch_.ys[at], points_.nx, y);
-                std::fill_n(&scratch_.zs[at], points_.nx, z);
-            }
-        }
-        field_.values(scratch_.xs.data(), scratch_.ys.data(), scratch_.zs.data(),
-                      scratch_.values.data(), n);
-        piece_.points_evaluated = n;
-        recheck_near_zero();
-    }
-
-    // Where a float sample is within rounding of 0, the double field decides the
-    // sign. The double value depends only on the point, so every brick that samples
-    // a shared point agrees.
-    void recheck_near_zero() {
-        const float limit = static_cast<float>(placement_.recheck);
-        const std::size_t n = points_.count();
-        // Most bricks have none: a loop that vectorises looks first.
-        const float* values = scratch_.values.data();
-        int candidates = 0;
-        for (std::size_t at = 0; at < n; ++at) candidates += std::fabs(values[at]) <= limit ? 1 : 0;
-        if (candidates == 0) return;
-        for (std::size_t at = 0; at < n; ++at) {
-            float& v = scratch_.values[at];
-            if (!(std::fabs(v) <= limit)) continue;
-            const std::int64_t p = static_cast<std::int64_t>(at);
-            const double d = field_.value(global_point(p % points_.nx, p / points_.nx % points_.ny,
-                                                       p / (points_.nx * points_.ny)));
-            const float f = static_cast<float>(d);
-            // Keep the double's sign even where the float rounds to (-)0.
-            v = d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
-                : d >= 0.0 ? std::max(f, 0.0f)
-                           : f;
-            ++piece_.points_rechecked;
-        }
-    }
-
     bool has_sign_change() const {
         const auto& v = scratch_.values;
         const bool first = v[0] < 0.0f;
@@ -390,7 +335,78 @@ private:
     BrickPiece piece_;
 };
 
+// Where a float sample is within rounding of 0, the double field decides the sign. The
+// double value depends only on the point, so it does not matter which brick asks.
+float recheck_near_zero(MeshField& field, glm::dvec3 p) {
+    const double d = field.value(p);
+    const float f = static_cast<float>(d);
+    // Keep the double's sign even where the float rounds to (-)0.
+    return d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
+         : d >= 0.0 ? std::max(f, 0.0f)
+                    : f;
+}
+
 }  // namespace
+
+void sample_points(const Grid& grid, const BrickRange& range, std::span<const PointBox> boxes,
+                   MeshField& field, const VertexPlacement& placement, BrickScratch& scratch,
+                   float* values, SampleCounts& counts) {
+    // All boxes in one batch: the evaluator works in full batches of lanes, so small
+    // boxes alone would each cost a whole one.
+    std::size_t n = 0;
+    for (const PointBox& box : boxes)
+        n += static_cast<std::size_t>(std::max<std::int64_t>(0, box.hi[0] - box.lo[0]) *
+                                      std::max<std::int64_t>(0, box.hi[1] - box.lo[1]) *
+                                      std::max<std::int64_t>(0, box.hi[2] - box.lo[2]));
+    if (n == 0) return;
+    scratch.xs.resize(n);
+    scratch.ys.resize(n);
+    scratch.zs.resize(n);
+    scratch.samples.resize(n);
+    auto coordinate = [&](int a, std::int64_t local) { return grid.coordinate(a, range.first[a] + local); };
+    std::size_t at = 0;
+    for (const PointBox& box : boxes) {
+        const std::int64_t width = box.hi[0] - box.lo[0];
+        if (width <= 0) continue;
+        float cx[kMaxBrickPoints];
+        for (std::int64_t i = 0; i < width; ++i) cx[i] = static_cast<float>(coordinate(0, box.lo[0] + i));
+        for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k) {
+            const float z = static_cast<float>(coordinate(2, k));
+            for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j, at += width) {
+                const float y = static_cast<float>(coordinate(1, j));
+                std::copy(cx, cx + width, &scratch.xs[at]);
+                std::fill_n(&scratch.ys[at], width, y);
+                std::fill_n(&scratch.zs[at], width, z);
+            }
+        }
+    }
+    field.values(scratch.xs.data(), scratch.ys.data(), scratch.zs.data(), scratch.samples.data(), n);
+    counts.evaluated += n;
+
+    const float limit = static_cast<float>(placement.recheck);
+    const std::int64_t nx = range.cells[0] + 1, ny = range.cells[1] + 1;
+    at = 0;
+    for (const PointBox& box : boxes) {
+        const std::int64_t width = box.hi[0] - box.lo[0];
+        if (width <= 0) continue;
+        for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k)
+            for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j, at += width) {
+                float* row = values + (box.lo[0] + nx * (j + ny * k));
+                const float* sampled = &scratch.samples[at];
+                std::copy(sampled, sampled + width, row);
+                // Most rows have no sample near 0: a loop that vectorises looks first.
+                int candidates = 0;
+                for (std::int64_t i = 0; i < width; ++i) candidates += std::fabs(row[i]) <= limit ? 1 : 0;
+                if (candidates == 0) continue;
+                for (std::int64_t i = 0; i < width; ++i) {
+                    if (!(std::fabs(row[i]) <= limit)) continue;
+                    row[i] = recheck_near_zero(field, {coordinate(0, box.lo[0] + i), coordinate(1, j),
+                                                       coordinate(2, k)});
+                    ++counts.rechecked;
+                }
+            }
+    }
+}
 
 BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,
                       const VertexPlacement& placement, BrickScratch& scratch) {

@@ -1,11 +1,12 @@
 #pragma once
-// One brick of the grid: sample its grid points, run marching cubes over its cells,
-// and refine the vertices it needs. Its output names vertices by global grid ids, so
+// One brick of the grid: sample the grid points it owns, run marching cubes over its
+// cells (from values its neighbours may have sampled), and refine the vertices it needs. Its output names vertices by global grid ids, so
 // the pieces of all bricks weld into one mesh (weld.hpp).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,12 +39,9 @@ struct BrickPiece {
     std::vector<BrickVertex> vertices;
     std::vector<SharedVertex> shared;       // in increasing index order
     std::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
-    std::size_t points_evaluated = 0;
-    std::size_t points_rechecked = 0;
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule
-    double seconds_evaluate = 0.0;
     double seconds_extract = 0.0;
     double seconds_refine = 0.0;
 };
@@ -66,7 +64,8 @@ inline constexpr std::size_t kMaxBrickPoints = 129;
 // Reusable per-thread memory, so bricks do not allocate.
 struct BrickScratch {
     std::array<std::vector<double>, 3> coordinates;   // the brick's grid planes per axis
-    std::vector<float> xs, ys, zs, values;
+    std::vector<float> xs, ys, zs, samples;   // sample_points' batch
+    std::vector<float> values;               // the brick's grid points, for mesh_brick
     std::vector<std::uint8_t> inside;        // per grid point: 1 where the sample is < 0
     std::vector<std::int32_t> edge_vertex;   // per local grid edge: vertex index or -1 (all -1 between bricks)
     std::vector<std::uint32_t> edges;        // local edge slot of each vertex, in order
@@ -79,6 +78,26 @@ struct BrickScratch {
     RootScratch refine;
 };
 
+// Grid points of a brick as local indices, [lo, hi) along each axis.
+struct PointBox {
+    std::array<std::int64_t, 3> lo{0, 0, 0};
+    std::array<std::int64_t, 3> hi{0, 0, 0};
+};
+
+struct SampleCounts {
+    std::size_t evaluated = 0;   // in float batches
+    std::size_t rechecked = 0;   // again in double, being within rounding of 0
+};
+
+// Evaluates the brick's grid points inside `boxes` into `values`, which holds all the
+// brick's (cells + 1)^3 points, x fastest. A float sample within rounding of 0 takes
+// the double field's sign.
+void sample_points(const Grid& grid, const BrickRange& range, std::span<const PointBox> boxes,
+                   MeshField& field, const VertexPlacement& placement, BrickScratch& scratch,
+                   float* values, SampleCounts& counts);
+
+// Marching cubes over the brick's cells from scratch.values, which the caller has
+// filled with the samples of all the brick's (cells + 1)^3 grid points, x fastest.
 BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,
                       const VertexPlacement& placement, BrickScratch& scratch);
 

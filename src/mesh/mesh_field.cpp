@@ -25,11 +25,12 @@ Interval box_field_range(const Bounds& box, glm::dvec3 lo, glm::dvec3 hi) {
 }
 
 MeshField::MeshField(const Tape& tape, std::optional<Bounds> cap)
-    : cap_(cap), batch_(tape), batch_gradient_(tape), point_(tape), gradient_(tape) {}
+    : tape_(tape), cap_(cap) {}
 
 void MeshField::values(const float* xs, const float* ys, const float* zs, float* out,
                        std::size_t n) {
-    batch_.eval(xs, ys, zs, out, n);
+    if (!batch_) batch_.emplace(tape_);
+    batch_->eval(xs, ys, zs, out, n);
     if (!cap_) return;
     for (std::size_t i = 0; i < n; ++i) {
         const float b = static_cast<float>(box_field(*cap_, {xs[i], ys[i], zs[i]}));
@@ -40,7 +41,8 @@ void MeshField::values(const float* xs, const float* ys, const float* zs, float*
 
 void MeshField::gradients(const float* xs, const float* ys, const float* zs, std::size_t n,
                           float* value, float* gx, float* gy, float* gz) {
-    batch_gradient_.eval(xs, ys, zs, n, value, gx, gy, gz);
+    if (!batch_gradient_) batch_gradient_.emplace(tape_);
+    batch_gradient_->eval(xs, ys, zs, n, value, gx, gy, gz);
     if (!cap_) return;
     // As gradient() below: the box's face takes over where its field is the larger.
     for (std::size_t i = 0; i < n; ++i) {
@@ -59,14 +61,16 @@ void MeshField::gradients(const float* xs, const float* ys, const float* zs, std
 }
 
 double MeshField::value(glm::dvec3 p) {
-    const double f = point_.value(p);
+    if (!point_) point_.emplace(tape_);
+    const double f = point_->value(p);
     if (!cap_) return f;
     const double b = box_field(*cap_, p);
     return f < b ? b : f;   // NaN stays NaN
 }
 
 Gradient MeshField::gradient(glm::dvec3 p) {
-    Gradient g = gradient_.eval(p);
+    if (!gradient_) gradient_.emplace(tape_);
+    Gradient g = gradient_->eval(p);
     if (!cap_) return g;
     const glm::dvec3 d = glm::max(cap_->lo - p, p - cap_->hi);
     int axis = 0;

@@ -2,7 +2,7 @@
 // The field the mesher samples: a tape, optionally capped by a box. Capping meshes
 // max(f, box(p)), where box is negative inside the box and positive outside it, so a
 // shape cut by the box closes on the box's faces. One MeshField per thread (it owns
-// its evaluators).
+// its evaluators, each made on first use: sampling needs two of the four).
 
 #include <optional>
 #include <vector>
@@ -35,11 +35,12 @@ public:
     Gradient gradient(glm::dvec3 p);
 
 private:
+    const Tape& tape_;
     std::optional<Bounds> cap_;
-    BatchEvaluator batch_;
-    BatchGradientEvaluator batch_gradient_;
-    PointEvaluator point_;
-    GradientEvaluator gradient_;
+    std::optional<BatchEvaluator> batch_;
+    std::optional<BatchGradientEvaluator> batch_gradient_;
+    std::optional<PointEvaluator> point_;
+    std::optional<GradientEvaluator> gradient_;
 };
 
 }  // namespace imp

@@ -112,7 +112,13 @@ public:
         const int cores = tbb::info::default_concurrency();
         const int threads = options_.threads > 0 ? std::min(options_.threads, cores) : cores;
         tbb::task_arena arena(threads);
-        arena.execute([&] { visit(Node{{0, 0, 0}, bricks_}, tape_); });
+        // The root tape is the caller's; nodes' simplified tapes live as long as a brick uses them.
+        const std::shared_ptr<const Tape> root(std::shared_ptr<const Tape>(), &tape_);
+        arena.execute([&] {
+            visit(Node{{0, 0, 0}, bricks_}, root);
+            link_neighbours();
+            mesh_layers();
+        });
 
         std::sort(pieces_.begin(), pieces_.end(),
                   [](const BrickPiece& a, const BrickPiece& b) { return a.order < b.order; });
@@ -126,7 +132,7 @@ public:
         s.cells = grid_.cells;
         s.cell_size = grid_.cell;
         s.bricks = static_cast<std::size_t>(bricks_[0] * bricks_[1] * bricks_[2]);
-        s.bricks_sampled = bricks_sampled_;
+        s.bricks_sampled = sampled_.size();
         s.interval_evaluations = interval_evaluations_;
         s.normal_fallbacks = welded.normal_fallbacks;
         s.vertices = result.mesh.positions.size();
@@ -135,16 +141,15 @@ public:
             s.seconds_prune += t.prune;
             s.grid_points_evaluated += t.points;
             s.grid_points_rechecked += t.rechecked;
+            s.seconds_evaluate += t.evaluate;
         }
         for (const auto& p : pieces_) {
-            s.seconds_evaluate += p.seconds_evaluate;
             s.seconds_extract += p.seconds_extract;
             s.seconds_refine += p.seconds_refine;
             s.refine_evaluations += p.refine_evaluations;
             s.refined_in_double += p.refined_in_double;
             s.fallback_triangulations += p.fallback_triangulations;
         }
-        s.seconds_evaluate += evaluate_of_empty_;
         s.seconds_total = seconds_since(start);
         if (options_.progress) options_.progress(1.0);
         return result;
@@ -153,6 +158,7 @@ public:
 private:
     struct ThreadTimes {
         double prune = 0.0;
+        double evaluate = 0.0;
         std::size_t points = 0;
         std::size_t rechecked = 0;
     };
@@ -169,8 +175,20 @@ private:
         return {grid_.point(c0[0], c0[1], c0[2]) - pad, grid_.point(c1[0], c1[1], c1[2]) + pad};
     }
 
-    void visit(const Node& node, const Tape& tape) {
-        std::unique_ptr<Tape> simpler;   // this node's tape, when simplification helps
+    // A brick the octree could not decide: its cells are meshed.
+    struct SampledBrick {
+        std::uint64_t order = 0;       // index in the grid of bricks, x fastest
+        BrickRange range;
+        std::shared_ptr<const Tape> tape;
+        // The brick and its neighbours at +x, +y, +z and the diagonals between, by offset
+        // bits (x | y << 1 | z << 2); null where not sampled or outside the grid.
+        std::array<const SampledBrick*, 8> neighbours{};
+        std::unique_ptr<float[]> values;   // its (cells + 1)^3 grid points; only owned ones set
+    };
+
+    void visit(const Node& node, const std::shared_ptr<const Tape>& tape_of_parent) {
+        const Tape& tape = *tape_of_parent;
+        std::shared_ptr<const Tape> simpler;   // this node's tape, when simplification helps
         if (options_.prune) {
             const auto start = Clock::now();
             const auto [lo, hi] = node_box(node);
@@ -188,7 +206,7 @@ private:
                 const auto& choices = intervals.choices();
                 if (std::any_of(choices.begin(), choices.end(),
                                 [](Choice c) { return c != Choice::Both; }))
-                    simpler = std::make_unique<Tape>(tape.simplified(choices));
+                    simpler = std::make_shared<const Tape>(tape.simplified(choices));
             }
             times_.local().prune += seconds_since(start);
             if (decided) {
@@ -196,9 +214,17 @@ private:
                 return;
             }
         }
-        const Tape& here = simpler ? *simpler : tape;
+        const std::shared_ptr<const Tape>& here = simpler ? simpler : tape_of_parent;
         if (node.single()) {
-            mesh_one_brick(node, here);
+            SampledBrick brick;
+            brick.order = order_of(node.lo);
+            for (int a = 0; a < 3; ++a) {
+                brick.range.first[a] = node.lo[a] * brick_;
+                brick.range.cells[a] = std::min(brick_, grid_.cells[a] - brick.range.first[a]);
+            }
+            brick.tape = here;
+            std::lock_guard lock(pieces_mutex_);
+            sampled_.push_back(std::move(brick));
             return;
         }
         std::array<Node, 8> children;
@@ -223,25 +249,163 @@ private:
         tbb::parallel_for(0, count, [&](int c) { visit(children[c], here); });
     }
 
-    void mesh_one_brick(const Node& node, const Tape& tape) {
-        BrickRange range;
+    std::uint64_t order_of(const std::array<std::int64_t, 3>& b) const {
+        return static_cast<std::uint64_t>(b[0] + bricks_[0] * (b[1] + bricks_[1] * b[2]));
+    }
+
+    void link_neighbours() {
+        std::sort(sampled_.begin(), sampled_.end(),
+                  [](const SampledBrick& a, const SampledBrick& b) { return a.order < b.order; });
+        tbb::parallel_for(std::size_t{0}, sampled_.size(), [&](std::size_t at) {
+            SampledBrick& brick = sampled_[at];
+            std::array<std::int64_t, 3> b;
+            for (int a = 0; a < 3; ++a) b[a] = brick.range.first[a] / brick_;
+            brick.neighbours[0] = &brick;
+            for (int d = 1; d < 8; ++d) {
+                std::array<std::int64_t, 3> n;
+                bool inside = true;
+                for (int a = 0; a < 3; ++a) {
+                    n[a] = b[a] + (d >> a & 1);
+                    inside = inside && n[a] < bricks_[a];
+                }
+                if (!inside) continue;
+                const std::uint64_t order = order_of(n);
+                auto it = std::lower_bound(sampled_.begin(), sampled_.end(), order,
+                                           [](const SampledBrick& s, std::uint64_t o) { return s.order < o; });
+                if (it != sampled_.end() && it->order == order) brick.neighbours[d] = &*it;
+            }
+        });
+    }
+
+    // Grid points shared by bricks are evaluated once, by their owner. A brick's points
+    // fall in eight regions by which of its far faces (+x, +y, +z) they lie on (mask
+    // bits x | y << 1 | z << 2); the points of region r also belong to the neighbours
+    // at offsets d within r, and the sampled one with the largest d owns them (the
+    // brick itself, d = 0, where none is). So a brick owns all its low points, and
+    // reads only from itself and its neighbours above: bricks are evaluated a layer
+    // of z ahead of their meshing, and two layers of values are held at a time.
+    static int owner_of_region(const SampledBrick& brick, int r) {
+        for (int d = r; d > 0; --d)
+            if ((d & ~r) == 0 && brick.neighbours[d]) return d;
+        return 0;
+    }
+
+    static PointBox region_box(const SampledBrick& brick, int r) {
+        PointBox box;
         for (int a = 0; a < 3; ++a) {
-            range.first[a] = node.lo[a] * brick_;
-            range.cells[a] = std::min(brick_, grid_.cells[a] - range.first[a]);
+            const bool far = (r >> a & 1) != 0;
+            box.lo[a] = far ? brick.range.cells[a] : 0;
+            box.hi[a] = far ? brick.range.cells[a] + 1 : brick.range.cells[a];
         }
-        MeshField field(tape, cap_);
-        BrickPiece piece = mesh_brick(grid_, range, field, placement_, scratch_.local());
-        piece.order = static_cast<std::uint64_t>(
-            node.lo[0] + bricks_[0] * (node.lo[1] + bricks_[1] * node.lo[2]));
-        times_.local().points += piece.points_evaluated;
-        times_.local().rechecked += piece.points_rechecked;
-        ++bricks_sampled_;
+        return box;
+    }
+
+    static std::size_t point_count(const BrickRange& range) {
+        return static_cast<std::size_t>((range.cells[0] + 1) * (range.cells[1] + 1) * (range.cells[2] + 1));
+    }
+
+    void mesh_layers() {
+        // The bricks of each layer of z, as [begin, end) of sampled_ (sorted by order).
+        std::vector<std::pair<std::size_t, std::size_t>> layers;
+        for (std::size_t at = 0; at < sampled_.size();) {
+            std::size_t end = at;
+            while (end < sampled_.size() &&
+                   sampled_[end].range.first[2] == sampled_[at].range.first[2]) ++end;
+            layers.emplace_back(at, end);
+            at = end;
+        }
+        // Layer l is meshed while layer l + 2 is evaluated: neither touches the other's
+        // values, and layer l + 1, which l reads, is done.
+        auto bricks_of = [&](std::size_t l) {
+            return l < layers.size() ? layers[l] : std::pair<std::size_t, std::size_t>{0, 0};
+        };
+        run_layers({0, 0}, bricks_of(0));
+        run_layers({0, 0}, bricks_of(1));
+        for (std::size_t l = 0; l < layers.size(); ++l) {
+            run_layers(layers[l], bricks_of(l + 2));
+            for (std::size_t at = layers[l].first; at < layers[l].second; ++at)
+                free_blocks_.push_back(std::move(sampled_[at].values));
+        }
+    }
+
+    // Meshes the bricks `meshing` and evaluates the bricks `evaluating`, together.
+    void run_layers(std::pair<std::size_t, std::size_t> meshing,
+                    std::pair<std::size_t, std::size_t> evaluating) {
+        const std::size_t m = meshing.second - meshing.first;
+        const std::size_t e = evaluating.second - evaluating.first;
+        tbb::parallel_for(std::size_t{0}, m + e, [&](std::size_t at) {
+            if (at < m) mesh_brick_at(meshing.first + at);
+            else evaluate_brick_at(evaluating.first + (at - m));
+        });
+    }
+
+    // Blocks of values for a brick's points, reused from layer to layer: fresh memory
+    // would cost more to map than to sample.
+    std::unique_ptr<float[]> take_block() {
         {
-            std::lock_guard lock(pieces_mutex_);
-            if (piece.triangles.empty()) evaluate_of_empty_ += piece.seconds_evaluate;
-            else pieces_.push_back(std::move(piece));
+            std::lock_guard lock(blocks_mutex_);
+            if (!free_blocks_.empty()) {
+                std::unique_ptr<float[]> block = std::move(free_blocks_.back());
+                free_blocks_.pop_back();
+                return block;
+            }
         }
-        report_progress(double(range.cells[0]) * double(range.cells[1]) * double(range.cells[2]));
+        const std::size_t side = static_cast<std::size_t>(brick_ + 1);
+        return std::unique_ptr<float[]>(new float[side * side * side]);
+    }
+
+    void evaluate_brick_at(std::size_t at) {
+        const auto start = Clock::now();
+        SampledBrick& brick = sampled_[at];
+        brick.values = take_block();
+        MeshField field(*brick.tape, cap_);
+        std::array<PointBox, 8> owned;
+        std::size_t count = 0;
+        for (int r = 0; r < 8; ++r)
+            if (owner_of_region(brick, r) == 0) owned[count++] = region_box(brick, r);
+        SampleCounts counts;
+        sample_points(grid_, brick.range, std::span<const PointBox>(owned.data(), count), field,
+                      placement_, scratch_.local(), brick.values.get(), counts);
+        ThreadTimes& t = times_.local();
+        t.points += counts.evaluated;
+        t.rechecked += counts.rechecked;
+        t.evaluate += seconds_since(start);
+    }
+
+    void mesh_brick_at(std::size_t at) {
+        const SampledBrick& brick = sampled_[at];
+        BrickScratch& scratch = scratch_.local();
+        gather_values(brick, scratch.values);
+        MeshField field(*brick.tape, cap_);
+        BrickPiece piece = mesh_brick(grid_, brick.range, field, placement_, scratch);
+        piece.order = brick.order;
+        if (!piece.triangles.empty()) {
+            std::lock_guard lock(pieces_mutex_);
+            pieces_.push_back(std::move(piece));
+        }
+        const auto& c = brick.range.cells;
+        report_progress(double(c[0]) * double(c[1]) * double(c[2]));
+    }
+
+    // The brick's grid points, each region copied from its owner.
+    void gather_values(const SampledBrick& brick, std::vector<float>& values) const {
+        values.resize(point_count(brick.range));
+        const std::int64_t nx = brick.range.cells[0] + 1, ny = brick.range.cells[1] + 1;
+        for (int r = 0; r < 8; ++r) {
+            const int d = owner_of_region(brick, r);
+            const SampledBrick& owner = *brick.neighbours[d];
+            const std::int64_t ox = owner.range.cells[0] + 1, oy = owner.range.cells[1] + 1;
+            const std::int64_t shift[3] = {(d & 1) * brick_, (d >> 1 & 1) * brick_, (d >> 2 & 1) * brick_};
+            const PointBox box = region_box(brick, r);
+            const std::int64_t width = box.hi[0] - box.lo[0];
+            if (width <= 0) continue;
+            for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k)
+                for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j) {
+                    const float* from = owner.values.get() +
+                        ((box.lo[0] - shift[0]) + ox * ((j - shift[1]) + oy * (k - shift[2])));
+                    std::copy(from, from + width, values.data() + (box.lo[0] + nx * (j + ny * k)));
+                }
+        }
     }
 
     double node_cells(const Node& n) const {
@@ -274,11 +438,12 @@ private:
 
     tbb::enumerable_thread_specific<BrickScratch> scratch_;
     tbb::enumerable_thread_specific<ThreadTimes> times_;
-    std::atomic<std::size_t> bricks_sampled_{0};
     std::atomic<std::size_t> interval_evaluations_{0};
     std::mutex pieces_mutex_;
+    std::vector<SampledBrick> sampled_;
+    std::mutex blocks_mutex_;
+    std::vector<std::unique_ptr<float[]>> free_blocks_;
     std::vector<BrickPiece> pieces_;
-    double evaluate_of_empty_ = 0.0;
     std::mutex progress_mutex_;
     double decided_cells_ = 0.0;
     double reported_ = 0.0;

@@ -331,6 +331,59 @@ TEST(Mesher, EachGridPointIsEvaluatedOnceInABrick) {
     EXPECT_EQ(r.stats.triangles, r.mesh.triangle_count());
 }
 
+// Points on faces, edges and corners shared by bricks are evaluated by one of them.
+TEST(Mesher, EachGridPointIsEvaluatedOnceAcrossBricks) {
+    const Field f = test::sphere(0.9);
+    MeshOptions o;
+    o.prune = false;
+    o.brick_cells = 8;
+    const MeshResult r = mesh_of(f, cube_box(1.0), 32, o);
+    EXPECT_EQ(r.stats.bricks, 64u);
+    EXPECT_EQ(r.stats.bricks_sampled, 64u);
+    EXPECT_EQ(r.stats.grid_points_evaluated, 33u * 33u * 33u);
+    // Grids whose last bricks are thinner, and uneven along the axes.
+    o.brick_cells = 5;
+    const MeshResult uneven = mesh_tape(f.tape, [&] {
+        MeshOptions u = o;
+        u.box = Bounds::box(glm::dvec3(-1.0, -1.0, -1.0), glm::dvec3(1.0, 0.9, 0.8));
+        u.cell_size = 2.0 / 37.0;
+        return u;
+    }());
+    const auto& c = uneven.stats.cells;
+    EXPECT_EQ(c[0], 37);
+    EXPECT_EQ(uneven.stats.grid_points_evaluated,
+              static_cast<std::size_t>((c[0] + 1) * (c[1] + 1) * (c[2] + 1)));
+}
+
+// The plane z = height.
+Field plane_at(double height) {
+    Field f;
+    Graph& g = *f.graph;
+    f.root = g.sub(g.z(), g.constant(height));
+    f.compile();
+    return f;
+}
+
+// With pruning, the sampled bricks are one or two layers of z, and their points are
+// counted once: a layer of b cells has b + 1 planes of points, two have 2b + 1.
+TEST(Mesher, PrunedBricksShareTheirPointsToo) {
+    MeshOptions o;
+    o.brick_cells = 8;   // 4 bricks along each axis of 32 cells, 0.5 thick
+    const MeshResult one = mesh_of(plane_at(0.1), cube_box(1.0), 32, o);
+    EXPECT_EQ(one.stats.bricks_sampled, 16u);
+    EXPECT_EQ(one.stats.grid_points_evaluated, 33u * 33u * 9u);
+    const MeshResult two = mesh_of(plane_at(0.0), cube_box(1.0), 32, o);
+    EXPECT_EQ(two.stats.bricks_sampled, 32u);
+    EXPECT_EQ(two.stats.grid_points_evaluated, 33u * 33u * 17u);
+    // The mesh is the one sampling every brick gives.
+    o.prune = false;
+    const MeshResult all = mesh_of(plane_at(0.0), cube_box(1.0), 32, o);
+    EXPECT_EQ(all.stats.grid_points_evaluated, 33u * 33u * 33u);
+    EXPECT_EQ(two.mesh.positions, all.mesh.positions);
+    EXPECT_EQ(two.mesh.indices, all.mesh.indices);
+    EXPECT_GT(two.stats.triangles, 0u);
+}
+
 TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
     const Field f = test::sphere(1.0);
     MeshOptions o;
