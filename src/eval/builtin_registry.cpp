@@ -147,6 +147,14 @@ Arguments::Arguments(const Builtin& builtin, Span call_span, std::vector<Slot> s
     : builtin_(builtin), call_span_(call_span), slots_(std::move(slots)), rest_(std::move(rest)),
       rest_spans_(std::move(rest_spans)) {}
 
+Arguments::Spread Arguments::rest_spread() const {
+    if (rest_.size() == 1 && rest_[0].is_vector()) {
+        const std::vector<Value>& items = rest_[0].as_vector();
+        return {items, std::vector<Span>(items.size(), rest_spans_[0]), true};
+    }
+    return {rest_, rest_spans_, false};
+}
+
 const Value& Arguments::get(std::size_t i) const {
     if (!has(i)) {
         std::string name = i < builtin_.params.size() ? builtin_.params[i].name : std::to_string(i);

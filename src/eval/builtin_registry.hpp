@@ -128,6 +128,16 @@ public:
     const std::vector<Value>& rest() const { return rest_; }
     Span rest_span(std::size_t k) const { return rest_spans_[k]; }
 
+    // The variadic values spread out: the arguments themselves, or the items of a
+    // lone vector argument (union(a, b, c) and union([a, b, c]) alike). Each item's
+    // span is where it came from, for errors.
+    struct Spread {
+        std::vector<Value> values;
+        std::vector<Span> spans;
+        bool from_vector = false;   // the items of one vector argument
+    };
+    Spread rest_spread() const;
+
     // Errors at argument i: "`sphere` expects a number for `r`, got vector".
     [[noreturn]] void type_error(std::size_t i, std::string_view expected) const;
     [[noreturn]] void rest_type_error(std::size_t k, std::string_view expected) const;

@@ -36,12 +36,8 @@ BuiltinFn binary_math(Op op) {
 // min and max: two or more numbers/fields, or one vector of them.
 BuiltinFn extremum(Op op) {
     return [op](const Arguments& args, CallContext& ctx) -> Value {
-        std::vector<Value> values = args.rest();
-        std::vector<Span> spans;
-        for (std::size_t k = 0; k < values.size(); ++k) spans.push_back(args.rest_span(k));
-        if (values.size() == 1 && values[0].is_vector()) {
-            values = values[0].as_vector();
-            spans.assign(values.size(), args.rest_span(0));
+        auto [values, spans, from_vector] = args.rest_spread();
+        if (from_vector) {
             if (values.empty()) ctx.error(fmt::format("`{}` of an empty vector", ctx.builtin().name));
         } else if (values.size() < 2) {
             ctx.error(fmt::format("`{}` needs two or more values, or one vector of them", ctx.builtin().name));

@@ -88,13 +88,7 @@ glm::dmat4 matrix4(const Arguments& args, std::size_t i, const Value& v) {
 
 // The shapes of a variadic call: the arguments themselves, or one vector of shapes.
 std::vector<Shape> shape_list(const Arguments& args, CallContext& ctx) {
-    std::vector<Value> values = args.rest();
-    std::vector<Span> spans;
-    for (std::size_t k = 0; k < values.size(); ++k) spans.push_back(args.rest_span(k));
-    if (values.size() == 1 && values[0].is_vector()) {
-        values = values[0].as_vector();
-        spans.assign(values.size(), args.rest_span(0));
-    }
+    auto [values, spans, from_vector] = args.rest_spread();
     if (values.empty()) ctx.error(fmt::format("`{}` needs at least one shape", ctx.builtin().name));
     std::vector<Shape> shapes;
     for (std::size_t k = 0; k < values.size(); ++k) {
