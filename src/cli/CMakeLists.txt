@@ -9,6 +9,10 @@ add_library(imp_mesh_job
 target_include_directories(imp_mesh_job PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_mesh_job PUBLIC imp_field imp_query imp_mesh imp_export CLI11::CLI11 fmt::fmt)
 
+# The programs' operator new, which maps large blocks in huge pages.
+add_library(imp_large_allocations OBJECT large_allocations.cpp)
+target_include_directories(imp_large_allocations PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # The `imp` command: main.cpp sets up the app, each subcommand has its own file.
 add_executable(imp
   main.cpp
@@ -19,5 +23,5 @@ add_executable(imp
   mesh.cpp
   repl.cpp
 )
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11)
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_large_allocations CLI11::CLI11)
 target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}")

@@ -55,7 +55,7 @@ public:
                 const VertexPlacement& placement, BrickScratch& scratch)
         : grid_(grid), range_(range), field_(field), placement_(placement), scratch_(scratch),
           points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1},
-          tables_(edge_tables()) {
+          tables_(edge_tables()), piece_(&scratch.pieces) {
         // The grid planes through the brick, once per axis.
         for (int a = 0; a < 3; ++a) {
             auto& c = scratch_.coordinates[a];
@@ -71,6 +71,7 @@ public:
         scratch_.polygon_vertices.clear();
         scratch_.polygon_edges.clear();
         scratch_.triangles.clear();
+        scratch_.shared.clear();
         if (!has_sign_change()) return std::move(piece_);
         auto start = Clock::now();
         extract();
@@ -80,8 +81,9 @@ public:
         piece_.seconds_refine = seconds_since(start);
         start = Clock::now();
         triangulate();
-        // Built in the thread's reused buffer; handed over at its exact size.
+        // Built in the thread's reused buffers; handed over at their exact sizes.
         piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        piece_.shared.assign(scratch_.shared.begin(), scratch_.shared.end());
         piece_.seconds_extract += seconds_since(start);
         return std::move(piece_);
     }
@@ -307,9 +309,9 @@ private:
         for (int other = 0; other < 3; ++other)
             if (other != e.axis && (e.a[other] == 0 || e.a[other] == range_.cells[other])) on_face = true;
         if (on_face) {
-            piece_.shared.push_back({static_cast<std::uint32_t>(v),
-                                     edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
-                                              range_.first[2] + e.a[2], e.axis)});
+            scratch_.shared.push_back({static_cast<std::uint32_t>(v),
+                                       edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
+                                                range_.first[2] + e.a[2], e.axis)});
         }
         const glm::dvec3 position = pa + t * (pb - pa);
         Gradient at = root.field;

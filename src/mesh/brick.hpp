@@ -6,12 +6,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "mesh/grid.hpp"
+#include "mesh/huge_pages.hpp"
 #include "mesh/mesh_field.hpp"
 #include "mesh/refine.hpp"
 
@@ -34,11 +36,15 @@ struct SharedVertex {
     std::uint64_t key;           // edge_key() of the grid edge it lies on
 };
 
+// Its arrays live in `memory`, which the mesher keeps until the pieces are welded.
 struct BrickPiece {
-    std::uint64_t order = 0;                // bricks merge in this order
-    std::vector<BrickVertex> vertices;
-    std::vector<SharedVertex> shared;       // in increasing index order
-    std::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
+    explicit BrickPiece(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+        : vertices(memory), shared(memory), triangles(memory) {}
+
+    std::uint64_t order = 0;                     // bricks merge in this order
+    std::pmr::vector<BrickVertex> vertices;
+    std::pmr::vector<SharedVertex> shared;       // in increasing index order
+    std::pmr::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule
@@ -73,9 +79,13 @@ struct BrickScratch {
     std::vector<std::uint32_t> polygon_vertices;    // ...their vertices, concatenated...
     std::vector<std::uint8_t> polygon_edges;        // ...and the cube edges they lie on
     std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
+    std::vector<SharedVertex> shared;        // the piece's shared vertices, being found
     std::vector<EdgeCrossing> crossings;     // per vertex: its edge, inside end first
     std::vector<EdgeRoot> roots;             // per vertex: where the crossing was found
     RootScratch refine;
+    // Where this thread's pieces keep their arrays until the weld: huge pages, so that
+    // the pieces of a whole mesh fault in a few at a time.
+    std::pmr::monotonic_buffer_resource pieces{std::size_t{4} << 20, huge_page_resource()};
 };
 
 // Grid points of a brick as local indices, [lo, hi) along each axis.

@@ -5,10 +5,13 @@
 #include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <memory>
+#include <memory_resource>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
@@ -16,6 +19,7 @@
 #include <tbb/task_arena.h>
 
 #include "mesh/brick.hpp"
+#include "mesh/huge_pages.hpp"
 #include "mesh/weld.hpp"
 #include "tape/evaluators.hpp"
 
@@ -120,12 +124,16 @@ public:
             mesh_layers();
         });
 
-        std::sort(pieces_.begin(), pieces_.end(),
-                  [](const BrickPiece& a, const BrickPiece& b) { return a.order < b.order; });
+        // Sorted by reference: the pieces' arrays stay where their threads put them.
+        std::vector<const BrickPiece*> in_order;
+        in_order.reserve(pieces_.size());
+        for (const BrickPiece& p : pieces_) in_order.push_back(&p);
+        std::sort(in_order.begin(), in_order.end(),
+                  [](const BrickPiece* a, const BrickPiece* b) { return a->order < b->order; });
         MeshResult result;
         MeshStats& s = result.stats;
         const auto weld_start = Clock::now();
-        WeldResult welded = arena.execute([&] { return weld_pieces(pieces_); });
+        WeldResult welded = arena.execute([&] { return weld_pieces(in_order); });
         s.seconds_weld = seconds_since(weld_start);
         result.mesh = std::move(welded.mesh);
 
@@ -183,7 +191,7 @@ private:
         // The brick and its neighbours at +x, +y, +z and the diagonals between, by offset
         // bits (x | y << 1 | z << 2); null where not sampled or outside the grid.
         std::array<const SampledBrick*, 8> neighbours{};
-        std::unique_ptr<float[]> values;   // its (cells + 1)^3 grid points; only owned ones set
+        float* values = nullptr;   // its (cells + 1)^3 grid points; only owned ones set
     };
 
     void visit(const Node& node, const std::shared_ptr<const Tape>& tape_of_parent) {
@@ -324,7 +332,7 @@ private:
         for (std::size_t l = 0; l < layers.size(); ++l) {
             run_layers(layers[l], bricks_of(l + 2));
             for (std::size_t at = layers[l].first; at < layers[l].second; ++at)
-                free_blocks_.push_back(std::move(sampled_[at].values));
+                free_blocks_.push_back(std::exchange(sampled_[at].values, nullptr));
         }
     }
 
@@ -341,17 +349,15 @@ private:
 
     // Blocks of values for a brick's points, reused from layer to layer: fresh memory
     // would cost more to map than to sample.
-    std::unique_ptr<float[]> take_block() {
-        {
-            std::lock_guard lock(blocks_mutex_);
-            if (!free_blocks_.empty()) {
-                std::unique_ptr<float[]> block = std::move(free_blocks_.back());
-                free_blocks_.pop_back();
-                return block;
-            }
+    float* take_block() {
+        std::lock_guard lock(blocks_mutex_);
+        if (!free_blocks_.empty()) {
+            float* block = free_blocks_.back();
+            free_blocks_.pop_back();
+            return block;
         }
         const std::size_t side = static_cast<std::size_t>(brick_ + 1);
-        return std::unique_ptr<float[]>(new float[side * side * side]);
+        return static_cast<float*>(block_memory_.allocate(side * side * side * sizeof(float), alignof(float)));
     }
 
     void evaluate_brick_at(std::size_t at) {
@@ -365,7 +371,7 @@ private:
             if (owner_of_region(brick, r) == 0) owned[count++] = region_box(brick, r);
         SampleCounts counts;
         sample_points(grid_, brick.range, std::span<const PointBox>(owned.data(), count), field,
-                      placement_, scratch_.local(), brick.values.get(), counts);
+                      placement_, scratch_.local(), brick.values, counts);
         ThreadTimes& t = times_.local();
         t.points += counts.evaluated;
         t.rechecked += counts.rechecked;
@@ -401,7 +407,7 @@ private:
             if (width <= 0) continue;
             for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k)
                 for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j) {
-                    const float* from = owner.values.get() +
+                    const float* from = owner.values +
                         ((box.lo[0] - shift[0]) + ox * ((j - shift[1]) + oy * (k - shift[2])));
                     std::copy(from, from + width, values.data() + (box.lo[0] + nx * (j + ny * k)));
                 }
@@ -442,8 +448,12 @@ private:
     std::mutex pieces_mutex_;
     std::vector<SampledBrick> sampled_;
     std::mutex blocks_mutex_;
-    std::vector<std::unique_ptr<float[]>> free_blocks_;
-    std::vector<BrickPiece> pieces_;
+    // Blocks of values live as long as the mesher, in huge pages.
+    std::pmr::monotonic_buffer_resource block_memory_{std::size_t{4} << 20, huge_page_resource()};
+    std::vector<float*> free_blocks_;
+    // A deque: adding a piece moves none, and pieces only move by construction (their
+    // arrays are in their thread's arena).
+    std::deque<BrickPiece> pieces_;
     std::mutex progress_mutex_;
     double decided_cells_ = 0.0;
     double reported_ = 0.0;

@@ -56,14 +56,14 @@ std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
     return normals;
 }
 
-WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
+WeldResult weld_pieces(std::span<const BrickPiece* const> pieces) {
     std::vector<std::size_t> vertex_start(pieces.size() + 1, 0);
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
     std::size_t shared_count = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-        vertex_start[p + 1] = vertex_start[p] + pieces[p].vertices.size();
-        triangle_start[p + 1] = triangle_start[p] + pieces[p].triangles.size();
-        shared_count += pieces[p].shared.size();
+        vertex_start[p + 1] = vertex_start[p] + pieces[p]->vertices.size();
+        triangle_start[p + 1] = triangle_start[p] + pieces[p]->triangles.size();
+        shared_count += pieces[p]->shared.size();
     }
 
     // Pass 1, in merge order: number the vertices. Only those on brick faces can occur
@@ -80,7 +80,7 @@ WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
         [&] {
             EdgeIdMap shared(shared_count);
             for (std::size_t p = 0; p < pieces.size(); ++p) {
-                const BrickPiece& piece = pieces[p];
+                const BrickPiece& piece = *pieces[p];
                 std::uint32_t* id = ids.data() + vertex_start[p];
                 const std::size_t n = piece.vertices.size();
                 first_new[p] = next;
@@ -104,7 +104,7 @@ WeldResult weld_pieces(const std::vector<BrickPiece>& pieces) {
     // (where the neighbour's copy is identical anyway), each triangle by its piece.
     std::atomic<std::size_t> missing{0};   // normals where the exact gradient vanished
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
-        const auto& piece = pieces[p];
+        const BrickPiece& piece = *pieces[p];
         const std::uint32_t* id = ids.data() + vertex_start[p];
         std::size_t zero_normals = 0;
         for (std::size_t v = 0; v < piece.vertices.size(); ++v) {

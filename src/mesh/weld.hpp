@@ -5,6 +5,7 @@
 // triangle repeats a vertex (a polygon's edges are distinct), so nothing is dropped.
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "mesh/brick.hpp"
@@ -19,7 +20,7 @@ struct WeldResult {
 
 // `pieces` must already be in merge order; the mesh depends only on that order.
 // Runs its second pass with TBB, in the caller's task arena.
-WeldResult weld_pieces(const std::vector<BrickPiece>& pieces);
+WeldResult weld_pieces(std::span<const BrickPiece* const> pieces);
 
 // The area-weighted average of the normals of the triangles around each vertex
 // (unit, or zero for a vertex no triangle with area uses).

@@ -2,3 +2,8 @@
 add_executable(cli_tests mesh_job_test.cpp)
 target_link_libraries(cli_tests PRIVATE imp_mesh_job TinyGLTF::TinyGLTF GTest::gtest_main)
 gtest_discover_tests(cli_tests TEST_PREFIX "cli.")
+
+# The programs' operator new, linked in as the programs link it.
+add_executable(large_allocations_tests large_allocations_test.cpp)
+target_link_libraries(large_allocations_tests PRIVATE imp_large_allocations imp_mesh GTest::gtest_main)
+gtest_discover_tests(large_allocations_tests TEST_PREFIX "cli.")

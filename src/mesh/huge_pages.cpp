@@ -1,0 +1,56 @@
+#include "mesh/huge_pages.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <new>
+
+#include <sys/mman.h>
+
+namespace imp {
+
+std::size_t huge_page_span(std::size_t bytes) {
+    return (std::max<std::size_t>(bytes, 1) + kHugePageSize - 1) / kHugePageSize * kHugePageSize;
+}
+
+void* map_huge_pages(std::size_t bytes) {
+    if (bytes > SIZE_MAX - 2 * kHugePageSize) throw std::bad_alloc();
+    const std::size_t span = huge_page_span(bytes);
+    // mmap aligns to 4 KiB only: map one huge page more and trim both ends.
+    void* raw = ::mmap(nullptr, span + kHugePageSize, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const auto start = reinterpret_cast<std::uintptr_t>(raw);
+    const std::uintptr_t aligned = (start + kHugePageSize - 1) & ~(kHugePageSize - 1);
+    if (aligned > start) ::munmap(raw, aligned - start);
+    const std::uintptr_t tail = aligned + span;
+    const std::uintptr_t end = start + span + kHugePageSize;
+    if (end > tail) ::munmap(reinterpret_cast<void*>(tail), end - tail);
+    void* at = reinterpret_cast<void*>(aligned);
+    // Only advice: without huge pages the mapping still works.
+    ::madvise(at, span, MADV_HUGEPAGE);
+    return at;
+}
+
+void unmap_huge_pages(void* at, std::size_t bytes) noexcept {
+    if (at) ::munmap(at, huge_page_span(bytes));
+}
+
+namespace {
+
+class HugePageResource final : public std::pmr::memory_resource {
+    void* do_allocate(std::size_t bytes, std::size_t alignment) override {
+        if (alignment > kHugePageSize) throw std::bad_alloc();
+        return map_huge_pages(bytes);
+    }
+    void do_deallocate(void* at, std::size_t bytes, std::size_t) override { unmap_huge_pages(at, bytes); }
+    bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
+};
+
+}  // namespace
+
+std::pmr::memory_resource* huge_page_resource() noexcept {
+    static HugePageResource resource;
+    return &resource;
+}
+
+}  // namespace imp
