@@ -6,6 +6,8 @@
 #include <string>
 
 #include <fcntl.h>
+#include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "export/export_error.hpp"
@@ -55,18 +57,39 @@ public:
         }
     }
 
-    // Closes and renames over the target. No fsync: the rename alone makes the switch
-    // atomic for every reader, and waiting for the disk (tens of MB per second here)
-    // would cost more than meshing; a crash of the machine itself may lose the file.
+    // Closes and puts the file in the target's place. No fsync: the switch is atomic
+    // for every reader without it, and waiting for the disk (tens of MB per second
+    // here) would cost more than meshing; a crash of the machine itself may lose the
+    // file.
     void commit() {
         const int fd = fd_;
         fd_ = -1;
         if (::close(fd) != 0) throw write_error(target_, errno);
+        if (swap_with_existing_target()) return;
         if (::rename(path_.c_str(), target_.c_str()) != 0) throw write_error(target_, errno);
         committed_ = true;
     }
 
 private:
+    // Over an existing regular file, the names are swapped and the old file, now under
+    // the temporary name, is removed. A rename over it would do the same for readers,
+    // but ext4 then allocates and starts writing the new file's blocks before the
+    // rename returns, which takes longer than writing the file did. False where
+    // there is nothing to swap with, or the file system cannot swap.
+    bool swap_with_existing_target() {
+        struct stat existing {};
+        if (::lstat(target_.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode)) return false;
+        if (::renameat2(AT_FDCWD, path_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) return false;
+        if (::unlink(path_.c_str()) != 0 && errno == EISDIR) {
+            // A directory took the target's place meanwhile: give it its name back, and
+            // let rename report the error.
+            ::renameat2(AT_FDCWD, path_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE);
+            return false;
+        }
+        committed_ = true;   // should unlinking the old file fail, it is only a stray temporary
+        return true;
+    }
+
     std::filesystem::path target_;
     std::filesystem::path path_;
     int fd_ = -1;

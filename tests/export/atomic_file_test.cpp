@@ -1,5 +1,6 @@
 #include "export/atomic_file.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -25,6 +26,34 @@ TEST(AtomicFile, ReplacesAnExistingFile) {
     write_file_atomically(dir / "a.txt", "new");
     EXPECT_EQ(test::read_file(dir / "a.txt"), "new");
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.txt"}));
+}
+
+TEST(AtomicFile, ReplacingKeepsRenameSemanticsForLinks) {
+    // The new file takes the name: another hard link keeps the old contents, and a
+    // symbolic link is replaced, not followed.
+    TempDir dir;
+    test::write_text(dir / "a.txt", "old");
+    std::filesystem::create_hard_link(dir / "a.txt", dir / "b.txt");
+    test::write_text(dir / "target.txt", "pointed at");
+    std::filesystem::create_symlink("target.txt", dir / "link.txt");
+    write_file_atomically(dir / "a.txt", "new a");
+    write_file_atomically(dir / "link.txt", "new link");
+    EXPECT_EQ(test::read_file(dir / "a.txt"), "new a");
+    EXPECT_EQ(test::read_file(dir / "b.txt"), "old");
+    EXPECT_FALSE(std::filesystem::is_symlink(dir / "link.txt"));
+    EXPECT_EQ(test::read_file(dir / "link.txt"), "new link");
+    EXPECT_EQ(test::read_file(dir / "target.txt"), "pointed at");
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.txt", "b.txt", "link.txt", "target.txt"}));
+}
+
+TEST(AtomicFile, ADirectoryInTheWayIsAnErrorAndStaysAsItWas) {
+    TempDir dir;
+    std::filesystem::create_directory(dir / "out.glb");
+    test::write_text(dir / "out.glb" / "inside", "kept");
+    EXPECT_THROW(write_file_atomically(dir / "out.glb", "data"), ExportError);
+    EXPECT_TRUE(std::filesystem::is_directory(dir / "out.glb"));
+    EXPECT_EQ(test::read_file(dir / "out.glb" / "inside"), "kept");
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.glb"}));
 }
 
 TEST(AtomicFile, MissingDirectoryGivesAClearErrorAndNoFile) {
