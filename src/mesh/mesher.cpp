@@ -118,6 +118,10 @@ public:
         tbb::task_arena arena(threads);
         // The root tape is the caller's; nodes' simplified tapes live as long as a brick uses them.
         const std::shared_ptr<const Tape> root(std::shared_ptr<const Tape>(), &tape_);
+        // Room for the sampled bricks up front (a few percent of all, for most
+        // shapes): growing the array would fault in every copy of it.
+        const std::size_t all_bricks = static_cast<std::size_t>(bricks_[0] * bricks_[1] * bricks_[2]);
+        sampled_.reserve(std::min<std::size_t>(all_bricks, std::size_t{1} << 16));
         arena.execute([&] {
             visit(Node{{0, 0, 0}, bricks_}, root);
             link_neighbours();
