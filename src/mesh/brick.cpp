@@ -306,10 +306,14 @@ private:
         const double keep = std::min(0.25, placement_.margin / glm::length(pb - pa));
         const double t = std::clamp(s, keep, 1.0 - keep);
         bool on_face = false;
-        for (int other = 0; other < 3; ++other)
-            if (other != e.axis && (e.a[other] == 0 || e.a[other] == range_.cells[other])) on_face = true;
+        bool owned = true;   // unless the brick below along another axis has the edge too
+        for (int other = 0; other < 3; ++other) {
+            if (other == e.axis) continue;
+            if (e.a[other] == 0 || e.a[other] == range_.cells[other]) on_face = true;
+            if (e.a[other] == 0 && range_.first[other] > 0) owned = false;
+        }
         if (on_face) {
-            scratch_.shared.push_back({static_cast<std::uint32_t>(v),
+            scratch_.shared.push_back({static_cast<std::uint32_t>(v), owned,
                                        edge_key(range_.first[0] + e.a[0], range_.first[1] + e.a[1],
                                                 range_.first[2] + e.a[2], e.axis)});
         }

@@ -31,8 +31,11 @@ struct BrickVertex {
 };
 
 // A vertex on a face of the brick, which neighbours may have too: they weld by key.
+// Its owner is the first brick in merge order around its edge: the one whose piece
+// numbers it.
 struct SharedVertex {
     std::uint32_t index;         // into the piece's vertices
+    bool owned;                  // no brick earlier in merge order has this edge
     std::uint64_t key;           // edge_key() of the grid edge it lies on
 };
 

@@ -137,8 +137,10 @@ public:
         MeshResult result;
         MeshStats& s = result.stats;
         const auto weld_start = Clock::now();
-        WeldResult welded = arena.execute([&] { return weld_pieces(in_order); });
+        const WeldNumbering numbering = options_.weld_serially ? WeldNumbering::serial : WeldNumbering::by_owners;
+        WeldResult welded = arena.execute([&] { return weld_pieces(in_order, numbering); });
         s.seconds_weld = seconds_since(weld_start);
+        s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
 
         s.cells = grid_.cells;

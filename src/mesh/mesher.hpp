@@ -36,6 +36,9 @@ struct MeshOptions {
     bool prune = true;            // skip boxes whose interval excludes 0
     bool simplify = true;         // with prune: simplify the tape per surviving node
     int brick_cells = 16;         // cells along a brick's side
+    // Number the welded vertices serially in merge order instead of on all cores by
+    // owner: the same mesh, more slowly; tests compare the two.
+    bool weld_serially = false;
     // Called with the fraction of the grid decided so far (0..1, increasing), from the
     // worker threads, one call at a time.
     std::function<void(double)> progress;
@@ -60,7 +63,8 @@ struct MeshStats {
     double seconds_evaluate = 0.0;   // sampling grid points
     double seconds_extract = 0.0;    // case lookup and triangle assembly
     double seconds_refine = 0.0;     // root finding and normals
-    double seconds_weld = 0.0;       // merging bricks into one mesh (one thread)
+    double seconds_weld = 0.0;       // merging bricks into one mesh
+    bool welded_serially = false;    // some piece lacked a shared vertex it owns (or asked for)
     double seconds_total = 0.0;      // wall clock
 };
 

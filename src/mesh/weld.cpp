@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <utility>
 
 #include <tbb/parallel_for.h>
@@ -56,7 +58,142 @@ std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
     return normals;
 }
 
-WeldResult weld_pieces(std::span<const BrickPiece* const> pieces) {
+namespace {
+
+// Where each piece's vertices go: ids[vertex_start[p] + v] for vertex v of piece p,
+// and the ids at or past first_new[p] are the piece's own.
+struct Numbering {
+    std::vector<std::uint32_t> ids;
+    std::vector<std::uint32_t> first_new;
+    std::uint32_t count = 0;
+};
+
+// In merge order, one piece after another: a shared vertex takes its id in the first
+// piece that has it.
+void number_serially(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
+                     std::size_t shared_count, Numbering& out) {
+    EdgeIdMap shared(shared_count);
+    std::uint32_t next = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const BrickPiece& piece = *pieces[p];
+        std::uint32_t* id = out.ids.data() + vertex_start[p];
+        const std::size_t n = piece.vertices.size();
+        out.first_new[p] = next;
+        std::size_t v = 0;
+        for (const SharedVertex& s : piece.shared) {
+            while (v < s.index) id[v++] = next++;
+            bool added = false;
+            id[v++] = shared.find_or_add(s.key, next, added);
+            if (added) ++next;
+        }
+        while (v < n) id[v++] = next++;
+    }
+    out.count = next;
+}
+
+// Grid edge id -> vertex id, filled and read by many threads: each key is added once,
+// by its owner, before any is looked up.
+class SharedEdgeIds {
+public:
+    explicit SharedEdgeIds(std::size_t expected) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected) capacity *= 2;
+        keys_ = std::make_unique<std::atomic<std::uint64_t>[]>(capacity);
+        ids_ = std::make_unique<std::uint32_t[]>(capacity);
+        for (std::size_t i = 0; i < capacity; ++i) keys_[i].store(kEmpty, std::memory_order_relaxed);
+        mask_ = capacity - 1;
+    }
+
+    // False if the key was there already (two owners: the numbering cannot be trusted).
+    bool add(std::uint64_t key, std::uint32_t id) {
+        for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
+            std::uint64_t seen = kEmpty;
+            if (keys_[at].compare_exchange_strong(seen, key, std::memory_order_relaxed)) {
+                ids_[at] = id;
+                return true;
+            }
+            if (seen == key) return false;
+        }
+    }
+
+    std::optional<std::uint32_t> find(std::uint64_t key) const {
+        for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
+            const std::uint64_t seen = keys_[at].load(std::memory_order_relaxed);
+            if (seen == key) return ids_[at];
+            if (seen == kEmpty) return std::nullopt;
+        }
+    }
+
+private:
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+    std::size_t slot(std::uint64_t key) const {
+        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+    }
+    std::unique_ptr<std::atomic<std::uint64_t>[]> keys_;
+    std::unique_ptr<std::uint32_t[]> ids_;
+    std::size_t mask_ = 0;
+};
+
+// The same numbering as number_serially, on all cores: a piece's own vertices (its
+// unshared ones and the shared ones it owns) take consecutive ids in order, and the
+// others look up their owner's. False, with `out` unusable, when some shared vertex is
+// missing from the piece that should own it (a neighbour sampled a sign the owner
+// did not see) or comes later in merge order, which only the serial numbering handles.
+bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
+                      Numbering& out) {
+    std::vector<std::uint32_t> own(pieces.size() + 1, 0);
+    std::atomic<std::size_t> owned_shared{0};
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const BrickPiece& piece = *pieces[p];
+        std::size_t foreign = 0;
+        for (const SharedVertex& s : piece.shared) foreign += s.owned ? 0 : 1;
+        own[p] = static_cast<std::uint32_t>(piece.vertices.size() - foreign);
+        owned_shared += piece.shared.size() - foreign;
+    });
+    std::uint32_t next = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        out.first_new[p] = next;
+        next += own[p];
+    }
+    out.count = next;
+
+    SharedEdgeIds shared(owned_shared);
+    std::atomic<bool> sound{true};
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const BrickPiece& piece = *pieces[p];
+        std::uint32_t* id = out.ids.data() + vertex_start[p];
+        std::uint32_t mine = out.first_new[p];
+        std::size_t v = 0;
+        for (const SharedVertex& s : piece.shared) {
+            while (v < s.index) id[v++] = mine++;
+            if (s.owned) {
+                id[v] = mine++;
+                if (!shared.add(s.key, id[v])) sound = false;
+            }
+            ++v;
+        }
+        while (v < piece.vertices.size()) id[v++] = mine++;
+    });
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const BrickPiece& piece = *pieces[p];
+        std::uint32_t* id = out.ids.data() + vertex_start[p];
+        for (const SharedVertex& s : piece.shared) {
+            if (s.owned) continue;
+            // The owner comes earlier in merge order, so its ids are below this piece's.
+            const std::optional<std::uint32_t> found = shared.find(s.key);
+            if (!found || *found >= out.first_new[p]) {
+                sound = false;
+                return;
+            }
+            id[s.index] = *found;
+        }
+    });
+    return sound;
+}
+
+}  // namespace
+
+WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering how) {
     std::vector<std::size_t> vertex_start(pieces.size() + 1, 0);
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
     std::size_t shared_count = 0;
@@ -66,39 +203,28 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces) {
         shared_count += pieces[p]->shared.size();
     }
 
-    // Pass 1, in merge order: number the vertices. Only those on brick faces can occur
-    // in more than one piece, so only they go through the map. Meanwhile other
-    // threads size the mesh's arrays: their memory is fresh, and touching it first
-    // costs as much as the numbering. The vertex arrays are sized for every piece's
-    // vertices, welded or not, and trimmed after.
-    std::vector<std::uint32_t> ids(vertex_start.back());   // per piece vertex, concatenated
-    std::vector<std::uint32_t> first_new(pieces.size(), 0);   // ids at or past it are the piece's own
-    std::uint32_t next = 0;
+    // Pass 1: number the vertices. Meanwhile other threads size the mesh's arrays:
+    // their memory is fresh, and touching it first costs as much as the numbering.
+    // The vertex arrays are sized for every piece's vertices, welded or not, and
+    // trimmed after.
+    Numbering numbering;
+    numbering.ids.resize(vertex_start.back());   // per piece vertex, concatenated
+    numbering.first_new.resize(pieces.size(), 0);
     WeldResult result;
     Mesh& mesh = result.mesh;
     tbb::parallel_invoke(
         [&] {
-            EdgeIdMap shared(shared_count);
-            for (std::size_t p = 0; p < pieces.size(); ++p) {
-                const BrickPiece& piece = *pieces[p];
-                std::uint32_t* id = ids.data() + vertex_start[p];
-                const std::size_t n = piece.vertices.size();
-                first_new[p] = next;
-                std::size_t v = 0;
-                for (const SharedVertex& s : piece.shared) {
-                    while (v < s.index) id[v++] = next++;
-                    bool added = false;
-                    id[v++] = shared.find_or_add(s.key, next, added);
-                    if (added) ++next;
-                }
-                while (v < n) id[v++] = next++;
-            }
+            result.numbered_serially =
+                how == WeldNumbering::serial || !number_by_owners(pieces, vertex_start, numbering);
+            if (result.numbered_serially) number_serially(pieces, vertex_start, shared_count, numbering);
         },
         [&] { mesh.positions.resize(vertex_start.back()); },
         [&] { mesh.normals.resize(vertex_start.back()); },
         [&] { mesh.indices.resize(triangle_start.back()); });
-    mesh.positions.resize(next);
-    mesh.normals.resize(next);
+    mesh.positions.resize(numbering.count);
+    mesh.normals.resize(numbering.count);
+    const std::vector<std::uint32_t>& ids = numbering.ids;
+    const std::vector<std::uint32_t>& first_new = numbering.first_new;
 
     // Pass 2, in parallel: each vertex is written by the piece that numbered it
     // (where the neighbour's copy is identical anyway), each triangle by its piece.

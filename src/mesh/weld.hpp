@@ -16,11 +16,17 @@ namespace imp {
 struct WeldResult {
     Mesh mesh;
     std::size_t normal_fallbacks = 0;
+    // Vertices are numbered on all cores by which piece owns them; where a piece
+    // lacks a shared vertex it should own, serially in merge order instead. Either
+    // way the ids are the same: a shared vertex takes its id where it first appears.
+    bool numbered_serially = false;
 };
 
 // `pieces` must already be in merge order; the mesh depends only on that order.
-// Runs its second pass with TBB, in the caller's task arena.
-WeldResult weld_pieces(std::span<const BrickPiece* const> pieces);
+// Runs on TBB, in the caller's task arena.
+enum class WeldNumbering { by_owners, serial };
+WeldResult weld_pieces(std::span<const BrickPiece* const> pieces,
+                       WeldNumbering numbering = WeldNumbering::by_owners);
 
 // The area-weighted average of the normals of the triangles around each vertex
 // (unit, or zero for a vertex no triangle with area uses).

@@ -4,6 +4,7 @@ add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
   mesher_test.cpp
+  weld_test.cpp
   vertex_curvature_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)

@@ -302,6 +302,30 @@ TEST(Mesher, PruningNeverChangesTheMesh) {
     }
 }
 
+TEST(Mesher, WeldingByOwnersGivesTheMergeOrderNumbering) {
+    // Vertices numbered on all cores by the brick that owns them get exactly the ids
+    // that numbering brick after brick gives; the fast way is taken for all of these.
+    const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
+                                       test::pierced_cube(0.5, 0.25), test::two_spheres(Csg::Difference),
+                                       test::cube(0.5), test::sphere_cloud(30, 99)};
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        for (int brick : {2, 5, 16}) {
+            SCOPED_TRACE(std::to_string(i) + ", brick " + std::to_string(brick));
+            MeshOptions o;
+            o.box = cube_box(1.0 + 0.6 * (i == 3));
+            o.cell_size = 0.05;
+            o.brick_cells = brick;
+            const MeshResult owners = mesh_tape(fields[i].tape, o);
+            o.weld_serially = true;
+            const MeshResult serial = mesh_tape(fields[i].tape, o);
+            EXPECT_FALSE(owners.stats.welded_serially);
+            EXPECT_TRUE(serial.stats.welded_serially);
+            EXPECT_TRUE(same_mesh(owners.mesh, serial.mesh));
+            EXPECT_GT(owners.mesh.triangle_count(), 100u);
+        }
+    }
+}
+
 TEST(Mesher, BrickSizeDoesNotChangeTheSurface) {
     // Bricks change the order vertices are found in, not which vertices exist.
     const Field f = test::torus(0.6, 0.25);
@@ -513,6 +537,8 @@ TEST(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
         EXPECT_GT(t.signed_volume, 0.0);
         EXPECT_GT(r.mesh.triangle_count(), 100u);
         EXPECT_EQ(r.stats.fallback_triangulations, 0u);
+        o.weld_serially = true;
+        EXPECT_TRUE(same_mesh(r.mesh, mesh_tape(f.tape, o).mesh));
         for (const glm::vec3& n : r.mesh.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
     }
 }
