@@ -82,7 +82,10 @@ public:
         start = Clock::now();
         triangulate();
         // Built in the thread's reused buffers; handed over at their exact sizes.
-        piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        if (piece_.vertices.size() <= 65536)
+            piece_.small_triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        else
+            piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
         piece_.shared.assign(scratch_.shared.begin(), scratch_.shared.end());
         piece_.seconds_extract += seconds_since(start);
         return std::move(piece_);

@@ -42,12 +42,17 @@ struct SharedVertex {
 // Its arrays live in `memory`, which the mesher keeps until the pieces are welded.
 struct BrickPiece {
     explicit BrickPiece(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
-        : vertices(memory), shared(memory), triangles(memory) {}
+        : vertices(memory), shared(memory), small_triangles(memory), triangles(memory) {}
 
     std::uint64_t order = 0;                     // bricks merge in this order
     std::pmr::vector<BrickVertex> vertices;
     std::pmr::vector<SharedVertex> shared;       // in increasing index order
-    std::pmr::vector<std::uint32_t> triangles;   // indices into vertices, 3 per triangle
+    // Indices into vertices, 3 per triangle: in 16 bits while the piece has at most
+    // 65536 vertices (always, for bricks of up to 26 cells), which halves what the
+    // pieces of a mesh hold; else in `triangles`. One of the two is empty.
+    std::pmr::vector<std::uint16_t> small_triangles;
+    std::pmr::vector<std::uint32_t> triangles;
+    std::size_t index_count() const { return small_triangles.size() + triangles.size(); }
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule

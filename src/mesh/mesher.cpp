@@ -391,7 +391,7 @@ private:
         MeshField field(*brick.tape, cap_);
         BrickPiece piece = mesh_brick(grid_, brick.range, field, placement_, scratch);
         piece.order = brick.order;
-        if (!piece.triangles.empty()) {
+        if (piece.index_count() > 0) {
             std::lock_guard lock(pieces_mutex_);
             pieces_.push_back(std::move(piece));
         }

@@ -199,7 +199,7 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
     std::size_t shared_count = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         vertex_start[p + 1] = vertex_start[p] + pieces[p]->vertices.size();
-        triangle_start[p + 1] = triangle_start[p] + pieces[p]->triangles.size();
+        triangle_start[p + 1] = triangle_start[p] + pieces[p]->index_count();
         shared_count += pieces[p]->shared.size();
     }
 
@@ -240,6 +240,7 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
             zero_normals += piece.vertices[v].normal == glm::vec3(0.0f) ? 1 : 0;
         }
         std::uint32_t* out = mesh.indices.data() + triangle_start[p];
+        for (std::uint16_t local : piece.small_triangles) *out++ = id[local];
         for (std::uint32_t local : piece.triangles) *out++ = id[local];
         if (zero_normals > 0) missing += zero_normals;
     });

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <tuple>
+#include <utility>
 
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
@@ -341,6 +343,41 @@ TEST(Mesher, BrickSizeDoesNotChangeTheSurface) {
     const auto whole = sorted_positions(128);
     EXPECT_EQ(whole, sorted_positions(3));
     EXPECT_EQ(whole, sorted_positions(16));
+}
+
+TEST(Mesher, BricksOfMoreThan65536VerticesKeepTheirTriangles) {
+    // A dense gyroid in one brick of 128^3 cells: its piece needs 32-bit indices, where
+    // bricks of 16 use 16-bit ones. The triangles, as triples of positions, must agree.
+    test::Field f;
+    Graph& g = *f.graph;
+    auto sc = [&](NodeId a, NodeId b) {
+        const NodeId k = g.constant(12.0);
+        return g.mul(g.unary(Op::Sin, g.mul(a, k)), g.unary(Op::Cos, g.mul(b, k)));
+    };
+    f.root = g.add(g.add(sc(g.x(), g.y()), sc(g.y(), g.z())), sc(g.z(), g.x()));
+    f.compile();
+    auto triangles = [&](int brick) {
+        MeshOptions o;
+        o.brick_cells = brick;
+        const Mesh mesh = mesh_of(f, cube_box(1.0), 128, o).mesh;
+        std::vector<std::array<glm::vec3, 3>> out;
+        const auto less = [](glm::vec3 a, glm::vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            std::array<glm::vec3, 3> tri = {mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                            mesh.positions[mesh.indices[t + 2]]};
+            // The same triangle starts at its least corner, whatever the numbering.
+            const auto first = std::min_element(tri.begin(), tri.end(), less);
+            std::rotate(tri.begin(), first, tri.end());
+            out.push_back(tri);
+        }
+        std::sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
+            return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), less);
+        });
+        return std::make_pair(mesh.positions.size(), out);
+    };
+    const auto [whole_vertices, whole] = triangles(128);
+    EXPECT_GT(whole_vertices, 65536u);
+    EXPECT_EQ(whole, triangles(16).second);
 }
 
 TEST(Mesher, EachGridPointIsEvaluatedOnceInABrick) {

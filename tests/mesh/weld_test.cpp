@@ -19,7 +19,7 @@ BrickPiece piece(std::uint64_t order, float first, int count, std::vector<Shared
     for (int v = 0; v < count; ++v)
         p.vertices.push_back({glm::vec3(first + float(v), 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.0f)});
     for (int v = 1; v + 1 < count; ++v)
-        p.triangles.insert(p.triangles.end(), {0u, std::uint32_t(v), std::uint32_t(v + 1)});
+        p.small_triangles.insert(p.small_triangles.end(), {0, std::uint16_t(v), std::uint16_t(v + 1)});
     p.shared.assign(shared.begin(), shared.end());
     return p;
 }
