@@ -17,16 +17,6 @@ namespace imp {
 
 namespace {
 
-double pick(const Curvatures& c, CurvatureKind kind) {
-    switch (kind) {
-    case CurvatureKind::mean: return c.mean;
-    case CurvatureKind::gauss: return c.gauss;
-    case CurvatureKind::max: return c.k1;
-    case CurvatureKind::min: return c.k2;
-    }
-    return c.mean;
-}
-
 // One worker's evaluator and buffers, reused across its blocks of points.
 struct Worker {
     explicit Worker(const Tape& tape) : jets(tape) {}
@@ -62,9 +52,8 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
             }
             w.jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data());
             for (std::size_t k = 0; k < n; ++k) {
-                const std::size_t i = block.begin() + k;
-                const auto c = curvatures_from_jet(w.out[k], glm::dvec3(points[i]));
-                result[i] = c ? pick(*c, kind) : std::numeric_limits<double>::quiet_NaN();
+                result[block.begin() + k] =
+                    curvature_from_jet(w.out[k], kind).value_or(std::numeric_limits<double>::quiet_NaN());
             }
         });
     });

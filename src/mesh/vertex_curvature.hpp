@@ -8,11 +8,10 @@
 
 #include <glm/glm.hpp>
 
+#include "query/curvature.hpp"
 #include "tape/tape.hpp"
 
 namespace imp {
-
-enum class CurvatureKind { mean, gauss, max, min };
 
 // Entry i is the chosen curvature at points[i], NaN where it is undefined there (the
 // gradient vanishes or is not finite, or there are no second derivatives). `threads`

@@ -1,5 +1,6 @@
 #include "query/curvature.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "query/point_queries.hpp"
@@ -28,31 +29,59 @@ bool finite(const glm::dmat3& m) {
             if (!std::isfinite(m[c][r])) return false;
     return true;
 }
+
+// Why the curvature at a jet is undefined, or nullptr where it is defined; `len` is
+// the length of its gradient.
+const char* undefined_because(const Jet& jet, double len) {
+    const glm::dvec3 g = jet.grad;
+    if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.z))
+        return "the field is not differentiable there";
+    if (len <= kVanishingGradient) return "the gradient vanishes there";
+    if (!finite(jet.hess)) return "the field has no second derivatives there";
+    return nullptr;
+}
+
+// H and K where they are defined.
+double mean_of(const Jet& jet, double len) {
+    const glm::dvec3 g = jet.grad;
+    const glm::dmat3& h = jet.hess;
+    const double trace = h[0][0] + h[1][1] + h[2][2];
+    const double len2 = len * len;
+    return (len2 * trace - glm::dot(g, h * g)) / (2.0 * len2 * len);
+}
+
+double gauss_of(const Jet& jet, double len) {
+    const double len2 = len * len;
+    return glm::dot(jet.grad, adjugate(jet.hess) * jet.grad) / (len2 * len2);
+}
+
+// How far k1 and k2 lie from H.
+double principal_spread(double mean, double gauss) { return std::sqrt(std::max(mean * mean - gauss, 0.0)); }
 }  // namespace
 
 QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p) {
     using Result = QueryResult<Curvatures>;
-    const glm::dvec3 g = jet.grad;
-    if (!std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.z))
-        return Result::undefined("curvature is undefined at " + describe_point(p) +
-                                 ": the field is not differentiable there");
-    const double len = glm::length(g);
-    if (len <= kVanishingGradient)
-        return Result::undefined("curvature is undefined at " + describe_point(p) +
-                                 ": the gradient vanishes there");
-    if (!finite(jet.hess))
-        return Result::undefined("curvature is undefined at " + describe_point(p) +
-                                 ": the field has no second derivatives there");
-    const glm::dmat3& h = jet.hess;
-    const double trace = h[0][0] + h[1][1] + h[2][2];
-    const double len2 = len * len;
+    const double len = glm::length(jet.grad);
+    if (const char* why = undefined_because(jet, len))
+        return Result::undefined("curvature is undefined at " + describe_point(p) + ": " + why);
     Curvatures c;
-    c.mean = (len2 * trace - glm::dot(g, h * g)) / (2.0 * len2 * len);
-    c.gauss = glm::dot(g, adjugate(h) * g) / (len2 * len2);
-    const double spread = std::sqrt(std::max(c.mean * c.mean - c.gauss, 0.0));
+    c.mean = mean_of(jet, len);
+    c.gauss = gauss_of(jet, len);
+    const double spread = principal_spread(c.mean, c.gauss);
     c.k1 = c.mean + spread;
     c.k2 = c.mean - spread;
     return Result::defined(c);
+}
+
+std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind) {
+    const double len = glm::length(jet.grad);
+    if (undefined_because(jet, len)) return std::nullopt;
+    const double mean = mean_of(jet, len);
+    if (kind == CurvatureKind::mean) return mean;
+    const double gauss = gauss_of(jet, len);
+    if (kind == CurvatureKind::gauss) return gauss;
+    const double spread = principal_spread(mean, gauss);
+    return kind == CurvatureKind::max ? mean + spread : mean - spread;
 }
 
 QueryResult<Curvatures> curvatures(const Shape& s, glm::dvec3 p) {

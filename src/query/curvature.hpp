@@ -7,6 +7,8 @@
 // they hold for quadrics and transformed fields, not only for distances. Convex
 // surfaces have H > 0 (a sphere of radius r: H = 1/r, K = 1/r^2).
 
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "field/shape.hpp"
@@ -25,6 +27,13 @@ struct Curvatures {
 // From a jet already evaluated at p (p only names the point in messages).
 // Undefined where the gradient vanishes or the derivatives are not finite.
 QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p);
+
+enum class CurvatureKind { mean, gauss, max, min };   // H, K, k1, k2
+
+// One of curvatures_from_jet's values, bit for bit, computing only what it needs (H
+// needs no adjugate) and no message: nullopt where those are undefined. For many
+// points at once, such as a mesh's vertices.
+std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind);
 
 QueryResult<Curvatures> curvatures(const Shape& s, glm::dvec3 p);
 

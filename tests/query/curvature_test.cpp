@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
 #include "query/point_queries.hpp"
+#include "query/tape_cache.hpp"
 #include "query_test_util.hpp"
 
 namespace imp {
@@ -245,6 +248,42 @@ TEST(Adjugate, TimesTheMatrixIsTheDeterminant) {
     const glm::dmat3 adj = adjugate(glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0.0)));
     EXPECT_EQ(adj[2][2], 1.0);
     EXPECT_EQ(adj[0][0], 0.0);
+}
+
+}  // namespace
+}  // namespace imp
+
+namespace imp {
+namespace {
+
+TEST(CurvatureFromJet, EachKindIsTheFullQuerysValueBitForBit) {
+    // Jets of a torus at points on and off it, and jets where curvature is undefined.
+    auto g = std::make_shared<Graph>();
+    const Shape torus = make_torus(g, 1.0, 0.3);
+    const auto tape = tape_for(torus);
+    JetEvaluator eval(*tape);
+    std::vector<Jet> jets;
+    for (int i = 0; i < 200; ++i) {
+        const double a = 0.1 * i, b = 0.37 * i;
+        jets.push_back(eval.eval({(1.0 + 0.3 * std::cos(b)) * std::cos(a), (1.0 + 0.3 * std::cos(b)) * std::sin(a),
+                                  0.3 * std::sin(b) + 0.01 * (i % 7)}));
+    }
+    jets.push_back(Jet{});                                          // no gradient
+    jets.push_back(Jet{0.0, glm::dvec3(NAN, 0.0, 1.0), glm::dmat3(0.0)});
+    jets.push_back(Jet{0.0, glm::dvec3(0.0, 0.0, 1.0), glm::dmat3(INFINITY)});
+    for (const Jet& jet : jets) {
+        const auto all = curvatures_from_jet(jet, glm::dvec3(0.0));
+        for (CurvatureKind kind : {CurvatureKind::mean, CurvatureKind::gauss, CurvatureKind::max, CurvatureKind::min}) {
+            const auto one = curvature_from_jet(jet, kind);
+            ASSERT_EQ(one.has_value(), all.has_value());
+            if (!one) continue;
+            const double want = kind == CurvatureKind::mean    ? all->mean
+                                : kind == CurvatureKind::gauss ? all->gauss
+                                : kind == CurvatureKind::max   ? all->k1
+                                                               : all->k2;
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(*one), std::bit_cast<std::uint64_t>(want));
+        }
+    }
 }
 
 }  // namespace
