@@ -7,8 +7,10 @@ add_library(imp_export
   export_file.cpp
   gltf_writer.cpp
   obj_writer.cpp
+  order_statistics.cpp
   ply_writer.cpp
   prepared.cpp
+  radix_select.cpp
   stl_writer.cpp
   surface_colors.cpp
 )

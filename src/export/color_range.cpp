@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "export/export_error.hpp"
+#include "export/order_statistics.hpp"
 
 namespace imp {
 
@@ -29,21 +31,28 @@ std::optional<double> parse_number(std::string_view s) {
     return v;
 }
 
-std::vector<double> sorted_finite(std::span<const double> values) {
-    std::vector<double> out;
-    out.reserve(values.size());
-    for (double v : values) {
-        if (std::isfinite(v)) out.push_back(v);
+// The percentiles (0..100) of the `finite` finite values, interpolating linearly between
+// order statistics (numpy's default): pct falls at x = pct / 100 (finite - 1), between
+// the order statistics floor(x) and the next. All of them come from one selection.
+std::vector<double> finite_percentiles(std::span<const double> values, std::size_t finite,
+                                       std::initializer_list<double> pcts) {
+    std::vector<double> xs;
+    std::vector<std::size_t> ranks;
+    for (double pct : pcts) {
+        const double x = std::clamp(pct, 0.0, 100.0) / 100.0 * static_cast<double>(finite - 1);
+        const auto i = static_cast<std::size_t>(std::floor(x));
+        xs.push_back(x);
+        ranks.push_back(i);
+        ranks.push_back(std::min(i + 1, finite - 1));
     }
-    std::sort(out.begin(), out.end());
+    const std::vector<double> stats = finite_order_statistics(values, finite, ranks);
+    std::vector<double> out;
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+        const std::size_t i = ranks[2 * k];
+        const double at = stats[2 * k], next = stats[2 * k + 1];
+        out.push_back(i + 1 >= finite ? at : at + (xs[k] - static_cast<double>(i)) * (next - at));
+    }
     return out;
-}
-
-double percentile_of_sorted(const std::vector<double>& sorted, double pct) {
-    const double x = std::clamp(pct, 0.0, 100.0) / 100.0 * static_cast<double>(sorted.size() - 1);
-    const auto i = static_cast<std::size_t>(std::floor(x));
-    if (i + 1 >= sorted.size()) return sorted.back();
-    return sorted[i] + (x - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
 }  // namespace
@@ -67,36 +76,16 @@ RangeSpec parse_range(std::string_view text) {
 }
 
 std::optional<double> percentile(std::span<const double> values, double pct) {
-    const std::vector<double> sorted = sorted_finite(values);
-    if (sorted.empty()) return std::nullopt;
-    return percentile_of_sorted(sorted, pct);
+    const std::size_t finite = count_finite(values);
+    if (finite == 0) return std::nullopt;
+    return finite_percentiles(values, finite, {pct}).front();
 }
-
-namespace {
-
-// What percentile_of_sorted(sorted_finite(values), pct) gives, with two selections
-// instead of a sort (a mesh has millions of values). `finite` is reordered.
-double percentile_by_selection(std::vector<double>& finite, double pct) {
-    const double x = std::clamp(pct, 0.0, 100.0) / 100.0 * static_cast<double>(finite.size() - 1);
-    const auto i = static_cast<std::size_t>(std::floor(x));
-    const auto at = finite.begin() + static_cast<std::ptrdiff_t>(std::min(i, finite.size() - 1));
-    std::nth_element(finite.begin(), at, finite.end());
-    if (i + 1 >= finite.size()) return *at;
-    const double next = *std::min_element(at + 1, finite.end());
-    return *at + (x - static_cast<double>(i)) * (next - *at);
-}
-
-}  // namespace
 
 ColorRange auto_range(std::span<const double> values) {
-    std::vector<double> finite;
-    finite.reserve(values.size());
-    for (double v : values) {
-        if (std::isfinite(v)) finite.push_back(v);
-    }
-    if (finite.empty()) return {-1.0, 1.0};
-    double lo = percentile_by_selection(finite, 2.0);
-    double hi = percentile_by_selection(finite, 98.0);
+    const std::size_t finite = count_finite(values);
+    if (finite == 0) return {-1.0, 1.0};
+    const std::vector<double> clip = finite_percentiles(values, finite, {2.0, 98.0});
+    const double lo = clip[0], hi = clip[1];
     const double m = std::max(std::abs(lo), std::abs(hi));
     // Equal up to rounding: there is no spread to show, only a sign.
     if (hi - lo <= 1e-9 * m) {

@@ -10,10 +10,11 @@ add_executable(export_tests
   export_file_test.cpp
   gltf_test.cpp
   mesh_formats_test.cpp
+  order_statistics_test.cpp
   surface_colors_test.cpp
 )
 target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
-  GTest::gtest_main)
+  TBB::tbb GTest::gtest_main)
 gtest_discover_tests(export_tests TEST_PREFIX "export.")
 
 # The validator: one program writes the samples, the script checks them (0 errors and
