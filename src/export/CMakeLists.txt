@@ -6,10 +6,13 @@ add_library(imp_export
   colormap.cpp
   export_file.cpp
   gltf_writer.cpp
+  linear_light.cpp
   obj_writer.cpp
+  order_statistics.cpp
   order_statistics.cpp
   ply_writer.cpp
   prepared.cpp
+  radix_select.cpp
   radix_select.cpp
   stl_writer.cpp
   surface_colors.cpp

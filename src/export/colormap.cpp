@@ -49,19 +49,23 @@ constexpr std::array<std::array<int, 3>, 33> kCoolWarm8 = {{
     {180, 4, 38},
 }};
 
-glm::dvec3 coolwarm_sample(std::size_t k) {
-    const auto& c = kCoolWarm8[k];
-    return glm::dvec3(c[0], c[1], c[2]) / 255.0;
-}
+// The same in [0, 1], divided once here rather than at every sample.
+constexpr Table kCoolWarm = [] {
+    Table t{};
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        const auto& c = kCoolWarm8[k];
+        t[k] = glm::dvec3(c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+    }
+    return t;
+}();
 
 // Linear interpolation between the table's neighbouring samples (in sRGB, as the
-// tables' authors did).
-template <typename Sample>
-glm::dvec3 interpolate(double t, Sample sample) {
+// tables' authors did), for t in [0, 1].
+glm::dvec3 interpolate(double t, const Table& table) {
     const double x = t * 32.0;
-    const auto k = static_cast<std::size_t>(std::min(std::floor(x), 31.0));
+    const auto k = std::min(static_cast<std::size_t>(x), std::size_t{31});   // floor: x >= 0
     const double f = x - static_cast<double>(k);
-    return glm::mix(sample(k), sample(k + 1), f);
+    return glm::mix(table[k], table[k + 1], f);
 }
 
 glm::dvec3 jet(double t) {
@@ -112,9 +116,8 @@ glm::dvec3 colormap_srgb(Colormap map, double t) {
     switch (map) {
         case Colormap::jet: return jet(t);
         case Colormap::hsv: return hsv(t);
-        case Colormap::viridis:
-            return interpolate(t, [](std::size_t k) { return kViridis[k]; });
-        case Colormap::coolwarm: return interpolate(t, coolwarm_sample);
+        case Colormap::viridis: return interpolate(t, kViridis);
+        case Colormap::coolwarm: return interpolate(t, kCoolWarm);
         case Colormap::gray: return glm::dvec3(t);
     }
     return glm::dvec3(t);

@@ -20,6 +20,7 @@
 #include "export/atomic_file.hpp"
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
+#include "export/linear_light.hpp"
 #include "export/prepared.hpp"
 
 namespace imp {
@@ -46,7 +47,7 @@ std::vector<glm::vec3> to_linear(std::span<const glm::vec3> srgb) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, srgb.size(), 16384),
                       [&](const tbb::blocked_range<std::size_t>& block) {
                           for (std::size_t i = block.begin(); i != block.end(); ++i)
-                              out[i] = glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])));
+                              out[i] = linear_light(srgb[i]);
                       });
     return out;
 }

@@ -9,7 +9,9 @@ add_executable(export_tests
   colormap_test.cpp
   export_file_test.cpp
   gltf_test.cpp
+  linear_light_test.cpp
   mesh_formats_test.cpp
+  order_statistics_test.cpp
   order_statistics_test.cpp
   surface_colors_test.cpp
 )
