@@ -9,13 +9,13 @@ add_library(imp_export
   linear_light.cpp
   obj_writer.cpp
   order_statistics.cpp
-  order_statistics.cpp
   ply_writer.cpp
   prepared.cpp
   radix_select.cpp
-  radix_select.cpp
   stl_writer.cpp
   surface_colors.cpp
+  unit_normals.cpp
+  vertex_colors.cpp
 )
 target_include_directories(imp_export PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Debian's TinyGLTF is a shared library with the implementation (and its json and stb

@@ -3,18 +3,17 @@
 // one tightly packed bufferView per accessor, each starting 4-byte aligned.
 //
 // The buffer is never assembled for .glb: tinygltf writes the JSON, and the BIN chunk
-// goes to the sink straight from the scene's arrays. A mesh of millions of triangles
-// is then written without a copy in memory (each copy of fresh memory costs about as
-// much as meshing did).
+// goes to the sink straight from the scene's arrays, or, for what the file holds in
+// another form than the scene (unit normals, linear colours, float curvature, 16-bit
+// indices), made block by block as it is written (value_stream.hpp). A mesh of millions
+// of triangles is then written without a copy in memory: fresh memory has to be
+// cleared and mapped, for bytes that are written once.
 
-#include <cstring>
-#include <deque>
+#include <functional>
 #include <limits>
 #include <span>
 #include <sstream>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tiny_gltf.h>
 
 #include "export/atomic_file.hpp"
@@ -22,6 +21,7 @@
 #include "export/export_error.hpp"
 #include "export/linear_light.hpp"
 #include "export/prepared.hpp"
+#include "export/value_stream.hpp"
 
 namespace imp {
 
@@ -41,17 +41,6 @@ tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quant
     return tinygltf::Value(std::move(o));
 }
 
-// On all cores: three pow per vertex add up over millions of vertices.
-std::vector<glm::vec3> to_linear(std::span<const glm::vec3> srgb) {
-    std::vector<glm::vec3> out(srgb.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, srgb.size(), 16384),
-                      [&](const tbb::blocked_range<std::size_t>& block) {
-                          for (std::size_t i = block.begin(); i != block.end(); ++i)
-                              out[i] = linear_light(srgb[i]);
-                      });
-    return out;
-}
-
 class GltfBuilder {
 public:
     explicit GltfBuilder(bool unlit) : unlit_(unlit) {
@@ -61,24 +50,33 @@ public:
         if (unlit_) model_.extensionsUsed.push_back(kUnlit);
     }
 
+    // `prepared` must stay alive until the buffer is written.
     void add_surface(const PreparedSurface& prepared) {
         const TrianglePart& part = *prepared.part;
+        const std::size_t n = part.mesh.positions.size();
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_TRIANGLES;
-        primitive.attributes["POSITION"] = add_vec3(part.mesh.positions, true);
-        primitive.attributes["NORMAL"] = add_vec3(prepared.normals, false);
-        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(keep(to_linear(part.colors)), false);
-        if (!prepared.curvature.empty()) primitive.attributes["_CURVATURE"] = add_scalars(prepared.curvature);
+        primitive.attributes["POSITION"] = add_positions(part.mesh.positions);
+        primitive.attributes["NORMAL"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.normals[v]; });
+        if (!prepared.colors.empty()) {
+            primitive.attributes["COLOR_0"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.colors.linear(v); });
+        }
+        if (prepared.has_curvature()) primitive.attributes["_CURVATURE"] = add_curvature(prepared);
         primitive.indices = add_indices(part.mesh.indices, part.mesh.positions.size());
         primitive.material = add_material(part.name, part.base_color, part.double_sided);
         add_node(part.name, std::move(primitive), part.legend);
     }
 
+    // `part` must stay alive until the buffer is written.
     void add_lines(const LinePart& part) {
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_LINE;
-        primitive.attributes["POSITION"] = add_vec3(part.positions, true);
-        if (!part.colors.empty()) primitive.attributes["COLOR_0"] = add_vec3(keep(to_linear(part.colors)), false);
+        primitive.attributes["POSITION"] = add_positions(part.positions);
+        if (!part.colors.empty()) {
+            primitive.attributes["COLOR_0"] = add_vec3(part.colors.size(), [&part](std::size_t v) {
+                return linear_light(part.colors[v]);
+            });
+        }
         primitive.material = add_material(part.name, part.base_color, false);
         add_node(part.name, std::move(primitive), part.legend);
     }
@@ -105,34 +103,42 @@ public:
     void write_buffer(const ByteSink& sink) const {
         static constexpr char kZeros[4] = {0, 0, 0, 0};
         std::size_t at = 0;
-        for (const ViewBytes& v : views_) {
+        for (const View& v : views_) {
             if (v.offset > at) sink(std::string_view(kZeros, v.offset - at));
-            sink(std::string_view(reinterpret_cast<const char*>(v.bytes), v.size));
+            v.write(sink);
             at = v.offset + v.size;
         }
         if (buffer_size_ > at) sink(std::string_view(kZeros, buffer_size_ - at));
     }
 
 private:
-    // Records a view of `bytes`, which must stay alive until the buffer is written.
-    int add_view(const void* bytes, std::size_t size, int target) {
+    // Records a view of `size` bytes, which `write` sends to a sink when the buffer is
+    // written.
+    int add_view(std::size_t size, int target, std::function<void(const ByteSink&)> write) {
         const std::size_t offset = (buffer_size_ + 3) / 4 * 4;   // each view 4-byte aligned
         tinygltf::BufferView view;
         view.buffer = 0;
         view.byteOffset = offset;
         view.byteLength = size;
         view.target = target;
-        views_.push_back({static_cast<const unsigned char*>(bytes), size, offset});
+        views_.push_back({size, offset, std::move(write)});
         buffer_size_ = (offset + size + 3) / 4 * 4;
         model_.bufferViews.push_back(std::move(view));
         return static_cast<int>(model_.bufferViews.size() - 1);
     }
 
-    // Arrays made here (linear colours, 16-bit indices), kept for the views into them.
-    // Deques: adding one keeps the others in place.
-    std::span<const glm::vec3> keep(std::vector<glm::vec3> values) { return kept_vec3_.emplace_back(std::move(values)); }
-    std::span<const std::uint16_t> keep(std::vector<std::uint16_t> values) {
-        return kept_shorts_.emplace_back(std::move(values));
+    // A view of an array of the scene's, which must stay alive until the buffer is written.
+    template <typename T>
+    int add_array_view(std::span<const T> values, int target) {
+        const std::string_view bytes(reinterpret_cast<const char*>(values.data()), values.size_bytes());
+        return add_view(bytes.size(), target, [bytes](const ByteSink& sink) { sink(bytes); });
+    }
+
+    // A view of value(0), ..., value(count - 1), made as the buffer is written.
+    template <typename T, typename Value>
+    int add_made_view(std::size_t count, Value value, int target) {
+        return add_view(count * sizeof(T), target,
+                        [count, value](const ByteSink& sink) { stream_values<T>(count, value, sink); });
     }
 
     int add_accessor(int view, int component_type, std::size_t count, int type,
@@ -148,47 +154,43 @@ private:
         return static_cast<int>(model_.accessors.size() - 1);
     }
 
-    // with_bounds: min and max exactly as the stored floats (glTF requires them for
-    // POSITION and the validator checks them to the bit).
-    int add_vec3(std::span<const glm::vec3> values, bool with_bounds) {
-        const int view = add_view(values.data(), values.size_bytes(), kArrayBuffer);
-        std::vector<double> min, max;
-        if (with_bounds) {
-            glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-            for (glm::vec3 v : values) {
-                lo = glm::min(lo, v);
-                hi = glm::max(hi, v);
-            }
-            min = {lo.x, lo.y, lo.z};
-            max = {hi.x, hi.y, hi.z};
+    // With min and max exactly as the stored floats (glTF requires them for POSITION
+    // and the validator checks them to the bit).
+    int add_positions(std::span<const glm::vec3> positions) {
+        const int view = add_array_view(positions, kArrayBuffer);
+        glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+        for (glm::vec3 p : positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
         }
-        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC3,
-                            std::move(min), std::move(max));
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, positions.size(), TINYGLTF_TYPE_VEC3,
+                            {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
     }
 
-    int add_scalars(std::span<const float> values) {
-        const int view = add_view(values.data(), values.size_bytes(), kArrayBuffer);
-        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-        for (float v : values) {
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
-        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_SCALAR,
-                            {lo}, {hi});
+    template <typename Value>
+    int add_vec3(std::size_t count, Value value) {
+        const int view = add_made_view<glm::vec3>(count, std::move(value), kArrayBuffer);
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, count, TINYGLTF_TYPE_VEC3);
+    }
+
+    // The float values as written, with their exact min and max.
+    int add_curvature(const PreparedSurface& prepared) {
+        const std::size_t n = prepared.part->curvature.size();
+        const auto [lo, hi] = prepared.curvature_bounds();
+        const int view = add_made_view<float>(n, [&prepared](std::size_t v) { return prepared.curvature(v); },
+                                              kArrayBuffer);
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_SCALAR, {lo}, {hi});
     }
 
     // UNSIGNED_SHORT while every index fits below 65535 (the primitive-restart value).
     int add_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {
-        int view = -1;
-        int component = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
         if (vertex_count <= 65535) {
-            const auto shorts = keep(std::vector<std::uint16_t>(indices.begin(), indices.end()));
-            view = add_view(shorts.data(), shorts.size_bytes(), kElementArrayBuffer);
-            component = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-        } else {
-            view = add_view(indices.data(), indices.size_bytes(), kElementArrayBuffer);
+            const auto to_short = [indices](std::size_t i) { return static_cast<std::uint16_t>(indices[i]); };
+            const int view = add_made_view<std::uint16_t>(indices.size(), to_short, kElementArrayBuffer);
+            return add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, indices.size(), TINYGLTF_TYPE_SCALAR);
         }
-        return add_accessor(view, component, indices.size(), TINYGLTF_TYPE_SCALAR);
+        const int view = add_array_view(indices, kElementArrayBuffer);
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, indices.size(), TINYGLTF_TYPE_SCALAR);
     }
 
     int add_material(const std::string& part_name, glm::vec3 base_srgb, bool double_sided) {
@@ -217,18 +219,16 @@ private:
         model_.nodes.push_back(std::move(node));
     }
 
-    struct ViewBytes {
-        const unsigned char* bytes;
+    struct View {
         std::size_t size;
         std::size_t offset;   // in the buffer
+        std::function<void(const ByteSink&)> write;
     };
 
     tinygltf::Model model_;
     bool unlit_;
-    std::vector<ViewBytes> views_;
+    std::vector<View> views_;
     std::size_t buffer_size_ = 0;
-    std::deque<std::vector<glm::vec3>> kept_vec3_;
-    std::deque<std::vector<std::uint16_t>> kept_shorts_;
 };
 
 // The model's JSON without its buffer, which the caller describes.

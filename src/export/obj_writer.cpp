@@ -33,14 +33,17 @@ std::string encode_obj(const ExportScene& scene) {
         fmt::format_to(sink, "o {}\n", part.name.empty() ? "surface" : part.name);
         for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
             const glm::vec3 p = mesh.positions[v];
-            if (part.colors.empty()) {
+            if (s.colors.empty()) {
                 fmt::format_to(sink, "v {} {} {}\n", p.x, p.y, p.z);
             } else {
-                const glm::vec3 c = part.colors[v];
+                const glm::vec3 c = s.colors.srgb(v);
                 fmt::format_to(sink, "v {} {} {} {} {} {}\n", p.x, p.y, p.z, c.r, c.g, c.b);
             }
         }
-        for (const glm::vec3 n : s.normals) fmt::format_to(sink, "vn {} {} {}\n", n.x, n.y, n.z);
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+            const glm::vec3 n = s.normals[v];
+            fmt::format_to(sink, "vn {} {} {}\n", n.x, n.y, n.z);
+        }
         for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
             const std::size_t a = first_vertex + mesh.indices[t];
             const std::size_t b = first_vertex + mesh.indices[t + 1];

@@ -22,8 +22,8 @@ std::string encode_ply(const ExportScene& scene) {
     for (const PreparedSurface& s : surfaces) {
         vertices += s.part->mesh.positions.size();
         faces += s.part->mesh.triangle_count();
-        colored = colored || !s.part->colors.empty();
-        curved = curved || !s.curvature.empty();
+        colored = colored || !s.colors.empty();
+        curved = curved || s.has_curvature();
     }
     if (vertices > 0xffffffffu) throw ExportError("too many vertices for PLY");
 
@@ -50,12 +50,12 @@ std::string encode_ply(const ExportScene& scene) {
             const glm::vec3 p = part.mesh.positions[v], n = s.normals[v];
             for (float x : {p.x, p.y, p.z, n.x, n.y, n.z}) put_f32(out, x);
             if (colored) {
-                const glm::u8vec3 c = srgb8(part.colors.empty() ? part.base_color : part.colors[v]);
+                const glm::u8vec3 c = srgb8(s.colors.empty() ? part.base_color : s.colors.srgb(v));
                 put_u8(out, c.r);
                 put_u8(out, c.g);
                 put_u8(out, c.b);
             }
-            if (curved) put_f32(out, s.curvature.empty() ? 0.0f : s.curvature[v]);
+            if (curved) put_f32(out, s.has_curvature() ? s.curvature(v) : 0.0f);
         }
     }
     std::uint32_t first_vertex = 0;

@@ -1,12 +1,11 @@
 #include "export/prepared.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "export/export_error.hpp"
 
@@ -24,58 +23,7 @@ namespace {
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// Area-weighted face normals summed at each vertex: the fallback where the mesh's own
-// normal is missing or degenerate.
-std::vector<glm::dvec3> face_normal_sums(const Mesh& mesh) {
-    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t i = mesh.indices[t], j = mesh.indices[t + 1], k = mesh.indices[t + 2];
-        const glm::dvec3 a(mesh.positions[i]), b(mesh.positions[j]), c(mesh.positions[k]);
-        const glm::dvec3 n = glm::cross(b - a, c - a);
-        sums[i] += n;
-        sums[j] += n;
-        sums[k] += n;
-    }
-    return sums;
-}
-
-// Normalised in float, so the stored floats themselves have unit length.
-std::optional<glm::vec3> unit_in_float(glm::dvec3 n) {
-    const double len = glm::length(n);
-    if (!(len > 0.0) || !std::isfinite(len)) return std::nullopt;
-    glm::vec3 u(n / len);
-    u /= std::sqrt(glm::dot(u, u));
-    return u;
-}
-
-std::vector<glm::vec3> unit_normals(const Mesh& mesh) {
-    // On all cores; a NaN marks the vertices whose own normal is missing or degenerate,
-    // which then take the faces' normals.
-    const glm::vec3 unset(std::numeric_limits<float>::quiet_NaN());
-    std::vector<glm::vec3> out(mesh.positions.size());
-    std::atomic<bool> any_unset{false};
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 16384),
-                      [&](const tbb::blocked_range<std::size_t>& block) {
-                          bool unset_here = false;
-                          for (std::size_t v = block.begin(); v != block.end(); ++v) {
-                              std::optional<glm::vec3> n;
-                              if (v < mesh.normals.size() && finite(mesh.normals[v])) {
-                                  n = unit_in_float(glm::dvec3(mesh.normals[v]));
-                              }
-                              out[v] = n.value_or(unset);
-                              unset_here = unset_here || !n;
-                          }
-                          if (unset_here) any_unset = true;
-                      });
-    if (any_unset) {
-        const std::vector<glm::dvec3> fallback = face_normal_sums(mesh);
-        for (std::size_t v = 0; v < out.size(); ++v) {
-            if (out[v].x == out[v].x) continue;
-            out[v] = unit_in_float(fallback[v]).value_or(glm::vec3(0.0f, 0.0f, 1.0f));   // an isolated vertex
-        }
-    }
-    return out;
-}
+}  // namespace
 
 float curvature_to_float(double v) {
     if (!std::isfinite(v)) return 0.0f;
@@ -83,7 +31,22 @@ float curvature_to_float(double v) {
     return static_cast<float>(std::clamp(v, -kMax, kMax));
 }
 
-}  // namespace
+float PreparedSurface::curvature(std::size_t v) const { return curvature_to_float(part->curvature[v]); }
+
+std::pair<float, float> PreparedSurface::curvature_bounds() const {
+    using Bounds = std::pair<float, float>;
+    const float inf = std::numeric_limits<float>::infinity();
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, part->curvature.size(), 16384), Bounds{inf, -inf},
+        [this](const tbb::blocked_range<std::size_t>& block, Bounds b) {
+            for (std::size_t v = block.begin(); v != block.end(); ++v) {
+                const float k = curvature(v);
+                b = {std::min(b.first, k), std::max(b.second, k)};
+            }
+            return b;
+        },
+        [](Bounds a, Bounds b) { return Bounds{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+}
 
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
     if (scene.surfaces.empty() && scene.lines.empty()) {
@@ -116,15 +79,16 @@ std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
         for (std::size_t v = 0; v < part.colors.size(); ++v) {
             if (!finite(part.colors[v])) fail("surface", name, "the colour of vertex " + std::to_string(v) + " is not finite");
         }
-        if (!part.curvature.empty() && part.curvature.size() != n) {
+        if ((!part.curvature.empty() || part.colors_from_curvature) && part.curvature.size() != n) {
             fail("surface", name, std::to_string(part.curvature.size()) + " curvature values for " + std::to_string(n) + " vertices");
         }
-        PreparedSurface prepared;
-        prepared.part = &part;
-        prepared.normals = unit_normals(mesh);
-        prepared.curvature.reserve(part.curvature.size());
-        for (double v : part.curvature) prepared.curvature.push_back(curvature_to_float(v));
-        out.push_back(std::move(prepared));
+        if (part.colors_from_curvature && !part.legend) {
+            fail("surface", name, "colours from curvature need a legend (its colormap and range)");
+        }
+        if (part.colors_from_curvature && !part.colors.empty()) {
+            fail("surface", name, "has stored colours as well as colours from curvature");
+        }
+        out.push_back(PreparedSurface{&part, UnitNormals(mesh), VertexColors(part)});
     }
     return out;
 }

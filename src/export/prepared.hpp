@@ -1,28 +1,43 @@
 #pragma once
-// Internal to the writers: the scene's parts checked and converted to what files hold
-// (float unit normals, float curvature without NaN). Each writer starts here, so bad
-// input fails with a clear message before any file is touched.
+// Internal to the writers: the scene's parts checked, and what files hold made from
+// them vertex by vertex as it is written (float unit normals, colours, float curvature
+// without NaN), so that writing a mesh copies none of its arrays. Each writer starts
+// here, so bad input fails with a clear message before any file is touched.
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "export/scene.hpp"
+#include "export/unit_normals.hpp"
+#include "export/vertex_colors.hpp"
 
 namespace imp {
 
 struct PreparedSurface {
     const TrianglePart* part = nullptr;
-    std::vector<glm::vec3> normals;    // unit length in float, one per vertex
-    std::vector<float> curvature;      // empty or one per vertex; undefined written as 0
+    UnitNormals normals;    // unit length in float, one per vertex
+    VertexColors colors;    // empty: no vertex colours
+
+    bool has_curvature() const { return !part->curvature.empty(); }
+    // Vertex v's curvature as files hold it: float, undefined written as 0.
+    float curvature(std::size_t v) const;
+    // The least and the greatest of those, over all vertices (on all cores).
+    std::pair<float, float> curvature_bounds() const;
 };
 
 // Throws ExportError ("surface 'surface': triangle 3 refers to vertex 12, but there
 // are 10 vertices") for: no parts, an empty part, a non-finite position, an index out
-// of range, attribute arrays of the wrong length.
+// of range, attribute arrays of the wrong length, colours from curvature without a
+// legend or beside stored colours.
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene);
 void check_lines(const ExportScene& scene);
+
+// A curvature value as files hold it: float (clamped to its range), 0 where undefined.
+float curvature_to_float(double v);
 
 // "imp 0.1.0"
 std::string generator_name();

@@ -3,7 +3,9 @@
 // with one mesh and one primitive, so later additions (gradient vectors as LINES, a
 // slice plane coloured by the field value) slot in beside the surface.
 //
-// Colours are sRGB in [0, 1]; the glTF writer converts them to linear for COLOR_0.
+// Colours are sRGB in [0, 1]; the glTF writer converts them to linear for COLOR_0. A
+// surface coloured by its curvature stores no colours: the writers make each vertex's
+// colour from its value as they write it (export/vertex_colors.hpp).
 
 #include <cstddef>
 #include <optional>
@@ -30,11 +32,15 @@ struct ColorLegend {
 struct TrianglePart {
     std::string name = "surface";
     Mesh mesh;
-    std::vector<glm::vec3> colors;      // sRGB per vertex; empty: no COLOR_0
+    std::vector<glm::vec3> colors;      // sRGB per vertex; empty: none stored
     // The raw value per vertex, written as _CURVATURE; empty: none. NaN or infinite
     // means undefined and is written as 0 (the colour, grey, tells the two apart).
     std::vector<double> curvature;
     std::optional<ColorLegend> legend;
+    // Colour each vertex by its curvature through the legend's colormap and range
+    // (grey where undefined) instead of by stored colours; needs the legend and a
+    // value per vertex, and no stored colours.
+    bool colors_from_curvature = false;
     glm::vec3 base_color{1.0f};         // sRGB; multiplies the vertex colours
     bool double_sided = false;
 };

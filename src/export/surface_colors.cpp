@@ -1,7 +1,5 @@
 #include "export/surface_colors.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -9,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "export/export_error.hpp"
+#include "export/order_statistics.hpp"
 
 namespace imp {
 
@@ -19,9 +18,7 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), 16384),
                       [&](const tbb::blocked_range<std::size_t>& block) {
                           for (std::size_t i = block.begin(); i != block.end(); ++i) {
-                              const double v = values[i];
-                              out[i] = std::isfinite(v) ? glm::vec3(colormap_srgb(map, range_position(range, v)))
-                                                        : kUndefinedGray;
+                              out[i] = value_srgb(map, range, values[i]);
                           }
                       });
     return out;
@@ -46,11 +43,10 @@ TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
     legend.quantity = std::string(color_by_name(how.by));
     legend.colormap = how.colormap;
     legend.range = range;
-    legend.undefined_count = static_cast<std::size_t>(std::count_if(
-        curvature.begin(), curvature.end(), [](double v) { return !std::isfinite(v); }));
-    part.colors = colors_for(curvature, how.colormap, range);
+    legend.undefined_count = curvature.size() - count_finite(curvature);
     part.curvature = std::move(curvature);
     part.legend = std::move(legend);
+    part.colors_from_curvature = true;
     return part;
 }
 

@@ -2,6 +2,7 @@
 // Colouring a surface by a per-vertex curvature: values -> range -> colormap -> sRGB.
 // Undefined values (NaN or infinite; the field's gradient vanishes there) get
 // kUndefinedGray; --color none gives a plain kPlainGray material and no vertex data.
+// The colours themselves are made by the writers as they write (vertex_colors.hpp).
 
 #include <optional>
 #include <span>
@@ -14,12 +15,12 @@
 #include "export/color_range.hpp"
 #include "export/colormap.hpp"
 #include "export/scene.hpp"
+#include "export/vertex_colors.hpp"
 #include "mesh/mesh.hpp"
 
 namespace imp {
 
-inline constexpr glm::vec3 kUndefinedGray{0.4f};   // sRGB; darker than coolwarm's middle
-inline constexpr glm::vec3 kPlainGray{0.7f};       // sRGB
+inline constexpr glm::vec3 kPlainGray{0.7f};   // sRGB
 
 struct SurfaceColoring {
     ColorBy by = ColorBy::mean;
@@ -27,13 +28,15 @@ struct SurfaceColoring {
     RangeSpec range = RangeSpec::automatic();
 };
 
-// The sRGB colour of each value: grey where undefined.
+// The sRGB colour of each value (value_srgb), as a whole array: for a part that stores
+// its colours.
 std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
                                   const ColorRange& range);
 
-// A surface part ready to export. `curvature` has one value per vertex (NaN for
-// undefined) unless how.by is none, when it is ignored. Throws ExportError when the
-// counts disagree.
+// A surface part ready to export, coloured by `curvature` (colors_from_curvature: no
+// colours are stored), with the legend of the range resolved over it. `curvature` has
+// one value per vertex (NaN for undefined) unless how.by is none, when it is ignored.
+// Throws ExportError when the counts disagree.
 TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
                              const SurfaceColoring& how, std::string name = "surface");
 

@@ -12,8 +12,9 @@ add_executable(export_tests
   linear_light_test.cpp
   mesh_formats_test.cpp
   order_statistics_test.cpp
-  order_statistics_test.cpp
   surface_colors_test.cpp
+  unit_normals_test.cpp
+  value_stream_test.cpp
 )
 target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
   TBB::tbb GTest::gtest_main)

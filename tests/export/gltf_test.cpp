@@ -1,9 +1,11 @@
 // Round trips through tinygltf's own loader: every attribute, name, extra, material
 // and extension the writer puts in comes back out.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string_view>
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
@@ -11,6 +13,7 @@
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
 #include "export/surface_colors.hpp"
+#include "export/unit_normals.hpp"
 #include "sample_meshes.hpp"
 
 namespace imp {
@@ -162,10 +165,10 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
     }
 
     const auto colors = read_vec3(model, p.attributes.at("COLOR_0"));
-    ASSERT_EQ(colors.size(), part.colors.size());
+    const std::vector<glm::vec3> srgb = colors_for(mean, Colormap::viridis, part.legend->range);
+    ASSERT_EQ(colors.size(), srgb.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {
-        const glm::vec3 want(srgb_to_linear(glm::dvec3(part.colors[i])));
-        EXPECT_NEAR(glm::distance(colors[i], want), 0.0f, 1e-7f);
+        EXPECT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
     }
     EXPECT_NEAR(colors[5].r, srgb_to_linear(0.4), 1e-6);   // the undefined vertex is grey
 
@@ -241,6 +244,61 @@ TEST(Gltf, LargeMeshesUseThirtyTwoBitIndices) {
     EXPECT_EQ(read_indices(model, p.indices), scene.surfaces[0].mesh.indices);
 }
 
+// Over many blocks of the stream: every vertex's normal, colour and curvature as the
+// whole arrays the writer once made would have held them.
+void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart& part) {
+    const tinygltf::Primitive& p = model.meshes.at(0).primitives.at(0);
+    const auto normals = read_vec3(model, p.attributes.at("NORMAL"));
+    const auto colors = read_vec3(model, p.attributes.at("COLOR_0"));
+    const auto k = read_floats(model, p.attributes.at("_CURVATURE"));
+    const std::vector<glm::vec3> srgb = colors_for(part.curvature, part.legend->colormap, part.legend->range);
+    const std::size_t n = part.mesh.positions.size();
+    ASSERT_EQ(normals.size(), n);
+    ASSERT_EQ(colors.size(), n);
+    ASSERT_EQ(k.size(), n);
+    float lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(normals[i], *unit_in_float(glm::dvec3(part.mesh.normals[i]))) << i;
+        ASSERT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
+        const float want = std::isfinite(part.curvature[i]) ? static_cast<float>(part.curvature[i]) : 0.0f;
+        ASSERT_EQ(k[i], want) << i;
+        lo = std::min(lo, want);
+        hi = std::max(hi, want);
+    }
+    const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(p.attributes.at("_CURVATURE")));
+    EXPECT_EQ(a.minValues, std::vector<double>{lo});
+    EXPECT_EQ(a.maxValues, std::vector<double>{hi});
+}
+
+ExportScene big_coloured_sphere() {
+    Mesh mesh = test::icosphere(1.5f, 7);   // 163842 vertices: ten blocks of the stream
+    std::vector<double> k(mesh.positions.size());
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = mesh.positions[i].z * mesh.positions[i].x + 1e-3 * (i % 101);
+    for (std::size_t i = 5; i < k.size(); i += 1001) k[i] = kNaN;
+    ExportScene scene;
+    scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(k), {ColorBy::mean, Colormap::coolwarm,
+                                                                             RangeSpec::automatic()}, "sphere"));
+    return scene;
+}
+
+TEST(Gltf, ColoursNormalsAndCurvatureOfALargeMeshRoundTrip) {
+    const ExportScene scene = big_coloured_sphere();
+    expect_streamed_attributes(load_glb(encode_glb(scene)), scene.surfaces[0]);
+    expect_streamed_attributes(load_gltf(encode_gltf(scene)), scene.surfaces[0]);
+}
+
+TEST(Gltf, StreamedAndInMemoryGlbAreTheSameBytes) {
+    const ExportScene scene = big_coloured_sphere();
+    std::string streamed;
+    std::size_t pieces = 0;
+    encode_glb(scene, [&](std::string_view piece) {
+        streamed += piece;
+        ++pieces;
+    });
+    EXPECT_EQ(streamed, encode_glb(scene));
+    EXPECT_GT(pieces, 10u);   // in blocks, not one whole array at a time
+}
+
 TEST(Gltf, LinePartsBecomeLinesPrimitivesBesideTheSurface) {
     ExportScene scene = sphere_scene(1.0f, 1);
     LinePart lines;
@@ -303,6 +361,18 @@ TEST(Gltf, BadInputIsRefusedWithAClearMessage) {
     ExportScene short_curvature = sphere_scene(1.0f, 0);
     short_curvature.surfaces[0].curvature.pop_back();
     EXPECT_EQ(encode_error(short_curvature), "surface 'sphere': 11 curvature values for 12 vertices");
+
+    ExportScene no_legend = sphere_scene(1.0f, 0);
+    no_legend.surfaces[0].legend.reset();
+    EXPECT_EQ(encode_error(no_legend), "surface 'sphere': colours from curvature need a legend (its colormap and range)");
+
+    ExportScene both = sphere_scene(1.0f, 0);
+    both.surfaces[0].colors.assign(12, glm::vec3(1.0f));
+    EXPECT_EQ(encode_error(both), "surface 'sphere': has stored colours as well as colours from curvature");
+
+    ExportScene no_values = sphere_scene(1.0f, 0);
+    no_values.surfaces[0].curvature.clear();
+    EXPECT_EQ(encode_error(no_values), "surface 'sphere': 0 curvature values for 12 vertices");
 
     ExportScene odd_lines;
     odd_lines.lines.push_back(LinePart{"gradients", {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {}, {}, glm::vec3(1.0f)});

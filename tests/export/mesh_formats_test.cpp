@@ -126,7 +126,7 @@ TEST(Obj, ObjListsPositionsColoursNormalsAndFaces) {
     ASSERT_EQ(comments.size(), 2u);
     EXPECT_EQ(comments[1], "# colour: gauss curvature, colormap jet, range [-2, 2], 1 undefined vertices in grey");
     EXPECT_EQ(v, part.mesh.positions);   // shortest round-trip formatting: exact
-    EXPECT_EQ(c, part.colors);
+    EXPECT_EQ(c, colors_for(part.curvature, Colormap::jet, ColorRange{-2.0, 2.0}));
     EXPECT_EQ(c[3], kUndefinedGray);
     ASSERT_EQ(vn.size(), v.size());
     for (std::size_t i = 0; i < vn.size(); ++i) EXPECT_NEAR(glm::distance(vn[i], part.mesh.normals[i]), 0.0f, 1e-6f);
@@ -167,10 +167,11 @@ TEST(Ply, BinaryPlyHoldsPositionsNormalsColoursCurvatureAndFaces) {
     ASSERT_EQ(bytes.size(), header.size() + n * (6 * 4 + 3 + 4) + f * (1 + 3 * 4));
 
     Reader in(bytes, header.size());
+    const std::vector<glm::vec3> colors = colors_for(part.curvature, Colormap::jet, ColorRange{-2.0, 2.0});
     for (std::size_t i = 0; i < n; ++i) {
         EXPECT_EQ(in.vec3(), part.mesh.positions[i]);
         EXPECT_NEAR(glm::distance(in.vec3(), part.mesh.normals[i]), 0.0f, 1e-6f);
-        const glm::u8vec3 want(glm::round(glm::clamp(part.colors[i], 0.0f, 1.0f) * 255.0f));
+        const glm::u8vec3 want(glm::round(glm::clamp(colors[i], 0.0f, 1.0f) * 255.0f));
         const std::uint8_t r = in.u8(), g = in.u8(), b = in.u8();
         EXPECT_EQ(glm::u8vec3(r, g, b), want) << i;
         const float k = in.f32();

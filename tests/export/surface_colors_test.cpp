@@ -39,7 +39,9 @@ TEST(SurfaceColors, ColoredSurfaceRecordsTheLegend) {
     EXPECT_EQ(part.legend->undefined_count, 2u);
     EXPECT_EQ(part.legend->range, auto_range(k));
     EXPECT_DOUBLE_EQ(part.legend->range.lo, -part.legend->range.hi);   // straddles 0
-    EXPECT_EQ(part.colors[0], kUndefinedGray);
+    EXPECT_TRUE(part.colors_from_curvature);
+    EXPECT_TRUE(part.colors.empty());   // made as the file is written
+    EXPECT_EQ(VertexColors(part).srgb(0), kUndefinedGray);
     EXPECT_EQ(part.mesh.positions, mesh.positions);
     ASSERT_EQ(part.curvature.size(), k.size());
     EXPECT_TRUE(std::isnan(part.curvature[0]));   // kept raw; the writers replace it
@@ -50,9 +52,39 @@ TEST(SurfaceColors, ColoredSurfaceRecordsTheLegend) {
 TEST(SurfaceColors, ColorNoneIgnoresCurvature) {
     const TrianglePart part = colored_surface(test::icosphere(1.0f, 0), {}, {ColorBy::none}, "plain");
     EXPECT_TRUE(part.colors.empty());
+    EXPECT_FALSE(part.colors_from_curvature);
+    EXPECT_TRUE(VertexColors(part).empty());
     EXPECT_TRUE(part.curvature.empty());
     EXPECT_FALSE(part.legend.has_value());
     EXPECT_EQ(part.base_color, kPlainGray);
+}
+
+TEST(SurfaceColors, ColoursMadePerVertexEqualTheWholeArrayOnes) {
+    // Values across and beyond the range, undefined ones among them, on every map.
+    Mesh mesh = test::icosphere(1.0f, 4);
+    std::vector<double> k(mesh.positions.size());
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = 3.0 * mesh.positions[i].x + 0.5 * std::sin(7.0 * i);
+    for (std::size_t i = 0; i < k.size(); i += 37) k[i] = kNaN;
+    for (Colormap map : {Colormap::jet, Colormap::hsv, Colormap::viridis, Colormap::coolwarm, Colormap::gray}) {
+        const TrianglePart part = colored_surface(mesh, k, {ColorBy::gauss, map, RangeSpec::exactly(-2.0, 2.5)});
+        const std::vector<glm::vec3> whole = colors_for(k, map, ColorRange{-2.0, 2.5});
+        const VertexColors colors(part);
+        ASSERT_FALSE(colors.empty());
+        for (std::size_t v = 0; v < k.size(); ++v) {
+            ASSERT_EQ(colors.srgb(v), whole[v]) << colormap_name(map) << " " << v;
+            ASSERT_EQ(colors.linear(v), glm::vec3(srgb_to_linear(glm::dvec3(whole[v])))) << colormap_name(map) << " " << v;
+        }
+    }
+}
+
+TEST(SurfaceColors, StoredColoursAreTakenAsTheyAre) {
+    TrianglePart part;
+    part.mesh = test::icosphere(1.0f, 0);
+    part.colors.assign(part.mesh.positions.size(), glm::vec3(0.25f, 0.5f, 1.0f));
+    part.curvature.assign(part.mesh.positions.size(), 1.0);   // written, but not the colour
+    const VertexColors colors(part);
+    EXPECT_EQ(colors.srgb(3), glm::vec3(0.25f, 0.5f, 1.0f));
+    EXPECT_EQ(colors.linear(3), glm::vec3(srgb_to_linear(glm::dvec3(0.25f, 0.5f, 1.0f))));
 }
 
 TEST(SurfaceColors, ConvertsOptionalAndFloatCurvature) {

@@ -1,0 +1,87 @@
+#include "export/unit_normals.hpp"
+
+#include <atomic>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace imp {
+
+namespace {
+
+// Whether unit_in_float gives the vertex's own normal a value, without making it: a
+// finite float vector's length in double is finite, and positive unless it is zero.
+bool has_own_normal(const Mesh& mesh, std::size_t v) {
+    if (v >= mesh.normals.size()) return false;
+    const glm::vec3 n = mesh.normals[v];
+    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && n != glm::vec3(0.0f);
+}
+
+// unit_in_float of an n known to be finite and not zero.
+glm::vec3 unit_of_nonzero(glm::dvec3 n) {
+    const glm::vec3 u(n / glm::length(n));
+    return u / std::sqrt(glm::dot(u, u));
+}
+
+// The vertex's own normal, made unit; nullopt where it has none.
+std::optional<glm::vec3> own_normal(const Mesh& mesh, std::size_t v) {
+    if (!has_own_normal(mesh, v)) return std::nullopt;
+    return unit_of_nonzero(glm::dvec3(mesh.normals[v]));
+}
+
+// Area-weighted face normals summed at each vertex: the fallback where the mesh's own
+// normal is missing or degenerate.
+std::vector<glm::dvec3> face_normal_sums(const Mesh& mesh) {
+    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t i = mesh.indices[t], j = mesh.indices[t + 1], k = mesh.indices[t + 2];
+        const glm::dvec3 a(mesh.positions[i]), b(mesh.positions[j]), c(mesh.positions[k]);
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        sums[i] += n;
+        sums[j] += n;
+        sums[k] += n;
+    }
+    return sums;
+}
+
+bool every_vertex_has_a_normal(const Mesh& mesh) {
+    std::atomic<bool> all{true};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& block) {
+                          if (!all) return;   // one missing is enough
+                          for (std::size_t v = block.begin(); v != block.end(); ++v) {
+                              if (!has_own_normal(mesh, v)) {
+                                  all = false;
+                                  return;
+                              }
+                          }
+                      });
+    return all;
+}
+
+}  // namespace
+
+std::optional<glm::vec3> unit_in_float(glm::dvec3 n) {
+    const double len = glm::length(n);
+    if (!(len > 0.0) || !std::isfinite(len)) return std::nullopt;
+    return unit_of_nonzero(n);
+}
+
+UnitNormals::UnitNormals(const Mesh& mesh) : mesh_(&mesh) {
+    if (every_vertex_has_a_normal(mesh)) return;
+    const std::vector<glm::dvec3> fallback = face_normal_sums(mesh);
+    repaired_.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < repaired_.size(); ++v) {
+        std::optional<glm::vec3> n = own_normal(mesh, v);
+        if (!n) n = unit_in_float(fallback[v]);
+        repaired_[v] = n.value_or(glm::vec3(0.0f, 0.0f, 1.0f));   // an isolated vertex
+    }
+}
+
+glm::vec3 UnitNormals::operator[](std::size_t v) const {
+    // Every vertex has its own normal unless repaired.
+    return repaired_.empty() ? unit_of_nonzero(glm::dvec3(mesh_->normals[v])) : repaired_[v];
+}
+
+}  // namespace imp
