@@ -82,15 +82,15 @@ float power_part(float c) {
     return near_a_rounding_boundary(y, 0x1p-40) ? static_cast<float>(srgb_to_linear(d)) : static_cast<float>(y);
 }
 
-// Each thread remembers the components it converted last, by their bits: a mesh's
-// colours repeat (flat faces, spheres, cylinders, the ends of the range), and a look-up
-// is a few times cheaper than the power. 0 (the bits of +0, never in the power's
-// range) marks an empty slot, so the zeroed memory a thread starts with is empty.
+// Each thread remembers the components it converted last, by their bits, in 128 KiB: a
+// mesh's colours repeat (flat faces, spheres, cylinders, values beyond the range), and
+// a look-up is a few times cheaper than the power. 0 (the bits of +0, never in the
+// power's range) marks an empty slot, so the zeroed memory a thread starts with is empty.
 struct Remembered {
     std::uint32_t bits;
     float linear;
 };
-constexpr int kRememberedBits = 12;
+constexpr int kRememberedBits = 14;
 thread_local std::array<Remembered, std::size_t{1} << kRememberedBits> remembered;
 
 }  // namespace

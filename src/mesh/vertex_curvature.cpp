@@ -23,6 +23,16 @@ struct Worker {
     BatchJetEvaluator jets;
     std::vector<float> xs, ys, zs;
     std::vector<Jet> out;
+
+    // Blocks differ in size: the buffers only grow, so that a block after a smaller
+    // one does not clear its jets (over 100 bytes each) again.
+    void make_room(std::size_t n) {
+        if (out.size() >= n) return;
+        xs.resize(n);
+        ys.resize(n);
+        zs.resize(n);
+        out.resize(n);
+    }
 };
 
 }  // namespace
@@ -40,10 +50,7 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
                           [&](const tbb::blocked_range<std::size_t>& block) {
             Worker& w = workers.local();
             const std::size_t n = block.size();
-            w.xs.resize(n);
-            w.ys.resize(n);
-            w.zs.resize(n);
-            w.out.resize(n);
+            w.make_room(n);
             for (std::size_t k = 0; k < n; ++k) {
                 const glm::vec3 p = points[block.begin() + k];
                 w.xs[k] = p.x;
