@@ -11,36 +11,6 @@
 
 namespace imp {
 
-namespace {
-
-// Grid edge id -> vertex id, by open addressing: one allocation for all of them,
-// where a node-based map would allocate per vertex.
-class EdgeIdMap {
-public:
-    explicit EdgeIdMap(std::size_t expected) {
-        std::size_t capacity = 16;
-        while (capacity < 2 * expected) capacity *= 2;
-        slots_.assign(capacity, {kEmpty, 0});
-        mask_ = capacity - 1;
-    }
-
-    // The id stored for key, or `id` after storing it there; `added` says which.
-    std::uint32_t find_or_add(std::uint64_t key, std::uint32_t id, bool& added) {
-        std::size_t at = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
-        while (slots_[at].first != kEmpty && slots_[at].first != key) at = (at + 1) & mask_;
-        added = slots_[at].first == kEmpty;
-        if (added) slots_[at] = {key, id};
-        return slots_[at].second;
-    }
-
-private:
-    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};   // no edge id is all ones
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> slots_;
-    std::size_t mask_ = 0;
-};
-
-}  // namespace
-
 std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
     std::vector<glm::dvec3> sum(mesh.positions.size(), glm::dvec3(0.0));
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -68,31 +38,9 @@ struct Numbering {
     std::uint32_t count = 0;
 };
 
-// In merge order, one piece after another: a shared vertex takes its id in the first
-// piece that has it.
-void number_serially(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
-                     std::size_t shared_count, Numbering& out) {
-    EdgeIdMap shared(shared_count);
-    std::uint32_t next = 0;
-    for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const BrickPiece& piece = *pieces[p];
-        std::uint32_t* id = out.ids.data() + vertex_start[p];
-        const std::size_t n = piece.vertices.size();
-        out.first_new[p] = next;
-        std::size_t v = 0;
-        for (const SharedVertex& s : piece.shared) {
-            while (v < s.index) id[v++] = next++;
-            bool added = false;
-            id[v++] = shared.find_or_add(s.key, next, added);
-            if (added) ++next;
-        }
-        while (v < n) id[v++] = next++;
-    }
-    out.count = next;
-}
-
-// Grid edge id -> vertex id, filled and read by many threads: each key is added once,
-// by its owner, before any is looked up.
+// Grid edge id -> vertex id, by open addressing in one allocation (a node-based map
+// would allocate per vertex). Many threads may add at once, and look up once the adding
+// is done.
 class SharedEdgeIds {
 public:
     explicit SharedEdgeIds(std::size_t expected) {
@@ -104,7 +52,7 @@ public:
         mask_ = capacity - 1;
     }
 
-    // False if the key was there already (two owners: the numbering cannot be trusted).
+    // False, keeping the id it has, if the key is there already.
     bool add(std::uint64_t key, std::uint32_t id) {
         for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
             std::uint64_t seen = kEmpty;
@@ -125,7 +73,7 @@ public:
     }
 
 private:
-    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};   // no edge id is all ones
     std::size_t slot(std::uint64_t key) const {
         return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
     }
@@ -134,6 +82,28 @@ private:
     std::size_t mask_ = 0;
 };
 
+// In merge order, one piece after another: a shared vertex takes its id in the first
+// piece that has it.
+void number_serially(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
+                     std::size_t shared_count, Numbering& out) {
+    SharedEdgeIds shared(shared_count);
+    std::uint32_t next = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const BrickPiece& piece = *pieces[p];
+        std::uint32_t* id = out.ids.data() + vertex_start[p];
+        const std::size_t n = piece.vertices.size();
+        out.first_new[p] = next;
+        std::size_t v = 0;
+        for (const SharedVertex& s : piece.shared) {
+            while (v < s.index) id[v++] = next++;
+            id[v++] = shared.add(s.key, next) ? next++ : *shared.find(s.key);
+        }
+        while (v < n) id[v++] = next++;
+    }
+    out.count = next;
+}
+
+
 // The same numbering as number_serially, on all cores: a piece's own vertices (its
 // unshared ones and the shared ones it owns) take consecutive ids in order, and the
 // others look up their owner's. False, with `out` unusable, when some shared vertex is
@@ -141,7 +111,7 @@ private:
 // did not see) or comes later in merge order, which only the serial numbering handles.
 bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
                       Numbering& out) {
-    std::vector<std::uint32_t> own(pieces.size() + 1, 0);
+    std::vector<std::uint32_t> own(pieces.size(), 0);
     std::atomic<std::size_t> owned_shared{0};
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const BrickPiece& piece = *pieces[p];
@@ -168,7 +138,7 @@ bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const
             while (v < s.index) id[v++] = mine++;
             if (s.owned) {
                 id[v] = mine++;
-                if (!shared.add(s.key, id[v])) sound = false;
+                if (!shared.add(s.key, id[v])) sound = false;   // two owners
             }
             ++v;
         }
