@@ -1,10 +1,10 @@
 #pragma once
 // Writing a file atomically: the bytes go to a uniquely named temporary file in the
 // target's directory, which then takes the target's name (swapped with an existing
-// file, which is removed, or renamed). Readers see the
-// old file or the whole new one, never a part; a failure removes the temporary and
-// leaves an existing target untouched. (Not flushed to disk first: that only guards
-// against the machine crashing, and waits for the disk, which is slow.)
+// file, which is removed, or renamed). Readers see the old file or the whole new one,
+// never a part; a failure removes the temporary and leaves an existing target
+// untouched. (Not flushed to disk first: that only guards against the machine
+// crashing, and waits for the disk, which is slow.)
 
 #include <filesystem>
 #include <functional>
