@@ -93,7 +93,7 @@ struct BrickScratch {
     RootScratch refine;
     // Where this thread's pieces keep their arrays until the weld: huge pages, so that
     // the pieces of a whole mesh fault in a few at a time.
-    std::pmr::monotonic_buffer_resource pieces{std::size_t{4} << 20, huge_page_resource()};
+    HugePageArena pieces;
 };
 
 // Grid points of a brick as local indices, [lo, hi) along each axis.

@@ -53,4 +53,31 @@ std::pmr::memory_resource* huge_page_resource() noexcept {
     return &resource;
 }
 
+HugePageArena::~HugePageArena() {
+    for (const auto& [at, bytes] : blocks_) unmap_huge_pages(at, bytes);
+}
+
+void* HugePageArena::do_allocate(std::size_t bytes, std::size_t alignment) {
+    if (alignment > kHugePageSize) throw std::bad_alloc();
+    const auto fits = [&] {
+        const auto at = reinterpret_cast<std::uintptr_t>(next_);
+        const std::uintptr_t aligned = (at + alignment - 1) & ~(std::uintptr_t{alignment} - 1);
+        return next_ && aligned <= reinterpret_cast<std::uintptr_t>(end_) &&
+               bytes <= reinterpret_cast<std::uintptr_t>(end_) - aligned;
+    };
+    if (!fits()) {
+        const std::size_t previous = blocks_.empty() ? kHugePageSize / 2 : blocks_.back().second;
+        const std::size_t size = huge_page_span(std::max(bytes, 2 * previous));
+        blocks_.reserve(blocks_.size() + 1);   // so that a mapping is never left unrecorded
+        void* block = map_huge_pages(size);
+        blocks_.emplace_back(block, size);
+        next_ = static_cast<char*>(block);
+        end_ = next_ + size;
+    }
+    const auto at = reinterpret_cast<std::uintptr_t>(next_);
+    char* aligned = next_ + (((at + alignment - 1) & ~(std::uintptr_t{alignment} - 1)) - at);
+    next_ = aligned + bytes;
+    return aligned;
+}
+
 }  // namespace imp

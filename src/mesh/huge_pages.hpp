@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <memory_resource>
+#include <utility>
+#include <vector>
 
 namespace imp {
 
@@ -25,5 +27,27 @@ void unmap_huge_pages(void* at, std::size_t bytes) noexcept;
 // A memory resource over map_huge_pages, one mapping per allocation: the upstream of
 // arenas whose blocks are large (alignments up to a huge page are honoured).
 std::pmr::memory_resource* huge_page_resource() noexcept;
+
+// A bump allocator over huge-page mappings, freed all together when it goes. Unlike
+// std::pmr::monotonic_buffer_resource it keeps no header inside its blocks (that
+// header sits at a block's end, so every block would fault in its last huge page as
+// well as its first), so memory it hands out is the only memory it touches. Blocks
+// start at one huge page and double. Not thread-safe: one per thread.
+class HugePageArena final : public std::pmr::memory_resource {
+public:
+    HugePageArena() = default;
+    HugePageArena(const HugePageArena&) = delete;
+    HugePageArena& operator=(const HugePageArena&) = delete;
+    ~HugePageArena() override;
+
+private:
+    void* do_allocate(std::size_t bytes, std::size_t alignment) override;
+    void do_deallocate(void*, std::size_t, std::size_t) override {}   // all goes at once
+    bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
+
+    std::vector<std::pair<void*, std::size_t>> blocks_;   // mappings and their sizes
+    char* next_ = nullptr;                                  // free space in the newest block
+    char* end_ = nullptr;
+};
 
 }  // namespace imp

@@ -455,7 +455,7 @@ private:
     std::vector<SampledBrick> sampled_;
     std::mutex blocks_mutex_;
     // Blocks of values live as long as the mesher, in huge pages.
-    std::pmr::monotonic_buffer_resource block_memory_{std::size_t{4} << 20, huge_page_resource()};
+    HugePageArena block_memory_;
     std::vector<float*> free_blocks_;
     // A deque: adding a piece moves none, and pieces only move by construction (their
     // arrays are in their thread's arena).

@@ -5,6 +5,7 @@ add_executable(imp_mesh_tests
   topology_test.cpp
   mesher_test.cpp
   weld_test.cpp
+  huge_page_arena_test.cpp
   vertex_curvature_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
