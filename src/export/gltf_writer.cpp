@@ -4,8 +4,8 @@
 //
 // The buffer is never assembled for .glb: tinygltf writes the JSON, and the BIN chunk
 // goes to the sink straight from the scene's arrays, or, for what the file holds in
-// another form than the scene (unit normals, linear colours, float curvature, 16-bit
-// indices), made block by block as it is written (value_stream.hpp). A mesh of millions
+// another form than the scene (normals not unit already, linear colours, float
+// curvature, 16-bit indices), made block by block as it is written (value_stream.hpp). A mesh of millions
 // of triangles is then written without a copy in memory: fresh memory has to be
 // cleared and mapped, for bytes that are written once.
 
@@ -13,7 +13,10 @@
 #include <limits>
 #include <span>
 #include <sstream>
+#include <utility>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 #include <tiny_gltf.h>
 
 #include "export/atomic_file.hpp"
@@ -41,6 +44,22 @@ tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quant
     return tinygltf::Value(std::move(o));
 }
 
+// The least and the greatest coordinates of the points, on all cores.
+std::pair<glm::vec3, glm::vec3> bounds_of(std::span<const glm::vec3> points) {
+    using Box = std::pair<glm::vec3, glm::vec3>;
+    const float inf = std::numeric_limits<float>::infinity();
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, points.size(), 16384), Box{glm::vec3(inf), glm::vec3(-inf)},
+        [points](const tbb::blocked_range<std::size_t>& block, Box box) {
+            for (std::size_t i = block.begin(); i != block.end(); ++i) {
+                box.first = glm::min(box.first, points[i]);
+                box.second = glm::max(box.second, points[i]);
+            }
+            return box;
+        },
+        [](const Box& a, const Box& b) { return Box{glm::min(a.first, b.first), glm::max(a.second, b.second)}; });
+}
+
 class GltfBuilder {
 public:
     explicit GltfBuilder(bool unlit) : unlit_(unlit) {
@@ -57,7 +76,11 @@ public:
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_TRIANGLES;
         primitive.attributes["POSITION"] = add_positions(part.mesh.positions);
-        primitive.attributes["NORMAL"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.normals[v]; });
+        if (const auto stored = prepared.normals.as_stored()) {
+            primitive.attributes["NORMAL"] = add_vec3_array(*stored);
+        } else {
+            primitive.attributes["NORMAL"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.normals[v]; });
+        }
         if (!prepared.colors.empty()) {
             primitive.attributes["COLOR_0"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.colors.linear(v); });
         }
@@ -158,13 +181,14 @@ private:
     // and the validator checks them to the bit).
     int add_positions(std::span<const glm::vec3> positions) {
         const int view = add_array_view(positions, kArrayBuffer);
-        glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-        for (glm::vec3 p : positions) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
+        const auto [lo, hi] = bounds_of(positions);
         return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, positions.size(), TINYGLTF_TYPE_VEC3,
                             {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
+    }
+
+    int add_vec3_array(std::span<const glm::vec3> values) {
+        const int view = add_array_view(values, kArrayBuffer);
+        return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, values.size(), TINYGLTF_TYPE_VEC3);
     }
 
     template <typename Value>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -22,6 +23,25 @@ namespace {
 }
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The first i in [0, n) where ok(i) fails, looked for on all cores: a mesh has millions
+// of positions and indices to check before anything is written.
+template <typename Ok>
+std::optional<std::size_t> first_failing(std::size_t n, const Ok& ok) {
+    const std::size_t none = n;
+    const std::size_t first = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 16384), none,
+        [&](const tbb::blocked_range<std::size_t>& block, std::size_t found) {
+            // Blocks past one already failing cannot give the first.
+            for (std::size_t i = block.begin(); i != block.end() && i < found; ++i) {
+                if (!ok(i)) return i;
+            }
+            return found;
+        },
+        [](std::size_t a, std::size_t b) { return std::min(a, b); });
+    if (first == none) return std::nullopt;
+    return first;
+}
 
 }  // namespace
 
@@ -61,14 +81,12 @@ std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
         if (mesh.indices.size() % 3 != 0) {
             fail("surface", name, std::to_string(mesh.indices.size()) + " indices is not a whole number of triangles");
         }
-        for (std::size_t v = 0; v < n; ++v) {
-            if (!finite(mesh.positions[v])) fail("surface", name, "vertex " + std::to_string(v) + " has a non-finite position");
+        if (const auto v = first_failing(n, [&](std::size_t v) { return finite(mesh.positions[v]); })) {
+            fail("surface", name, "vertex " + std::to_string(*v) + " has a non-finite position");
         }
-        for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
-            if (mesh.indices[i] >= n) {
-                fail("surface", name, "triangle " + std::to_string(i / 3) + " refers to vertex " +
-                     std::to_string(mesh.indices[i]) + ", but there are " + std::to_string(n) + " vertices");
-            }
+        if (const auto i = first_failing(mesh.indices.size(), [&](std::size_t i) { return mesh.indices[i] < n; })) {
+            fail("surface", name, "triangle " + std::to_string(*i / 3) + " refers to vertex " +
+                 std::to_string(mesh.indices[*i]) + ", but there are " + std::to_string(n) + " vertices");
         }
         if (!mesh.normals.empty() && mesh.normals.size() != n) {
             fail("surface", name, std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " vertices");
@@ -76,8 +94,8 @@ std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
         if (!part.colors.empty() && part.colors.size() != n) {
             fail("surface", name, std::to_string(part.colors.size()) + " colours for " + std::to_string(n) + " vertices");
         }
-        for (std::size_t v = 0; v < part.colors.size(); ++v) {
-            if (!finite(part.colors[v])) fail("surface", name, "the colour of vertex " + std::to_string(v) + " is not finite");
+        if (const auto v = first_failing(part.colors.size(), [&](std::size_t v) { return finite(part.colors[v]); })) {
+            fail("surface", name, "the colour of vertex " + std::to_string(*v) + " is not finite");
         }
         if ((!part.curvature.empty() || part.colors_from_curvature) && part.curvature.size() != n) {
             fail("surface", name, std::to_string(part.curvature.size()) + " curvature values for " + std::to_string(n) + " vertices");

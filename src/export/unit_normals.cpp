@@ -45,19 +45,28 @@ std::vector<glm::dvec3> face_normal_sums(const Mesh& mesh) {
     return sums;
 }
 
-bool every_vertex_has_a_normal(const Mesh& mesh) {
-    std::atomic<bool> all{true};
+// What the mesh's own normals are, found in one pass on all cores.
+struct OwnNormals {
+    bool everywhere = true;   // every vertex has its own normal
+    bool unit = true;         // ...and every one is unit_as_stored
+};
+
+OwnNormals survey_own_normals(const Mesh& mesh) {
+    std::atomic<bool> everywhere{true}, unit{true};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 16384),
                       [&](const tbb::blocked_range<std::size_t>& block) {
-                          if (!all) return;   // one missing is enough
+                          if (!everywhere.load(std::memory_order_relaxed)) return;   // one missing is enough
+                          bool all_unit = true;
                           for (std::size_t v = block.begin(); v != block.end(); ++v) {
                               if (!has_own_normal(mesh, v)) {
-                                  all = false;
+                                  everywhere = false;
                                   return;
                               }
+                              all_unit = all_unit && unit_as_stored(mesh.normals[v]);
                           }
+                          if (!all_unit) unit = false;
                       });
-    return all;
+    return {everywhere, everywhere && unit};
 }
 
 }  // namespace
@@ -68,8 +77,16 @@ std::optional<glm::vec3> unit_in_float(glm::dvec3 n) {
     return unit_of_nonzero(n);
 }
 
+bool unit_as_stored(glm::vec3 n) {
+    const glm::dvec3 d(n);
+    return std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) &&
+           std::abs(glm::dot(d, d) - 1.0) <= 0x1p-21;
+}
+
 UnitNormals::UnitNormals(const Mesh& mesh) : mesh_(&mesh) {
-    if (every_vertex_has_a_normal(mesh)) return;
+    const OwnNormals own = survey_own_normals(mesh);
+    as_stored_ = own.unit;
+    if (own.everywhere) return;
     const std::vector<glm::dvec3> fallback = face_normal_sums(mesh);
     repaired_.resize(mesh.positions.size());
     for (std::size_t v = 0; v < repaired_.size(); ++v) {
@@ -80,8 +97,14 @@ UnitNormals::UnitNormals(const Mesh& mesh) : mesh_(&mesh) {
 }
 
 glm::vec3 UnitNormals::operator[](std::size_t v) const {
+    if (as_stored_) return mesh_->normals[v];
     // Every vertex has its own normal unless repaired.
     return repaired_.empty() ? unit_of_nonzero(glm::dvec3(mesh_->normals[v])) : repaired_[v];
+}
+
+std::optional<std::span<const glm::vec3>> UnitNormals::as_stored() const {
+    if (!as_stored_) return std::nullopt;
+    return std::span<const glm::vec3>(mesh_->normals);
 }
 
 }  // namespace imp

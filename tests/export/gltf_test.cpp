@@ -258,7 +258,10 @@ void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart
     ASSERT_EQ(k.size(), n);
     float lo = INFINITY, hi = -INFINITY;
     for (std::size_t i = 0; i < n; ++i) {
-        ASSERT_EQ(normals[i], *unit_in_float(glm::dvec3(part.mesh.normals[i]))) << i;
+        // The mesh's own normal where it is unit already, made unit where not.
+        const glm::vec3 own = part.mesh.normals[i];
+        ASSERT_EQ(normals[i], unit_as_stored(own) ? own : *unit_in_float(glm::dvec3(own))) << i;
+        ASSERT_NEAR(glm::dot(glm::dvec3(normals[i]), glm::dvec3(normals[i])), 1.0, 0x1p-21) << i;
         ASSERT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
         const float want = std::isfinite(part.curvature[i]) ? static_cast<float>(part.curvature[i]) : 0.0f;
         ASSERT_EQ(k[i], want) << i;
@@ -270,8 +273,11 @@ void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart
     EXPECT_EQ(a.maxValues, std::vector<double>{hi});
 }
 
-ExportScene big_coloured_sphere() {
+// `normal_scale` 1 leaves the icosphere's unit normals, which files hold as they are;
+// another scale makes them all be made unit, block by block.
+ExportScene big_coloured_sphere(float normal_scale = 1.0f) {
     Mesh mesh = test::icosphere(1.5f, 7);   // 163842 vertices: ten blocks of the stream
+    for (glm::vec3& n : mesh.normals) n *= normal_scale;
     std::vector<double> k(mesh.positions.size());
     for (std::size_t i = 0; i < k.size(); ++i) k[i] = mesh.positions[i].z * mesh.positions[i].x + 1e-3 * (i % 101);
     for (std::size_t i = 5; i < k.size(); i += 1001) k[i] = kNaN;
@@ -282,9 +288,11 @@ ExportScene big_coloured_sphere() {
 }
 
 TEST(Gltf, ColoursNormalsAndCurvatureOfALargeMeshRoundTrip) {
-    const ExportScene scene = big_coloured_sphere();
-    expect_streamed_attributes(load_glb(encode_glb(scene)), scene.surfaces[0]);
-    expect_streamed_attributes(load_gltf(encode_gltf(scene)), scene.surfaces[0]);
+    for (const float normal_scale : {1.0f, 3.0f}) {
+        const ExportScene scene = big_coloured_sphere(normal_scale);
+        expect_streamed_attributes(load_glb(encode_glb(scene)), scene.surfaces[0]);
+        expect_streamed_attributes(load_gltf(encode_gltf(scene)), scene.surfaces[0]);
+    }
 }
 
 TEST(Gltf, StreamedAndInMemoryGlbAreTheSameBytes) {
@@ -377,6 +385,25 @@ TEST(Gltf, BadInputIsRefusedWithAClearMessage) {
     ExportScene odd_lines;
     odd_lines.lines.push_back(LinePart{"gradients", {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {}, {}, glm::vec3(1.0f)});
     EXPECT_EQ(encode_error(odd_lines), "lines 'gradients': 3 positions do not make whole segments (2 each)");
+}
+
+// The checks run on all cores over blocks of a large mesh; the message still names the
+// first bad vertex and triangle, wherever the others lie.
+TEST(Gltf, BadInputInALargeMeshNamesTheFirstFault) {
+    ExportScene bad_index = big_coloured_sphere();
+    std::vector<std::uint32_t>& indices = bad_index.surfaces[0].mesh.indices;
+    const std::size_t n = bad_index.surfaces[0].mesh.positions.size();
+    indices[indices.size() - 2] = static_cast<std::uint32_t>(n);
+    indices[300001] = static_cast<std::uint32_t>(n + 7);
+    indices[70000] = static_cast<std::uint32_t>(n + 5);
+    EXPECT_EQ(encode_error(bad_index), "surface 'sphere': triangle 23333 refers to vertex " + std::to_string(n + 5) +
+                                           ", but there are " + std::to_string(n) + " vertices");
+
+    ExportScene nan_position = big_coloured_sphere();
+    nan_position.surfaces[0].mesh.positions[150000].x = INFINITY;
+    nan_position.surfaces[0].mesh.positions[40000].z = std::nanf("");
+    nan_position.surfaces[0].mesh.positions[90000].y = std::nanf("");
+    EXPECT_EQ(encode_error(nan_position), "surface 'sphere': vertex 40000 has a non-finite position");
 }
 
 TEST(Gltf, ColoringRefusesAMismatchedCurvatureArray) {

@@ -26,6 +26,33 @@ TEST(UnitNormals, OwnNormalsAreMadeUnitWithoutAnArray) {
     EXPECT_EQ(normals[1], glm::vec3(1.0f, 0.0f, 0.0f));
 }
 
+TEST(UnitNormals, NormalsUnitAlreadyAreHeldAsTheyAre) {
+    Mesh mesh = test::icosphere(2.0f, 2);
+    for (glm::vec3& n : mesh.normals) n = glm::vec3(glm::normalize(glm::dvec3(n)));   // unit in double, then float
+    const UnitNormals normals(mesh);
+    ASSERT_TRUE(normals.as_stored().has_value());
+    EXPECT_EQ(normals.as_stored()->data(), mesh.normals.data());   // the mesh's own array, not a copy
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) EXPECT_EQ(normals[v], mesh.normals[v]) << v;
+
+    // One normal a little too long (1e-6 in its length, past four float steps of n.n):
+    // then every normal is made unit.
+    mesh.normals[7] *= 1.000001f;
+    EXPECT_FALSE(unit_as_stored(mesh.normals[7]));
+    const UnitNormals remade(mesh);
+    EXPECT_FALSE(remade.as_stored().has_value());
+    EXPECT_FALSE(remade.repaired());
+    EXPECT_EQ(remade[7], *unit_in_float(glm::dvec3(mesh.normals[7])));
+}
+
+TEST(UnitNormals, UnitAsStoredAllowsFourFloatStepsOfTheSquaredLength) {
+    EXPECT_TRUE(unit_as_stored(glm::vec3(0.0f, 0.0f, -1.0f)));
+    EXPECT_TRUE(unit_as_stored(glm::vec3(std::sqrt(1.0f + 0x1p-22f), 0.0f, 0.0f)));
+    EXPECT_FALSE(unit_as_stored(glm::vec3(std::sqrt(1.0f + 0x1p-20f), 0.0f, 0.0f)));
+    EXPECT_FALSE(unit_as_stored(glm::vec3(0.5f, 0.5f, 0.5f)));
+    EXPECT_FALSE(unit_as_stored(glm::vec3(std::nanf(""), 0.0f, 1.0f)));
+    EXPECT_FALSE(unit_as_stored(glm::vec3(INFINITY, 0.0f, 0.0f)));
+}
+
 TEST(UnitNormals, VerticesWithoutANormalTakeTheirFaces) {
     Mesh mesh = test::icosphere(1.0f, 1);
     const Mesh original = mesh;
