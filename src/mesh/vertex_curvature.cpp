@@ -1,6 +1,7 @@
 #include "mesh/vertex_curvature.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 
@@ -17,22 +18,16 @@ namespace imp {
 
 namespace {
 
+// Points go to the evaluator this many at a time: a few of its batches, so that a
+// worker's buffers stay a few KiB (jets are over 100 bytes each) and in cache.
+constexpr std::size_t kChunk = 4 * BatchJetEvaluator::kBatch;
+
 // One worker's evaluator and buffers, reused across its blocks of points.
 struct Worker {
     explicit Worker(const Tape& tape) : jets(tape) {}
     BatchJetEvaluator jets;
-    std::vector<float> xs, ys, zs;
-    std::vector<Jet> out;
-
-    // Blocks differ in size: the buffers only grow, so that a block after a smaller
-    // one does not clear its jets (over 100 bytes each) again.
-    void make_room(std::size_t n) {
-        if (out.size() >= n) return;
-        xs.resize(n);
-        ys.resize(n);
-        zs.resize(n);
-        out.resize(n);
-    }
+    std::array<float, kChunk> xs, ys, zs;
+    std::array<Jet, kChunk> out;
 };
 
 }  // namespace
@@ -49,18 +44,19 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4096),
                           [&](const tbb::blocked_range<std::size_t>& block) {
             Worker& w = workers.local();
-            const std::size_t n = block.size();
-            w.make_room(n);
-            for (std::size_t k = 0; k < n; ++k) {
-                const glm::vec3 p = points[block.begin() + k];
-                w.xs[k] = p.x;
-                w.ys[k] = p.y;
-                w.zs[k] = p.z;
-            }
-            w.jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data());
-            for (std::size_t k = 0; k < n; ++k) {
-                result[block.begin() + k] =
-                    curvature_from_jet(w.out[k], kind).value_or(std::numeric_limits<double>::quiet_NaN());
+            for (std::size_t first = block.begin(); first < block.end(); first += kChunk) {
+                const std::size_t n = std::min(kChunk, block.end() - first);
+                for (std::size_t k = 0; k < n; ++k) {
+                    const glm::vec3 p = points[first + k];
+                    w.xs[k] = p.x;
+                    w.ys[k] = p.y;
+                    w.zs[k] = p.z;
+                }
+                w.jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data());
+                for (std::size_t k = 0; k < n; ++k) {
+                    result[first + k] =
+                        curvature_from_jet(w.out[k], kind).value_or(std::numeric_limits<double>::quiet_NaN());
+                }
             }
         });
     });
