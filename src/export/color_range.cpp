@@ -99,9 +99,4 @@ ColorRange resolve_range(const RangeSpec& spec, std::span<const double> values) 
     return spec.fixed ? *spec.fixed : auto_range(values);
 }
 
-double range_position(const ColorRange& range, double v) {
-    const double t = (v - range.lo) / (range.hi - range.lo);
-    return t >= 0.0 ? std::min(t, 1.0) : 0.0;
-}
-
 }  // namespace imp

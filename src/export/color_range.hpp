@@ -9,6 +9,7 @@
 // at an end of the map, on the side of its sign; all zeros widen to [-1, 1].
 // Undefined values (NaN or infinite) are ignored; with none defined the range is [-1, 1].
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -42,7 +43,10 @@ ColorRange auto_range(std::span<const double> values);
 // The spec's fixed range, or the automatic one over `values`.
 ColorRange resolve_range(const RangeSpec& spec, std::span<const double> values);
 
-// Where v falls in the range, clamped to [0, 1].
-double range_position(const ColorRange& range, double v);
+// Where v falls in the range, clamped to [0, 1]. Inline: colouring calls it per vertex.
+inline double range_position(const ColorRange& range, double v) {
+    const double t = (v - range.lo) / (range.hi - range.lo);
+    return t >= 0.0 ? std::min(t, 1.0) : 0.0;
+}
 
 }  // namespace imp

@@ -111,8 +111,19 @@ std::string_view colormap_name(Colormap map) {
 
 std::string_view colormap_names() { return "jet, hsv, viridis, coolwarm, gray"; }
 
+namespace {
+
+double clamp_position(double t) { return t >= 0.0 ? std::min(t, 1.0) : 0.0; }   // also maps NaN to 0
+
+template <typename Map>
+void map_floats(const double* t, std::size_t n, glm::vec3* out, const Map& map) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = glm::vec3(map(clamp_position(t[k])));
+}
+
+}  // namespace
+
 glm::dvec3 colormap_srgb(Colormap map, double t) {
-    t = t >= 0.0 ? std::min(t, 1.0) : 0.0;   // also maps NaN to 0
+    t = clamp_position(t);
     switch (map) {
         case Colormap::jet: return jet(t);
         case Colormap::hsv: return hsv(t);
@@ -121,6 +132,17 @@ glm::dvec3 colormap_srgb(Colormap map, double t) {
         case Colormap::gray: return glm::dvec3(t);
     }
     return glm::dvec3(t);
+}
+
+void colormap_srgb_floats(Colormap map, const double* t, std::size_t n, glm::vec3* out) {
+    switch (map) {
+        case Colormap::jet: return map_floats(t, n, out, jet);
+        case Colormap::hsv: return map_floats(t, n, out, hsv);
+        case Colormap::viridis: return map_floats(t, n, out, [](double x) { return interpolate(x, kViridis); });
+        case Colormap::coolwarm: return map_floats(t, n, out, [](double x) { return interpolate(x, kCoolWarm); });
+        case Colormap::gray: return map_floats(t, n, out, [](double x) { return glm::dvec3(x); });
+    }
+    for (std::size_t k = 0; k < n; ++k) out[k] = glm::vec3(colormap_srgb(map, t[k]));
 }
 
 double srgb_to_linear(double c) {

@@ -7,6 +7,7 @@
 //   coolwarm  Moreland's diverging blue -> grey -> red map, a 33-sample table
 //   gray      black -> white
 
+#include <cstddef>
 #include <string_view>
 
 #include <glm/glm.hpp>
@@ -24,6 +25,8 @@ std::string_view colormap_names();
 
 // The sRGB colour at t in [0, 1] (t outside is clamped; NaN reads as 0).
 glm::dvec3 colormap_srgb(Colormap map, double t);
+// out[k] = glm::vec3(colormap_srgb(map, t[k])) for k < n, with the map chosen once.
+void colormap_srgb_floats(Colormap map, const double* t, std::size_t n, glm::vec3* out);
 
 // The sRGB transfer function, inverted: an sRGB component in [0, 1] -> linear light.
 double srgb_to_linear(double c);

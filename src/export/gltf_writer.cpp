@@ -82,7 +82,13 @@ public:
             primitive.attributes["NORMAL"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.normals[v]; });
         }
         if (!prepared.colors.empty()) {
-            primitive.attributes["COLOR_0"] = add_vec3(n, [&prepared](std::size_t v) { return prepared.colors.linear(v); });
+            const auto linear = [&prepared](std::size_t first, std::size_t count, glm::vec3* out) {
+                prepared.colors.linear(first, count, out);
+            };
+            const int view = add_view(n * sizeof(glm::vec3), kArrayBuffer, [n, linear](const ByteSink& sink) {
+                stream_runs<glm::vec3>(n, linear, sink);
+            });
+            primitive.attributes["COLOR_0"] = add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_VEC3);
         }
         if (prepared.has_curvature()) primitive.attributes["_CURVATURE"] = add_curvature(prepared);
         primitive.indices = add_indices(part.mesh.indices, part.mesh.positions.size());
@@ -201,8 +207,13 @@ private:
     int add_curvature(const PreparedSurface& prepared) {
         const std::size_t n = prepared.part->curvature.size();
         const auto [lo, hi] = prepared.curvature_bounds();
-        const int view = add_made_view<float>(n, [&prepared](std::size_t v) { return prepared.curvature(v); },
-                                              kArrayBuffer);
+        const auto floats = [&prepared](std::size_t first, std::size_t count, float* out) {
+            const double* k = prepared.part->curvature.data() + first;
+            for (std::size_t i = 0; i < count; ++i) out[i] = curvature_to_float(k[i]);
+        };
+        const int view = add_view(n * sizeof(float), kArrayBuffer, [n, floats](const ByteSink& sink) {
+            stream_runs<float>(n, floats, sink);
+        });
         return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_SCALAR, {lo}, {hi});
     }
 

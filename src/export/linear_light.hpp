@@ -4,6 +4,8 @@
 // half the time, and a fraction of it where components repeat. The transfer function's
 // pow, three per vertex, is most of the cost of colouring a mesh.
 
+#include <cstddef>
+
 #include <glm/glm.hpp>
 
 namespace imp {
@@ -12,5 +14,10 @@ namespace imp {
 float srgb_to_linear_float(float c);
 
 glm::vec3 linear_light(glm::vec3 srgb);
+
+// out[i] = srgb_to_linear_float(in[i]) for i < n, four at a time in AVX2 lanes where
+// the CPU has them (allow_avx2 false forces the portable path, for tests): a few times
+// cheaper per component than one by one. in and out may be the same.
+void srgb_to_linear_floats(const float* in, float* out, std::size_t n, bool allow_avx2 = true);
 
 }  // namespace imp

@@ -45,12 +45,6 @@ std::optional<std::size_t> first_failing(std::size_t n, const Ok& ok) {
 
 }  // namespace
 
-float curvature_to_float(double v) {
-    if (!std::isfinite(v)) return 0.0f;
-    constexpr double kMax = std::numeric_limits<float>::max();
-    return static_cast<float>(std::clamp(v, -kMax, kMax));
-}
-
 float PreparedSurface::curvature(std::size_t v) const { return curvature_to_float(part->curvature[v]); }
 
 std::pair<float, float> PreparedSurface::curvature_bounds() const {

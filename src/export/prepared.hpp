@@ -4,7 +4,10 @@
 // without NaN), so that writing a mesh copies none of its arrays. Each writer starts
 // here, so bad input fails with a clear message before any file is touched.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,7 +40,12 @@ std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene);
 void check_lines(const ExportScene& scene);
 
 // A curvature value as files hold it: float (clamped to its range), 0 where undefined.
-float curvature_to_float(double v);
+// Inline: writers call it per vertex.
+inline float curvature_to_float(double v) {
+    if (!std::isfinite(v)) return 0.0f;
+    constexpr double kMax = std::numeric_limits<float>::max();
+    return static_cast<float>(std::clamp(v, -kMax, kMax));
+}
 
 // "imp 0.1.0"
 std::string generator_name();

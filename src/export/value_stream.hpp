@@ -22,17 +22,18 @@ namespace imp {
 
 inline constexpr std::size_t kStreamBlock = std::size_t{1} << 14;   // values per block
 
-// Sends the bytes of value(0), value(1), ..., value(count - 1) to `sink`. `value` runs on
-// several threads at once, so it may only read what it shares.
-template <typename T, typename Value>
-void stream_values(std::size_t count, const Value& value, const ByteSink& sink) {
+// Sends the bytes of values 0, 1, ..., count - 1 to `sink`, where make(first, n, out)
+// writes values first, ..., first + n - 1 to out[0, n). `make` runs on several threads at
+// once, so it may only read what it shares.
+template <typename T, typename Make>
+void stream_runs(std::size_t count, const Make& make_run, const ByteSink& sink) {
     static_assert(std::is_trivially_copyable_v<T>, "the values are written as their bytes");
     const std::size_t size = std::min(count, kStreamBlock);
     std::array<std::vector<T>, 2> blocks{std::vector<T>(size), std::vector<T>(size)};
     const auto make = [&](std::size_t first, std::vector<T>& block) {
         const std::size_t n = std::min(size, count - first);
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& part) {
-            for (std::size_t i = part.begin(); i != part.end(); ++i) block[i] = value(first + i);
+            make_run(first + part.begin(), part.size(), block.data() + part.begin());
         });
     };
     if (count == 0) return;
@@ -49,6 +50,14 @@ void stream_values(std::size_t count, const Value& value, const ByteSink& sink) 
         }
         next.wait();
     }
+}
+
+// The same for value(0), value(1), ..., value(count - 1), one at a time.
+template <typename T, typename Value>
+void stream_values(std::size_t count, const Value& value, const ByteSink& sink) {
+    stream_runs<T>(count, [&value](std::size_t first, std::size_t n, T* out) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = value(first + i);
+    }, sink);
 }
 
 }  // namespace imp

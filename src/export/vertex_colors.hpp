@@ -32,6 +32,8 @@ public:
     bool empty() const { return stored_.empty() && values_.empty(); }   // no vertex colours
     glm::vec3 srgb(std::size_t v) const;
     glm::vec3 linear(std::size_t v) const { return linear_light(srgb(v)); }
+    // out[k] = linear(first + k) for k < n, converting the components together.
+    void linear(std::size_t first, std::size_t n, glm::vec3* out) const;
 
 private:
     std::span<const glm::vec3> stored_;
