@@ -61,7 +61,7 @@ constexpr Table kCoolWarm = [] {
 
 // Linear interpolation between the table's neighbouring samples (in sRGB, as the
 // tables' authors did), for t in [0, 1].
-glm::dvec3 interpolate(double t, const Table& table) {
+[[gnu::always_inline]] inline glm::dvec3 interpolate(double t, const Table& table) {
     const double x = t * 32.0;
     const auto k = std::min(static_cast<std::size_t>(x), std::size_t{31});   // floor: x >= 0
     const double f = x - static_cast<double>(k);
