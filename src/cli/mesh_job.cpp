@@ -43,11 +43,12 @@ CurvatureKind kind_of(ColorBy by) {
     return CurvatureKind::mean;
 }
 
-// In float batches on all cores: colours need no more, and a mesh has millions of
-// vertices (NaN where curvature is undefined).
-std::vector<double> vertex_curvature(const Tape& tape, const Mesh& mesh, ColorBy by, int threads) {
+// In float batches on all cores, on the tapes the mesher simplified for each region:
+// colours need no more, and a mesh has millions of vertices (NaN where curvature is
+// undefined).
+std::vector<double> vertex_curvature(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads) {
     if (by == ColorBy::none) return {};
-    return vertex_curvatures(tape, mesh.positions, kind_of(by), threads);
+    return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
 }
 
 }  // namespace
@@ -100,7 +101,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         start = Clock::now();
-        std::vector<double> curvature = vertex_curvature(*tape, result.mesh, request.coloring.by, request.threads);
+        std::vector<double> curvature = vertex_curvature(*tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         if (request.gradients)

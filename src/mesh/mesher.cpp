@@ -142,6 +142,7 @@ public:
         s.seconds_weld = seconds_since(weld_start);
         s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
+        result.vertex_tapes = vertex_tape_runs(in_order, welded.first_new, result.mesh.positions.size());
 
         s.cells = grid_.cells;
         s.cell_size = grid_.cell;
@@ -187,6 +188,39 @@ private:
         }
         const glm::dvec3 pad(1e-3 * grid_.cell);
         return {grid_.point(c0[0], c0[1], c0[2]) - pad, grid_.point(c1[0], c1[1], c1[2]) + pad};
+    }
+
+    // The pieces' runs of vertex ids (merge order) with their bricks' tapes, runs in a
+    // row with the same tape merged (their boxes lie in the node the tape was made for,
+    // and so does the box around them).
+    std::vector<VertexTapeRun> vertex_tape_runs(std::span<const BrickPiece* const> pieces,
+                                                std::span<const std::uint32_t> first_new,
+                                                std::size_t vertex_count) const {
+        std::vector<const SampledBrick*> bricks;
+        bricks.reserve(sampled_.size());
+        for (const SampledBrick& b : sampled_) bricks.push_back(&b);
+        std::sort(bricks.begin(), bricks.end(),
+                  [](const SampledBrick* a, const SampledBrick* b) { return a->order < b->order; });
+        std::vector<VertexTapeRun> runs;
+        std::size_t brick = 0;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            const std::size_t end = p + 1 < pieces.size() ? first_new[p + 1] : vertex_count;
+            if (end == first_new[p]) continue;   // every vertex of the piece is an earlier one's
+            while (bricks[brick]->order < pieces[p]->order) ++brick;   // every piece has its brick
+            const SampledBrick& b = *bricks[brick];
+            // Padded as node_box pads: the box the brick's tape was proved for holds it.
+            const glm::dvec3 pad(1e-3 * grid_.cell);
+            const glm::dvec3 lo = grid_.point(b.range.first[0], b.range.first[1], b.range.first[2]) - pad;
+            const glm::dvec3 hi = grid_.point(b.range.first[0] + b.range.cells[0], b.range.first[1] + b.range.cells[1],
+                                              b.range.first[2] + b.range.cells[2]) + pad;
+            if (!runs.empty() && runs.back().tape == b.tape) {
+                runs.back().lo = glm::min(runs.back().lo, lo);
+                runs.back().hi = glm::max(runs.back().hi, hi);
+            } else {
+                runs.push_back({first_new[p], b.tape, lo, hi});
+            }
+        }
+        return runs;
     }
 
     // A brick the octree could not decide: its cells are meshed.

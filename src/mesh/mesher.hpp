@@ -20,6 +20,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <vector>
 
 #include "field/shape.hpp"
 #include "mesh/mesh.hpp"
@@ -68,9 +70,21 @@ struct MeshStats {
     double seconds_total = 0.0;      // wall clock
 };
 
+// A run of the mesh's vertices, from `first` up to the next run's first (the last run
+// up to the end), with a tape that equals the mesher's wherever a point lies in [lo, hi]:
+// the one simplified for the box where those vertices were found. Evaluating the field
+// at the vertices (their curvature, say) then costs what the shape costs locally. The
+// tape may be the mesher's own, which the caller owns and must keep.
+struct VertexTapeRun {
+    std::uint32_t first = 0;
+    std::shared_ptr<const Tape> tape;
+    glm::dvec3 lo{0.0}, hi{0.0};
+};
+
 struct MeshResult {
     Mesh mesh;
     MeshStats stats;
+    std::vector<VertexTapeRun> vertex_tapes;   // in vertex order, from 0
 };
 
 // Throws std::invalid_argument for an unusable box, cell size, resolution, brick size,

@@ -1,6 +1,7 @@
 #pragma once
 // Curvature at mesh vertices, for colouring: float jets evaluated in batches on all
-// cores, turned into curvatures by the query library's formulas. Float is plenty for
+// cores (on the tapes the mesher simplified for each region, where given), turned into
+// curvatures by the query library's formulas. Float is plenty for
 // a colour, and for the float curvature a file stores; point queries keep doubles.
 
 #include <span>
@@ -8,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "mesh/mesher.hpp"
 #include "query/curvature.hpp"
 #include "tape/tape.hpp"
 
@@ -18,5 +20,12 @@ namespace imp {
 // as MeshOptions::threads (0: all cores).
 std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
                                       CurvatureKind kind, int threads = 0);
+
+// The same, each run of points through its own tape (MeshResult::vertex_tapes for the
+// mesh's positions): the points of a run that lie in its box take its tape, which
+// there equals `tape`; the few outside (rounded to float past the box) take `tape`.
+std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                      std::span<const VertexTapeRun> runs, CurvatureKind kind,
+                                      int threads = 0);
 
 }  // namespace imp

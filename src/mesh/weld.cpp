@@ -228,6 +228,7 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
         }
     }
     result.normal_fallbacks = missing;
+    result.first_new = std::move(numbering.first_new);
     return result;
 }
 

@@ -5,6 +5,7 @@
 // triangle repeats a vertex (a polygon's edges are distinct), so nothing is dropped.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct WeldResult {
     // lacks a shared vertex it should own, serially in merge order instead. Either
     // way the ids are the same: a shared vertex takes its id where it first appears.
     bool numbered_serially = false;
+    // Per piece: the id of the first vertex it numbered. A piece numbers its own
+    // vertices in one run of ids, up to the next piece's first (the last piece's run
+    // ends at the vertex count).
+    std::vector<std::uint32_t> first_new;
 };
 
 // `pieces` must already be in merge order; the mesh depends only on that order.

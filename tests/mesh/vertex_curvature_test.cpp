@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "mesh/mesher.hpp"
 #include "mesh/vertex_curvature.hpp"
@@ -100,6 +102,66 @@ TEST(VertexCurvature, UndefinedWhereTheGradientVanishesAndTheSameForAnyThreadCou
     }
     EXPECT_TRUE(vertex_curvatures(f.tape, {}, CurvatureKind::mean).empty());
     EXPECT_THROW(vertex_curvatures(f.tape, points, CurvatureKind::mean, -1), std::invalid_argument);
+}
+
+// The mesher's runs of vertices with the tapes it simplified for them: on a cloud of 60
+// spheres most runs take a tape of one or two spheres, and every vertex's curvature is
+// the whole tape's, to the bit.
+TEST(VertexCurvature, RunsOfSimplifiedTapesGiveTheWholeTapesCurvature) {
+    const test::Field f = test::sphere_cloud(60, 7);
+    const MeshResult r = mesh_of(f, 1.1, 192);
+    const std::vector<VertexTapeRun>& runs = r.vertex_tapes;
+    ASSERT_FALSE(runs.empty());
+    EXPECT_EQ(runs.front().first, 0u);
+    double instructions = 0.0;   // over the vertices, of their runs' tapes
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::size_t end = i + 1 < runs.size() ? runs[i + 1].first : r.mesh.positions.size();
+        EXPECT_LT(runs[i].first, end);
+        ASSERT_TRUE(runs[i].tape);
+        instructions += double(end - runs[i].first) * double(runs[i].tape->size());
+    }
+    // The point: a vertex's tape is a fraction of the whole (899 instructions).
+    EXPECT_LT(instructions / double(r.mesh.positions.size()), 0.15 * double(f.tape.size()));
+    for (CurvatureKind kind : {CurvatureKind::mean, CurvatureKind::gauss}) {
+        const auto whole = vertex_curvatures(f.tape, r.mesh.positions, kind);
+        const auto by_runs = vertex_curvatures(f.tape, r.mesh.positions, runs, kind);
+        ASSERT_EQ(by_runs.size(), whole.size());
+        for (std::size_t v = 0; v < whole.size(); ++v) {
+            if (std::isnan(whole[v])) {
+                EXPECT_TRUE(std::isnan(by_runs[v])) << v;
+            } else {
+                ASSERT_EQ(by_runs[v], whole[v]) << v;
+            }
+        }
+    }
+}
+
+// A point outside its run's box takes the whole tape: here the runs' tape is another
+// shape altogether, so any point evaluated on it would show.
+TEST(VertexCurvature, PointsOutsideTheirRunsBoxTakeTheWholeTape) {
+    const test::Field f = test::sphere(1.0);
+    const glm::dvec3 elsewhere(2.0, 0.0, 0.0);
+    const test::Field other = test::sphere(0.25, elsewhere);
+    std::vector<glm::vec3> points;
+    for (int i = 0; i < 700; ++i) points.emplace_back(0.3f + 0.001f * float(i), 0.4f, 0.5f);
+    const std::shared_ptr<const Tape> wrong(std::shared_ptr<const Tape>(), &other.tape);
+    // The first run's box holds points 0..99 only; the second run's box holds none.
+    const std::vector<VertexTapeRun> runs = {{0, wrong, glm::dvec3(0.0), glm::dvec3(0.3995, 1.0, 1.0)},
+                                             {300, wrong, glm::dvec3(5.0), glm::dvec3(6.0)}};
+    const auto whole = vertex_curvatures(f.tape, points, CurvatureKind::mean);
+    const auto mixed = vertex_curvatures(f.tape, points, runs, CurvatureKind::mean, 2);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (i < 100) {
+            // The other sphere's: its level set through the point has radius |p - centre|.
+            EXPECT_NEAR(mixed[i], 1.0 / glm::length(glm::dvec3(points[i]) - elsewhere), 1e-5) << i;
+            EXPECT_GT(std::abs(mixed[i] - whole[i]), 0.5) << i;
+        } else {
+            EXPECT_EQ(mixed[i], whole[i]) << i;
+        }
+    }
+    EXPECT_THROW(vertex_curvatures(f.tape, points, std::span<const VertexTapeRun>(runs).subspan(1),
+                                   CurvatureKind::mean),
+                 std::invalid_argument);
 }
 
 }  // namespace
