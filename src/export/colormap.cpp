@@ -63,7 +63,7 @@ constexpr Table kCoolWarm = [] {
 // tables' authors did), for t in [0, 1].
 [[gnu::always_inline]] inline glm::dvec3 interpolate(double t, const Table& table) {
     const double x = t * 32.0;
-    const auto k = std::min(static_cast<std::size_t>(x), std::size_t{31});   // floor: x >= 0
+    const int k = std::min(static_cast<int>(x), 31);   // floor: 0 <= x <= 32
     const double f = x - static_cast<double>(k);
     return glm::mix(table[k], table[k + 1], f);
 }
