@@ -53,8 +53,12 @@ std::pmr::memory_resource* huge_page_resource() noexcept {
     return &resource;
 }
 
-HugePageArena::~HugePageArena() {
+HugePageArena::~HugePageArena() { release(); }
+
+void HugePageArena::release() noexcept {
     for (const auto& [at, bytes] : blocks_) unmap_huge_pages(at, bytes);
+    blocks_.clear();
+    next_ = end_ = nullptr;
 }
 
 void* HugePageArena::do_allocate(std::size_t bytes, std::size_t alignment) {

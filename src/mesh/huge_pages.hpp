@@ -40,6 +40,10 @@ public:
     HugePageArena& operator=(const HugePageArena&) = delete;
     ~HugePageArena() override;
 
+    // Unmaps every block at once: what the arena handed out is gone, and the memory goes
+    // back to the kernel, whose next faults take it (cheaply, being recently used).
+    void release() noexcept;
+
 private:
     void* do_allocate(std::size_t bytes, std::size_t alignment) override;
     void do_deallocate(void*, std::size_t, std::size_t) override {}   // all goes at once

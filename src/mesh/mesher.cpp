@@ -127,6 +127,10 @@ public:
             link_neighbours();
             mesh_layers();
         });
+        // The blocks of values are done with: their memory goes back now, so that the
+        // weld's arrays fault in pages just freed rather than fresh ones.
+        free_blocks_.clear();
+        block_memory_.release();
 
         // Sorted by reference: the pieces' arrays stay where their threads put them.
         std::vector<const BrickPiece*> in_order;

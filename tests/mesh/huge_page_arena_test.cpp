@@ -58,6 +58,20 @@ TEST(HugePageArena, BacksPolymorphicVectors) {
     EXPECT_EQ(sum, std::uint64_t{999'999} * 1'000'000 / 2);
 }
 
+TEST(HugePageArena, ReleaseGivesBackEverythingAndStartsAgain) {
+    HugePageArena arena;
+    char* first = static_cast<char*>(arena.allocate(3 * kHugePageSize, 8));
+    std::memset(first, 7, 3 * kHugePageSize);
+    arena.release();
+    // A fresh block, zeroed, at the start of a huge page; the arena works as new.
+    char* again = static_cast<char*>(arena.allocate(100, 8));
+    EXPECT_EQ(address(again) % kHugePageSize, 0u);
+    EXPECT_EQ(again[0], 0);
+    EXPECT_EQ(static_cast<char*>(arena.allocate(100, 8)), again + 104);
+    arena.release();
+    arena.release();   // twice is harmless
+}
+
 TEST(HugePageArena, RefusesAlignmentsPastAHugePage) {
     HugePageArena arena;
     EXPECT_THROW(static_cast<void>(arena.allocate(8, 2 * kHugePageSize)), std::bad_alloc);
