@@ -84,6 +84,10 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
     if (points.empty()) return result;
     if (runs.empty() || runs.front().first != 0)
         throw std::invalid_argument("vertex curvature: the runs of tapes must start at the first point");
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+        if (runs[r].first < runs[r - 1].first)
+            throw std::invalid_argument("vertex curvature: the runs of tapes must be in order of their first points");
+    }
     // Runs cut into stretches of at most a block, so that a long run (all of a mesh
     // whose tape nothing simplified) still spreads over the cores.
     constexpr std::size_t kBlock = 4096;

@@ -162,6 +162,8 @@ TEST(VertexCurvature, PointsOutsideTheirRunsBoxTakeTheWholeTape) {
     EXPECT_THROW(vertex_curvatures(f.tape, points, std::span<const VertexTapeRun>(runs).subspan(1),
                                    CurvatureKind::mean),
                  std::invalid_argument);
+    const std::vector<VertexTapeRun> backwards = {runs[0], runs[1], {200, wrong, glm::dvec3(0.0), glm::dvec3(1.0)}};
+    EXPECT_THROW(vertex_curvatures(f.tape, points, backwards, CurvatureKind::mean), std::invalid_argument);
 }
 
 }  // namespace
