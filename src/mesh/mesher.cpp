@@ -210,7 +210,14 @@ private:
         for (std::size_t p = 0; p < pieces.size(); ++p) {
             const std::size_t end = p + 1 < pieces.size() ? first_new[p + 1] : vertex_count;
             if (end == first_new[p]) continue;   // every vertex of the piece is an earlier one's
-            while (bricks[brick]->order < pieces[p]->order) ++brick;   // every piece has its brick
+            while (brick + 1 < bricks.size() && bricks[brick]->order < pieces[p]->order) ++brick;
+            if (bricks.empty() || bricks[brick]->order != pieces[p]->order) {
+                // Every piece comes from a sampled brick; were one not to, its vertices
+                // would take the whole tape, which holds everywhere.
+                const std::shared_ptr<const Tape> whole(std::shared_ptr<const Tape>(), &tape_);
+                runs.push_back({first_new[p], whole, glm::dvec3(-INFINITY), glm::dvec3(INFINITY)});
+                continue;
+            }
             const SampledBrick& b = *bricks[brick];
             // Padded as node_box pads: the box the brick's tape was proved for holds it.
             const glm::dvec3 pad(1e-3 * grid_.cell);
@@ -492,7 +499,7 @@ private:
     std::mutex pieces_mutex_;
     std::vector<SampledBrick> sampled_;
     std::mutex blocks_mutex_;
-    // Blocks of values live as long as the mesher, in huge pages.
+    // Blocks of values, in huge pages, until the last layer is meshed.
     HugePageArena block_memory_;
     std::vector<float*> free_blocks_;
     // A deque: adding a piece moves none, and pieces only move by construction (their
