@@ -22,12 +22,17 @@ constexpr int kRows = 10;
 constexpr int kI[6] = {0, 0, 0, 1, 1, 2};
 constexpr int kJ[6] = {0, 1, 2, 1, 2, 2};
 
-// A slot's rows: r[0] the value, r[1..3] the partials, r[4..9] the Hessian entries.
+// A slot's rows: r[0] the value, r[1..3] the partials, r[4..9] the Hessian entries,
+// one after another in memory.
 struct Rows {
     float* r[kRows];
     float* v() const { return r[0]; }
     float* g(int i) const { return r[1 + i]; }
     float* h(int k) const { return r[4 + k]; }
+    // All derivatives 0, in one fill: nine fills of one row each cost several times
+    // more (each becomes a short `rep stos`, whose start-up dominates), and constants
+    // and coordinates are set again in every batch.
+    void zero_derivatives() const { std::fill(r[1], r[1] + (kRows - 1) * kLanes, 0.0f); }
 };
 
 // x * k, but 0 where x is 0 (even for an infinite or NaN k).
@@ -287,13 +292,13 @@ void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, 
             switch (ins.op) {
             case Op::Const:
                 std::fill(o.v(), o.v() + kLanes, lane::constant(ins.constant));
-                for (int row = 1; row < kRows; ++row) std::fill(o.r[row], o.r[row] + kLanes, 0.0f);
+                o.zero_derivatives();
                 break;
             case Op::X: case Op::Y: case Op::Z: {
                 const int axis = ins.op == Op::X ? 0 : ins.op == Op::Y ? 1 : 2;
                 std::copy(in[axis], in[axis] + kLanes, o.v());
-                for (int row = 1; row < kRows; ++row)
-                    std::fill(o.r[row], o.r[row] + kLanes, row == 1 + axis ? 1.0f : 0.0f);
+                o.zero_derivatives();
+                std::fill(o.g(axis), o.g(axis) + kLanes, 1.0f);
                 break;
             }
             case Op::Neg:
