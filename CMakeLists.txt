@@ -11,6 +11,11 @@ endif()
 
 option(IMP_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's -O2 vectorises only loops that need no epilogue ("very cheap"), which leaves
+# out the loops over a brick's grid points and a mesh's vertices, whose counts are known
+# only at run time; the dynamic cost model (-O3's) weighs the epilogue and vectorises
+# them. It changes no result: floating-point sums stay in order without -ffast-math.
+add_compile_options(-fvect-cost-model=dynamic)
 if(IMP_WERROR)
   add_compile_options(-Werror)
 endif()
