@@ -115,34 +115,30 @@ namespace {
 
 double clamp_position(double t) { return t >= 0.0 ? std::min(t, 1.0) : 0.0; }   // also maps NaN to 0
 
-template <typename Map>
-void map_floats(const double* t, std::size_t n, glm::vec3* out, const Map& map) {
-    for (std::size_t k = 0; k < n; ++k) out[k] = glm::vec3(map(clamp_position(t[k])));
+// use(f) with f the colour of a position in [0, 1] on `map`: one choice of map for a
+// single colour or a whole run of them.
+template <typename Use>
+decltype(auto) with_map(Colormap map, const Use& use) {
+    switch (map) {
+        case Colormap::jet: return use(jet);
+        case Colormap::hsv: return use(hsv);
+        case Colormap::viridis: return use([](double t) { return interpolate(t, kViridis); });
+        case Colormap::coolwarm: return use([](double t) { return interpolate(t, kCoolWarm); });
+        case Colormap::gray: break;
+    }
+    return use([](double t) { return glm::dvec3(t); });
 }
 
 }  // namespace
 
 glm::dvec3 colormap_srgb(Colormap map, double t) {
-    t = clamp_position(t);
-    switch (map) {
-        case Colormap::jet: return jet(t);
-        case Colormap::hsv: return hsv(t);
-        case Colormap::viridis: return interpolate(t, kViridis);
-        case Colormap::coolwarm: return interpolate(t, kCoolWarm);
-        case Colormap::gray: return glm::dvec3(t);
-    }
-    return glm::dvec3(t);
+    return with_map(map, [t](const auto& colour) { return glm::dvec3(colour(clamp_position(t))); });
 }
 
 void colormap_srgb_floats(Colormap map, const double* t, std::size_t n, glm::vec3* out) {
-    switch (map) {
-        case Colormap::jet: return map_floats(t, n, out, jet);
-        case Colormap::hsv: return map_floats(t, n, out, hsv);
-        case Colormap::viridis: return map_floats(t, n, out, [](double x) { return interpolate(x, kViridis); });
-        case Colormap::coolwarm: return map_floats(t, n, out, [](double x) { return interpolate(x, kCoolWarm); });
-        case Colormap::gray: return map_floats(t, n, out, [](double x) { return glm::dvec3(x); });
-    }
-    for (std::size_t k = 0; k < n; ++k) out[k] = glm::vec3(colormap_srgb(map, t[k]));
+    with_map(map, [&](const auto& colour) {
+        for (std::size_t k = 0; k < n; ++k) out[k] = glm::vec3(colour(clamp_position(t[k])));
+    });
 }
 
 double srgb_to_linear(double c) {

@@ -15,8 +15,6 @@
 #include <sstream>
 #include <utility>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 #include <tiny_gltf.h>
 
 #include "export/atomic_file.hpp"
@@ -42,22 +40,6 @@ tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quant
                                                         tinygltf::Value(legend.range.hi)});
     o["undefined_vertices"] = tinygltf::Value(static_cast<int>(legend.undefined_count));
     return tinygltf::Value(std::move(o));
-}
-
-// The least and the greatest coordinates of the points, on all cores.
-std::pair<glm::vec3, glm::vec3> bounds_of(std::span<const glm::vec3> points) {
-    using Box = std::pair<glm::vec3, glm::vec3>;
-    const float inf = std::numeric_limits<float>::infinity();
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, points.size(), 16384), Box{glm::vec3(inf), glm::vec3(-inf)},
-        [points](const tbb::blocked_range<std::size_t>& block, Box box) {
-            for (std::size_t i = block.begin(); i != block.end(); ++i) {
-                box.first = glm::min(box.first, points[i]);
-                box.second = glm::max(box.second, points[i]);
-            }
-            return box;
-        },
-        [](const Box& a, const Box& b) { return Box{glm::min(a.first, b.first), glm::max(a.second, b.second)}; });
 }
 
 class GltfBuilder {
@@ -187,7 +169,7 @@ private:
     // and the validator checks them to the bit).
     int add_positions(std::span<const glm::vec3> positions) {
         const int view = add_array_view(positions, kArrayBuffer);
-        const auto [lo, hi] = bounds_of(positions);
+        const auto [lo, hi] = bounds_of<glm::vec3>(positions.size(), [positions](std::size_t i) { return positions[i]; });
         return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, positions.size(), TINYGLTF_TYPE_VEC3,
                             {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z});
     }

@@ -80,12 +80,22 @@ bool near_a_rounding_boundary(double y, double margin) {
 // ten ulps).
 constexpr double kPowerMargin = 0x1p-40;
 
-// The power for c in (0.04045, 1].
-float power_part(float c) {
-    const double d = c;
+// The power for d in (0.04045, 1] from the tables, as a float, and whether that is the
+// answer: false near a rounding boundary, where the double pow must decide.
+struct TabledPower {
+    float value;
+    bool settled;
+};
+TabledPower tabled_power(double d) {
     // Within two ulps of the x srgb_to_linear divides out, which moves x^a by under five.
     const double y = power_near((d + 0.055) * (1.0 / 1.055));
-    return near_a_rounding_boundary(y, kPowerMargin) ? static_cast<float>(srgb_to_linear(d)) : static_cast<float>(y);
+    return {static_cast<float>(y), !near_a_rounding_boundary(y, kPowerMargin)};
+}
+
+// The power for c in (0.04045, 1].
+float power_part(float c) {
+    const TabledPower p = tabled_power(c);
+    return p.settled ? p.value : static_cast<float>(srgb_to_linear(static_cast<double>(c)));
 }
 
 // Each thread remembers the components it converted last, by their bits, in 128 KiB: a
@@ -119,10 +129,9 @@ namespace {
 void powers_portable(const float* in, float* power, std::uint8_t* settled, std::size_t m) {
     for (std::size_t k = 0; k < m; ++k) {
         const double d = in[k];
-        const bool in_range = d > 0.04045 && d <= 1.0;
-        const double y = in_range ? power_near((d + 0.055) * (1.0 / 1.055)) : 0.0;
-        power[k] = static_cast<float>(y);
-        settled[k] = in_range && !near_a_rounding_boundary(y, kPowerMargin);
+        const TabledPower p = d > 0.04045 && d <= 1.0 ? tabled_power(d) : TabledPower{0.0f, false};
+        power[k] = p.value;
+        settled[k] = p.settled;
     }
 }
 

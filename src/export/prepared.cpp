@@ -48,18 +48,7 @@ std::optional<std::size_t> first_failing(std::size_t n, const Ok& ok) {
 float PreparedSurface::curvature(std::size_t v) const { return curvature_to_float(part->curvature[v]); }
 
 std::pair<float, float> PreparedSurface::curvature_bounds() const {
-    using Bounds = std::pair<float, float>;
-    const float inf = std::numeric_limits<float>::infinity();
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, part->curvature.size(), 16384), Bounds{inf, -inf},
-        [this](const tbb::blocked_range<std::size_t>& block, Bounds b) {
-            for (std::size_t v = block.begin(); v != block.end(); ++v) {
-                const float k = curvature(v);
-                b = {std::min(b.first, k), std::max(b.second, k)};
-            }
-            return b;
-        },
-        [](Bounds a, Bounds b) { return Bounds{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+    return bounds_of<float>(part->curvature.size(), [this](std::size_t v) { return curvature(v); });
 }
 
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include "export/scene.hpp"
 #include "export/unit_normals.hpp"
@@ -38,6 +40,24 @@ struct PreparedSurface {
 // legend or beside stored colours.
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene);
 void check_lines(const ExportScene& scene);
+
+// The least and the greatest of value(0), ..., value(n - 1), component by component (T
+// a float or a glm vector), on all cores; {+inf, -inf} when n is 0.
+template <typename T, typename Value>
+std::pair<T, T> bounds_of(std::size_t n, const Value& value) {
+    using Bounds = std::pair<T, T>;
+    const float inf = std::numeric_limits<float>::infinity();
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 16384), Bounds{T(inf), T(-inf)},
+        [&value](const tbb::blocked_range<std::size_t>& block, Bounds b) {
+            for (std::size_t i = block.begin(); i != block.end(); ++i) {
+                const T x = value(i);
+                b = {glm::min(b.first, x), glm::max(b.second, x)};
+            }
+            return b;
+        },
+        [](const Bounds& a, const Bounds& b) { return Bounds{glm::min(a.first, b.first), glm::max(a.second, b.second)}; });
+}
 
 // A curvature value as files hold it: float (clamped to its range), 0 where undefined.
 // Inline: writers call it per vertex.

@@ -35,24 +35,6 @@ void unmap_huge_pages(void* at, std::size_t bytes) noexcept {
     if (at) ::munmap(at, huge_page_span(bytes));
 }
 
-namespace {
-
-class HugePageResource final : public std::pmr::memory_resource {
-    void* do_allocate(std::size_t bytes, std::size_t alignment) override {
-        if (alignment > kHugePageSize) throw std::bad_alloc();
-        return map_huge_pages(bytes);
-    }
-    void do_deallocate(void* at, std::size_t bytes, std::size_t) override { unmap_huge_pages(at, bytes); }
-    bool do_is_equal(const std::pmr::memory_resource& other) const noexcept override { return this == &other; }
-};
-
-}  // namespace
-
-std::pmr::memory_resource* huge_page_resource() noexcept {
-    static HugePageResource resource;
-    return &resource;
-}
-
 HugePageArena::~HugePageArena() { release(); }
 
 void HugePageArena::release() noexcept {

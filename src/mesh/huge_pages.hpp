@@ -24,10 +24,6 @@ void* map_huge_pages(std::size_t bytes);
 // Returns a mapping from map_huge_pages with the same `bytes`.
 void unmap_huge_pages(void* at, std::size_t bytes) noexcept;
 
-// A memory resource over map_huge_pages, one mapping per allocation: the upstream of
-// arenas whose blocks are large (alignments up to a huge page are honoured).
-std::pmr::memory_resource* huge_page_resource() noexcept;
-
 // A bump allocator over huge-page mappings, freed all together when it goes. Unlike
 // std::pmr::monotonic_buffer_resource it keeps no header inside its blocks (that
 // header sits at a block's end, so every block would fault in its last huge page as

@@ -200,25 +200,22 @@ private:
     std::vector<VertexTapeRun> vertex_tape_runs(std::span<const BrickPiece* const> pieces,
                                                 std::span<const std::uint32_t> first_new,
                                                 std::size_t vertex_count) const {
-        std::vector<const SampledBrick*> bricks;
-        bricks.reserve(sampled_.size());
-        for (const SampledBrick& b : sampled_) bricks.push_back(&b);
-        std::sort(bricks.begin(), bricks.end(),
-                  [](const SampledBrick* a, const SampledBrick* b) { return a->order < b->order; });
+        // link_neighbours left the sampled bricks in order, as the pieces are.
+        const std::vector<SampledBrick>& bricks = sampled_;
         std::vector<VertexTapeRun> runs;
         std::size_t brick = 0;
         for (std::size_t p = 0; p < pieces.size(); ++p) {
             const std::size_t end = p + 1 < pieces.size() ? first_new[p + 1] : vertex_count;
             if (end == first_new[p]) continue;   // every vertex of the piece is an earlier one's
-            while (brick + 1 < bricks.size() && bricks[brick]->order < pieces[p]->order) ++brick;
-            if (bricks.empty() || bricks[brick]->order != pieces[p]->order) {
+            while (brick + 1 < bricks.size() && bricks[brick].order < pieces[p]->order) ++brick;
+            if (bricks.empty() || bricks[brick].order != pieces[p]->order) {
                 // Every piece comes from a sampled brick; were one not to, its vertices
                 // would take the whole tape, which holds everywhere.
                 const std::shared_ptr<const Tape> whole(std::shared_ptr<const Tape>(), &tape_);
                 runs.push_back({first_new[p], whole, glm::dvec3(-INFINITY), glm::dvec3(INFINITY)});
                 continue;
             }
-            const SampledBrick& b = *bricks[brick];
+            const SampledBrick& b = bricks[brick];
             // Padded as node_box pads: the box the brick's tape was proved for holds it.
             const glm::dvec3 pad(1e-3 * grid_.cell);
             const glm::dvec3 lo = grid_.point(b.range.first[0], b.range.first[1], b.range.first[2]) - pad;

@@ -58,12 +58,11 @@ TEST(LargeAllocations, ArraysAndManyBlocksFreeCleanly) {
     }
 }
 
-TEST(HugePages, ResourceAllocationsAreAlignedAndZeroed) {
-    std::pmr::memory_resource* memory = huge_page_resource();
-    void* at = memory->allocate(5000, 64);
+TEST(HugePages, MappingsAreAlignedAndZeroed) {
+    void* at = map_huge_pages(5000);
     EXPECT_TRUE(on_huge_page(at));
     EXPECT_EQ(static_cast<unsigned char*>(at)[4999], 0);
-    memory->deallocate(at, 5000, 64);
+    unmap_huge_pages(at, 5000);
     EXPECT_EQ(huge_page_span(1), kHugePageSize);
     EXPECT_EQ(huge_page_span(kHugePageSize), kHugePageSize);
     EXPECT_EQ(huge_page_span(kHugePageSize + 1), 2 * kHugePageSize);
