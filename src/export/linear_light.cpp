@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include <immintrin.h>
 
@@ -101,13 +102,21 @@ float power_part(float c) {
 // Each thread remembers the components it converted last, by their bits, in 128 KiB: a
 // mesh's colours repeat (flat faces, spheres, cylinders, values beyond the range), and
 // a look-up is a few times cheaper than the power. 0 (the bits of +0, never in the
-// power's range) marks an empty slot, so the zeroed memory a thread starts with is empty.
+// power's range) marks an empty slot, so freshly zeroed memory is empty. The table is
+// allocated by the first conversion on a thread: as a thread_local array it was static
+// TLS, which every thread of the process (TBB's workers too) zeroed when it started.
 struct Remembered {
     std::uint32_t bits;
     float linear;
 };
 constexpr int kRememberedBits = 14;
-thread_local std::array<Remembered, std::size_t{1} << kRememberedBits> remembered;
+using RememberedTable = std::array<Remembered, std::size_t{1} << kRememberedBits>;
+thread_local std::unique_ptr<RememberedTable> remembered;
+
+RememberedTable& remembered_table() {
+    if (!remembered) remembered = std::make_unique<RememberedTable>();   // value-initialised: all empty
+    return *remembered;
+}
 
 }  // namespace
 
@@ -116,7 +125,7 @@ float srgb_to_linear_float(float c) {
     // The power's range; elsewhere (the linear part, clamping, NaN) srgb_to_linear is cheap.
     if (!(d > 0.04045 && d <= 1.0)) return static_cast<float>(srgb_to_linear(d));
     const auto bits = std::bit_cast<std::uint32_t>(c);
-    Remembered& slot = remembered[(bits * 0x9e3779b1u) >> (32 - kRememberedBits)];
+    Remembered& slot = remembered_table()[(bits * 0x9e3779b1u) >> (32 - kRememberedBits)];
     if (slot.bits != bits) slot = {bits, power_part(c)};
     return slot.linear;
 }
