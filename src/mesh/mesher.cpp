@@ -17,6 +17,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "mesh/brick.hpp"
 #include "mesh/huge_pages.hpp"
@@ -360,39 +361,88 @@ private:
         return static_cast<std::size_t>((range.cells[0] + 1) * (range.cells[1] + 1) * (range.cells[2] + 1));
     }
 
+    // Layer l (the bricks of one z) is meshed once layers l and l + 1 are evaluated.
+    // Its values are done with once layers l - 1 and l are meshed (l - 1 reads them
+    // too); then layer l + kLayersAhead is evaluated in their blocks, so that only a
+    // few layers hold values at a time. The layers run as tasks that start one
+    // another as they finish, with no barrier between layers: a thread held up by one
+    // brick (a slow fault on fresh memory, a brick with many triangles) leaves the
+    // others work from the next layers.
+    static constexpr std::size_t kLayersAhead = 4;
+
+    struct LayerState {
+        std::size_t begin = 0, end = 0;        // its bricks in sampled_
+        std::atomic<std::size_t> evaluations_left{0};
+        std::atomic<std::size_t> meshes_left{0};
+        std::atomic<bool> evaluated{false};
+        std::atomic<bool> meshing{false};     // its meshing has been started
+        std::atomic<bool> meshed{false};
+        std::atomic<bool> released{false};    // its blocks have been given back
+    };
+
     void mesh_layers() {
         // The bricks of each layer of z, as [begin, end) of sampled_ (sorted by order).
-        std::vector<std::pair<std::size_t, std::size_t>> layers;
-        for (std::size_t at = 0; at < sampled_.size();) {
-            std::size_t end = at;
-            while (end < sampled_.size() &&
-                   sampled_[end].range.first[2] == sampled_[at].range.first[2]) ++end;
-            layers.emplace_back(at, end);
-            at = end;
+        std::vector<std::size_t> begins;
+        for (std::size_t at = 0; at < sampled_.size(); ++at)
+            if (at == 0 || sampled_[at].range.first[2] != sampled_[at - 1].range.first[2]) begins.push_back(at);
+        layer_count_ = begins.size();
+        layers_ = std::make_unique<LayerState[]>(layer_count_);
+        for (std::size_t l = 0; l < layer_count_; ++l) {
+            LayerState& layer = layers_[l];
+            layer.begin = begins[l];
+            layer.end = l + 1 < layer_count_ ? begins[l + 1] : sampled_.size();
+            layer.evaluations_left = layer.meshes_left = layer.end - layer.begin;
         }
-        // Layer l is meshed while layer l + 2 is evaluated: neither touches the other's
-        // values, and layer l + 1, which l reads, is done.
-        auto bricks_of = [&](std::size_t l) {
-            return l < layers.size() ? layers[l] : std::pair<std::size_t, std::size_t>{0, 0};
-        };
-        run_layers({0, 0}, bricks_of(0));
-        run_layers({0, 0}, bricks_of(1));
-        for (std::size_t l = 0; l < layers.size(); ++l) {
-            run_layers(layers[l], bricks_of(l + 2));
-            for (std::size_t at = layers[l].first; at < layers[l].second; ++at)
-                free_blocks_.push_back(std::exchange(sampled_[at].values, nullptr));
+        for (std::size_t l = 0; l < std::min(layer_count_, kLayersAhead); ++l) start_evaluating(l);
+        layer_tasks_.wait();
+    }
+
+    void start_evaluating(std::size_t l) {
+        const LayerState& layer = layers_[l];
+        for (std::size_t at = layer.begin; at < layer.end; ++at) {
+            layer_tasks_.run([this, l, at] {
+                evaluate_brick_at(at);
+                if (--layers_[l].evaluations_left == 0) {
+                    layers_[l].evaluated = true;
+                    if (l > 0) start_meshing_if_ready(l - 1);
+                    start_meshing_if_ready(l);
+                }
+            });
         }
     }
 
-    // Meshes the bricks `meshing` and evaluates the bricks `evaluating`, together.
-    void run_layers(std::pair<std::size_t, std::size_t> meshing,
-                    std::pair<std::size_t, std::size_t> evaluating) {
-        const std::size_t m = meshing.second - meshing.first;
-        const std::size_t e = evaluating.second - evaluating.first;
-        tbb::parallel_for(std::size_t{0}, m + e, [&](std::size_t at) {
-            if (at < m) mesh_brick_at(meshing.first + at);
-            else evaluate_brick_at(evaluating.first + (at - m));
-        });
+    // Called as each of layers l and l + 1 is evaluated: whichever call finds both
+    // done starts the meshing, once.
+    void start_meshing_if_ready(std::size_t l) {
+        LayerState& layer = layers_[l];
+        const bool above_done = l + 1 == layer_count_ || layers_[l + 1].evaluated;
+        if (!layer.evaluated || !above_done || layer.meshing.exchange(true)) return;
+        for (std::size_t at = layer.begin; at < layer.end; ++at) {
+            layer_tasks_.run([this, l, at] {
+                mesh_brick_at(at);
+                if (--layers_[l].meshes_left == 0) layer_meshed(l);
+            });
+        }
+    }
+
+    void layer_meshed(std::size_t l) {
+        layers_[l].meshed = true;
+        release_if_done(l);
+        if (l + 1 < layer_count_) release_if_done(l + 1);
+    }
+
+    // Called as each of layers l - 1 and l is meshed: whichever call finds both done
+    // gives layer l's blocks back, once, and starts the evaluation that reuses them.
+    void release_if_done(std::size_t l) {
+        LayerState& layer = layers_[l];
+        const bool below_done = l == 0 || layers_[l - 1].meshed;
+        if (!layer.meshed || !below_done || layer.released.exchange(true)) return;
+        {
+            std::lock_guard lock(blocks_mutex_);
+            for (std::size_t at = layer.begin; at < layer.end; ++at)
+                free_blocks_.push_back(std::exchange(sampled_[at].values, nullptr));
+        }
+        if (l + kLayersAhead < layer_count_) start_evaluating(l + kLayersAhead);
     }
 
     // Blocks of values for a brick's points, reused from layer to layer: fresh memory
@@ -499,6 +549,9 @@ private:
     // Blocks of values, in huge pages, until the last layer is meshed.
     HugePageArena block_memory_;
     std::vector<float*> free_blocks_;
+    std::unique_ptr<LayerState[]> layers_;
+    std::size_t layer_count_ = 0;
+    tbb::task_group layer_tasks_;
     // A deque: adding a piece moves none, and pieces only move by construction (their
     // arrays are in their thread's arena).
     std::deque<BrickPiece> pieces_;
