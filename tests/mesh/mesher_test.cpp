@@ -277,6 +277,35 @@ TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
     }
 }
 
+// Spheres stacked along z, with whole layers of bricks between them pruned away:
+// layers are meshed as tasks that start one another, and neither the gaps nor the
+// thread count may change the mesh.
+TEST(Mesher, LayersWithGapsBetweenThemMeshAsOne) {
+    Field f;
+    Graph& g = *f.graph;
+    f.root = kNoNode;
+    for (double z : {-0.75, -0.3, 0.05, 0.7}) {
+        const NodeId s = test::sphere_node(g, {0.1 * z, -0.05, z}, 0.17);
+        f.root = f.root == kNoNode ? s : g.min(f.root, s);
+    }
+    f.compile();
+    MeshOptions o;
+    o.box = cube_box(1.0);
+    o.cell_size = 0.03125;
+    o.brick_cells = 3;
+    o.prune = false;
+    o.threads = 1;
+    const MeshResult brute = mesh_tape(f.tape, o);
+    expect_closed(brute.mesh, 8);
+    o.prune = true;
+    for (int threads : {1, 2, 4}) {
+        o.threads = threads;
+        const MeshResult pruned = mesh_tape(f.tape, o);
+        EXPECT_TRUE(same_mesh(brute.mesh, pruned.mesh)) << threads << " threads";
+        EXPECT_LT(pruned.stats.bricks_sampled, brute.stats.bricks / 10) << "the gaps were not pruned";
+    }
+}
+
 TEST(Mesher, PruningNeverChangesTheMesh) {
     const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
                                        test::pierced_cube(0.5, 0.25), test::two_spheres(Csg::Difference),
