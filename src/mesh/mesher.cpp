@@ -339,8 +339,8 @@ private:
     // bits x | y << 1 | z << 2); the points of region r also belong to the neighbours
     // at offsets d within r, and the sampled one with the largest d owns them (the
     // brick itself, d = 0, where none is). So a brick owns all its low points, and
-    // reads only from itself and its neighbours above: bricks are evaluated a layer
-    // of z ahead of their meshing, and two layers of values are held at a time.
+    // reads only from itself and its neighbours above: a layer of z can be meshed once
+    // it and the layer above are evaluated (mesh_layers).
     static int owner_of_region(const SampledBrick& brick, int r) {
         for (int d = r; d > 0; --d)
             if ((d & ~r) == 0 && brick.neighbours[d]) return d;
