@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -498,6 +499,26 @@ TEST(Mesher, ProgressRisesToOne) {
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
     EXPECT_GE(seen.front(), 0.0);
     EXPECT_EQ(seen.back(), 1.0);
+}
+
+// A progress callback that throws (a caller giving up) stops the meshing: the error
+// comes out of mesh_tape, from whichever layer's task met it, and nothing waits on the
+// layers it stopped. Unpruned, all progress is reported as bricks are meshed.
+TEST(Mesher, AnErrorInProgressStopsTheMeshing) {
+    const Field f = test::sphere(1.0);
+    for (int threads : {1, 2}) {
+        MeshOptions o;
+        o.brick_cells = 4;
+        o.prune = false;
+        o.threads = threads;
+        int calls = 0;
+        o.progress = [&](double x) {
+            ++calls;
+            if (x > 0.3) throw std::runtime_error("stopped");
+        };
+        EXPECT_THROW(mesh_of(f, cube_box(1.2), 32, o), std::runtime_error) << threads;
+        EXPECT_GT(calls, 1) << threads;
+    }
 }
 
 TEST(Mesher, VanishingGradientFallsBackToFaceNormals) {
