@@ -7,7 +7,7 @@ add_library(imp_mesh_job
   progress_bar.cpp
 )
 target_include_directories(imp_mesh_job PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_mesh_job PUBLIC imp_field imp_query imp_mesh imp_export CLI11::CLI11 fmt::fmt)
+target_link_libraries(imp_mesh_job PUBLIC imp_field imp_query imp_mesh imp_export CLI11::CLI11 fmt::fmt TBB::tbb)
 
 # The programs' operator new, which maps large blocks in huge pages.
 add_library(imp_large_allocations OBJECT large_allocations.cpp)

@@ -10,6 +10,7 @@
 
 #include "cli/progress_bar.hpp"
 #include "cli/scene_extras.hpp"
+#include "cli/thread_limit.hpp"
 #include "export/export_error.hpp"
 #include "export/export_file.hpp"
 #include "mesh/mesher.hpp"
@@ -78,6 +79,7 @@ MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
                  std::ostream& err, double parse_seconds) {
     try {
+        const ThreadLimit limit(request.threads);
         auto start = Clock::now();
         MeshBox where = choose_mesh_box(shape, request);
         auto tape = tape_for(shape);

@@ -83,7 +83,7 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("--range", text.range, "Colour range: auto or LO,HI")->capture_default_str();
     app.add_flag("--unlit", request.unlit, "Add KHR_materials_unlit (colours shown as they are)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
-    app.add_option("--threads", request.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+    app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores)")->check(CLI::Range(0, 1024));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
     app.add_flag("--quiet", request.quiet, "No progress bar");
     // A bare --gradients takes the default_str as its value.
