@@ -51,19 +51,21 @@ struct OwnNormals {
     bool unit = true;         // ...and every one is unit_as_stored
 };
 
+// Each block in one loop with no exit or short-circuit, which vectorises.
 OwnNormals survey_own_normals(const Mesh& mesh) {
+    if (mesh.normals.size() < mesh.positions.size()) return {false, false};
     std::atomic<bool> everywhere{true}, unit{true};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 16384),
                       [&](const tbb::blocked_range<std::size_t>& block) {
                           if (!everywhere.load(std::memory_order_relaxed)) return;   // one missing is enough
-                          bool all_unit = true;
+                          bool own = true, all_unit = true;
                           for (std::size_t v = block.begin(); v != block.end(); ++v) {
-                              if (!has_own_normal(mesh, v)) {
-                                  everywhere = false;
-                                  return;
-                              }
-                              all_unit = all_unit && unit_as_stored(mesh.normals[v]);
+                              const glm::vec3 n = mesh.normals[v];
+                              own &= std::isfinite(n.x) & std::isfinite(n.y) & std::isfinite(n.z) &
+                                     (n != glm::vec3(0.0f));
+                              all_unit &= unit_as_stored(n);
                           }
+                          if (!own) everywhere = false;
                           if (!all_unit) unit = false;
                       });
     return {everywhere, everywhere && unit};
@@ -79,8 +81,8 @@ std::optional<glm::vec3> unit_in_float(glm::dvec3 n) {
 
 bool unit_as_stored(glm::vec3 n) {
     const glm::dvec3 d(n);
-    return std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) &&
-           std::abs(glm::dot(d, d) - 1.0) <= 0x1p-21;
+    // A non-finite component makes the dot product NaN or infinite, which fails the test.
+    return std::abs(glm::dot(d, d) - 1.0) <= 0x1p-21;
 }
 
 UnitNormals::UnitNormals(const Mesh& mesh) : mesh_(&mesh) {
