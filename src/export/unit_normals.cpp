@@ -10,13 +10,14 @@ namespace imp {
 
 namespace {
 
-// Whether unit_in_float gives the vertex's own normal a value, without making it: a
-// finite float vector's length in double is finite, and positive unless it is zero.
-bool has_own_normal(const Mesh& mesh, std::size_t v) {
-    if (v >= mesh.normals.size()) return false;
-    const glm::vec3 n = mesh.normals[v];
-    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && n != glm::vec3(0.0f);
+// Whether unit_in_float gives n a value, without making it: a finite float vector's
+// length in double is finite, and positive unless it is zero. Without short-circuits,
+// so that loops over a mesh's normals vectorise.
+bool usable(glm::vec3 n) {
+    return std::isfinite(n.x) & std::isfinite(n.y) & std::isfinite(n.z) & (n != glm::vec3(0.0f));
 }
+
+bool has_own_normal(const Mesh& mesh, std::size_t v) { return v < mesh.normals.size() && usable(mesh.normals[v]); }
 
 // unit_in_float of an n known to be finite and not zero.
 glm::vec3 unit_of_nonzero(glm::dvec3 n) {
@@ -60,10 +61,8 @@ OwnNormals survey_own_normals(const Mesh& mesh) {
                           if (!everywhere.load(std::memory_order_relaxed)) return;   // one missing is enough
                           bool own = true, all_unit = true;
                           for (std::size_t v = block.begin(); v != block.end(); ++v) {
-                              const glm::vec3 n = mesh.normals[v];
-                              own &= std::isfinite(n.x) & std::isfinite(n.y) & std::isfinite(n.z) &
-                                     (n != glm::vec3(0.0f));
-                              all_unit &= unit_as_stored(n);
+                              own &= usable(mesh.normals[v]);
+                              all_unit &= unit_as_stored(mesh.normals[v]);
                           }
                           if (!own) everywhere = false;
                           if (!all_unit) unit = false;
