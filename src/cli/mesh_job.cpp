@@ -122,6 +122,11 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             const MeshStats& s = result.stats;
             fmt::print(out, "grid           {} x {} x {} cells of {:.6g}\n", s.cells[0], s.cells[1], s.cells[2], s.cell_size);
             fmt::print(out, "grid points    {} evaluated ({} of {} bricks sampled)\n", s.grid_points_evaluated, s.bricks_sampled, s.bricks);
+            if (s.tapes_simplified > 0)
+                fmt::print(out, "tapes          {} simplified, shared by {} boxes\n", s.tapes_simplified,
+                           s.tapes_simplified + s.tapes_reused);
+            else
+                fmt::print(out, "tapes          none simplified\n");
             fmt::print(out, "vertices       {}\n", vertices);
             fmt::print(out, "triangles      {}\n", triangles);
             fmt::print(out, "topology       {}\n", topology);

@@ -23,6 +23,7 @@
 #include "mesh/huge_pages.hpp"
 #include "mesh/weld.hpp"
 #include "tape/evaluators.hpp"
+#include "tape/simplification_cache.hpp"
 
 namespace imp {
 
@@ -154,6 +155,8 @@ public:
         s.bricks = static_cast<std::size_t>(bricks_[0] * bricks_[1] * bricks_[2]);
         s.bricks_sampled = sampled_.size();
         s.interval_evaluations = interval_evaluations_;
+        s.tapes_simplified = simplified_tapes_.made();
+        s.tapes_reused = simplified_tapes_.reused();
         s.normal_fallbacks = welded.normal_fallbacks;
         s.vertices = result.mesh.positions.size();
         s.triangles = result.mesh.triangle_count();
@@ -263,7 +266,7 @@ private:
                 const auto& choices = intervals.choices();
                 if (std::any_of(choices.begin(), choices.end(),
                                 [](Choice c) { return c != Choice::Both; }))
-                    simpler = std::make_shared<const Tape>(tape.simplified(choices));
+                    simpler = simplified_tapes_.simplified(tape_of_parent, choices);
             }
             times_.local().prune += seconds_since(start);
             if (decided) {
@@ -543,6 +546,7 @@ private:
     tbb::enumerable_thread_specific<BrickScratch> scratch_;
     tbb::enumerable_thread_specific<ThreadTimes> times_;
     std::atomic<std::size_t> interval_evaluations_{0};
+    SimplificationCache simplified_tapes_;
     std::mutex pieces_mutex_;
     std::vector<SampledBrick> sampled_;
     std::mutex blocks_mutex_;

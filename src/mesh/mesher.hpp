@@ -52,6 +52,8 @@ struct MeshStats {
     std::size_t bricks = 0;              // bricks in the grid
     std::size_t bricks_sampled = 0;      // bricks whose grid points were evaluated
     std::size_t interval_evaluations = 0;
+    std::size_t tapes_simplified = 0;    // distinct tapes made for boxes
+    std::size_t tapes_reused = 0;        // boxes that took a tape made for another box
     std::size_t grid_points_evaluated = 0;   // in float batches
     std::size_t grid_points_rechecked = 0;   // again in double, being within rounding of 0
     std::size_t refine_evaluations = 0;      // field evaluations placing vertices

@@ -2,6 +2,7 @@
 add_library(imp_tape
   tape.cpp
   simplify.cpp
+  simplification_cache.cpp
   point_evaluator.cpp
   batch_evaluator.cpp
   batch_gradient_evaluator.cpp

@@ -44,6 +44,9 @@ Tape Tape::simplified(const std::vector<Choice>& choices) const {
     // Emit the live instructions in their old order, renumbered. The forwarded
     // result is the highest live index, so it lands last, as allocate_slots expects.
     Tape out;
+    std::size_t kept = 0;
+    for (std::uint32_t i = 0; i < n; ++i) kept += live[i] && value_of[i] == i ? 1 : 0;
+    out.ssa_.reserve(kept);   // exactly: a tape kept per box should hold no slack
     std::vector<std::uint32_t> renumbered(n, 0);
     for (std::uint32_t i = 0; i < n; ++i) {
         if (!live[i] || value_of[i] != i) continue;

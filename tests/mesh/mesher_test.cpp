@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
@@ -473,6 +474,39 @@ TEST(Mesher, PrunedBricksShareTheirPointsToo) {
     EXPECT_EQ(two.mesh.positions, all.mesh.positions);
     EXPECT_EQ(two.mesh.indices, all.mesh.indices);
     EXPECT_GT(two.stats.triangles, 0u);
+}
+
+// A row of spheres well apart: the boxes around one sphere all drop the others, and
+// share one tape between them rather than each making its own copy. The mesh is the
+// one the whole tape gives.
+TEST(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
+    Field f;
+    Graph& g = *f.graph;
+    f.root = kNoNode;
+    for (int i = 0; i < 6; ++i) {
+        const NodeId s = test::sphere_node(g, {-1.5 + 0.6 * i, 0.0, 0.0}, 0.2);
+        f.root = f.root == kNoNode ? s : g.min(f.root, s);
+    }
+    f.compile();
+    MeshOptions o;
+    o.box = Bounds::box(glm::dvec3(-1.9, -0.4, -0.4), glm::dvec3(1.9, 0.4, 0.4));
+    o.cell_size = 1.0 / 64.0;
+    o.brick_cells = 4;
+    const MeshResult shared = mesh_tape(f.tape, o);
+    const MeshStats& s = shared.stats;
+    EXPECT_GT(s.tapes_simplified, 0u);
+    // Each tape serves many boxes on average.
+    EXPECT_GT(s.tapes_reused, 4 * s.tapes_simplified) << s.tapes_simplified << " tapes, " << s.tapes_reused << " reused";
+    std::vector<const Tape*> distinct;
+    for (const VertexTapeRun& run : shared.vertex_tapes) distinct.push_back(run.tape.get());
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    EXPECT_LE(distinct.size(), s.tapes_simplified + 1);   // those made, and perhaps the whole tape
+    o.simplify = false;
+    const MeshResult whole = mesh_tape(f.tape, o);
+    EXPECT_EQ(whole.stats.tapes_simplified + whole.stats.tapes_reused, 0u);
+    EXPECT_TRUE(same_mesh(whole.mesh, shared.mesh));
+    expect_closed(shared.mesh, 12);
 }
 
 TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {

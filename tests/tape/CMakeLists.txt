@@ -9,7 +9,8 @@ add_executable(imp_tape_tests
   jet_test.cpp
   interval_test.cpp
   simplify_test.cpp
+  simplification_cache_test.cpp
   lane_math_test.cpp
 )
-target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main)
+target_link_libraries(imp_tape_tests PRIVATE imp_tape GTest::gtest_main Threads::Threads)
 gtest_discover_tests(imp_tape_tests)
