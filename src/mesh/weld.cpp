@@ -40,45 +40,50 @@ struct Numbering {
 
 // Grid edge id -> vertex id, by open addressing in one allocation (a node-based map
 // would allocate per vertex). Many threads may add at once, and look up once the adding
-// is done.
+// is done. A slot keeps its key and id side by side, so that a probe costs one cache
+// line, and the table is one block: a large one comes in huge pages.
 class SharedEdgeIds {
 public:
     explicit SharedEdgeIds(std::size_t expected) {
         std::size_t capacity = 16;
         while (capacity < 2 * expected) capacity *= 2;
-        keys_ = std::make_unique<std::atomic<std::uint64_t>[]>(capacity);
-        ids_ = std::make_unique<std::uint32_t[]>(capacity);
-        for (std::size_t i = 0; i < capacity; ++i) keys_[i].store(kEmpty, std::memory_order_relaxed);
+        slots_ = std::make_unique<Slot[]>(capacity);   // zeroed: every slot empty
         mask_ = capacity - 1;
     }
 
     // False, keeping the id it has, if the key is there already.
     bool add(std::uint64_t key, std::uint32_t id) {
+        const std::uint64_t stored = key + 1;
         for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
             std::uint64_t seen = kEmpty;
-            if (keys_[at].compare_exchange_strong(seen, key, std::memory_order_relaxed)) {
-                ids_[at] = id;
+            if (slots_[at].key.compare_exchange_strong(seen, stored, std::memory_order_relaxed)) {
+                slots_[at].id = id;
                 return true;
             }
-            if (seen == key) return false;
+            if (seen == stored) return false;
         }
     }
 
     std::optional<std::uint32_t> find(std::uint64_t key) const {
+        const std::uint64_t stored = key + 1;
         for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
-            const std::uint64_t seen = keys_[at].load(std::memory_order_relaxed);
-            if (seen == key) return ids_[at];
+            const std::uint64_t seen = slots_[at].key.load(std::memory_order_relaxed);
+            if (seen == stored) return slots_[at].id;
             if (seen == kEmpty) return std::nullopt;
         }
     }
 
 private:
-    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};   // no edge id is all ones
+    // Keys are stored plus one, so that a zeroed slot is empty (edge ids take 62 bits).
+    static constexpr std::uint64_t kEmpty = 0;
+    struct Slot {
+        std::atomic<std::uint64_t> key{kEmpty};
+        std::uint32_t id = 0;
+    };
     std::size_t slot(std::uint64_t key) const {
         return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
     }
-    std::unique_ptr<std::atomic<std::uint64_t>[]> keys_;
-    std::unique_ptr<std::uint32_t[]> ids_;
+    std::unique_ptr<Slot[]> slots_;
     std::size_t mask_ = 0;
 };
 
