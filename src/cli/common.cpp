@@ -1,5 +1,7 @@
 #include "cli/common.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -10,6 +12,13 @@ namespace imp::cli {
 void print_usage_error(const std::string& message) {
     std::cout.flush();
     std::cerr << "imp: error: " << message << '\n';
+}
+
+void exit_without_teardown(int status) {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(status);
 }
 
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors) {

@@ -20,6 +20,12 @@ void print_usage_error(const std::string& message);
 // script's output and its errors appear in order on a terminal).
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors);
 
+// Ends the process with `status` once its output is flushed, without freeing what it
+// holds: a mesh job's script, mesh and threads take milliseconds to take apart piece
+// by piece, and the kernel takes the memory back at once anyway. For commands whose
+// work is done and whose files are closed.
+[[noreturn]] void exit_without_teardown(int status);
+
 struct LoadedScript {
     std::unique_ptr<Interpreter> interpreter;
     RunResult result;

@@ -74,7 +74,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
             int failure = kExitOk;
             const Shape* shape = shape_to_mesh(script, cmd->request, failure);
             if (!shape) return failure;
-            return run_mesh_job(*shape, cmd->request, std::cout, std::cerr, parse_seconds);
+            exit_without_teardown(run_mesh_job(*shape, cmd->request, std::cout, std::cerr, parse_seconds));
         };
     });
 }
