@@ -91,6 +91,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.cell_size = where.cell;
         options.threads = request.threads;
         options.cap = request.cap;
+        options.vertex_tapes = request.coloring.by != ColorBy::none;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(*tape, options);
         bar.finish();

@@ -148,7 +148,8 @@ public:
         s.seconds_weld = seconds_since(weld_start);
         s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
-        result.vertex_tapes = vertex_tape_runs(in_order, welded.first_new, result.mesh.positions.size());
+        if (options_.vertex_tapes)
+            result.vertex_tapes = vertex_tape_runs(in_order, welded.first_new, result.mesh.positions.size());
 
         s.cells = grid_.cells;
         s.cell_size = grid_.cell;

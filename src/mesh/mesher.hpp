@@ -41,6 +41,9 @@ struct MeshOptions {
     // Number the welded vertices serially in merge order instead of on all cores by
     // owner: the same mesh, more slowly; tests compare the two.
     bool weld_serially = false;
+    // Fill MeshResult::vertex_tapes, for evaluating the field at the vertices (their
+    // curvature); a caller that will not can skip the pass that makes them.
+    bool vertex_tapes = true;
     // Called with the fraction of the grid decided so far (0..1, increasing), from the
     // worker threads, one call at a time.
     std::function<void(double)> progress;
@@ -86,7 +89,7 @@ struct VertexTapeRun {
 struct MeshResult {
     Mesh mesh;
     MeshStats stats;
-    std::vector<VertexTapeRun> vertex_tapes;   // in vertex order, from 0
+    std::vector<VertexTapeRun> vertex_tapes;   // in vertex order, from 0 (none unless asked for)
 };
 
 // Throws std::invalid_argument for an unusable box, cell size, resolution, brick size,

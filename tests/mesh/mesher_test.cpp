@@ -509,6 +509,19 @@ TEST(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
     expect_closed(shared.mesh, 12);
 }
 
+TEST(Mesher, VertexTapesOnlyWhenAskedFor) {
+    const Field f = test::sphere_cloud(20, 3);
+    MeshOptions o;
+    o.brick_cells = 8;
+    const MeshResult with = mesh_of(f, cube_box(1.1), 48, o);
+    ASSERT_FALSE(with.vertex_tapes.empty());
+    EXPECT_EQ(with.vertex_tapes.front().first, 0u);
+    o.vertex_tapes = false;
+    const MeshResult without = mesh_of(f, cube_box(1.1), 48, o);
+    EXPECT_TRUE(without.vertex_tapes.empty());
+    EXPECT_TRUE(same_mesh(with.mesh, without.mesh));
+}
+
 TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
     const Field f = test::sphere(1.0);
     MeshOptions o;
