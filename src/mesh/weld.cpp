@@ -3,11 +3,14 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <memory_resource>
 #include <optional>
 #include <utility>
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+
+#include "mesh/huge_pages.hpp"
 
 namespace imp {
 
@@ -31,9 +34,12 @@ std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
 namespace {
 
 // Where each piece's vertices go: ids[vertex_start[p] + v] for vertex v of piece p,
-// and the ids at or past first_new[p] are the piece's own.
+// and the ids at or past first_new[p] are the piece's own. The ids are 4 bytes per
+// piece vertex, a few hundred KB for a small mesh: in huge pages (the blocks of values
+// were just given back, so those come warm) rather than faulted in 4 KiB at a time.
 struct Numbering {
-    std::vector<std::uint32_t> ids;
+    HugePageArena memory;
+    std::pmr::vector<std::uint32_t> ids{&memory};
     std::vector<std::uint32_t> first_new;
     std::uint32_t count = 0;
 };
@@ -198,7 +204,7 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
         [&] { mesh.indices.resize(triangle_start.back()); });
     mesh.positions.resize(numbering.count);
     mesh.normals.resize(numbering.count);
-    const std::vector<std::uint32_t>& ids = numbering.ids;
+    const std::pmr::vector<std::uint32_t>& ids = numbering.ids;
     const std::vector<std::uint32_t>& first_new = numbering.first_new;
 
     // Pass 2, in parallel: each vertex is written by the piece that numbered it
