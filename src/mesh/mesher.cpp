@@ -374,14 +374,16 @@ private:
     // others work from the next layers.
     static constexpr std::size_t kLayersAhead = 4;
 
+    // A layer has at least one brick, so a count at 0 means all its bricks are done;
+    // the last decrement publishes their work to whoever reads the 0.
     struct LayerState {
         std::size_t begin = 0, end = 0;        // its bricks in sampled_
         std::atomic<std::size_t> evaluations_left{0};
         std::atomic<std::size_t> meshes_left{0};
-        std::atomic<bool> evaluated{false};
         std::atomic<bool> meshing{false};     // its meshing has been started
-        std::atomic<bool> meshed{false};
         std::atomic<bool> released{false};    // its blocks have been given back
+        bool evaluated() const { return evaluations_left == 0; }
+        bool meshed() const { return meshes_left == 0; }
     };
 
     void mesh_layers() {
@@ -407,7 +409,6 @@ private:
             layer_tasks_.run([this, l, at] {
                 evaluate_brick_at(at);
                 if (--layers_[l].evaluations_left == 0) {
-                    layers_[l].evaluated = true;
                     if (l > 0) start_meshing_if_ready(l - 1);
                     start_meshing_if_ready(l);
                 }
@@ -419,8 +420,8 @@ private:
     // done starts the meshing, once.
     void start_meshing_if_ready(std::size_t l) {
         LayerState& layer = layers_[l];
-        const bool above_done = l + 1 == layer_count_ || layers_[l + 1].evaluated;
-        if (!layer.evaluated || !above_done || layer.meshing.exchange(true)) return;
+        const bool above_done = l + 1 == layer_count_ || layers_[l + 1].evaluated();
+        if (!layer.evaluated() || !above_done || layer.meshing.exchange(true)) return;
         for (std::size_t at = layer.begin; at < layer.end; ++at) {
             layer_tasks_.run([this, l, at] {
                 mesh_brick_at(at);
@@ -430,7 +431,6 @@ private:
     }
 
     void layer_meshed(std::size_t l) {
-        layers_[l].meshed = true;
         release_if_done(l);
         if (l + 1 < layer_count_) release_if_done(l + 1);
     }
@@ -439,8 +439,8 @@ private:
     // gives layer l's blocks back, once, and starts the evaluation that reuses them.
     void release_if_done(std::size_t l) {
         LayerState& layer = layers_[l];
-        const bool below_done = l == 0 || layers_[l - 1].meshed;
-        if (!layer.meshed || !below_done || layer.released.exchange(true)) return;
+        const bool below_done = l == 0 || layers_[l - 1].meshed();
+        if (!layer.meshed() || !below_done || layer.released.exchange(true)) return;
         {
             std::lock_guard lock(blocks_mutex_);
             for (std::size_t at = layer.begin; at < layer.end; ++at)

@@ -89,7 +89,7 @@ struct VertexTapeRun {
 struct MeshResult {
     Mesh mesh;
     MeshStats stats;
-    std::vector<VertexTapeRun> vertex_tapes;   // in vertex order, from 0 (none unless asked for)
+    std::vector<VertexTapeRun> vertex_tapes;   // in vertex order, from 0; empty when not asked for
 };
 
 // Throws std::invalid_argument for an unusable box, cell size, resolution, brick size,
