@@ -283,14 +283,9 @@ TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
 // layers are meshed as tasks that start one another, and neither the gaps nor the
 // thread count may change the mesh.
 TEST(Mesher, LayersWithGapsBetweenThemMeshAsOne) {
-    Field f;
-    Graph& g = *f.graph;
-    f.root = kNoNode;
-    for (double z : {-0.75, -0.3, 0.05, 0.7}) {
-        const NodeId s = test::sphere_node(g, {0.1 * z, -0.05, z}, 0.17);
-        f.root = f.root == kNoNode ? s : g.min(f.root, s);
-    }
-    f.compile();
+    std::vector<test::Ball> balls;
+    for (double z : {-0.75, -0.3, 0.05, 0.7}) balls.push_back({{0.1 * z, -0.05, z}, 0.17});
+    const Field f = test::union_of(balls);
     MeshOptions o;
     o.box = cube_box(1.0);
     o.cell_size = 0.03125;
@@ -480,14 +475,9 @@ TEST(Mesher, PrunedBricksShareTheirPointsToo) {
 // share one tape between them rather than each making its own copy. The mesh is the
 // one the whole tape gives.
 TEST(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
-    Field f;
-    Graph& g = *f.graph;
-    f.root = kNoNode;
-    for (int i = 0; i < 6; ++i) {
-        const NodeId s = test::sphere_node(g, {-1.5 + 0.6 * i, 0.0, 0.0}, 0.2);
-        f.root = f.root == kNoNode ? s : g.min(f.root, s);
-    }
-    f.compile();
+    std::vector<test::Ball> balls;
+    for (int i = 0; i < 6; ++i) balls.push_back({{-1.5 + 0.6 * i, 0.0, 0.0}, 0.2});
+    const Field f = test::union_of(balls);
     MeshOptions o;
     o.box = Bounds::box(glm::dvec3(-1.9, -0.4, -0.4), glm::dvec3(1.9, 0.4, 0.4));
     o.cell_size = 1.0 / 64.0;

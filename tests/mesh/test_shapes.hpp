@@ -3,6 +3,7 @@
 // tape compiled from it, kept together so evaluators can refer to the tape.
 
 #include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -103,23 +104,36 @@ inline Field ellipsoid(double a, double b, double c) {
     return f;
 }
 
-// The union of `count` spheres with pseudo-random centres in [-0.9, 0.9]^3 and radii
-// in [0.05, 0.15]: many tangles, near-touches and thin necks, and a long tape.
-inline Field sphere_cloud(int count, unsigned seed) {
+struct Ball {
+    glm::dvec3 centre;
+    double radius;
+};
+
+// The union of the balls, in order (a chain of min).
+inline Field union_of(const std::vector<Ball>& balls) {
     Field f;
     Graph& g = *f.graph;
-    auto next = [&seed] {
-        seed = seed * 1103515245u + 12345u;
-        return double(seed >> 8 & 0xffff) / 65535.0;
-    };
-    f.root = kNoNode;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 c(next() * 1.8 - 0.9, next() * 1.8 - 0.9, next() * 1.8 - 0.9);
-        const NodeId s = sphere_node(g, c, 0.05 + 0.1 * next());
+    for (const Ball& b : balls) {
+        const NodeId s = sphere_node(g, b.centre, b.radius);
         f.root = f.root == kNoNode ? s : g.min(f.root, s);
     }
     f.compile();
     return f;
+}
+
+// The union of `count` spheres with pseudo-random centres in [-0.9, 0.9]^3 and radii
+// in [0.05, 0.15]: many tangles, near-touches and thin necks, and a long tape.
+inline Field sphere_cloud(int count, unsigned seed) {
+    auto next = [&seed] {
+        seed = seed * 1103515245u + 12345u;
+        return double(seed >> 8 & 0xffff) / 65535.0;
+    };
+    std::vector<Ball> balls;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 c(next() * 1.8 - 0.9, next() * 1.8 - 0.9, next() * 1.8 - 0.9);
+        balls.push_back({c, 0.05 + 0.1 * next()});
+    }
+    return union_of(balls);
 }
 
 }  // namespace imp::test
