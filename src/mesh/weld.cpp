@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <memory>
 #include <memory_resource>
 #include <optional>
 #include <utility>
@@ -37,6 +36,7 @@ namespace {
 // and the ids at or past first_new[p] are the piece's own. The ids are 4 bytes per
 // piece vertex, a few hundred KB for a small mesh: in huge pages (the blocks of values
 // were just given back, so those come warm) rather than faulted in 4 KiB at a time.
+// The table of shared edges comes from the same memory.
 struct Numbering {
     HugePageArena memory;
     std::pmr::vector<std::uint32_t> ids{&memory};
@@ -47,15 +47,13 @@ struct Numbering {
 // Grid edge id -> vertex id, by open addressing in one allocation (a node-based map
 // would allocate per vertex). Many threads may add at once, and look up once the adding
 // is done. A slot keeps its key and id side by side, so that a probe costs one cache
-// line, and the table is one block: a large one comes in huge pages.
+// line. For a small mesh the table is a few hundred KB, below the 1 MiB from which
+// operator new maps huge pages, so it comes from the numbering's huge pages too: from
+// the heap, its 4 KiB pages faulted in one by one were a third of the weld's time.
 class SharedEdgeIds {
 public:
-    explicit SharedEdgeIds(std::size_t expected) {
-        std::size_t capacity = 16;
-        while (capacity < 2 * expected) capacity *= 2;
-        slots_ = std::make_unique<Slot[]>(capacity);   // zeroed: every slot empty
-        mask_ = capacity - 1;
-    }
+    SharedEdgeIds(std::size_t expected, std::pmr::memory_resource& memory)
+        : slots_(capacity_for(expected), &memory), mask_(slots_.size() - 1) {}
 
     // False, keeping the id it has, if the key is there already.
     bool add(std::uint64_t key, std::uint32_t id) {
@@ -86,18 +84,23 @@ private:
         std::atomic<std::uint64_t> key{kEmpty};
         std::uint32_t id = 0;
     };
+    static std::size_t capacity_for(std::size_t expected) {
+        std::size_t capacity = 16;
+        while (capacity < 2 * expected) capacity *= 2;
+        return capacity;
+    }
     std::size_t slot(std::uint64_t key) const {
         return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
     }
-    std::unique_ptr<Slot[]> slots_;
-    std::size_t mask_ = 0;
+    std::pmr::vector<Slot> slots_;   // every slot empty
+    std::size_t mask_;
 };
 
 // In merge order, one piece after another: a shared vertex takes its id in the first
 // piece that has it.
 void number_serially(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
                      std::size_t shared_count, Numbering& out) {
-    SharedEdgeIds shared(shared_count);
+    SharedEdgeIds shared(shared_count, out.memory);
     std::uint32_t next = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         const BrickPiece& piece = *pieces[p];
@@ -138,7 +141,7 @@ bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const
     }
     out.count = next;
 
-    SharedEdgeIds shared(owned_shared);
+    SharedEdgeIds shared(owned_shared, out.memory);
     std::atomic<bool> sound{true};
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const BrickPiece& piece = *pieces[p];
