@@ -27,7 +27,17 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+# libedit is linked statically, with the libraries it needs (libtinfo, libbsd, libmd):
+# four shared libraries fewer to map and relocate make every run of imp start about
+# 1 ms sooner where page faults are dear (a virtual machine). The Debian packages that
+# ship the shared libraries ship the archives too.
+pkg_check_modules(LIBEDIT REQUIRED libedit)
+add_library(imp_libedit INTERFACE)
+target_include_directories(imp_libedit INTERFACE ${LIBEDIT_INCLUDE_DIRS})
+foreach(name edit tinfo bsd md)   # in link order: each needs those after it
+  find_library(IMP_${name}_ARCHIVE NAMES lib${name}.a REQUIRED)
+  target_link_libraries(imp_libedit INTERFACE ${IMP_${name}_ARCHIVE})
+endforeach()
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 

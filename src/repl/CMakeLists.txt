@@ -13,4 +13,4 @@ add_library(imp_repl
   run_repl.cpp
 )
 target_include_directories(imp_repl PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_repl PUBLIC imp_eval imp_query PRIVATE PkgConfig::LIBEDIT)
+target_link_libraries(imp_repl PUBLIC imp_eval imp_query PRIVATE imp_libedit)
