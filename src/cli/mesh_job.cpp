@@ -44,9 +44,8 @@ CurvatureKind kind_of(ColorBy by) {
     return CurvatureKind::mean;
 }
 
-// In float batches on all cores, on the tapes the mesher simplified for each region:
-// colours need no more, and a mesh has millions of vertices (NaN where curvature is
-// undefined).
+// In double batches on all cores, on the tapes the mesher simplified for each region:
+// the point query's value at each vertex (NaN where curvature is undefined).
 std::vector<double> vertex_curvature(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads) {
     if (by == ColorBy::none) return {};
     return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);

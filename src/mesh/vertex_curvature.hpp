@@ -1,8 +1,9 @@
 #pragma once
-// Curvature at mesh vertices, for colouring: float jets evaluated in batches on all
-// cores (on the tapes the mesher simplified for each region, where given), turned into
-// curvatures by the query library's formulas. Float is plenty for
-// a colour, and for the float curvature a file stores; point queries keep doubles.
+// Curvature at mesh vertices, for colouring and for the values a file stores: double
+// jets evaluated in batches on all cores (on the tapes the mesher simplified for each
+// region, where given), turned into curvatures by the query library's formulas. Each
+// value is the point query's at the vertex's stored position; float jets are not
+// enough, as curvature divides second derivatives that cancel near faces and blends.
 
 #include <span>
 #include <vector>

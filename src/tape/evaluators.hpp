@@ -10,8 +10,8 @@
 //   BatchEvaluator     values at many points in float, structure of arrays (meshing)
 //   BatchGradientEvaluator  values and gradients at many points in float, structure of
 //                      arrays (placing mesh vertices and their normals)
-//   BatchJetEvaluator  values, gradients and Hessians at many points in float (curvature
-//                      at mesh vertices, for colouring)
+//   BatchJetEvaluator  values, gradients and Hessians at many points in double (curvature
+//                      at mesh vertices: the same numbers as the JetEvaluator's queries)
 //
 // An evaluator keeps a reference to its tape: the tape must outlive it (constructing
 // one from a temporary tape does not compile). Constructing one from an empty tape
@@ -133,11 +133,12 @@ private:
     std::vector<float> slots_;   // per slot: value, d/dx, d/dy, d/dz rows of kBatch lanes
 };
 
-// The jet evaluator's rules in float over lanes, with the batch gradient evaluator's
+// The jet evaluator's rules in double over lanes, with the batch gradient evaluator's
 // convention that an exactly zero derivative stays zero through an infinite slope.
+// Points come in float, as mesh vertices are stored.
 class BatchJetEvaluator {
 public:
-    static constexpr std::size_t kBatch = 64;
+    static constexpr std::size_t kBatch = 32;
     explicit BatchJetEvaluator(const Tape& tape);
     explicit BatchJetEvaluator(const Tape&&) = delete;
     // out[i] = the jet of f at (xs, ys, zs)[i], for i < n (processed kBatch at a time).
@@ -145,7 +146,7 @@ public:
 
 private:
     const Tape& tape_;
-    std::vector<float> slots_;   // per slot: value, 3 partials, 6 Hessian entries, of kBatch lanes
+    std::vector<double> slots_;   // per slot: value, 3 partials, 6 Hessian entries, of kBatch lanes
 };
 
 }  // namespace imp

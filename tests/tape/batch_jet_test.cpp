@@ -9,7 +9,7 @@
 namespace imp {
 namespace {
 
-::testing::AssertionResult close_float(double expected, double got, double tol) {
+::testing::AssertionResult close(double expected, double got, double tol) {
     if (std::isnan(expected) && std::isnan(got)) return ::testing::AssertionSuccess();
     if (std::fabs(expected - got) <= tol * std::fmax(1.0, std::fabs(expected)))
         return ::testing::AssertionSuccess();
@@ -43,11 +43,11 @@ void expect_matches_jet(const Tape& t, const Points& p, double tol, const std::s
         const Jet want = exact.eval({p.xs[i], p.ys[i], p.zs[i]});
         SCOPED_TRACE(what + " at (" + std::to_string(p.xs[i]) + ", " + std::to_string(p.ys[i]) + ", " +
                      std::to_string(p.zs[i]) + ")");
-        EXPECT_TRUE(close_float(want.value, got[i].value, tol)) << "value";
-        for (int a = 0; a < 3; ++a) EXPECT_TRUE(close_float(want.grad[a], got[i].grad[a], tol)) << "d/d" << a;
+        EXPECT_TRUE(close(want.value, got[i].value, tol)) << "value";
+        for (int a = 0; a < 3; ++a) EXPECT_TRUE(close(want.grad[a], got[i].grad[a], tol)) << "d/d" << a;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
-                EXPECT_TRUE(close_float(want.hess[a][b], got[i].hess[a][b], tol)) << "hess " << a << b;
+                EXPECT_TRUE(close(want.hess[a][b], got[i].hess[a][b], tol)) << "hess " << a << b;
     }
 }
 
@@ -59,7 +59,7 @@ TEST(BatchJetEvaluator, EveryOpMatchesTheJetEvaluator) {
         if (op == Op::Asin || op == Op::Acos || op == Op::Tan) arg = g.mul(arg, g.constant(0.2));
         if (op == Op::Sqrt || op == Op::Log) arg = g.add(g.abs(arg), g.constant(0.1));
         Tape t = Tape::compile(g, g.unary(op, arg));
-        expect_matches_jet(t, samples(300, -1.0f, 1.0f, 7), 2e-5, std::string(op_name(op)));
+        expect_matches_jet(t, samples(300, -1.0f, 1.0f, 7), 1e-12, std::string(op_name(op)));
     }
     for (Op op : test::kBinaryOps) {
         Graph g;
@@ -80,7 +80,7 @@ TEST(BatchJetEvaluator, EveryOpMatchesTheJetEvaluator) {
             }
             p = kept;
         }
-        expect_matches_jet(t, p, op == Op::Mod ? 1e-4 : 2e-5, std::string(op_name(op)));
+        expect_matches_jet(t, p, 1e-12, std::string(op_name(op)));
     }
 }
 
@@ -99,7 +99,7 @@ TEST(BatchJetEvaluator, SphereHessianIsTheProjectionOverTheRadius) {
         const glm::dvec3 n = q / len;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b)
-                EXPECT_NEAR(jets[i].hess[a][b], ((a == b ? 1.0 : 0.0) - n[a] * n[b]) / len, 1e-5);
+                EXPECT_NEAR(jets[i].hess[a][b], ((a == b ? 1.0 : 0.0) - n[a] * n[b]) / len, 1e-12);
     }
 }
 
@@ -121,14 +121,14 @@ TEST(BatchJetEvaluator, AnyCountOfPointsAcrossBatches) {
     NodeId f = g.add(g.mul(g.unary(Op::Sin, g.x()), g.unary(Op::Cos, g.y())), g.mul(g.z(), g.z()));
     Tape t = Tape::compile(g, f);
     for (std::size_t n : {std::size_t{0}, std::size_t{1}, BatchJetEvaluator::kBatch + 1, std::size_t{300}})
-        expect_matches_jet(t, samples(n, -3.0f, 3.0f, 5), 2e-5, "sin x cos y + z^2");
+        expect_matches_jet(t, samples(n, -3.0f, 3.0f, 5), 1e-12, "sin x cos y + z^2");
 }
 
 TEST(BatchJetEvaluator, HugeTrigArgumentsFallBackToLibm) {
     // Beyond the lane polynomials' range (8192): sin(x) at exactly representable x.
     Graph g;
     Tape t = Tape::compile(g, g.add(g.unary(Op::Sin, g.x()), g.unary(Op::Cos, g.y())));
-    expect_matches_jet(t, samples(200, 9000.0f, 20000.0f, 9), 2e-5, "sin x + cos y");
+    expect_matches_jet(t, samples(200, 9000.0f, 20000.0f, 9), 1e-12, "sin x + cos y");
 }
 
 }  // namespace

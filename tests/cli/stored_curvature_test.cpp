@@ -1,0 +1,213 @@
+// Every vertex's stored curvature against the point query at the vertex's stored
+// position: glTF's _CURVATURE, its COLOR_0 through the legend's colormap, and PLY's
+// curvature property, for each kind of curvature, on 1 and 2 threads.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <tiny_gltf.h>
+
+#include "cli/mesh_job.hpp"
+#include "eval/interpreter.hpp"
+#include "export/vertex_colors.hpp"
+#include "query/curvature.hpp"
+
+namespace imp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+    const char* name;
+    const char* script;   // its value is the shape; empty: the file below
+    const char* file;     // relative to the source tree
+    int resolution;
+};
+
+// The shapes whose curvature went wrong, or could: distance terms with a face
+// (capped cylinder, box), transforms, seams, blends, periodic fields.
+const Case kCases[] = {
+    {"capped_cylinder", "cylinder(0.8, 1.4)", nullptr, 64},
+    {"torus_off_axis", "torus(1, 0.3).rotate([1, 2, 0.5], 35)", nullptr, 56},
+    {"scaled_sphere", "sphere(1).scale([1.6, 1, 0.6])", nullptr, 56},
+    {"capsules", "capsule([-1, 0, 0], [1, 0.4, 0], 0.35) | capsule([0, -1, -0.5], [0, 1, 0.6], 0.3)", nullptr, 64},
+    {"smooth_union", "smooth_union(sphere(0.8), box([1.2, 1.2, 1.2]).move(0.9, 0, 0), 0.35)", nullptr, 64},
+    {"smooth_difference", "smooth_difference(box([2, 1.6, 1.2]), cylinder(0.5).rotate_x(90), 0.2)", nullptr, 64},
+    {"blend", "blend_union(sphere(0.6).move(-0.45, 0, 0), cylinder(0.3, 1.6).move(0.45, 0, 0), 7)", nullptr, 64},
+    {"gyroid_in_sphere", "gyroid(0.8, 0.08) & sphere(1.2)", nullptr, 72},
+    {"machined_part", nullptr, "examples/machined_part.imp", 96},
+};
+
+struct Kind {
+    ColorBy by;
+    const char* name;
+};
+const Kind kKinds[] = {{ColorBy::mean, "mean"}, {ColorBy::gauss, "gauss"}, {ColorBy::kmax, "kmax"},
+                       {ColorBy::kmin, "kmin"}};
+
+double query_value(const Curvatures& c, ColorBy by) {
+    switch (by) {
+    case ColorBy::gauss: return c.gauss;
+    case ColorBy::kmax: return c.k1;
+    case ColorBy::kmin: return c.k2;
+    case ColorBy::mean: case ColorBy::none: break;
+    }
+    return c.mean;
+}
+
+// A stored float within 1e-5 of the query, relative to the larger of |query| and 1
+// (the shapes are about unit size, so curvatures of order 1; K = 0 on a cylinder).
+bool agrees(double stored, double query) {
+    return std::fabs(stored - query) <= 1e-5 * std::max(std::fabs(query), 1.0);
+}
+
+Shape shape_of(Interpreter& interpreter, const Case& c) {
+    RunResult run = c.script ? interpreter.run_source(std::string("<") + c.name + ">", c.script)
+                             : interpreter.run_file(std::string(IMP_SOURCE_DIR) + "/" + c.file);
+    if (!run.ok() || !run.value || !run.value->is_shape())
+        throw std::runtime_error(std::string(c.name) + ": the script did not give a shape");
+    return run.value->as_shape();
+}
+
+std::vector<float> floats(const tinygltf::Model& m, int accessor_index) {
+    const auto& a = m.accessors[accessor_index];
+    const auto& view = m.bufferViews[a.bufferView];
+    const auto& buffer = m.buffers[view.buffer];
+    std::vector<float> out(a.count * tinygltf::GetNumComponentsInType(a.type));
+    std::memcpy(out.data(), buffer.data.data() + view.byteOffset + a.byteOffset, out.size() * sizeof(float));
+    return out;
+}
+
+// A binary little-endian PLY's vertex positions and curvature property.
+struct PlyVertices {
+    std::vector<glm::vec3> positions;
+    std::vector<float> curvature;
+};
+
+PlyVertices read_ply(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line, element;
+    std::size_t count = 0, stride = 0, curvature_at = 0;
+    // The vertex element comes first: its properties give the stride and where the
+    // curvature lies in a vertex.
+    while (std::getline(in, line) && line != "end_header") {
+        std::istringstream words(line);
+        std::string word, type, name;
+        words >> word;
+        if (word == "element") {
+            words >> element;
+            if (element == "vertex") words >> count;
+        } else if (word == "property" && element == "vertex") {
+            words >> type >> name;
+            if (name == "curvature") curvature_at = stride;
+            stride += type == "uchar" ? 1 : 4;
+        }
+    }
+    std::vector<char> bytes(count * stride);
+    in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    PlyVertices v;
+    for (std::size_t i = 0; i < count; ++i) {
+        const char* at = bytes.data() + i * stride;
+        glm::vec3 p;
+        float k = 0.0f;
+        std::memcpy(&p, at, sizeof p);
+        std::memcpy(&k, at + curvature_at, sizeof k);
+        v.positions.push_back(p);
+        v.curvature.push_back(k);
+    }
+    return v;
+}
+
+class StoredCurvature : public ::testing::TestWithParam<Case> {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               fmt::format("imp_stored_curvature_{}_{}", ::getpid(), GetParam().name);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    fs::path mesh(const Shape& shape, ColorBy by, int threads, const char* extension) {
+        MeshRequest request;
+        request.output = (dir_ / fmt::format("{}_{}.{}", static_cast<int>(by), threads, extension)).string();
+        request.resolution = GetParam().resolution;
+        request.threads = threads;
+        request.coloring.by = by;
+        request.quiet = true;
+        std::ostringstream out, err;
+        EXPECT_EQ(run_mesh_job(shape, request, out, err), 0) << err.str();
+        return request.output;
+    }
+
+    fs::path dir_;
+};
+
+TEST_P(StoredCurvature, EveryVertexStoresTheQueryAtItsPosition) {
+    Interpreter interpreter;
+    const Shape shape = shape_of(interpreter, GetParam());
+    for (const Kind& kind : kKinds) {
+        for (int threads : {1, 2}) {
+            SCOPED_TRACE(fmt::format("{} on {} thread(s)", kind.name, threads));
+            tinygltf::Model m;
+            tinygltf::TinyGLTF loader;
+            std::string error, warning;
+            ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &error, &warning, mesh(shape, kind.by, threads, "glb").string()))
+                << error;
+            const auto& attributes = m.meshes.at(0).primitives.at(0).attributes;
+            const std::vector<float> stored = floats(m, attributes.at("_CURVATURE"));
+            const std::vector<float> positions = floats(m, attributes.at("POSITION"));
+            const std::vector<float> colors = floats(m, attributes.at("COLOR_0"));
+            const auto& legend = m.asset.extras;
+            const Colormap map = parse_colormap(legend.Get("colormap").Get<std::string>());
+            const ColorRange range{legend.Get("range").Get(0).GetNumberAsDouble(),
+                                   legend.Get("range").Get(1).GetNumberAsDouble()};
+            ASSERT_GT(stored.size(), 500u);
+
+            std::size_t wrong = 0, wrong_colour = 0;
+            std::string first;
+            for (std::size_t i = 0; i < stored.size(); ++i) {
+                const glm::dvec3 p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+                const auto query = curvatures(shape, p);
+                // Where the query is undefined the file stores 0, coloured grey.
+                const double want = query ? query_value(*query, kind.by) : NAN;
+                const bool ok = query ? agrees(stored[i], want) : stored[i] == 0.0f;
+                if (!ok && wrong++ == 0)
+                    first = fmt::format("vertex {} at ({}, {}, {}) stores {}, the query gives {}", i, p.x, p.y,
+                                        p.z, stored[i], want);
+                const glm::vec3 colour = linear_light(value_srgb(map, range, want));
+                const glm::vec3 got(colors[3 * i], colors[3 * i + 1], colors[3 * i + 2]);
+                if (glm::any(glm::greaterThan(glm::abs(got - colour), glm::vec3(2e-3f)))) ++wrong_colour;
+            }
+            EXPECT_EQ(wrong, 0u) << "of " << stored.size() << " vertices; the first: " << first;
+            EXPECT_EQ(wrong_colour, 0u) << "colours off the colormap of the query, of " << stored.size();
+        }
+    }
+}
+
+TEST_P(StoredCurvature, PlyStoresTheQueryAtEveryVertex) {
+    Interpreter interpreter;
+    const Shape shape = shape_of(interpreter, GetParam());
+    for (int threads : {1, 2}) {
+        SCOPED_TRACE(fmt::format("{} thread(s)", threads));
+        const PlyVertices ply = read_ply(mesh(shape, ColorBy::mean, threads, "ply"));
+        ASSERT_GT(ply.positions.size(), 500u);
+        std::size_t wrong = 0;
+        for (std::size_t i = 0; i < ply.positions.size(); ++i) {
+            const auto query = curvatures(shape, glm::dvec3(ply.positions[i]));
+            if (query ? !agrees(ply.curvature[i], query->mean) : ply.curvature[i] != 0.0f) ++wrong;
+        }
+        EXPECT_EQ(wrong, 0u) << "of " << ply.positions.size() << " vertices";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, StoredCurvature, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace imp::cli
