@@ -8,7 +8,8 @@ const raycaster = new THREE.Raycaster();
 
 // pointer: normalised device coordinates (x, y in [-1, 1]). `meshes` are all the model's
 // meshes, so that one without curvature (a slice plane) in front hides what is behind.
-// Returns null unless the nearest hit is a surface, else { value, point (world), surface }.
+// Returns null unless the nearest hit is a surface, else { value, point (world), local
+// (the point in the hit mesh's own coordinates, which imp writes in the script's), surface }.
 export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfaces.map((s) => s.mesh)) {
   if (surfaces.length === 0) return null;
   raycaster.setFromCamera(pointer, camera);
@@ -18,7 +19,7 @@ export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfac
   if (!surface) return null;
   const local = hit.object.worldToLocal(hit.point.clone());
   const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local, surface.undefinedMask);
-  return { value, point: hit.point, surface };
+  return { value, point: hit.point, local, surface };
 }
 
 const a = new THREE.Vector3();

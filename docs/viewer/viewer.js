@@ -261,12 +261,14 @@ function updateReadout() {
   if (!hit) {
     ui.readout.hidden = true;
     delete ui.readout.dataset.value;
+    delete ui.readout.dataset.point;
     return;
   }
-  const { x, y, z } = holder.worldToLocal(hit.point.clone()); // in the model's own axes
+  const { x, y, z } = hit.local; // the part's own coordinates: for imp's files, the script's
   const value = Number.isFinite(hit.value) ? hit.value.toPrecision(5) : 'undefined';
   ui.readout.textContent = `${model.extras.kindLabel} ${value}  at (${x.toFixed(3)}, ${y.toFixed(3)}, ${z.toFixed(3)})`;
   ui.readout.dataset.value = String(hit.value);
+  ui.readout.dataset.point = JSON.stringify([x, y, z]);
   ui.readout.hidden = false;
 }
 
