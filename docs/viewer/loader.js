@@ -73,15 +73,12 @@ function describe(gltf, name) {
   }
 
   const extras = readExtras(gltf.asset?.extras, () => valueExtent(surfaces));
-  // imp models are z-up (its scripts' convention) and written as they are; other glTF
-  // files follow glTF's y-up.
-  const upAxis = /^imp\b/.test(gltf.asset?.generator ?? '') ? 'z' : 'y';
   for (const surface of surfaces) {
     const fileColours = surface.mesh.geometry.getAttribute('color');
     surface.undefinedMask = findUndefinedVertices(surface.curvature, fileColours, extras.colormap, extras.range);
   }
   const extent = valueExtent(surfaces);
-  return { name, root, surfaces, meshes, extras, extent, triangleCount, upAxis };
+  return { name, root, surfaces, meshes, extras, extent, triangleCount };
 }
 
 // The smallest and largest defined curvature over all surfaces.

@@ -3,7 +3,8 @@
 //   &colormap=NAME     start with this colormap instead of the file's
 //   &range=LO,HI       start with a fixed range instead of the file's
 //   &unlit=1           flat colours (no lighting): pixels show the colormap exactly
-//   &up=z|y            which model axis points up (default: z for imp's files, else y)
+//   &up=z|y            which model axis points up (default: y, glTF's; z turns a file
+//                      whose z-up parts are not turned upright in the file itself)
 // Malformed values are reported, not guessed at.
 
 import { colormapNames, isColormap } from './colormaps.js';

@@ -105,7 +105,8 @@ async function open(name, readBuffer) {
 const openFile = (file) => open(file.name, () => file.arrayBuffer());
 const openUrl = (url) => open(url.split('/').pop() || url, () => fetchGlb(url));
 
-// Holds the model, turned so that its up axis is the view's (three.js is y-up).
+// Holds the model. glTF files are y-up like the view (imp's own stand upright through
+// their root node); `up=z` turns a file whose parts are z-up and not turned in the file.
 const holder = new THREE.Group();
 scene.add(holder);
 
@@ -113,7 +114,7 @@ function show(model) {
   if (state.model) disposeModel(state.model);
   state.model = model;
   for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
-  holder.rotation.x = (options.up ?? model.upAxis) === 'z' ? -Math.PI / 2 : 0;
+  holder.rotation.x = options.up === 'z' ? -Math.PI / 2 : 0;
   holder.add(model.root);
   holder.updateMatrixWorld(true);
   document.body.dataset.hasModel = 'true';

@@ -2,6 +2,11 @@
 // named mesh of one primitive and its own material; all data lives in one buffer,
 // one tightly packed bufferView per accessor, each starting 4-byte aligned.
 //
+// glTF is y-up and imp's scripts are z-up. The parts hang under one root node that
+// turns them a quarter turn about x (the script's +z to glTF's +y, +y to -z), so every
+// position, normal and line keeps the script's coordinates, bit for bit: a viewer that
+// maps a picked point into its part's frame reads the script's point.
+//
 // The buffer is never assembled for .glb: tinygltf writes the JSON, and the BIN chunk
 // goes to the sink straight from the scene's arrays, or, for what the file holds in
 // another form than the scene (normals not unit already, linear colours, float
@@ -9,6 +14,7 @@
 // of triangles is then written without a copy in memory: fresh memory has to be
 // cleared and mapped, for bytes that are written once.
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <span>
@@ -92,7 +98,8 @@ public:
         add_node(part.name, std::move(primitive), part.legend);
     }
 
-    // The asset's extras carry the main surface's legend (or "curvature": "none").
+    // The asset's extras carry the main surface's legend (or "curvature": "none"); the
+    // scene holds the root node, which holds the parts.
     tinygltf::Model finish(const ExportScene& scene) {
         const ColorLegend* legend = nullptr;
         if (!scene.surfaces.empty() && scene.surfaces.front().legend) legend = &*scene.surfaces.front().legend;
@@ -101,9 +108,14 @@ public:
         } else {
             model_.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"curvature", tinygltf::Value(std::string("none"))}});
         }
+        tinygltf::Node root;
+        root.name = "z-up";
+        root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};   // -90 degrees about x
+        for (std::size_t i = 0; i < model_.nodes.size(); ++i) root.children.push_back(static_cast<int>(i));
+        model_.nodes.push_back(std::move(root));
         tinygltf::Scene gltf_scene;
         gltf_scene.name = scene.name.empty() ? "imp" : scene.name;   // never an empty object
-        for (std::size_t i = 0; i < model_.nodes.size(); ++i) gltf_scene.nodes.push_back(static_cast<int>(i));
+        gltf_scene.nodes.push_back(static_cast<int>(model_.nodes.size() - 1));
         model_.scenes.push_back(std::move(gltf_scene));
         model_.defaultScene = 0;
         return std::move(model_);

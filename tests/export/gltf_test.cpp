@@ -5,8 +5,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <string_view>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -119,14 +123,17 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
     EXPECT_EQ(glb_json(bytes).find("null"), std::string::npos);
     const tinygltf::Model model = load_glb(bytes);
 
-    // Names, scene, node.
+    // Names, scene, nodes: the part's node under the root that stands it upright.
     ASSERT_EQ(model.scenes.size(), 1u);
     EXPECT_EQ(model.defaultScene, 0);
     EXPECT_EQ(model.scenes[0].name, "torus scene");
-    EXPECT_EQ(model.scenes[0].nodes, std::vector<int>{0});
-    ASSERT_EQ(model.nodes.size(), 1u);
+    EXPECT_EQ(model.scenes[0].nodes, std::vector<int>{1});
+    ASSERT_EQ(model.nodes.size(), 2u);
     EXPECT_EQ(model.nodes[0].name, "torus");
     EXPECT_EQ(model.nodes[0].mesh, 0);
+    EXPECT_EQ(model.nodes[1].name, "z-up");
+    EXPECT_EQ(model.nodes[1].mesh, -1);
+    EXPECT_EQ(model.nodes[1].children, std::vector<int>{0});
     EXPECT_EQ(model.meshes[0].name, "torus");
 
     // Asset.
@@ -315,8 +322,9 @@ TEST(Gltf, LinePartsBecomeLinesPrimitivesBesideTheSurface) {
     lines.colors = {{1, 0, 0}, {1, 0, 0}, {0, 0, 1}, {0, 0, 1}};
     scene.lines.push_back(lines);
     const tinygltf::Model model = load_glb(encode_glb(scene));
-    ASSERT_EQ(model.nodes.size(), 2u);
-    EXPECT_EQ(model.scenes.at(0).nodes, (std::vector<int>{0, 1}));
+    ASSERT_EQ(model.nodes.size(), 3u);
+    EXPECT_EQ(model.scenes.at(0).nodes, std::vector<int>{2});
+    EXPECT_EQ(model.nodes[2].children, (std::vector<int>{0, 1}));
     EXPECT_EQ(model.nodes[1].name, "gradients");
     const tinygltf::Primitive& p = model.meshes.at(static_cast<std::size_t>(model.nodes[1].mesh)).primitives.at(0);
     EXPECT_EQ(p.mode, TINYGLTF_MODE_LINE);
@@ -341,6 +349,112 @@ TEST(Gltf, NormalsAreRenormalisedAndRepaired) {
         // Outward on a sphere, to within the facets' tilt.
         EXPECT_GT(glm::dot(normals[i], glm::normalize(mesh.positions[i])), 0.95f) << i;
     }
+}
+
+// A node's own transform as glTF defines it: its matrix (column-major), or T * R * S.
+glm::dmat4 local_transform(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
+    glm::dmat4 m(1.0);
+    if (node.translation.size() == 3) {
+        m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    }
+    if (node.rotation.size() == 4) {   // glTF stores x, y, z, w
+        m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+    }
+    if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+    return m;
+}
+
+// The world transform of every node with a mesh, composed from the default scene's roots
+// down; each mesh node must be reached once.
+std::map<int, glm::dmat4> mesh_world_transforms(const tinygltf::Model& model) {
+    std::map<int, glm::dmat4> out;
+    std::vector<std::pair<int, glm::dmat4>> stack;
+    const tinygltf::Scene& scene = model.scenes.at(static_cast<std::size_t>(model.defaultScene));
+    for (int root : scene.nodes) stack.emplace_back(root, glm::dmat4(1.0));
+    while (!stack.empty()) {
+        const auto [index, parent] = stack.back();
+        stack.pop_back();
+        const tinygltf::Node& node = model.nodes.at(static_cast<std::size_t>(index));
+        const glm::dmat4 world = parent * local_transform(node);
+        if (node.mesh >= 0) {
+            EXPECT_TRUE(out.emplace(index, world).second) << "node " << index << " reached twice";
+        }
+        for (int child : node.children) stack.emplace_back(child, world);
+    }
+    return out;
+}
+
+struct WorldBox {
+    glm::dvec3 lo{INFINITY};
+    glm::dvec3 hi{-INFINITY};
+};
+
+// A script's shape tall along z and above z = 0, with a gradient line from its top
+// straight up: glTF viewers are y-up, so the file must show it tall along +y, above
+// y = 0, with its normals and lines turned alike, and the parts' own coordinates still
+// the script's.
+void expect_standing_upright(const tinygltf::Model& model, const ExportScene& scene) {
+    const std::map<int, glm::dmat4> world = mesh_world_transforms(model);
+    ASSERT_EQ(world.size(), 2u);
+    WorldBox box;
+    glm::dvec3 top_normal(0.0), line_direction(0.0);
+    for (const auto& [index, m] : world) {
+        EXPECT_NEAR(glm::determinant(m), 1.0, 1e-12) << "a rotation keeps the triangles' winding";
+        const tinygltf::Node& node = model.nodes.at(static_cast<std::size_t>(index));
+        const tinygltf::Primitive& p = model.meshes.at(static_cast<std::size_t>(node.mesh)).primitives.at(0);
+        const auto positions = read_vec3(model, p.attributes.at("POSITION"));
+        std::vector<glm::dvec3> placed;
+        for (const glm::vec3& v : positions) placed.push_back(glm::dvec3(m * glm::dvec4(glm::dvec3(v), 1.0)));
+        if (p.mode == TINYGLTF_MODE_LINE) {
+            EXPECT_EQ(positions, scene.lines.at(0).positions);
+            line_direction = glm::normalize(placed.at(1) - placed.at(0));
+            continue;
+        }
+        EXPECT_EQ(positions, scene.surfaces.at(0).mesh.positions);
+        for (const glm::dvec3& w : placed) {
+            box.lo = glm::min(box.lo, w);
+            box.hi = glm::max(box.hi, w);
+        }
+        const auto normals = read_vec3(model, p.attributes.at("NORMAL"));
+        const auto top = std::max_element(placed.begin(), placed.end(),
+                                          [](const glm::dvec3& a, const glm::dvec3& b) { return a.y < b.y; });
+        top_normal = glm::dmat3(m) * glm::dvec3(normals.at(static_cast<std::size_t>(top - placed.begin())));
+    }
+    constexpr double eps = 1e-6;
+    EXPECT_NEAR(box.lo.x, -0.5, eps);
+    EXPECT_NEAR(box.hi.x, 0.5, eps);
+    EXPECT_NEAR(box.lo.y, 1.0, eps);   // the script's z = 1 ... 5
+    EXPECT_NEAR(box.hi.y, 5.0, eps);
+    EXPECT_NEAR(box.lo.z, -0.5, eps);  // the script's y, turned to -z
+    EXPECT_NEAR(box.hi.z, 0.5, eps);
+    EXPECT_NEAR(glm::distance(top_normal, glm::dvec3(0, 1, 0)), 0.0, eps);
+    EXPECT_NEAR(glm::distance(line_direction, glm::dvec3(0, 1, 0)), 0.0, eps);
+}
+
+ExportScene tall_scene() {
+    // The unit sphere stretched to an ellipsoid of semi-axes 0.5, 0.5, 2 centred at z = 3.
+    const glm::vec3 axes(0.5f, 0.5f, 2.0f);
+    Mesh mesh = test::icosphere(1.0f, 3);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 p = mesh.positions[i] * axes;
+        mesh.normals[i] = glm::normalize(p / (axes * axes));
+        mesh.positions[i] = p + glm::vec3(0, 0, 3);
+    }
+    std::vector<double> h(mesh.positions.size(), 1.0);
+    ExportScene scene;
+    scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), {}, "ellipsoid"));
+    LinePart up;
+    up.name = "gradients";
+    up.positions = {{0, 0, 5}, {0, 0, 5.5f}};
+    scene.lines.push_back(up);
+    return scene;
+}
+
+TEST(Gltf, AShapeTallAlongZStandsTallAlongYInTheFile) {
+    const ExportScene scene = tall_scene();
+    expect_standing_upright(load_glb(encode_glb(scene)), scene);
+    expect_standing_upright(load_gltf(encode_gltf(scene)), scene);
 }
 
 std::string encode_error(const ExportScene& scene) {

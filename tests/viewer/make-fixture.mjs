@@ -1,7 +1,8 @@
 // Writes a small .glb shaped like the ones `imp mesh` exports: a torus (R = 1, r = 0.4,
-// axis y) with POSITION, NORMAL, COLOR_0 (linear RGB), _CURVATURE (its exact mean
-// curvature) and indices, and the colour legend in asset.extras. It lets the viewer's
-// test run where no imp executable is at hand; the CMake test uses a real export.
+// axis z) with POSITION, NORMAL, COLOR_0 (linear RGB), _CURVATURE (its exact mean
+// curvature) and indices, the colour legend in asset.extras, and the parts under a root
+// node that turns the script's z-up to glTF's y-up. It lets the viewer's test run where
+// no imp executable is at hand; the CMake test uses a real export.
 //
 //   node tests/viewer/make-fixture.mjs OUT.glb [--lines] [--slice]
 
@@ -93,7 +94,8 @@ export function torusGlb(options = {}) {
   return buildGlb(parts, { curvature: 'mean', colormap, range, undefined_vertices: 0 });
 }
 
-// A .glb with one named node and mesh per part, all sharing one material.
+// A .glb with one named node and mesh per part, all sharing one material, under the
+// root node imp writes: -90 degrees about x.
 export function buildGlb(parts, extras) {
   const chunks = [];
   const bufferViews = [];
@@ -131,8 +133,11 @@ export function buildGlb(parts, extras) {
   const json = {
     asset: { version: '2.0', generator: 'imp (viewer test fixture)', extras },
     scene: 0,
-    scenes: [{ name: 'torus', nodes: parts.map((_, i) => i) }],
-    nodes: parts.map((part, i) => ({ name: part.name, mesh: i })),
+    scenes: [{ name: 'torus', nodes: [parts.length] }],
+    nodes: [
+      ...parts.map((part, i) => ({ name: part.name, mesh: i })),
+      { name: 'z-up', rotation: [-Math.SQRT1_2, 0, 0, Math.SQRT1_2], children: parts.map((_, i) => i) },
+    ],
     meshes,
     materials: [{ name: 'curvature', pbrMetallicRoughness: { baseColorFactor: [1, 1, 1, 1], metallicFactor: 0, roughnessFactor: 0.8 } }],
     buffers: [{ byteLength: length }],

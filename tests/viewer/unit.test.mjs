@@ -8,7 +8,7 @@ import { colormapNames, isColormap, normalizedValue, ramp, sampleSrgb, srgbToLin
 import { formatValue } from '../../docs/viewer/legend.js';
 import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
-import { interpolateOnTriangle } from '../../docs/viewer/pick.js';
+import { curvatureUnderPointer, interpolateOnTriangle } from '../../docs/viewer/pick.js';
 import { findUndefinedVertices, linearColour, recolourSurface, tabulatedLinearColour, undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 
@@ -115,7 +115,28 @@ test('a .glb is read: one curvature surface, the legend from extras, the data ex
   assert.equal(model.surfaces[0].curvature.count, 128 * 64);
   assert.equal(model.surfaces[0].undefinedMask, null);
   assert.deepEqual(model.extras.notes, []);
-  assert.equal(model.upAxis, 'z'); // written by imp
+});
+
+test('an imp file stands upright in y-up three.js, and a pick reads the script\'s coordinates', async () => {
+  const model = await parseGlb(torusGlb().buffer, 'torus.glb');
+  model.root.updateMatrixWorld(true);
+  // The torus lies flat in the script (axis z, tube radius 0.4): in the view it is flat
+  // in x and z, 0.8 tall along y.
+  const box = new THREE.Box3().setFromObject(model.root);
+  close(box.min.toArray(), [-1.4, -0.4, -1.4], 1e-6, 'world box min');
+  close(box.max.toArray(), [1.4, 0.4, 1.4], 1e-6, 'world box max');
+  // Looking straight down on the tube's top at x = 1: the view's (1, 0.4, 0) is the
+  // script's (1, 0, 0.4), where H = (1/r + 0) / 2.
+  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
+  camera.position.set(1, 5, 0);
+  camera.up.set(0, 0, -1);
+  camera.lookAt(1, 0, 0);
+  camera.updateMatrixWorld(true);
+  const hit = curvatureUnderPointer(new THREE.Vector2(0, 0), camera, model.surfaces, model.meshes);
+  assert.ok(hit, 'the ray hits the torus');
+  close(hit.point.toArray(), [1, 0.4, 0], 1e-6, 'world point');
+  close(hit.local.toArray(), [1, 0, 0.4], 1e-6, 'script point');
+  close([hit.value], [1.25], 1e-6, 'curvature');
 });
 
 test('bytes that are not glTF give an error naming the file', async () => {
