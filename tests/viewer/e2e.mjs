@@ -8,13 +8,15 @@
 //   1. the page opens the file from ?src= and draws it: the canvas is not blank;
 //   2. in flat (unlit) mode every object pixel is a colour of the chosen colormap, and
 //      the readout under the mouse names the curvature whose colour is under it;
+//      the part stands upright (the script's +z is the screen's up) and the readout
+//      gives the point in the script's coordinates;
 //   3. switching the colormap recolours the object, with the new map's colours;
 //   4. a fixed range recolours it too (a range below every value gives the top colour);
 //   5. the file picker and drag and drop open files; a missing URL gives a clear error;
 //   6. the page asked for nothing outside the local server and logged no errors.
 // Exits 77 (skipped) only when chromium is not installed.
 
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import {
@@ -137,6 +139,7 @@ async function checkViewer(page, origin, args) {
   check(flatObject.length > 0.03 * flat.width * flat.height, `flat mode still shows the object (${flatObject.length} interior pixels)`);
   checkOnRamp(flat, flatObject, fileColormap);
   await checkReadout(page, flat, flatObject, fileColormap);
+  await checkUpright(page, flatObject, surfaceBounds(readFileSync(args.glb)));
 
   // 3. Another colormap: the same pixels change, to the new map's colours.
   const otherColormap = fileColormap === 'viridis' ? 'jet' : 'viridis';
@@ -210,21 +213,74 @@ async function checkReadout(page, image, pixels, colormap) {
   const colours = reference.ramp(colormap);
   const placed = pixels.map((p) => ({ ...p, t: nearestOnRamp(p.rgb, colours) })).sort((a, b) => a.t - b.t);
   const picks = [0.1, 0.3, 0.5, 0.7, 0.9].map((f) => placed[Math.floor(f * (placed.length - 1))]);
-  const view = await page.locator('#view').boundingBox();
   let agree = 0;
   const report = [];
-  for (const { x, y, rgb } of picks) {
-    await page.mouse.move(view.x + x + 0.5, view.y + y + 0.5);
-    const value = await page.waitForFunction(() => document.getElementById('readout').dataset.value, null, { timeout: 10000 })
-      .then((handle) => handle.jsonValue());
-    const expected = to8bit(reference.at(colormap, (Number(value) - lo) / (hi - lo)));
-    const difference = maxDifference(rgb, expected);
+  for (const pixel of picks) {
+    const { value } = await readoutAt(page, pixel);
+    const expected = to8bit(reference.at(colormap, (value - lo) / (hi - lo)));
+    const difference = maxDifference(pixel.rgb, expected);
     if (difference <= 12) agree += 1;
-    report.push(`${Number(value).toPrecision(4)}: ${rgb} vs ${expected}`);
-    await page.evaluate(() => { delete document.getElementById('readout').dataset.value; });
-    await page.mouse.move(1, 1);
+    report.push(`${value.toPrecision(4)}: ${pixel.rgb} vs ${expected}`);
   }
   check(agree === picks.length, `the readout's curvature gives the colour under the mouse (${report.join('; ')})`);
+}
+
+// What the readout says with the mouse over a canvas pixel: the curvature and the point.
+async function readoutAt(page, { x, y }) {
+  const view = await page.locator('#view').boundingBox();
+  await page.mouse.move(view.x + x + 0.5, view.y + y + 0.5);
+  const shown = await page.waitForFunction(() => {
+    const { value, point } = document.getElementById('readout').dataset;
+    return value !== undefined && point !== undefined && { value: Number(value), point: JSON.parse(point) };
+  }, null, { timeout: 10000 }).then((handle) => handle.jsonValue());
+  await page.evaluate(() => {
+    const readout = document.getElementById('readout');
+    delete readout.dataset.value;
+    delete readout.dataset.point;
+  });
+  await page.mouse.move(1, 1);
+  return shown;
+}
+
+// The box around the curvature surfaces' POSITION, as the file holds them: imp writes the
+// script's coordinates and turns them upright in a root node.
+function surfaceBounds(glb) {
+  const json = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString('utf8'));
+  const min = [Infinity, Infinity, Infinity];
+  const max = [-Infinity, -Infinity, -Infinity];
+  for (const mesh of json.meshes) {
+    for (const { attributes } of mesh.primitives) {
+      if (attributes._CURVATURE === undefined) continue;
+      const accessor = json.accessors[attributes.POSITION];
+      for (let axis = 0; axis < 3; axis++) {
+        min[axis] = Math.min(min[axis], accessor.min[axis]);
+        max[axis] = Math.max(max[axis], accessor.max[axis]);
+      }
+    }
+  }
+  return { min, max };
+}
+
+// Seen from above, the top of the object on screen is the top of the part (its largest
+// z in the script) and the bottom on screen its bottom; a part lying on its side or
+// upside down puts other points there. The readout gives them in script coordinates,
+// so they lie in the file's box.
+async function checkUpright(page, pixels, bounds) {
+  const top = pixels.reduce((best, p) => (p.y < best.y ? p : best));
+  const bottom = pixels.reduce((best, p) => (p.y > best.y ? p : best));
+  const high = (await readoutAt(page, top)).point;
+  const low = (await readoutAt(page, bottom)).point;
+  const format = (point) => `(${point.map((c) => c.toFixed(3)).join(', ')})`;
+  const slack = 1e-4 * Math.max(...bounds.max.map((hi, i) => hi - bounds.min[i]));
+  const inBox = (point) => point.every((c, i) => c >= bounds.min[i] - slack && c <= bounds.max[i] + slack);
+  const scriptCoordinates = check(inBox(high) && inBox(low),
+    `the readout gives script coordinates: ${format(high)} and ${format(low)} lie in the file's box ` +
+    `${format(bounds.min)} ... ${format(bounds.max)}`);
+  const [zLo, zHi] = [bounds.min[2], bounds.max[2]];
+  const height = (point) => (point[2] - zLo) / (zHi - zLo);
+  check(scriptCoordinates && height(high) > 0.75 && height(low) < 0.25,
+    `the part stands upright: the top of the picture is at z = ${high[2].toFixed(3)}, its bottom at ` +
+    `z = ${low[2].toFixed(3)} (the part spans z ${zLo.toFixed(3)} ... ${zHi.toFixed(3)})`);
 }
 
 async function checkOpening(page, origin, glbPath, pageErrors) {
