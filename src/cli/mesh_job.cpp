@@ -13,6 +13,7 @@
 #include "cli/thread_limit.hpp"
 #include "export/export_error.hpp"
 #include "export/export_file.hpp"
+#include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "mesh/vertex_curvature.hpp"
@@ -96,10 +97,15 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         bar.finish();
         // Checking the topology costs a pass over the mesh: only for --stats,
         // and outside the timed phases.
-        std::string topology;
+        std::string topology, closest, smallest;
         if (request.stats) {
             TopologyReport report = analyze_topology(result.mesh);
             topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
+            const double cell = result.stats.cell_size;
+            const ClosestPair pair = closest_vertex_pair(result.mesh);
+            closest = fmt::format("{:.3g} ({:.3g} of a cell)", pair.distance, pair.distance / cell);
+            smallest = fmt::format("{:.3g} ({:.3g} of a cell's face)", report.smallest_triangle_area,
+                                   report.smallest_triangle_area / (cell * cell));
         }
 
         start = Clock::now();
@@ -130,15 +136,18 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "vertices       {}\n", vertices);
             fmt::print(out, "triangles      {}\n", triangles);
             fmt::print(out, "topology       {}\n", topology);
+            fmt::print(out, "closest pair   {}\n", closest);
+            fmt::print(out, "smallest area  {}\n", smallest);
+            fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
             // Evaluate and extract overlap across bricks, so they are CPU seconds summed
             // over the threads; the meshing wall time is what they took together.
             fmt::print(out, "time parse     {:.3f} s\n", parse_seconds);
             fmt::print(out, "time compile   {:.3f} s\n", compile_seconds);
             fmt::print(out, "time evaluate  {:.3f} s cpu (interval pruning {:.3f}, grid points {:.3f})\n",
                        s.seconds_prune + s.seconds_evaluate, s.seconds_prune, s.seconds_evaluate);
-            fmt::print(out, "time extract   {:.3f} s cpu (triangles {:.3f}, vertex refinement {:.3f}, weld {:.3f})\n",
-                       s.seconds_extract + s.seconds_refine + s.seconds_weld, s.seconds_extract,
-                       s.seconds_refine, s.seconds_weld);
+            fmt::print(out, "time extract   {:.3f} s cpu (triangles {:.3f}, vertex refinement {:.3f}, weld {:.3f}, snap {:.3f})\n",
+                       s.seconds_extract + s.seconds_refine + s.seconds_weld + s.seconds_snap, s.seconds_extract,
+                       s.seconds_refine, s.seconds_weld, s.seconds_snap);
             fmt::print(out, "time mesh      {:.3f} s wall, {} threads\n", s.seconds_total,
                        request.threads == 0 ? std::string("all") : std::to_string(request.threads));
             fmt::print(out, "time colour    {:.3f} s\n", colour_seconds);

@@ -7,8 +7,10 @@ add_library(imp_mesh
   refine.cpp
   brick.cpp
   weld.cpp
+  snap.cpp
   mesher.cpp
   topology.cpp
+  closest_pair.cpp
   vertex_curvature.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -304,8 +304,9 @@ private:
         piece_.refine_evaluations += root.evaluations;
         piece_.refined_in_double += root.in_double ? 1 : 0;
 
-        // A root at (or within rounding of) a grid point stays a hair inside its edge:
-        // merging the vertices that meet there could pinch the surface.
+        // A root at (or within rounding of) a grid point stays a hair inside its edge, so
+        // that vertices meeting there stay distinct: snapping (snap.hpp) merges them
+        // later only where that keeps the mesh a manifold.
         const double keep = std::min(0.25, placement_.margin / glm::length(pb - pa));
         const double t = std::clamp(s, keep, 1.0 - keep);
         bool on_face = false;

@@ -21,6 +21,7 @@
 
 #include "mesh/brick.hpp"
 #include "mesh/huge_pages.hpp"
+#include "mesh/snap.hpp"
 #include "mesh/weld.hpp"
 #include "tape/evaluators.hpp"
 #include "tape/simplification_cache.hpp"
@@ -75,6 +76,14 @@ Grid make_grid(const MeshOptions& o) {
     }
     return grid;
 }
+
+// Vertices closer than kSnapReach cells to one grid point are merged, or, where that
+// would break the manifold, spread to kSpreadTo cells from it. No two vertices are then
+// closer than 1e-4 of a cell, and no triangle is smaller than 1e-8 of a cell's face (a
+// triangle across the three edges at a grid point, its corners a, b and c cells from
+// it, has area sqrt(a^2 b^2 + b^2 c^2 + c^2 a^2) / 2).
+constexpr double kSnapReach = 1e-3;
+constexpr double kSpreadTo = 2e-4;
 
 // How far vertices keep from grid points: far enough that distinct vertices stay
 // distinct once written as floats, and never more than 1e-5 of a cell.
@@ -148,6 +157,13 @@ public:
         s.seconds_weld = seconds_since(weld_start);
         s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
+        const auto snap_start = Clock::now();
+        const SnapReport snapped =
+            arena.execute([&] { return snap_to_grid_points(result.mesh, grid_, kSnapReach * grid_.cell,
+                                                                  kSpreadTo * grid_.cell); });
+        s.seconds_snap = seconds_since(snap_start);
+        s.crowds_merged = snapped.crowds_merged;
+        s.crowds_spread = snapped.crowds_spread;
         if (options_.vertex_tapes)
             result.vertex_tapes = vertex_tape_runs(in_order, welded.first_new, result.mesh.positions.size());
 
@@ -210,8 +226,10 @@ private:
         std::vector<VertexTapeRun> runs;
         std::size_t brick = 0;
         for (std::size_t p = 0; p < pieces.size(); ++p) {
-            const std::size_t end = p + 1 < pieces.size() ? first_new[p + 1] : vertex_count;
-            if (end == first_new[p]) continue;   // every vertex of the piece is an earlier one's
+            // Snapping took some vertices off the end.
+            const std::size_t end = std::min<std::size_t>(p + 1 < pieces.size() ? first_new[p + 1] : vertex_count,
+                                                          vertex_count);
+            if (end <= first_new[p]) continue;   // every vertex of the piece is an earlier one's
             while (brick + 1 < bricks.size() && bricks[brick].order < pieces[p]->order) ++brick;
             if (bricks.empty() || bricks[brick].order != pieces[p]->order) {
                 // Every piece comes from a sampled brick; were one not to, its vertices

@@ -12,9 +12,14 @@
 // into one indexed mesh; the bricks are merged in index order, so the mesh is the same
 // for every thread count, and with or without pruning.
 //
+// Vertices crowded within a thousandth of a cell of one grid point are then merged into
+// one (snap.hpp), so that no sliver triangles join them; where merging would break the
+// manifold they are spread apart instead.
+//
 // For a shape that closes inside the box (or with cap) the mesh is a closed,
 // consistently oriented 2-manifold: every edge in two triangles, used in opposite
-// directions, counter-clockwise seen from outside. No two vertices coincide.
+// directions, counter-clockwise seen from outside. No two vertices lie closer than
+// 1e-4 of a cell, and no triangle has an area below 1e-8 of a cell's face.
 
 #include <array>
 #include <cstddef>
@@ -65,12 +70,15 @@ struct MeshStats {
     std::size_t triangles = 0;
     std::size_t normal_fallbacks = 0;    // vertices whose gradient vanished
     std::size_t fallback_triangulations = 0;   // polygons with no face-safe triangulation (expected 0)
+    std::size_t crowds_merged = 0;       // grid points whose crowded vertices were merged into one
+    std::size_t crowds_spread = 0;       // crowds spread apart instead, as merging would break the manifold
     // Seconds, summed over threads (the phases overlap across bricks).
     double seconds_prune = 0.0;      // interval evaluation and tape simplification
     double seconds_evaluate = 0.0;   // sampling grid points
     double seconds_extract = 0.0;    // case lookup and triangle assembly
     double seconds_refine = 0.0;     // root finding and normals
     double seconds_weld = 0.0;       // merging bricks into one mesh
+    double seconds_snap = 0.0;       // merging vertices crowded at grid points
     bool welded_serially = false;    // some piece lacked a shared vertex it owns (or asked for)
     double seconds_total = 0.0;      // wall clock
 };

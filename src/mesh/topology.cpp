@@ -78,6 +78,7 @@ TopologyReport analyze_topology(const Mesh& mesh) {
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || cross == glm::dvec3(0.0))
             ++r.degenerate_triangles;
         r.area += 0.5 * glm::length(cross);
+        r.smallest_triangle_area = std::min(r.smallest_triangle_area, 0.5 * glm::length(cross));
         r.signed_volume += glm::dot(a, glm::cross(b, c)) / 6.0;
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t p = v[k], q = v[(k + 1) % 3];

@@ -4,6 +4,7 @@
 // tests and by the command line's statistics.
 
 #include <cstddef>
+#include <limits>
 #include <string>
 
 #include "mesh/mesh.hpp"
@@ -25,6 +26,7 @@ struct TopologyReport {
     long long euler_characteristic = 0;     // V - E + F
     double signed_volume = 0.0;             // > 0 when the triangles face outwards
     double area = 0.0;
+    double smallest_triangle_area = std::numeric_limits<double>::infinity();   // infinite: no triangle
 
     // Every edge in exactly two triangles, used in opposite directions, every vertex a
     // single fan, and no degenerate triangle.
