@@ -50,7 +50,11 @@ void add_eval_command(CLI::App& app, CommandAction& action) {
     auto options = std::make_shared<EvalOptions>();
     CLI::App* eval = app.add_subcommand("eval", "Evaluate expressions, in a script's scope or an empty one");
     eval->add_option("FILE", options->file, "A script whose bindings the expressions may use (- reads standard input)");
-    eval->add_option("-e,--expr", options->expressions, "An expression to evaluate (repeatable)")->required();
+    // One word per -e, verbatim: CLI11 would otherwise read `[1, 2]` as a list of two
+    // values and let one -e swallow the words after it.
+    eval->add_option("-e,--expr", options->expressions, "An expression to evaluate (repeatable)")
+        ->required()
+        ->allow_extra_args(false);
     eval->callback([&action, options] { action = [options] { return run_eval(*options); }; });
 }
 
