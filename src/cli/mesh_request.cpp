@@ -26,6 +26,35 @@ std::optional<double> parse_double(std::string_view s) {
     return v;
 }
 
+std::optional<long long> parse_integer(std::string_view s) {
+    long long v = 0;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+    return v;
+}
+
+// CLI11's own range checks word their errors poorly ("Value 1.5 not in range", the
+// limits of a double written out in full); these say what the option needs.
+CLI::Validator whole_number_in(int lo, int hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            auto v = parse_integer(text);
+            if (v && *v >= lo && *v <= hi) return {};
+            return fmt::format("needs a whole number from {} to {}, got `{}`", lo, hi, text);
+        },
+        fmt::format("INT in [{} - {}]", lo, hi));
+}
+
+CLI::Validator positive_number() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            auto v = parse_double(text);
+            if (v && *v > 0 && std::isfinite(*v)) return {};
+            return fmt::format("needs a positive number, got `{}`", text);
+        },
+        "POSITIVE");
+}
+
 std::vector<std::string_view> split(std::string_view s, char sep) {
     std::vector<std::string_view> parts;
     std::size_t start = 0;
@@ -74,23 +103,23 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("-o,--output", request.output, "Output file: .glb, .gltf, .stl, .obj or .ply")->required();
     app.add_option("--shape", request.shape_name, "Mesh the binding NAME instead of the script's value");
     auto* res = app.add_option("--resolution", request.resolution, "Cells along the longest side of the bounds")
-                    ->capture_default_str()->check(CLI::Range(1, 1 << 15));
+                    ->capture_default_str()->check(whole_number_in(1, 1 << 15));
     app.add_option("--cell", request.cell, "Cell size (the sampling distance); overrides --resolution")
-        ->check(CLI::PositiveNumber)->excludes(res);
+        ->check(positive_number())->excludes(res);
     app.add_option("--bounds", text.bounds, "Meshing box X0,Y0,Z0,X1,Y1,Z1");
     app.add_option("--color", text.color, "Colour by: mean, gauss, kmax, kmin or none")->capture_default_str();
     app.add_option("--colormap", text.colormap, "jet, hsv, viridis, coolwarm or gray")->capture_default_str();
     app.add_option("--range", text.range, "Colour range: auto or LO,HI")->capture_default_str();
     app.add_flag("--unlit", request.unlit, "Add KHR_materials_unlit (colours shown as they are)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
-    app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores)")->check(CLI::Range(0, 1024));
+    app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores)")->check(whole_number_in(0, 1024));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
     app.add_flag("--quiet", request.quiet, "No progress bar");
     // A bare --gradients takes the default_str as its value.
     app.add_option("--gradients", text.gradients, "Add gradient vectors at N vertices (--gradients alone: 500)")
         ->expected(0, 1)->type_name("N")->default_str(std::to_string(kDefaultGradientCount));
     app.add_option("--gradient-scale", request.gradient_scale, "Scale the gradient lines (length 0.1 |grad f| times this)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     app.add_option("--slice", text.slice, "Add a plane AXIS=VALUE coloured by the field's value, e.g. z=0");
 }
 
