@@ -16,6 +16,9 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
 
+// How much of a curly-quoted string an error message repeats in straight quotes.
+constexpr std::size_t kQuotedShown = 40;
+
 const std::unordered_map<std::string_view, TokenKind>& keywords() {
     static const std::unordered_map<std::string_view, TokenKind> table{
         {"fn", TokenKind::Fn},     {"import", TokenKind::Import}, {"if", TokenKind::If},
@@ -68,7 +71,7 @@ private:
         case ';': return push(TokenKind::Semicolon);
         case '+': return push(TokenKind::Plus);
         case '-': return push(TokenKind::Minus);
-        case '*': return push(TokenKind::Star);
+        case '*': return match('*') ? power_operator("**") : push(TokenKind::Star);
         case '/': return push(TokenKind::Slash);
         case '%': return push(TokenKind::Percent);
         case '&': return push(match('&') ? TokenKind::AmpAmp : TokenKind::Amp);
@@ -78,6 +81,7 @@ private:
         case '<': return push(match('=') ? TokenKind::LessEqual : TokenKind::Less);
         case '>': return push(match('=') ? TokenKind::GreaterEqual : TokenKind::Greater);
         case '"': return string();
+        case '^': return power_operator("^");
         case '.':
             if (pos_ < text_.size() && is_digit(text_[pos_])) return number();
             return push(TokenKind::Dot);
@@ -209,14 +213,81 @@ private:
     void unexpected_character() {
         Utf8Step step = decode_utf8(text_, start_);
         pos_ = start_ + step.length;
-        std::string shown;
-        if (!step.valid)
-            shown = fmt::format("byte 0x{:02x}", static_cast<unsigned char>(text_[start_]));
-        else if (step.code < 0x20 || step.code == 0x7F || step.code >= 0x80)
-            shown = fmt::format("character U+{:04X}", static_cast<std::uint32_t>(step.code));
-        else
-            shown = fmt::format("character `{}`", text_.substr(start_, step.length));
-        error(fmt::format("unexpected {}", shown));
+        if (step.valid) {
+            if (const char* quote = curly_quote_name(step.code)) return curly_quote(step.code, quote);
+        }
+        error(fmt::format("unexpected {}", describe_character(step, text_.substr(start_, step.length))));
+    }
+
+    static std::string describe_character(Utf8Step step, std::string_view bytes) {
+        if (!step.valid) return fmt::format("byte 0x{:02x}", static_cast<unsigned char>(bytes[0]));
+        if (step.code < 0x20 || step.code == 0x7F || step.code >= 0x80)
+            return fmt::format("character U+{:04X}", static_cast<std::uint32_t>(step.code));
+        return fmt::format("character `{}`", bytes);
+    }
+
+    // Word processors turn " into these; imp strings take the straight quote only.
+    static const char* curly_quote_name(char32_t code) {
+        switch (code) {
+        case 0x2018: return "LEFT SINGLE QUOTATION MARK";
+        case 0x2019: return "RIGHT SINGLE QUOTATION MARK";
+        case 0x201C: return "LEFT DOUBLE QUOTATION MARK";
+        case 0x201D: return "RIGHT DOUBLE QUOTATION MARK";
+        default: return nullptr;
+        }
+    }
+
+    // One error for a whole curly-quoted string on one line (so its closing quote is
+    // not a second mistake), suggesting the same text in straight quotes.
+    void curly_quote(char32_t code, const char* name) {
+        std::string message = fmt::format("unexpected character U+{:04X} {}; strings take straight double quotes",
+                                          static_cast<std::uint32_t>(code), name);
+        for (std::size_t at = pos_; at < text_.size() && text_[at] != '\n';) {
+            Utf8Step step = decode_utf8(text_, at);
+            if (step.valid && curly_quote_name(step.code)) {
+                std::string_view inside = text_.substr(pos_, at - pos_);
+                pos_ = at + step.length;
+                if (count_code_points(inside) <= kQuotedShown && inside.find('"') == std::string_view::npos)
+                    return error(fmt::format("{}: write \"{}\"", message, inside));
+                return error(message + " `\"`");
+            }
+            at += step.length;
+        }
+        error(message + " `\"`");
+    }
+
+    // `^` and `**` are powers elsewhere; imp spells it pow(). With a plain number or
+    // name on each side the suggestion is the exact rewrite.
+    void power_operator(std::string_view op) {
+        std::string base = operand_before(), exponent = operand_after();
+        std::string call = !base.empty() && !exponent.empty() ? fmt::format("pow({}, {})", base, exponent)
+                                                              : "pow(base, exponent)";
+        error(fmt::format("imp has no `{}` operator; for a power write {}", op, call));
+    }
+
+    // The previous token's text when it is a number or a name on this line, else "".
+    std::string operand_before() const {
+        if (tokens_.empty()) return {};
+        const Token& t = tokens_.back();
+        if (t.kind != TokenKind::Number && t.kind != TokenKind::Identifier) return {};
+        if (tokens_.size() > 1 && tokens_[tokens_.size() - 2].kind == TokenKind::Dot) return {};
+        return std::string(text_.substr(t.span.begin, t.span.end - t.span.begin));
+    }
+
+    // The number or name that follows on this line, else "".
+    std::string operand_after() const {
+        std::size_t at = pos_;
+        while (at < text_.size() && (text_[at] == ' ' || text_[at] == '\t')) ++at;
+        std::size_t end = at;
+        if (end < text_.size() && is_name_start(text_[end])) {
+            while (end < text_.size() && is_name_char(text_[end])) ++end;
+        } else {
+            while (end < text_.size() && (is_digit(text_[end]) || text_[end] == '.')) ++end;
+        }
+        if (end < text_.size() && (is_name_char(text_[end]) || text_[end] == '(' || text_[end] == '[' ||
+                                   text_[end] == '.'))
+            return {};   // more than a plain operand: a call, an index, a method, an exponent
+        return std::string(text_.substr(at, end - at));
     }
 
     std::string_view lexeme() const { return text_.substr(start_, pos_ - start_); }

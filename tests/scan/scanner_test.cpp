@@ -108,6 +108,39 @@ TEST(Scanner, UnexpectedCharactersAreNamed) {
     EXPECT_EQ(tokens[2].text, "unexpected character U+0001");
 }
 
+TEST(Scanner, PowerOperatorsOfOtherLanguagesSuggestPow) {
+    auto caret = lex("2 ^ 3");
+    ASSERT_EQ(caret[1].kind, K::Error);
+    EXPECT_EQ(caret[1].text, "imp has no `^` operator; for a power write pow(2, 3)");
+    auto stars = lex("r ** 2.5");
+    ASSERT_EQ(stars[1].kind, K::Error);
+    EXPECT_EQ(stars[1].text, "imp has no `**` operator; for a power write pow(r, 2.5)");
+    EXPECT_EQ(stars[1].span.end - stars[1].span.begin, 2u);
+    // Operands that are more than a number or a name get the general form.
+    EXPECT_EQ(lex("f(1) ^ 2")[4].text, "imp has no `^` operator; for a power write pow(base, exponent)");
+    EXPECT_EQ(lex("2 ^ f(1)")[1].text, "imp has no `^` operator; for a power write pow(base, exponent)");
+}
+
+TEST(Scanner, CurlyQuotesAreNamedAndTheStraightStringSuggested) {
+    auto tokens = lex("print(\u201chi there\u201d)");
+    ASSERT_EQ(tokens.size(), 5u);   // print ( error ) end: the closing quote is no second error
+    EXPECT_EQ(tokens[2].kind, K::Error);
+    EXPECT_EQ(tokens[2].text, "unexpected character U+201C LEFT DOUBLE QUOTATION MARK; strings take "
+                              "straight double quotes: write \"hi there\"");
+    EXPECT_EQ(tokens[2].span.begin, 6u);
+    EXPECT_EQ(tokens[2].span.end, 6u + 3 + 8 + 3);
+    EXPECT_EQ(lex("\u2018a\u2019")[0].text,
+              "unexpected character U+2018 LEFT SINGLE QUOTATION MARK; strings take straight double "
+              "quotes: write \"a\"");
+    // Without a closing quote on the line, only the quote itself is the error.
+    auto lone = lex("\u2019s\n\u201d");
+    EXPECT_EQ(lone[0].text, "unexpected character U+2019 RIGHT SINGLE QUOTATION MARK; strings take "
+                            "straight double quotes `\"`");
+    EXPECT_EQ(lone[0].span.end, 3u);
+    EXPECT_EQ(lone[3].text, "unexpected character U+201D RIGHT DOUBLE QUOTATION MARK; strings take "
+                            "straight double quotes `\"`");
+}
+
 TEST(Scanner, SpansPointAtTheText) {
     auto tokens = lex("ab  12.5");
     EXPECT_EQ(tokens[0].span.begin, 0u);
