@@ -52,6 +52,9 @@ std::optional<BinaryInfo> binary_info(TokenKind kind) {
 
 constexpr int kComparisonPrecedence = 3;
 
+// The longest value a "write `r: 1`" suggestion repeats; longer ones become `...`.
+constexpr std::size_t kShownValueBytes = 40;
+
 class Parser {
 public:
     Parser(const SourceFile& file, FileId id) : file_(file), tokens_(scan(file, id)) {
@@ -117,6 +120,7 @@ private:
     const Token& advance() {
         const Token& t = tokens_[pos_];
         previous_ = t.span;
+        previous_kind_ = t.kind;
         if (t.kind != TokenKind::End) {
             ++pos_;
             skip_soft();
@@ -165,6 +169,46 @@ private:
                                                file_.text().substr(open.span.begin, 1)));
         e.diagnostic.notes.push_back(Diagnostic::note(open.span, "opened here"));
         return e;
+    }
+
+    // An expression is missing. At the end of a line or of the input, after an
+    // operator, the operator is what needs finishing: point at it rather than at the
+    // empty place after it.
+    SyntaxError missing_expression() const {
+        bool line_ends = check(TokenKind::Newline) || check(TokenKind::Semicolon) || check(TokenKind::End);
+        if (!line_ends || !wants_operand(previous_kind_)) return error_here("an expression");
+        SyntaxError e = error_at(previous_, fmt::format("expected an expression after {}",
+                                                         token_kind_name(previous_kind_)));
+        e.at_end = check(TokenKind::End);
+        return e;
+    }
+
+    // Tokens that must be followed by an expression.
+    static bool wants_operand(TokenKind kind) {
+        switch (kind) {
+        case TokenKind::Minus: case TokenKind::Bang: case TokenKind::Equal: case TokenKind::Colon:
+        case TokenKind::If: case TokenKind::Then: case TokenKind::Else:
+            return true;
+        default: return binary_info(kind).has_value();
+        }
+    }
+
+    // `f(r = 1)` and `fn f(r: 1)`: a named argument written like a parameter
+    // default, or the other way round. Reads the value to show the rewrite.
+    SyntaxError wrong_separator(const Token& name, std::string_view what, TokenKind right) {
+        const Token& wrong = advance();
+        std::string value = "...";
+        try {
+            ExprPtr v = expression();
+            std::string_view text = file_.text().substr(v->span.begin, v->span.end - v->span.begin);
+            if (text.find('\n') == std::string_view::npos && text.size() <= kShownValueBytes) value = text;
+        } catch (SyntaxError&) {
+            // The value has a mistake of its own; the separator is reported first.
+        }
+        std::string_view sep = right == TokenKind::Colon ? ": " : " = ";
+        return error_at(wrong.span, fmt::format("{} take {}, not {}: write `{}{}{}`", what,
+                                                token_kind_name(right), token_kind_name(wrong.kind),
+                                                name.text, sep, value));
     }
 
     // Returns false once the error limit is reached.
@@ -303,6 +347,7 @@ private:
                     throw e;
                 }
             Param p{param.text, param.span, nullptr};
+            if (check(TokenKind::Colon)) throw wrong_separator(param, "parameter defaults", TokenKind::Equal);
             if (match(TokenKind::Equal)) {
                 p.default_value = expression();
                 seen_default = true;
@@ -415,6 +460,8 @@ private:
                         throw e;
                     }
                 named.push_back({name.text, name.span, expression()});
+            } else if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Equal) {
+                throw wrong_separator(advance(), "named arguments", TokenKind::Colon);
             } else {
                 Span at = peek().span;
                 ExprPtr value = expression();
@@ -451,7 +498,7 @@ private:
         case TokenKind::LeftParen: return parenthesized();
         case TokenKind::LeftBracket: return vector();
         case TokenKind::If: return conditional();
-        default: throw error_here("an expression");
+        default: throw missing_expression();
         }
     }
 
@@ -520,6 +567,7 @@ private:
     std::vector<Token> tokens_;
     std::size_t pos_ = 0;
     Span previous_;
+    TokenKind previous_kind_ = TokenKind::End;
     std::uint32_t depth_ = 0;
     std::vector<Diagnostic> errors_;
     bool incomplete_ = false;

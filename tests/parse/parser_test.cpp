@@ -68,10 +68,38 @@ TEST(Parser, FunctionParameterRules) {
 TEST(Parser, RecoversAndReportsEveryError) {
     auto e = errors("a = (1 +\nb = 2\nc = 3 3\nd = )\nfn = 1\nok = 1\n");
     ASSERT_EQ(e.size(), 4u);
-    EXPECT_EQ(e[0], "1:9: expected an expression, found a line break");
+    EXPECT_EQ(e[0], "1:8: expected an expression after `+`");
     EXPECT_EQ(e[1], "3:7: expected a line break or `;` after the statement, found a number");
     EXPECT_EQ(e[2], "4:5: expected an expression, found `)`");
     EXPECT_EQ(e[3], "5:4: expected a function name after `fn`, found `=`");
+}
+
+TEST(Parser, MissingOperandAtLineEndPointsAtTheOperator) {
+    EXPECT_EQ(errors("x = 1 +"), (std::vector<std::string>{"1:7: expected an expression after `+`"}));
+    EXPECT_EQ(errors("x = 1 *\ny = 2\n"), (std::vector<std::string>{"1:7: expected an expression after `*`"}));
+    EXPECT_EQ(errors("a = 1 |; b = 2"), (std::vector<std::string>{"1:7: expected an expression after `|`"}));
+    EXPECT_EQ(errors("a = -"), (std::vector<std::string>{"1:5: expected an expression after `-`"}));
+    EXPECT_EQ(errors("a ="), (std::vector<std::string>{"1:3: expected an expression after `=`"}));
+    EXPECT_EQ(errors("a = if true then"), (std::vector<std::string>{"1:13: expected an expression after `then`"}));
+    // Elsewhere the error stays at what was found instead.
+    EXPECT_EQ(errors("a = 1 + )"), (std::vector<std::string>{"1:9: expected an expression, found `)`"}));
+    EXPECT_EQ(errors("a = [1,\nfn f() = 1"),
+              (std::vector<std::string>{"1:8: expected an expression, found a line break"}));
+    SourceFile file("t.imp", "x = 1 +");
+    EXPECT_TRUE(parse_program(file, 0).incomplete);
+}
+
+TEST(Parser, NamedArgumentsAndDefaultsSuggestTheirSeparator) {
+    EXPECT_EQ(errors("s = sphere(r=1)"),
+              (std::vector<std::string>{"1:13: named arguments take `:`, not `=`: write `r: 1`"}));
+    EXPECT_EQ(errors("s = f(1, k = [1, 2] * 3)"),
+              (std::vector<std::string>{"1:12: named arguments take `:`, not `=`: write `k: [1, 2] * 3`"}));
+    EXPECT_EQ(errors("s = f(k = )"),
+              (std::vector<std::string>{"1:9: named arguments take `:`, not `=`: write `k: ...`"}));
+    EXPECT_EQ(errors("fn f(a, b: 2) = a"),
+              (std::vector<std::string>{"1:10: parameter defaults take `=`, not `:`: write `b = 2`"}));
+    // `==` is a comparison, an argument like any other.
+    EXPECT_EQ(sexpr("f(a == 1)"), "(call f (== a 1))");
 }
 
 TEST(Parser, UnclosedBracketNotesWhereItOpened) {
