@@ -487,8 +487,9 @@ Value Interpreter::eval_node(const BinaryExpr& n, const Expr&, Environment& env)
     if (n.op == BinaryOp::And || n.op == BinaryOp::Or) {
         Value left = eval(*n.left, env);
         if (!left.is_bool())
-            throw ScriptError(n.op_span, fmt::format("`{}` needs two bools, got {} on the left",
-                                                     binary_op_symbol(n.op), left.type_name()));
+            throw ScriptError(n.op_span, fmt::format("`{}` needs two bools, got {} on the left{}",
+                                                     binary_op_symbol(n.op), left.type_name(),
+                                                     left.is_shape() ? shape_operator_hint(n.op) : ""));
         if (left.as_bool() == (n.op == BinaryOp::Or)) return left;
         Value right = eval(*n.right, env);
         if (!right.is_bool())

@@ -75,13 +75,15 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
             fail(span, fmt::format("`{}` cannot combine a vector with a {}; both sides must be "
                                    "vectors of the same length",
                                    sym, a.is_vector() ? b.type_name() : a.type_name()));
-        fail(span, fmt::format("`{}` needs two numbers, fields or vectors{}, {}", sym,
-                               op == BinaryOp::Add ? " (or two strings)" : "", got(a, b)));
+        fail(span, fmt::format("`{}` needs two numbers, fields or vectors{}, {}{}", sym,
+                               op == BinaryOp::Add ? " (or two strings)" : "", got(a, b),
+                               a.is_shape() && b.is_shape() ? shape_operator_hint(op) : ""));
     case BinaryOp::Multiply:
         if ((a.is_vector() && is_scalar(b)) || (is_scalar(a) && b.is_vector())) return vector_op(op, a, b, span);
         if (a.is_vector() && b.is_vector())
             fail(span, "`*` cannot multiply two vectors; use dot(a, b) or cross(a, b)");
-        fail(span, fmt::format("`*` needs numbers or fields, or a vector and a number, {}", got(a, b)));
+        fail(span, fmt::format("`*` needs numbers or fields, or a vector and a number, {}{}", got(a, b),
+                               a.is_shape() && b.is_shape() ? shape_operator_hint(op) : ""));
     case BinaryOp::Divide:
         if (a.is_vector() && is_scalar(b)) return vector_op(op, a, b, span);
         fail(span, fmt::format("`/` needs numbers or fields, or a vector divided by a number, {}", got(a, b)));
@@ -121,6 +123,14 @@ Value compare(BinaryOp op, const Value& a, const Value& b, Span span) {
 
 }  // namespace
 
+std::string_view shape_operator_hint(BinaryOp op) {
+    switch (op) {
+    case BinaryOp::Add: case BinaryOp::Or: return "; for the union of two shapes write `a | b`";
+    case BinaryOp::Multiply: case BinaryOp::And: return "; for the intersection of two shapes write `a & b`";
+    default: return "";
+    }
+}
+
 Value apply_unary(UnaryOp op, const Value& v, Span span) {
     if (op == UnaryOp::Not) {
         if (!v.is_bool()) fail(span, fmt::format("`!` needs a bool, got {}", v.type_name()));
@@ -152,7 +162,8 @@ Value apply_binary(BinaryOp op, const Value& a, const Value& b, Span span) {
         return compare(op, a, b, span);
     case BinaryOp::And: case BinaryOp::Or:
         if (!a.is_bool() || !b.is_bool())
-            fail(span, fmt::format("`{}` needs two bools, {}", binary_op_symbol(op), got(a, b)));
+            fail(span, fmt::format("`{}` needs two bools, {}{}", binary_op_symbol(op), got(a, b),
+                                   a.is_shape() ? shape_operator_hint(op) : ""));
         return Value::boolean(op == BinaryOp::And ? a.as_bool() && b.as_bool() : a.as_bool() || b.as_bool());
     }
     fail(span, "unknown operator");

@@ -19,6 +19,11 @@ namespace imp {
 Value apply_unary(UnaryOp op, const Value& operand, Span op_span);
 Value apply_binary(BinaryOp op, const Value& left, const Value& right, Span op_span);
 
+// How imp writes what other tools spell with `op` on two solids: "; for the union of
+// two shapes write `a | b`" for `+` and `||`, the intersection for `*` and `&&`, and
+// nothing for the rest.
+std::string_view shape_operator_hint(BinaryOp op);
+
 // A one-argument graph op (sqrt, sin, ...) on a number, a field, or element-wise on
 // a vector of those. Returns nullopt when the value is none of these.
 std::optional<Value> apply_math(Op op, const Value& v);

@@ -42,6 +42,24 @@ TEST(Operators, TypeErrorsNameTheOperatorAndTypes) {
               "error: `<` needs two numbers, got field and number; fields have no value until evaluated at a point");
 }
 
+TEST(Operators, UnionAndIntersectionSpeltAsOtherToolsDoSuggestImpsOperators) {
+    EXPECT_EQ(eval("sphere(1) + sphere(2)"),
+              "error: `+` needs two numbers, fields or vectors (or two strings), got shape and shape; "
+              "for the union of two shapes write `a | b`");
+    EXPECT_EQ(eval("sphere(1) * sphere(2)"),
+              "error: `*` needs numbers or fields, or a vector and a number, got shape and shape; "
+              "for the intersection of two shapes write `a & b`");
+    EXPECT_EQ(eval("sphere(1) || sphere(2)"),
+              "error: `||` needs two bools, got shape on the left; for the union of two shapes write `a | b`");
+    EXPECT_EQ(eval("sphere(1) && sphere(2)"),
+              "error: `&&` needs two bools, got shape on the left; for the intersection of two shapes "
+              "write `a & b`");
+    // A shape with something else gets no hint: the union would not work either.
+    EXPECT_EQ(eval("sphere(1) + 1"),
+              "error: `+` needs two numbers, fields or vectors (or two strings), got shape and number");
+    EXPECT_EQ(eval("sphere(2) - sphere(1)").substr(0, 16), "difference shape");
+}
+
 TEST(Operators, FieldsMixWithNumbers) {
     auto g = std::make_shared<Graph>();
     Value fx = Value::field({g, g->x()});
