@@ -14,6 +14,10 @@ Diagnostic Diagnostic::error(Span span, std::string message) {
     return {Severity::Error, span, std::move(message), true, {}};
 }
 
+Diagnostic Diagnostic::warning(Span span, std::string message) {
+    return {Severity::Warning, span, std::move(message), true, {}};
+}
+
 Diagnostic Diagnostic::note(Span span, std::string message, bool show_source) {
     return {Severity::Note, span, std::move(message), show_source, {}};
 }
@@ -95,7 +99,7 @@ void render_snippet(std::ostream& out, const SourceFile& file, Span span) {
 }  // namespace
 
 void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagnostic& d) {
-    const char* label = d.severity == Severity::Error ? "error" : "note";
+    const char* label = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "note";
     out << describe_location(sources, d.span) << ": " << label << ": " << d.message << '\n';
     if (d.show_source && d.span.has_file()) render_snippet(out, sources.file(d.span.file), d.span);
     for (const Diagnostic& n : d.notes) render_diagnostic(out, sources, n);

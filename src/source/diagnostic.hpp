@@ -1,11 +1,12 @@
 #pragma once
-// A diagnostic is an error (or note) tied to a span. Rendering follows one format:
+// A diagnostic is an error, warning or note tied to a span. Rendering follows one format:
 //
 //   shapes.imp:3:5: error: unknown name `sphre`; did you mean `sphere`?
 //       3 | a = sphre(1)
 //         |     ^^^^^
 //
-// Notes follow their error, each with its own location.
+// Notes follow their error, each with its own location. A warning reads the same,
+// with `warning:` for `error:`; it reports something legal but likely unintended.
 
 #include <iosfwd>
 #include <string>
@@ -15,7 +16,7 @@
 
 namespace imp {
 
-enum class Severity { Error, Note };
+enum class Severity { Error, Warning, Note };
 
 struct Diagnostic {
     Severity severity = Severity::Error;
@@ -25,6 +26,7 @@ struct Diagnostic {
     std::vector<Diagnostic> notes;   // printed after this one, in order
 
     static Diagnostic error(Span span, std::string message);
+    static Diagnostic warning(Span span, std::string message);
     static Diagnostic note(Span span, std::string message, bool show_source = true);
 };
 

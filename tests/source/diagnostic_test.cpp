@@ -25,6 +25,15 @@ TEST(Diagnostic, EmptySpanAtLineEndGetsACaret) {
               "   |       ^\n");
 }
 
+TEST(Diagnostic, WarningsReadLikeErrors) {
+    SourceMap map;
+    FileId f = map.add("a.imp", "x = 3\n");
+    EXPECT_EQ(render_diagnostic(map, Diagnostic::warning({f, 0, 1}, "`x` hides the builtin")),
+              "a.imp:1:1: warning: `x` hides the builtin\n"
+              " 1 | x = 3\n"
+              "   | ^\n");
+}
+
 TEST(Diagnostic, NotesFollowWithOrWithoutSource) {
     SourceMap map;
     FileId f = map.add("a.imp", "(1\n");
