@@ -43,6 +43,7 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* 
     else
         loaded.result = loaded.interpreter->run_source(path, std::move(*contents.text), mode,
                                                        std::filesystem::path(path).parent_path());
+    print_errors(*loaded.interpreter, loaded.result.warnings);
     print_errors(*loaded.interpreter, loaded.result.errors);
     loaded.exit_code = loaded.result.ok() ? kExitOk : kExitScriptError;
     return loaded;

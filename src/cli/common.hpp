@@ -16,7 +16,7 @@ inline constexpr int kExitUsage = 2;         // the command line is wrong
 
 // Prints "imp: error: message" to standard error.
 void print_usage_error(const std::string& message);
-// Prints diagnostics to standard error (after flushing standard output, so that a
+// Prints diagnostics (errors or warnings) to standard error (after flushing standard output, so that a
 // script's output and its errors appear in order on a terminal).
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors);
 
@@ -32,7 +32,7 @@ struct LoadedScript {
     int exit_code = kExitOk;   // kExitUsage when the file cannot be read
 };
 
-// Reads and runs a script ("-" is standard input), printing its errors.
+// Reads and runs a script ("-" is standard input), printing its warnings and errors.
 LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out = nullptr);
 
 }  // namespace imp::cli

@@ -12,6 +12,7 @@ add_library(imp_eval
   builtins_queries.cpp
   operators.cpp
   interpreter.cpp
+  name_hints.cpp
   session.cpp
   stack.cpp
 )

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "eval/builtins.hpp"
+#include "eval/name_hints.hpp"
 #include "eval/operators.hpp"
 #include "parse/parser.hpp"
 #include "source/read_file.hpp"
@@ -27,6 +28,10 @@ struct Interpreter::Module {
     bool failed = false;
     bool failed_import = false;        // unknown names may stem from it: don't report them
     bool rebindable = false;           // a REPL session: binding a name again replaces it
+    // While its statements run: the program and the statement now running, so that a
+    // name used before its definition can be told apart from one never defined.
+    const Program* running_program = nullptr;
+    const Stmt* running_statement = nullptr;
 };
 
 struct Interpreter::CallArgs {
@@ -45,13 +50,14 @@ struct Interpreter::CallArgs {
 // point; nested entries (imports, callbacks) keep the outer one.
 class Interpreter::RunScope {
 public:
-    RunScope(Interpreter& in, std::vector<Diagnostic>& errors, ErrorMode mode)
-        : in_(in), saved_errors_(in.errors_), saved_mode_(in.mode_) {
+    RunScope(Interpreter& in, std::vector<Diagnostic>& errors, std::vector<Diagnostic>* warnings, ErrorMode mode)
+        : in_(in), saved_errors_(in.errors_), saved_warnings_(in.warnings_), saved_mode_(in.mode_) {
         if (in_.run_depth_++ == 0) {
             in_.stack_limit_ = StackLimit::for_current_thread();
             in_.call_depth_ = 0;
         }
         in_.errors_ = &errors;
+        in_.warnings_ = warnings;
         in_.mode_ = mode;
     }
     ~RunScope() {
@@ -61,6 +67,7 @@ public:
             for (auto& m : in_.modules_)
                 if (m->failed) m->key.clear();
         in_.errors_ = saved_errors_;
+        in_.warnings_ = saved_warnings_;
         in_.mode_ = saved_mode_;
     }
     RunScope(const RunScope&) = delete;
@@ -69,6 +76,7 @@ public:
 private:
     Interpreter& in_;
     std::vector<Diagnostic>* saved_errors_;
+    std::vector<Diagnostic>* saved_warnings_;
     ErrorMode saved_mode_;
 };
 
@@ -130,7 +138,7 @@ RunResult Interpreter::run_file(const std::string& path, ErrorMode mode) {
 RunResult Interpreter::run_source(std::string name, std::string text, ErrorMode mode,
                                   std::filesystem::path directory) {
     RunResult result;
-    RunScope scope(*this, result.errors, mode);
+    RunScope scope(*this, result.errors, &result.warnings, mode);
     std::string key;
     if (name != "<stdin>") {
         std::error_code ec;
@@ -156,7 +164,7 @@ void Interpreter::allow_rebinding(ModuleId module) { modules_[module]->rebindabl
 RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string text, bool undo_on_error) {
     RunResult result;
     result.module = id;
-    RunScope scope(*this, result.errors, undo_on_error ? ErrorMode::StopAtFirst : mode_);
+    RunScope scope(*this, result.errors, &result.warnings, undo_on_error ? ErrorMode::StopAtFirst : mode_);
     Module& module = *modules_[id];
     std::size_t bindings_before = module.scope->size();
     std::optional<Value> value_before = module.last_value;
@@ -192,7 +200,7 @@ RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string 
 
 EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text) {
     EvalResult result;
-    RunScope scope(*this, result.errors, ErrorMode::StopAtFirst);
+    RunScope scope(*this, result.errors, nullptr, ErrorMode::StopAtFirst);
     FileId file = sources_.add(std::move(name), std::move(text));
     if (auto problem = find_text_problem(sources_.file(file).text())) {
         auto at = static_cast<std::uint32_t>(problem->offset);
@@ -292,7 +300,23 @@ ModuleId Interpreter::load_module(std::string name, std::string text, std::files
 }
 
 void Interpreter::execute(Module& module, const Program& program) {
+    struct Running {
+        Module& module;
+        const Program* program;
+        const Stmt* statement;
+        Running(Module& m, const Program& p)
+            : module(m), program(m.running_program), statement(m.running_statement) {
+            module.running_program = &p;
+        }
+        ~Running() {
+            module.running_program = program;
+            module.running_statement = statement;
+        }
+        Running(const Running&) = delete;
+        Running& operator=(const Running&) = delete;
+    } running(module, program);
     for (const Stmt& stmt : program.statements) {
+        module.running_statement = &stmt;
         try {
             execute_statement(module, stmt);
         } catch (ScriptError& e) {
@@ -336,6 +360,11 @@ void Interpreter::check_not_bound(const Module& module, const std::string& name,
     throw e;
 }
 
+void Interpreter::warn_if_hiding_builtin(const Module& module, const std::string& name, Span span) {
+    if (!warnings_ || module.scope->find(name) != prelude_->find_local(name)) return;
+    if (const Builtin* builtin = builtins_->find(name)) warnings_->push_back(hidden_builtin_warning(*builtin, span));
+}
+
 void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
     Module* m = &module;
     std::visit(
@@ -345,6 +374,7 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
             if constexpr (std::is_same_v<T, LetStmt>) {
                 check_not_bound(*m, node.name, node.name_span);
                 Value v = eval(*node.value, *m->scope);
+                warn_if_hiding_builtin(*m, node.name, node.name_span);
                 m->scope->define({node.name, std::move(v), node.name_span, self, false});
             } else if constexpr (std::is_same_v<T, FnStmt>) {
                 check_not_bound(*m, node.name, node.name_span);
@@ -352,6 +382,7 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
                 f->name = node.name;
                 f->decl = &node;
                 f->scope = m->scope;
+                warn_if_hiding_builtin(*m, node.name, node.name_span);
                 m->scope->define({node.name, Value::function(std::move(f)), node.name_span, self, false});
             } else if constexpr (std::is_same_v<T, ImportStmt>) {
                 import(*m, node);
@@ -448,17 +479,22 @@ Value Interpreter::eval_node(const NameRef& n, const Expr& e, Environment& env) 
 }
 
 void Interpreter::unknown_name(const std::string& name, Span span, const Environment& env) {
-    // After a failed import the name may well be one it would have provided.
+    // After a failed import the name may well be one it would have provided. The
+    // innermost file scope is the file whose later definitions the message can name.
+    const Module* file = nullptr;
     for (const Environment* scope = &env; scope; scope = scope->parent().get())
-        for (const auto& m : modules_)
-            if (m->failed_import && m->scope.get() == scope) {
+        for (const auto& m : modules_) {
+            if (m->scope.get() != scope) continue;
+            if (m->failed_import) {
                 ScriptError quiet(span, "");
                 quiet.already_reported = true;
                 throw quiet;
             }
-    std::string message = fmt::format("unknown name `{}`", name);
-    if (auto near = nearest_name(name, env.visible_names())) message += fmt::format("; did you mean `{}`?", *near);
-    throw ScriptError(span, message);
+            if (!file) file = m.get();
+        }
+    const Stmt* pending = file && file->running_program ? find_definition(*file->running_program, name) : nullptr;
+    bool running = pending && pending == file->running_statement;
+    throw ScriptError(span, unknown_name_message(name, env, pending, running, sources_));
 }
 
 Value Interpreter::eval_node(const VectorLiteral& n, const Expr&, Environment& env) {

@@ -46,6 +46,7 @@ enum class ErrorMode { StopAtFirst, KeepGoing };
 struct RunResult {
     ModuleId module = kNoModule;
     std::vector<Diagnostic> errors;
+    std::vector<Diagnostic> warnings;   // legal but likely unintended; the run goes on
     std::optional<Value> value;    // the value of the last expression statement, if any
     bool ok() const { return errors.empty(); }
 };
@@ -117,6 +118,7 @@ private:
     void execute_statement(Module& module, const Stmt& stmt);
     void import(Module& module, const ImportStmt& stmt);
     void check_not_bound(const Module& module, const std::string& name, Span span);
+    void warn_if_hiding_builtin(const Module& module, const std::string& name, Span span);
     void report(ScriptError& error);
 
     Value eval(const Expr& expr, Environment& env);
@@ -149,6 +151,7 @@ private:
 
     // State of the current run (set up by RunScope).
     std::vector<Diagnostic>* errors_ = nullptr;
+    std::vector<Diagnostic>* warnings_ = nullptr;   // null: this run drops them
     ErrorMode mode_ = ErrorMode::StopAtFirst;
     StackLimit stack_limit_;
     std::size_t call_depth_ = 0;

@@ -26,6 +26,7 @@ Session::Outcome Session::submit(std::string text) {
     }
     RunResult result = interpreter_.run_in_module(module_, name_, std::move(text), true);
     outcome.errors = std::move(result.errors);
+    outcome.warnings = std::move(result.warnings);
     outcome.value = std::move(result.value);
     return outcome;
 }

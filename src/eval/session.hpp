@@ -16,6 +16,7 @@ public:
 
     struct Outcome {
         std::vector<Diagnostic> errors;
+        std::vector<Diagnostic> warnings;
         std::optional<Value> value;   // the value of the input's last expression statement
         // The input stopped in the middle of a statement (an open bracket, a
         // trailing operator): read another line and submit both together.

@@ -177,6 +177,7 @@ Repl::Submitted Repl::submit_unguarded(const std::string& text, bool at_end) {
         print_errors(outcome.errors);
         return Submitted::Done;
     }
+    print_errors(outcome.warnings);
     if (state_->binding_count() > bindings_before) replay_.push_back({false, text});
     if (outcome.value && !outcome.value->is_nil()) out_ << display_value(*outcome.value) << '\n';
     return Submitted::Done;
@@ -262,8 +263,11 @@ bool Repl::import_script(State& state, const std::string& path) {
     // An import runs the script as its own file (its imports relative to its folder)
     // and binds everything it defines here; a failed one is undone by the session.
     Session::Outcome outcome = state.session->submit("import " + quoted_literal(path));
-    if (outcome.ok()) return true;
     out_.flush();
+    if (outcome.ok()) {
+        state.interpreter->render(err_, outcome.warnings);
+        return true;
+    }
     state.interpreter->render(err_, outcome.errors);
     return false;
 }

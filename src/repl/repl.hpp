@@ -92,7 +92,7 @@ private:
     Submitted submit_unguarded(const std::string& text, bool at_end);
     bool import_script(State& state, const std::string& path);
     bool run_command(std::string_view line);
-    void print_errors(const std::vector<Diagnostic>& errors) const;
+    void print_errors(const std::vector<Diagnostic>& errors) const;   // or warnings
     void error(std::string_view message) const;
 
     void command_help(std::string_view topic);

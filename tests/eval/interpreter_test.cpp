@@ -69,6 +69,56 @@ TEST(Interpreter, UnknownNamesSuggestTheNearest) {
     EXPECT_EQ(eval("qwertyuiop"), "error: unknown name `qwertyuiop`");
 }
 
+TEST(Interpreter, NamesUsedBeforeTheirDefinitionSayWhereItIs) {
+    EXPECT_EQ(run("a = b + 1\nb = 2"),
+              "error: `b` is used before it is defined: its definition at t.imp:2:1 comes later; "
+              "move it above this use");
+    // Through a function called too early, and for a function defined too late.
+    EXPECT_EQ(run("fn f() = b\nc = f()\nb = 2"),
+              "error: `b` is used before it is defined: its definition at t.imp:3:1 comes later; "
+              "move it above this use");
+    EXPECT_EQ(run("c = later()\nfn later() = 1"),
+              "error: `later` is used before it is defined: its definition at t.imp:2:4 comes later; "
+              "move it above this use");
+    EXPECT_EQ(run("a = a + 1"),
+              "error: `a` is used in its own definition; a binding can use only names defined before it");
+    EXPECT_EQ(run("fn g() = a\na = g()"),
+              "error: `a` is used in its own definition; a binding can use only names defined before it");
+    // A file that ran to its end defines nothing later: a name it lacks is unknown.
+    std::ostringstream out;
+    Interpreter in({&out});
+    RunResult file = in.run_source("t.imp", "fn f() = missing\nb = 1");
+    ASSERT_TRUE(file.ok());
+    EXPECT_EQ(in.evaluate(file.module, "<expr>", "f()").errors.at(0).message, "unknown name `missing`");
+}
+
+TEST(Interpreter, NamesOtherToolsUseGiveImpsName) {
+    EXPECT_EQ(eval("sphere(1).translate(1, 0, 0)"), "error: unknown name `translate`; imp calls it `move`");
+    EXPECT_EQ(eval("cube(1)"), "error: unknown name `cube`; imp calls it `box`");
+    // Defined in the file, the name is used like any other.
+    EXPECT_EQ(run("fn translate(s, d) = d\ntranslate(1, 2)"), "2");
+}
+
+TEST(Interpreter, BindingsThatHideABuiltinWarnAndTheScriptRuns) {
+    std::ostringstream out;
+    Interpreter in({&out});
+    RunResult r = in.run_source("t.imp", "x = 3\nfn move(a) = a\nfn f(y) = y\nv = move(f(x))\nv");
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(display_value(*r.value), "3");
+    // Parameters (`y` above) shadow freely: only file-level bindings warn.
+    ASSERT_EQ(r.warnings.size(), 2u);
+    EXPECT_EQ(r.warnings[0].severity, Severity::Warning);
+    EXPECT_EQ(r.warnings[0].span.begin, 0u);
+    EXPECT_EQ(r.warnings[0].message,
+              "`x` hides the coordinate field `x`: from here on `x` means this binding, not the x "
+              "coordinate; choose another name to keep the coordinate");
+    EXPECT_EQ(r.warnings[1].span.begin, 9u);
+    EXPECT_EQ(r.warnings[1].message,
+              "`move` hides the builtin function `move`: from here on `move` means this binding; choose "
+              "another name to keep the builtin");
+    EXPECT_TRUE(in.run_source("u.imp", "pi2 = 2 * pi").warnings.empty());
+}
+
 TEST(Interpreter, DuplicateBindingIsAnError) {
     EXPECT_EQ(run("a = 1\na = 2"), "error: `a` is already defined; a name can be bound only once in a file");
     EXPECT_EQ(run("fn f() = 1\nf = 2"), "error: `f` is already defined; a name can be bound only once in a file");

@@ -25,6 +25,16 @@ TEST_F(SessionTest, StatementsAccumulate) {
     ASSERT_NE(in_.lookup(session_.module(), "a"), nullptr);
 }
 
+TEST_F(SessionTest, HidingABuiltinWarnsOnceAndBindingItAgainDoesNot) {
+    Session::Outcome first = session_.submit("x = 3");
+    ASSERT_TRUE(first.ok());
+    ASSERT_EQ(first.warnings.size(), 1u);
+    EXPECT_NE(first.warnings[0].message.find("`x` hides the coordinate field `x`"), std::string::npos);
+    Session::Outcome again = session_.submit("x = 4");
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE(again.warnings.empty());
+}
+
 TEST_F(SessionTest, AFailedInputLeavesTheStateUnchanged) {
     ASSERT_TRUE(session_.submit("a = 1").ok());
     Session::Outcome bad = session_.submit("b = 2; c = nope; d = 4");

@@ -22,6 +22,17 @@ TEST(ReplSession, BindingPrintsNothingAndIsKept) {
     EXPECT_EQ(t.err, "");
 }
 
+TEST(ReplSession, HidingABuiltinWarnsAndTheBindingIsKept) {
+    auto t = run_session("x = 3\nx\n");
+    EXPECT_EQ(t.out, "3\n");
+    EXPECT_EQ(t.err,
+              "<repl>:1:1: warning: `x` hides the coordinate field `x`: from here on `x` means this binding, "
+              "not the x coordinate; choose another name to keep the coordinate\n"
+              " 1 | x = 3\n"
+              "   | ^\n");
+    EXPECT_EQ(t.status, 0);
+}
+
 TEST(ReplSession, NilIsNotEchoed) {
     auto t = run_session("print(4, 5)\n");
     EXPECT_EQ(t.out, "4 5\n");
