@@ -13,6 +13,8 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
+#include "export/order_statistics.hpp"
+
 namespace imp {
 
 inline constexpr std::uint64_t kOrderSignBit = std::uint64_t{1} << 63;
@@ -28,16 +30,22 @@ inline double value_of_key(std::uint64_t key) {
     return std::bit_cast<double>((key & kOrderSignBit) != 0 ? key & ~kOrderSignBit : ~key);
 }
 
-// Calls visit(mine, key) with the key of every finite value, on all cores, where `mine`
-// is the calling thread's own state in `local`.
+// The key of v, or of |v| when ordering by magnitude.
+inline std::uint64_t order_key(double v, OrderBy by) {
+    return order_key(by == OrderBy::magnitude ? std::abs(v) : v);
+}
+
+// Calls visit(mine, key) with the key (ordered by `by`) of every finite value, on all
+// cores, where `mine` is the calling thread's own state in `local`.
 template <typename Local, typename Visit>
-void for_each_finite_key(std::span<const double> values, tbb::combinable<Local>& local, const Visit& visit) {
+void for_each_finite_key(std::span<const double> values, OrderBy by, tbb::combinable<Local>& local,
+                         const Visit& visit) {
     constexpr std::size_t kGrain = std::size_t{1} << 15;   // values per task
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), kGrain),
                       [&](const tbb::blocked_range<std::size_t>& block) {
                           Local& mine = local.local();
                           for (std::size_t i = block.begin(); i != block.end(); ++i) {
-                              if (std::isfinite(values[i])) visit(mine, order_key(values[i]));
+                              if (std::isfinite(values[i])) visit(mine, order_key(values[i], by));
                           }
                       });
 }

@@ -24,11 +24,11 @@ constexpr std::size_t kSampleSize = 4096;
 constexpr std::size_t kMostInside = std::size_t{1} << 16;  // per thread, per bracket
 
 // The sorted keys of up to kSampleSize finite values spread evenly over the array.
-std::vector<std::uint64_t> sample_keys(std::span<const double> values) {
+std::vector<std::uint64_t> sample_keys(std::span<const double> values, OrderBy by) {
     std::vector<std::uint64_t> keys;
     const std::size_t step = std::max<std::size_t>(1, values.size() / kSampleSize);
     for (std::size_t i = 0; i < values.size(); i += step) {
-        if (std::isfinite(values[i])) keys.push_back(order_key(values[i]));
+        if (std::isfinite(values[i])) keys.push_back(order_key(values[i], by));
     }
     std::sort(keys.begin(), keys.end());
     return keys;
@@ -58,7 +58,7 @@ Bracket bracket_for(std::size_t rank, std::size_t finite, std::span<const std::u
 
 // One pass that counts the finite values against every bracket and collects those
 // inside (until there are too many).
-void count_against(std::span<const double> values, std::vector<Bracket>& brackets) {
+void count_against(std::span<const double> values, OrderBy by, std::vector<Bracket>& brackets) {
     struct Tally {
         std::size_t below = 0, at_lo = 0, at_hi = 0;
         std::vector<std::uint64_t> inside;
@@ -66,7 +66,7 @@ void count_against(std::span<const double> values, std::vector<Bracket>& bracket
     };
     using Tallies = std::vector<Tally>;
     tbb::combinable<Tallies> local([&brackets] { return Tallies(brackets.size()); });
-    for_each_finite_key(values, local, [&brackets](Tallies& tallies, std::uint64_t key) {
+    for_each_finite_key(values, by, local, [&brackets](Tallies& tallies, std::uint64_t key) {
         for (std::size_t k = 0; k < brackets.size(); ++k) {
             const Bracket& b = brackets[k];
             Tally& t = tallies[k];
@@ -124,12 +124,12 @@ std::size_t count_finite(std::span<const double> values) {
 }
 
 std::vector<double> finite_order_statistics(std::span<const double> values,
-                                            std::span<const std::size_t> ranks) {
-    return finite_order_statistics(values, count_finite(values), ranks);
+                                            std::span<const std::size_t> ranks, OrderBy by) {
+    return finite_order_statistics(values, count_finite(values), ranks, by);
 }
 
 std::vector<double> finite_order_statistics(std::span<const double> values, std::size_t finite,
-                                            std::span<const std::size_t> ranks) {
+                                            std::span<const std::size_t> ranks, OrderBy by) {
     for (std::size_t rank : ranks) {
         if (rank >= finite) {
             throw std::out_of_range("order statistic " + std::to_string(rank) + " of " + std::to_string(finite) +
@@ -140,7 +140,7 @@ std::vector<double> finite_order_statistics(std::span<const double> values, std:
     // and at them and collects the few between, among which the rank is selected. A
     // rank that falls outside its bracket (an unlucky or unevenly ordered sample) goes
     // to the radix selection, which is exact for any values but needs more passes.
-    const std::vector<std::uint64_t> sample = sample_keys(values);
+    const std::vector<std::uint64_t> sample = sample_keys(values, by);
     std::vector<Bracket> brackets;
     std::vector<std::size_t> bracket_of;
     for (std::size_t rank : ranks) {
@@ -150,7 +150,7 @@ std::vector<double> finite_order_statistics(std::span<const double> values, std:
         bracket_of.push_back(static_cast<std::size_t>(same - brackets.begin()));
         if (same == brackets.end()) brackets.push_back(std::move(b));
     }
-    count_against(values, brackets);
+    count_against(values, by, brackets);
 
     std::vector<double> out(ranks.size());
     std::vector<std::size_t> missed, missed_at;
@@ -162,7 +162,7 @@ std::vector<double> finite_order_statistics(std::span<const double> values, std:
             missed_at.push_back(k);
         }
     }
-    const std::vector<double> found = radix_select(values, missed);
+    const std::vector<double> found = radix_select(values, missed, by);
     for (std::size_t k = 0; k < missed.size(); ++k) out[missed_at[k]] = found[k];
     return out;
 }

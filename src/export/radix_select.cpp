@@ -30,11 +30,11 @@ struct DigitPass {
     std::size_t buckets;          // 2^(the digit's width)
 };
 
-std::vector<std::size_t> digit_counts(std::span<const double> values, std::span<const std::uint64_t> prefixes,
-                                      const DigitPass& pass) {
+std::vector<std::size_t> digit_counts(std::span<const double> values, OrderBy by,
+                                      std::span<const std::uint64_t> prefixes, const DigitPass& pass) {
     const std::size_t size = prefixes.size() * pass.buckets;
     tbb::combinable<std::vector<std::size_t>> local([size] { return std::vector<std::size_t>(size, 0); });
-    for_each_finite_key(values, local, [&](std::vector<std::size_t>& counts, std::uint64_t key) {
+    for_each_finite_key(values, by, local, [&](std::vector<std::size_t>& counts, std::uint64_t key) {
         const std::size_t digit = (key >> pass.shift) & (pass.buckets - 1);
         for (std::size_t h = 0; h < prefixes.size(); ++h) {
             if ((key & pass.leading_mask) == prefixes[h]) ++counts[h * pass.buckets + digit];
@@ -49,12 +49,12 @@ std::vector<std::size_t> digit_counts(std::span<const double> values, std::span<
 
 // The keys of the finite values that begin with each prefix (the mask says how many
 // bits they fix), in no particular order.
-std::vector<std::vector<std::uint64_t>> keys_with_prefixes(std::span<const double> values,
+std::vector<std::vector<std::uint64_t>> keys_with_prefixes(std::span<const double> values, OrderBy by,
                                                            std::span<const std::uint64_t> prefixes,
                                                            std::uint64_t leading_mask) {
     using Found = std::vector<std::vector<std::uint64_t>>;
     tbb::combinable<Found> local([&prefixes] { return Found(prefixes.size()); });
-    for_each_finite_key(values, local, [&](Found& found, std::uint64_t key) {
+    for_each_finite_key(values, by, local, [&](Found& found, std::uint64_t key) {
         for (std::size_t h = 0; h < prefixes.size(); ++h) {
             if ((key & leading_mask) == prefixes[h]) found[h].push_back(key);
         }
@@ -80,7 +80,7 @@ std::vector<std::uint64_t> distinct_prefixes(std::span<const Search> searches) {
 
 }  // namespace
 
-std::vector<double> radix_select(std::span<const double> values, std::span<const std::size_t> ranks) {
+std::vector<double> radix_select(std::span<const double> values, std::span<const std::size_t> ranks, OrderBy by) {
     std::vector<Search> searches;
     for (std::size_t rank : ranks) searches.push_back({0, rank});
     if (searches.empty()) return {};
@@ -95,7 +95,7 @@ std::vector<double> radix_select(std::span<const double> values, std::span<const
         const DigitPass pass{known == 0 ? 0 : ~std::uint64_t{0} << (64 - known), 64 - known - width,
                              std::size_t{1} << width};
         const std::vector<std::uint64_t> prefixes = distinct_prefixes(searches);
-        const std::vector<std::size_t> counts = digit_counts(values, prefixes, pass);
+        const std::vector<std::size_t> counts = digit_counts(values, by, prefixes, pass);
         for (Search& s : searches) {
             const std::size_t* count = counts.data() + index_of(prefixes, s.prefix) * pass.buckets;
             std::uint64_t digit = 0;
@@ -111,7 +111,7 @@ std::vector<double> radix_select(std::span<const double> values, std::span<const
     if (known < 64) {
         const std::vector<std::uint64_t> prefixes = distinct_prefixes(searches);
         std::vector<std::vector<std::uint64_t>> keys =
-            keys_with_prefixes(values, prefixes, ~std::uint64_t{0} << (64 - known));
+            keys_with_prefixes(values, by, prefixes, ~std::uint64_t{0} << (64 - known));
         for (Search& s : searches) {
             std::vector<std::uint64_t>& own = keys[index_of(prefixes, s.prefix)];
             const auto at = own.begin() + static_cast<std::ptrdiff_t>(s.rank);

@@ -1,5 +1,6 @@
-// The order statistics and the radix selection behind them, against std::nth_element
-// on sorted copies: spread, clustered, duplicated and adversarially ordered values.
+// The order statistics and the radix selection behind them, of the values and of their
+// magnitudes, against sorted copies: spread, clustered, duplicated and adversarially
+// ordered values.
 
 #include "export/order_statistics.hpp"
 
@@ -20,10 +21,11 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<double> sorted_finite(const std::vector<double>& values) {
+// The finite values (or their magnitudes), sorted.
+std::vector<double> sorted_finite(const std::vector<double>& values, OrderBy by) {
     std::vector<double> out;
     for (double v : values) {
-        if (std::isfinite(v)) out.push_back(v);
+        if (std::isfinite(v)) out.push_back(by == OrderBy::magnitude ? std::abs(v) : v);
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -38,16 +40,20 @@ std::vector<std::size_t> ranks_to_check(std::size_t finite) {
     return ranks;
 }
 
+// Ordered by value and by magnitude, both selections give the sorted copy's values.
 void expect_order_statistics(const std::vector<double>& values, const char* what) {
-    const std::vector<double> sorted = sorted_finite(values);
-    ASSERT_EQ(count_finite(values), sorted.size()) << what;
-    const std::vector<std::size_t> ranks = ranks_to_check(sorted.size());
-    const std::vector<double> got = finite_order_statistics(values, ranks);
-    const std::vector<double> radix = radix_select(values, ranks);
-    ASSERT_EQ(got.size(), ranks.size());
-    for (std::size_t k = 0; k < ranks.size(); ++k) {
-        EXPECT_EQ(got[k], sorted[ranks[k]]) << what << ", rank " << ranks[k];
-        EXPECT_EQ(radix[k], sorted[ranks[k]]) << what << ", rank " << ranks[k] << " (radix)";
+    for (OrderBy by : {OrderBy::value, OrderBy::magnitude}) {
+        const char* order = by == OrderBy::value ? "by value" : "by magnitude";
+        const std::vector<double> sorted = sorted_finite(values, by);
+        ASSERT_EQ(count_finite(values), sorted.size()) << what;
+        const std::vector<std::size_t> ranks = ranks_to_check(sorted.size());
+        const std::vector<double> got = finite_order_statistics(values, ranks, by);
+        const std::vector<double> radix = radix_select(values, ranks, by);
+        ASSERT_EQ(got.size(), ranks.size());
+        for (std::size_t k = 0; k < ranks.size(); ++k) {
+            EXPECT_EQ(got[k], sorted[ranks[k]]) << what << ", " << order << ", rank " << ranks[k];
+            EXPECT_EQ(radix[k], sorted[ranks[k]]) << what << ", " << order << ", rank " << ranks[k] << " (radix)";
+        }
     }
 }
 
@@ -98,6 +104,14 @@ TEST(OrderStatistics, OrderThatMisleadsTheSample) {
     std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = i % 16 == 0 ? -1.0 - static_cast<double>(i) : static_cast<double>(i);
     expect_order_statistics(v, "misleading");
+}
+
+TEST(OrderStatistics, MagnitudesOrderBothSignsTogether) {
+    const std::vector<double> v = {-3.0, 1.0, -0.5, kNaN, 2.0, -0.0, -kInf};
+    const std::vector<std::size_t> ranks = {0, 1, 2, 3, 4};
+    EXPECT_EQ(finite_order_statistics(v, ranks, OrderBy::magnitude), (std::vector<double>{0.0, 0.5, 1.0, 2.0, 3.0}));
+    EXPECT_EQ(finite_order_statistics(v, ranks), (std::vector<double>{-3.0, -0.5, 0.0, 1.0, 2.0}));
+    EXPECT_FALSE(std::signbit(finite_order_statistics(v, ranks, OrderBy::magnitude)[0]));
 }
 
 TEST(OrderStatistics, ABracketOfManyValuesStillSelectsExactly) {
