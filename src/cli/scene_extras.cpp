@@ -87,12 +87,9 @@ TrianglePart slice_plane(const Shape& shape, const Bounds& box, const SliceReque
         }
     }
 
-    // Field values are signed: a diverging map over a range symmetric about 0.
-    ColorRange range = auto_range(values);
-    double half = std::max(std::abs(range.lo), std::abs(range.hi));
-    if (!(half > 0.0)) half = 1.0;
-    range = {-half, half};
-    const double band = half / kBandsPerHalfRange;
+    // Field values are signed: a diverging map, whose automatic range is symmetric about 0.
+    const ColorRange range = auto_range(values, Colormap::coolwarm);
+    const double band = range.hi / kBandsPerHalfRange;
     const double zero_width = 0.75 * step;   // the zero line is about two samples wide
     part.colors.reserve(values.size());
     for (std::size_t k = 0; k < values.size(); ++k) {

@@ -31,11 +31,15 @@ std::optional<double> parse_number(std::string_view s) {
     return v;
 }
 
-// The percentiles (0..100) of the `finite` finite values, interpolating linearly between
-// order statistics (numpy's default): pct falls at x = pct / 100 (finite - 1), between
-// the order statistics floor(x) and the next. All of them come from one selection.
+constexpr double kLowPercentile = 2.0;
+constexpr double kHighPercentile = 98.0;
+
+// The percentiles (0..100) of the `finite` finite values (or of their magnitudes),
+// interpolating linearly between order statistics (numpy's default): pct falls at
+// x = pct / 100 (finite - 1), between the order statistics floor(x) and the next. All
+// of them come from one selection.
 std::vector<double> finite_percentiles(std::span<const double> values, std::size_t finite,
-                                       std::initializer_list<double> pcts) {
+                                       std::initializer_list<double> pcts, OrderBy by = OrderBy::value) {
     std::vector<double> xs;
     std::vector<std::size_t> ranks;
     for (double pct : pcts) {
@@ -45,7 +49,7 @@ std::vector<double> finite_percentiles(std::span<const double> values, std::size
         ranks.push_back(i);
         ranks.push_back(std::min(i + 1, finite - 1));
     }
-    const std::vector<double> stats = finite_order_statistics(values, finite, ranks);
+    const std::vector<double> stats = finite_order_statistics(values, finite, ranks, by);
     std::vector<double> out;
     for (std::size_t k = 0; k < xs.size(); ++k) {
         const std::size_t i = ranks[2 * k];
@@ -53,6 +57,13 @@ std::vector<double> finite_percentiles(std::span<const double> values, std::size
         out.push_back(i + 1 >= finite ? at : at + (xs[k] - static_cast<double>(i)) * (next - at));
     }
     return out;
+}
+
+// The range for data that is the one value v (see the header).
+ColorRange one_value_range(double v, Colormap map) {
+    if (v == 0.0) return {-1.0, 1.0};
+    if (is_diverging(map)) return {-std::abs(v), std::abs(v)};
+    return v > 0.0 ? ColorRange{0.0, v} : ColorRange{v, 0.0};
 }
 
 }  // namespace
@@ -81,22 +92,20 @@ std::optional<double> percentile(std::span<const double> values, double pct) {
     return finite_percentiles(values, finite, {pct}).front();
 }
 
-ColorRange auto_range(std::span<const double> values) {
+ColorRange auto_range(std::span<const double> values, Colormap map) {
     const std::size_t finite = count_finite(values);
     if (finite == 0) return {-1.0, 1.0};
-    const std::vector<double> clip = finite_percentiles(values, finite, {2.0, 98.0});
+    const std::vector<double> clip = finite_percentiles(values, finite, {kLowPercentile, kHighPercentile});
     const double lo = clip[0], hi = clip[1];
-    const double m = std::max(std::abs(lo), std::abs(hi));
-    // Equal up to rounding: there is no spread to show, only a sign.
-    if (hi - lo <= 1e-9 * m) {
-        return m > 0.0 ? ColorRange{-m, m} : ColorRange{-1.0, 1.0};
-    }
-    if (lo < 0.0 && hi > 0.0) return {-m, m};
-    return {lo, hi};
+    const double larger = std::max(std::abs(lo), std::abs(hi));
+    if (hi - lo <= kSameValue * larger) return one_value_range(std::abs(hi) >= std::abs(lo) ? hi : lo, map);
+    if (!is_diverging(map)) return {lo, hi};
+    const double m = std::max(finite_percentiles(values, finite, {kHighPercentile}, OrderBy::magnitude)[0], larger);
+    return {-m, m};
 }
 
-ColorRange resolve_range(const RangeSpec& spec, std::span<const double> values) {
-    return spec.fixed ? *spec.fixed : auto_range(values);
+ColorRange resolve_range(const RangeSpec& spec, std::span<const double> values, Colormap map) {
+    return spec.fixed ? *spec.fixed : auto_range(values, map);
 }
 
 }  // namespace imp

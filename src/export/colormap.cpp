@@ -111,6 +111,8 @@ std::string_view colormap_name(Colormap map) {
 
 std::string_view colormap_names() { return "jet, hsv, viridis, coolwarm, gray"; }
 
+bool is_diverging(Colormap map) { return map == Colormap::coolwarm; }
+
 namespace {
 
 double clamp_position(double t) { return t >= 0.0 ? std::min(t, 1.0) : 0.0; }   // also maps NaN to 0

@@ -23,6 +23,10 @@ std::string_view colormap_name(Colormap map);
 // "jet, hsv, viridis, coolwarm, gray", for help texts.
 std::string_view colormap_names();
 
+// Whether the map is diverging (coolwarm): its middle stands for zero and its two ends
+// for the two signs. The others are sequential: low to high.
+bool is_diverging(Colormap map);
+
 // The sRGB colour at t in [0, 1] (t outside is clamped; NaN reads as 0).
 glm::dvec3 colormap_srgb(Colormap map, double t);
 // out[k] = glm::vec3(colormap_srgb(map, t[k])) for k < n, with the map chosen once.

@@ -38,7 +38,7 @@ TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
                           " curvature values for " + std::to_string(part.mesh.positions.size()) +
                           " vertices");
     }
-    const ColorRange range = resolve_range(how.range, curvature);
+    const ColorRange range = resolve_range(how.range, curvature, how.colormap);
     ColorLegend legend;
     legend.quantity = std::string(color_by_name(how.by));
     legend.colormap = how.colormap;

@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "cli/mesh_job.hpp"
+#include "export/colormap.hpp"
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
 
@@ -139,6 +140,100 @@ TEST_F(MeshJobTest, BoundsComeFromTheFieldPaddedByTwoCells) {
     where = choose_mesh_box(make_sphere(g, 1.0), request);
     EXPECT_DOUBLE_EQ(where.cell, 6.0 / 100);
     EXPECT_EQ(where.box.lo.x, -3.0);
+}
+
+// --- The automatic colour range on meshed shapes -------------------------------------
+
+// A meshed shape's surface as a viewer sees it: the curvature, the colours (linear
+// light) and the legend's range.
+struct SeenSurface {
+    std::vector<float> curvature;
+    std::vector<float> colours;   // 3 per vertex
+    double lo = 0.0, hi = 0.0;
+};
+
+class AutoRangeTest : public MeshJobTest {
+protected:
+    SeenSurface mesh_coloured(const Shape& s, ColorBy by, Colormap map, std::optional<Bounds> bounds = {}) {
+        MeshRequest request;
+        request.output = (dir_ / "coloured.glb").string();
+        request.resolution = 64;
+        request.bounds = bounds;
+        request.coloring.by = by;
+        request.coloring.colormap = map;
+        const tinygltf::Model m = run_and_load(s, request);
+        const auto& attributes = m.meshes.at(0).primitives.at(0).attributes;
+        SeenSurface seen;
+        seen.curvature = floats(m, attributes.at("_CURVATURE"));
+        seen.colours = floats(m, attributes.at("COLOR_0"));
+        seen.lo = m.asset.extras.Get("range").Get(0).GetNumberAsDouble();
+        seen.hi = m.asset.extras.Get("range").Get(1).GetNumberAsDouble();
+        return seen;
+    }
+
+    // Every vertex has the colour at t on the map, to well below what 8 bits resolve.
+    static void expect_one_colour(const SeenSurface& seen, Colormap map, double t) {
+        const glm::dvec3 want = srgb_to_linear(colormap_srgb(map, t));
+        ASSERT_GT(seen.curvature.size(), 1000u);
+        for (std::size_t v = 0; v < seen.curvature.size(); ++v) {
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_NEAR(seen.colours[3 * v + c], want[c], 1e-5)
+                    << colormap_name(map) << ", vertex " << v << " of curvature " << seen.curvature[v]
+                    << " in the range [" << seen.lo << ", " << seen.hi << "]";
+            }
+        }
+    }
+};
+
+TEST_F(AutoRangeTest, ASphereIsOneColourAtTheTopOfTheMap) {
+    auto g = std::make_shared<Graph>();
+    // H = 1 everywhere, up to the float noise of vertex curvature.
+    const SeenSurface warm = mesh_coloured(make_sphere(g, 1.0), ColorBy::mean, Colormap::coolwarm);
+    EXPECT_NEAR(warm.hi, 1.0, 1e-5);
+    EXPECT_EQ(warm.lo, -warm.hi);
+    expect_one_colour(warm, Colormap::coolwarm, 1.0);   // red: convex
+    const SeenSurface jet = mesh_coloured(make_sphere(g, 1.0), ColorBy::mean, Colormap::jet);
+    EXPECT_EQ(jet.lo, 0.0);
+    EXPECT_NEAR(jet.hi, 1.0, 1e-5);
+    expect_one_colour(jet, Colormap::jet, 1.0);
+}
+
+TEST_F(AutoRangeTest, ATorusKmaxIsOneColourOnJet) {
+    auto g = std::make_shared<Graph>();
+    // kmax of a torus of tube radius r is 1/r everywhere.
+    const SeenSurface jet = mesh_coloured(make_torus(g, 1.0, 0.4), ColorBy::kmax, Colormap::jet);
+    EXPECT_NEAR(jet.hi, 2.5, 2.5e-5);
+    expect_one_colour(jet, Colormap::jet, 1.0);
+}
+
+TEST_F(AutoRangeTest, SaddlesAreBlueAndConvexPartsRedOnCoolwarm) {
+    auto g = std::make_shared<Graph>();
+    // coolwarm's lower half has more blue than red, its upper half more red than blue.
+    const auto bluish = [](const SeenSurface& s, std::size_t v) { return s.colours[3 * v + 2] > s.colours[3 * v]; };
+    // The one-sheet hyperboloid is a saddle everywhere: K < 0.
+    const SeenSurface hyperboloid = mesh_coloured(make_hyperboloid(g), ColorBy::gauss, Colormap::coolwarm,
+                                                  Bounds::box({-1.5, -1.5, -1.0}, {1.5, 1.5, 1.0}));
+    EXPECT_EQ(hyperboloid.lo, -hyperboloid.hi);
+    for (std::size_t v = 0; v < hyperboloid.curvature.size(); ++v) {
+        ASSERT_LT(hyperboloid.curvature[v], 0.0f) << "vertex " << v;
+        ASSERT_TRUE(bluish(hyperboloid, v)) << "vertex " << v << " of K = " << hyperboloid.curvature[v];
+    }
+    // A torus: saddle-shaped inside (K < 0), convex outside.
+    const SeenSurface torus = mesh_coloured(make_torus(g, 1.0, 0.4), ColorBy::gauss, Colormap::coolwarm);
+    EXPECT_EQ(torus.lo, -torus.hi);
+    for (std::size_t v = 0; v < torus.curvature.size(); ++v) {
+        if (std::abs(torus.curvature[v]) < 0.05f) continue;   // near the top and bottom circles
+        ASSERT_EQ(bluish(torus, v), torus.curvature[v] < 0.0f) << "vertex " << v << " of K = " << torus.curvature[v];
+    }
+}
+
+TEST_F(AutoRangeTest, APlaneIsTheMiddleOfTheMap) {
+    auto g = std::make_shared<Graph>();
+    const Bounds box = Bounds::box({-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0});
+    const SeenSurface warm = mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::mean, Colormap::coolwarm, box);
+    expect_one_colour(warm, Colormap::coolwarm, 0.5);   // grey: flat
+    const SeenSurface viridis = mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::gauss, Colormap::viridis, box);
+    expect_one_colour(viridis, Colormap::viridis, 0.5);
 }
 
 }  // namespace

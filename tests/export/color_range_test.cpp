@@ -30,11 +30,16 @@ TEST(ColorRange, AutoClipsOutliersAtTheSecondAndNinetyEighthPercentiles) {
         v.push_back(1e6);
         v.push_back(-1e6);
     }
-    const ColorRange r = auto_range(v);
+    const ColorRange r = auto_range(v, Colormap::viridis);
     // 1011 sorted values: the 2nd percentile sits at index 20.2, the 98th at 989.8;
     // the five low outliers shift the ramp's indices by 5.
     EXPECT_NEAR(r.lo, 1.0 + 15.2 / 1000.0, 1e-12);
     EXPECT_NEAR(r.hi, 1.0 + 984.8 / 1000.0, 1e-12);
+    // On coolwarm the magnitudes' 98th percentile: index 989.8 of 1011 magnitudes, of
+    // which the ten outliers are the largest.
+    const ColorRange diverging = auto_range(v, Colormap::coolwarm);
+    EXPECT_NEAR(diverging.hi, 1.0 + 989.8 / 1000.0, 1e-12);
+    EXPECT_EQ(diverging.lo, -diverging.hi);
 }
 
 TEST(ColorRange, AutoIgnoresUndefinedValues) {
@@ -42,38 +47,93 @@ TEST(ColorRange, AutoIgnoresUndefinedValues) {
     for (int i = 0; i <= 100; ++i) v.push_back(i);
     v.push_back(kNaN);
     v.push_back(std::numeric_limits<double>::infinity());
-    const ColorRange r = auto_range(v);
+    const ColorRange r = auto_range(v, Colormap::jet);
     EXPECT_DOUBLE_EQ(r.lo, 2.0);
     EXPECT_DOUBLE_EQ(r.hi, 98.0);
+    EXPECT_EQ(auto_range(v, Colormap::coolwarm), (ColorRange{-98.0, 98.0}));
 }
 
-TEST(ColorRange, AutoIsSymmetricWhenItStraddlesZero) {
+TEST(ColorRange, DivergingIsSymmetricAboutZeroAndSequentialKeepsTheClippedRange) {
     std::vector<double> v;
     for (int i = 0; i <= 100; ++i) v.push_back(-1.0 + 4.0 * i / 100.0);   // -1 .. 3
-    const ColorRange r = auto_range(v);
-    EXPECT_NEAR(r.hi, 2.92, 1e-12);   // the 98th percentile
-    EXPECT_DOUBLE_EQ(r.lo, -r.hi);
+    const ColorRange diverging = auto_range(v, Colormap::coolwarm);
+    EXPECT_NEAR(diverging.hi, 2.92, 1e-12);   // the 98th percentile of |v|
+    EXPECT_EQ(diverging.lo, -diverging.hi);
+    for (Colormap map : {Colormap::jet, Colormap::hsv, Colormap::viridis, Colormap::gray}) {
+        const ColorRange r = auto_range(v, map);
+        EXPECT_NEAR(r.lo, -0.92, 1e-12) << colormap_name(map);
+        EXPECT_NEAR(r.hi, 2.92, 1e-12) << colormap_name(map);
+    }
 }
 
-TEST(ColorRange, AutoStaysOneSidedWhenAllValuesHaveOneSign) {
+TEST(ColorRange, DivergingCentresOneSignedDataOnZeroToo) {
+    // A saddle's Gaussian curvature: negative everywhere, so blue everywhere.
     std::vector<double> v;
     for (int i = 0; i <= 100; ++i) v.push_back(-3.0 + 2.0 * i / 100.0);   // -3 .. -1
-    const ColorRange r = auto_range(v);
-    EXPECT_NEAR(r.lo, -2.96, 1e-12);
-    EXPECT_NEAR(r.hi, -1.04, 1e-12);
+    const ColorRange diverging = auto_range(v, Colormap::coolwarm);
+    EXPECT_NEAR(diverging.lo, -2.96, 1e-12);
+    EXPECT_EQ(diverging.hi, -diverging.lo);
+    for (double x : v) EXPECT_LT(range_position(diverging, x), 0.5);
+    const ColorRange sequential = auto_range(v, Colormap::viridis);
+    EXPECT_NEAR(sequential.lo, -2.96, 1e-12);
+    EXPECT_NEAR(sequential.hi, -1.04, 1e-12);
 }
 
-TEST(ColorRange, DegenerateRangeWidensAboutZero) {
-    // A sphere of radius 2: H = 0.5 everywhere; 0.5 lands at the top of the map.
-    const ColorRange sphere = auto_range(std::vector<double>(50, 0.5));
-    EXPECT_DOUBLE_EQ(sphere.lo, -0.5);
-    EXPECT_DOUBLE_EQ(sphere.hi, 0.5);
-    EXPECT_DOUBLE_EQ(range_position(sphere, 0.5), 1.0);
-    const ColorRange inside_out = auto_range(std::vector<double>(50, -0.25));
-    EXPECT_DOUBLE_EQ(range_position(inside_out, -0.25), 0.0);
-    EXPECT_EQ(auto_range(std::vector<double>(50, 0.0)), (ColorRange{-1.0, 1.0}));
-    EXPECT_EQ(auto_range(std::vector<double>(3, kNaN)), (ColorRange{-1.0, 1.0}));
-    EXPECT_EQ(auto_range(std::vector<double>{}), (ColorRange{-1.0, 1.0}));
+TEST(ColorRange, TheMagnitudesPercentileSeesBothSigns) {
+    // A plane with a few bumps either way: the 2nd and 98th percentiles are both 0, but
+    // 3% of the values are +-5, so the 98th percentile of |v| is 5.
+    std::vector<double> v(1000, 0.0);
+    for (int i = 0; i < 15; ++i) {
+        v[10 * i] = 5.0;
+        v[10 * i + 1] = -5.0;
+    }
+    EXPECT_EQ(auto_range(v, Colormap::coolwarm), (ColorRange{-1.0, 1.0}));   // one value, 0
+    for (int i = 0; i < 7; ++i) v[600 + i] = -1e-3;   // these move the 2nd percentile off 0
+    EXPECT_EQ(auto_range(v, Colormap::coolwarm), (ColorRange{-5.0, 5.0}));
+}
+
+// Values that agree to 1e-5 relative are one value, whatever the noise between them.
+TEST(ColorRange, NearlyEqualValuesAreOneValue) {
+    // A unit sphere's H as the library computes it: 1 up to float noise of a few 1e-7.
+    std::vector<double> sphere;
+    for (int i = 0; i <= 1000; ++i) sphere.push_back(1.0 + 2.4e-7 * ((i * 37 % 1001) / 1000.0 - 0.3));
+    const ColorRange warm = auto_range(sphere, Colormap::coolwarm);
+    EXPECT_NEAR(warm.hi, 1.0 + 2.4e-7 * 0.68, 1e-15);   // the 98th percentile: 980/1000 - 0.3
+    EXPECT_EQ(warm.lo, -warm.hi);
+    const ColorRange jet = auto_range(sphere, Colormap::jet);
+    EXPECT_EQ(jet.lo, 0.0);
+    EXPECT_EQ(jet.hi, warm.hi);
+    for (double x : sphere) {
+        ASSERT_GT(range_position(warm, x), 1.0 - 1e-6);   // coolwarm's red
+        ASSERT_GT(range_position(jet, x), 1.0 - 1e-6);    // jet's dark red
+    }
+    // Inside out, or a concave one: the other end.
+    std::vector<double> concave;
+    for (double x : sphere) concave.push_back(-0.25 * x);
+    const ColorRange cool = auto_range(concave, Colormap::coolwarm);
+    EXPECT_NEAR(cool.lo, -0.25 * warm.hi, 1e-15);
+    EXPECT_EQ(cool.hi, -cool.lo);
+    const ColorRange gray = auto_range(concave, Colormap::gray);
+    EXPECT_EQ(gray.lo, cool.lo);
+    EXPECT_EQ(gray.hi, 0.0);
+    for (double x : concave) ASSERT_LT(range_position(gray, x), 1e-6);
+    // Exactly equal, and all zero (a plane: the middle of every map).
+    EXPECT_EQ(auto_range(std::vector<double>(50, 0.5), Colormap::coolwarm), (ColorRange{-0.5, 0.5}));
+    EXPECT_EQ(auto_range(std::vector<double>(50, 0.5), Colormap::viridis), (ColorRange{0.0, 0.5}));
+    for (Colormap map : {Colormap::coolwarm, Colormap::jet}) {
+        EXPECT_EQ(auto_range(std::vector<double>(50, 0.0), map), (ColorRange{-1.0, 1.0}));
+        EXPECT_EQ(auto_range(std::vector<double>(3, kNaN), map), (ColorRange{-1.0, 1.0}));
+        EXPECT_EQ(auto_range(std::vector<double>{}, map), (ColorRange{-1.0, 1.0}));
+    }
+}
+
+TEST(ColorRange, ValuesThatDifferByMoreThanTheToleranceSpanTheMap) {
+    // 1 and 1 + 3e-5: a real, if small, variation keeps its full range.
+    std::vector<double> v;
+    for (int i = 0; i <= 100; ++i) v.push_back(1.0 + 3e-5 * i / 100.0);
+    const ColorRange r = auto_range(v, Colormap::jet);
+    EXPECT_NEAR(r.lo, 1.0 + 0.06e-5, 1e-15);
+    EXPECT_NEAR(r.hi, 1.0 + 2.94e-5, 1e-15);
 }
 
 TEST(ColorRange, PositionIsClampedToTheUnitInterval) {
@@ -90,7 +150,7 @@ TEST(ColorRange, ParsesAutoAndExplicitRanges) {
     ASSERT_TRUE(s.fixed.has_value());
     EXPECT_DOUBLE_EQ(s.fixed->lo, -0.5);
     EXPECT_DOUBLE_EQ(s.fixed->hi, 20.0);
-    EXPECT_EQ(resolve_range(s, std::vector<double>{100.0, 200.0}), (ColorRange{-0.5, 20.0}));
+    EXPECT_EQ(resolve_range(s, std::vector<double>{100.0, 200.0}, Colormap::coolwarm), (ColorRange{-0.5, 20.0}));
 }
 
 std::string range_error(const std::string& text) {

@@ -92,5 +92,12 @@ TEST(Colormap, ParsesNamesAndRejectsOthers) {
     }
 }
 
+TEST(Colormap, OnlyCoolwarmIsDiverging) {
+    EXPECT_TRUE(is_diverging(Colormap::coolwarm));
+    for (Colormap map : {Colormap::jet, Colormap::hsv, Colormap::viridis, Colormap::gray}) {
+        EXPECT_FALSE(is_diverging(map)) << colormap_name(map);
+    }
+}
+
 }  // namespace
 }  // namespace imp

@@ -37,8 +37,9 @@ TEST(SurfaceColors, ColoredSurfaceRecordsTheLegend) {
     EXPECT_EQ(part.legend->quantity, "kmax");
     EXPECT_EQ(part.legend->colormap, Colormap::gray);
     EXPECT_EQ(part.legend->undefined_count, 2u);
-    EXPECT_EQ(part.legend->range, auto_range(k));
-    EXPECT_DOUBLE_EQ(part.legend->range.lo, -part.legend->range.hi);   // straddles 0
+    EXPECT_EQ(part.legend->range, auto_range(k, Colormap::gray));
+    // A sequential map: the 2nd and 98th percentiles, not made symmetric.
+    EXPECT_EQ(part.legend->range, (ColorRange{*percentile(k, 2.0), *percentile(k, 98.0)}));
     EXPECT_TRUE(part.colors_from_curvature);
     EXPECT_TRUE(part.colors.empty());   // made as the file is written
     EXPECT_EQ(VertexColors(part).srgb(0), kUndefinedGray);
