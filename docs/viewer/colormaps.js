@@ -86,6 +86,12 @@ export function isColormap(name) {
   return Object.hasOwn(maps, name);
 }
 
+// Whether the map is diverging (coolwarm): its middle stands for zero and its two ends
+// for the two signs. The others are sequential: low to high.
+export function isDiverging(name) {
+  return name === 'coolwarm';
+}
+
 // t clamped to [0, 1]; NaN reads as 0.
 function clampPosition(t) {
   return t >= 0 ? Math.min(t, 1) : 0;

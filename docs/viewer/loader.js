@@ -5,6 +5,7 @@
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { colormapNames, isColormap } from './colormaps.js';
 import { findUndefinedVertices } from './recolour.js';
+import { autoRange, definedCurvature } from './range.js';
 
 // three.js lower-cases custom attribute names; glTF requires the leading underscore.
 export const curvatureAttribute = '_curvature';
@@ -72,7 +73,7 @@ function describe(gltf, name) {
     if (!anything) throw new Error(`${name} contains no geometry`);
   }
 
-  const extras = readExtras(gltf.asset?.extras, () => valueExtent(surfaces));
+  const extras = readExtras(gltf.asset?.extras, () => definedCurvature(surfaces));
   for (const surface of surfaces) {
     const fileColours = surface.mesh.geometry.getAttribute('color');
     surface.undefinedMask = findUndefinedVertices(surface.curvature, fileColours, extras.colormap, extras.range);
@@ -100,7 +101,7 @@ function valueExtent(surfaces) {
 
 // asset.extras as imp writes them, checked; what is missing or malformed falls back to
 // what the data says, and the reason is kept to show the user.
-function readExtras(raw, dataExtent) {
+function readExtras(raw, curvatureValues) {
   const notes = [];
   const extras = typeof raw === 'object' && raw !== null ? raw : {};
 
@@ -118,15 +119,14 @@ function readExtras(raw, dataExtent) {
   }
 
   let range = extras.range;
-  const rangeIsValid =
+  const rangeFromFile =
     Array.isArray(range) && range.length === 2 && range.every(Number.isFinite) && range[0] < range[1];
-  if (!rangeIsValid) {
-    if (range !== undefined) notes.push('the file\'s range is not [lo, hi]; using the data\'s extent');
-    range = dataExtent() ?? [-1, 1];
-    if (range[0] === range[1]) range = [range[0] - 1, range[1] + 1];
+  if (!rangeFromFile) {
+    if (range !== undefined) notes.push('the file\'s range is not [lo, hi]; using the automatic range');
+    range = autoRange(curvatureValues(), colormap);
   }
 
   // How many vertices imp left undefined, when it says.
   const undefinedVertices = Number.isInteger(extras.undefined_vertices) ? extras.undefined_vertices : undefined;
-  return { kind, kindLabel: curvatureKinds[kind] ?? String(kind), colormap, range: [...range], undefinedVertices, notes };
+  return { kind, kindLabel: curvatureKinds[kind] ?? String(kind), colormap, range: [...range], rangeFromFile, undefinedVertices, notes };
 }

@@ -13,6 +13,7 @@ import { frameModel } from './framing.js';
 import { fetchGlb, parseGlb } from './loader.js';
 import { readOptions } from './options.js';
 import { curvatureUnderPointer } from './pick.js';
+import { automaticRange } from './range.js';
 import { recolourSurface } from './recolour.js';
 
 const ui = Object.fromEntries(
@@ -123,7 +124,7 @@ function show(model) {
   ui.colouring.disabled = !canColour;
   state.colormap = options.colormap ?? model.extras.colormap;
   state.autoRange = options.range === null;
-  state.range = options.range ?? model.extras.range;
+  state.range = options.range ?? automaticRange(model, state.colormap);
   ui.colormap.value = state.colormap;
   ui['range-auto'].checked = state.autoRange;
   showRange();
@@ -199,13 +200,17 @@ for (const name of colormapNames) ui.colormap.add(new Option(name, name));
 
 ui.colormap.addEventListener('change', () => {
   state.colormap = ui.colormap.value;
+  if (state.autoRange && state.model) {
+    state.range = automaticRange(state.model, state.colormap);
+    showRange();
+  }
   recolourAll();
   render();
 });
 
 ui['range-auto'].addEventListener('change', () => {
   state.autoRange = ui['range-auto'].checked;
-  if (state.autoRange && state.model) state.range = state.model.extras.range;
+  if (state.autoRange && state.model) state.range = automaticRange(state.model, state.colormap);
   showRange();
   recolourAll();
   render();

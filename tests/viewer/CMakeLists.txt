@@ -55,6 +55,12 @@ set_tests_properties(viewer.e2e PROPERTIES
   FIXTURES_REQUIRED viewer_sample
   SKIP_RETURN_CODE 77
   TIMEOUT 300)
+# imp's export has the automatic range, which the viewer's rule finds again from the
+# file's curvature; the generated torus has its extent.
+set(viewer_sample_range)
+if(imp_can_mesh)
+  set(viewer_sample_range --auto-range)
+endif()
 add_test(NAME viewer.colours_match_export
-  COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs --glb ${viewer_sample})
+  COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs ${viewer_sample_range} --glb ${viewer_sample})
 set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)

@@ -10,7 +10,8 @@
 //      the readout under the mouse names the curvature whose colour is under it;
 //      the part stands upright (the script's +z is the screen's up) and the readout
 //      gives the point in the script's coordinates;
-//   3. switching the colormap recolours the object, with the new map's colours;
+//   3. switching the colormap recolours the object, with the new map's colours, over
+//      the automatic range for that map (range.js over the file's curvature);
 //   4. a fixed range recolours it too (a range below every value gives the top colour);
 //   5. the file picker and drag and drop open files; a missing URL gives a clear error;
 //   6. the page asked for nothing outside the local server and logged no errors.
@@ -23,6 +24,8 @@ import {
   chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
   vendorIsPresent, viewerRoot, waitForViewer,
 } from './harness.mjs';
+import { parseGlb } from '../../docs/viewer/loader.js';
+import { automaticRange } from '../../docs/viewer/range.js';
 import { undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 import { distanceToRamp, nearestOnRamp, objectPixels, readCanvas } from './pixels.mjs';
@@ -158,6 +161,12 @@ async function checkViewer(page, origin, args) {
   const stillOld = switchedObject.filter(({ rgb }) => distanceToRamp(rgb, oldRamp) <= exactTolerance).length;
   check(stillOld < 0.5 * switchedObject.length,
     `the ${otherColormap} pixels are not ${fileColormap} colours (${stillOld} of ${switchedObject.length} would pass as both)`);
+  const bytes = readFileSync(args.glb);
+  const model = await parseGlb(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), args.glb);
+  const expectedRange = automaticRange(model, otherColormap).map((v) => String(Number(v.toPrecision(6))));
+  const shownRange = [await page.inputValue('#range-lo'), await page.inputValue('#range-hi')];
+  check(shownRange.join() === expectedRange.join(),
+    `${otherColormap} gets its automatic range ${expectedRange.join(' .. ')} (shown: ${shownRange.join(' .. ')})`);
   const legendTitle = await legendColourAt(page, 0.5);
   const expectedLegend = to8bit(reference.at(otherColormap, 0.5));
   check(maxDifference(legendTitle, expectedLegend) <= 3,
@@ -175,7 +184,7 @@ async function checkViewer(page, origin, args) {
   await redraw(page, () => page.check('#range-auto'));
   const restored = await readCanvas(page);
   const same = switchedObject.filter(({ x, y, rgb }) => maxDifference(restored.at(x, y), rgb) <= 1).length;
-  check(same === switchedObject.length, `"range from file" restores the file's range (${same} of ${switchedObject.length} pixels as before)`);
+  check(same === switchedObject.length, `"automatic range" restores the automatic range (${same} of ${switchedObject.length} pixels as before)`);
 }
 
 // The object's pixels should be colours of the map (or the grey of undefined curvature).

@@ -1,14 +1,16 @@
-// Unit tests of the viewer's modules, in Node (node --test): colormaps, page options,
-// legend labels, reading a .glb, recolouring and interpolating curvature.
+// Unit tests of the viewer's modules, in Node (node --test): colormaps, the automatic
+// range, page options, legend labels, reading a .glb, recolouring and interpolating
+// curvature.
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import * as THREE from 'three';
-import { colormapNames, isColormap, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
+import { colormapNames, isColormap, isDiverging, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
 import { formatValue } from '../../docs/viewer/legend.js';
 import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
 import { curvatureUnderPointer, interpolateOnTriangle } from '../../docs/viewer/pick.js';
+import { autoRange, automaticRange } from '../../docs/viewer/range.js';
 import { findUndefinedVertices, linearColour, recolourSurface, tabulatedLinearColour, undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 
@@ -78,6 +80,127 @@ test('sRGB decodes to linear light', () => {
   assert.equal(srgbToLinear(1), 1);
   assert.ok(Math.abs(srgbToLinear(0.5) - 0.21404114048223255) < 1e-12);
   assert.ok(Math.abs(srgbToLinear(0.04) - 0.04 / 12.92) < 1e-15);
+});
+
+// The automatic range: the same data and the same numbers as the exporter's test
+// (tests/export/color_range_test.cpp).
+const near = (actual, expected, tolerance, what) => assert.ok(Math.abs(actual - expected) <= tolerance, `${what}: ${actual} vs ${expected}`);
+const sequentialMaps = colormapNames.filter((name) => !isDiverging(name));
+const position = ([lo, hi], v) => normalizedValue(v, lo, hi);
+
+test('only coolwarm is diverging', () => {
+  assert.deepEqual(colormapNames.filter(isDiverging), ['coolwarm']);
+});
+
+test('auto range: the 2nd and 98th percentiles clip outliers; coolwarm takes the 98th of |v|', () => {
+  const v = [];
+  for (let i = 0; i <= 1000; i++) v.push(1 + i / 1000);
+  for (let i = 0; i < 5; i++) v.push(1e6, -1e6);
+  const [lo, hi] = autoRange(v, 'viridis');
+  near(lo, 1 + 15.2 / 1000, 1e-12, 'lo');
+  near(hi, 1 + 984.8 / 1000, 1e-12, 'hi');
+  const diverging = autoRange(v, 'coolwarm');
+  near(diverging[1], 1 + 989.8 / 1000, 1e-12, 'm');
+  assert.equal(diverging[0], -diverging[1]);
+});
+
+test('auto range: undefined values are left out', () => {
+  const v = [];
+  for (let i = 0; i <= 100; i++) v.push(i);
+  v.push(NaN, Infinity);
+  const [lo, hi] = autoRange(v, 'jet');
+  near(lo, 2, 1e-12, 'lo');
+  near(hi, 98, 1e-12, 'hi');
+  assert.deepEqual(autoRange(v, 'coolwarm'), [-98, 98]);
+});
+
+test('auto range: coolwarm is symmetric about zero, sequential maps keep the clipped range', () => {
+  const v = [];
+  for (let i = 0; i <= 100; i++) v.push(-1 + (4 * i) / 100); // -1 .. 3
+  const diverging = autoRange(v, 'coolwarm');
+  near(diverging[1], 2.92, 1e-12, 'm');
+  assert.equal(diverging[0], -diverging[1]);
+  for (const map of sequentialMaps) {
+    const [lo, hi] = autoRange(v, map);
+    near(lo, -0.92, 1e-12, `${map} lo`);
+    near(hi, 2.92, 1e-12, `${map} hi`);
+  }
+});
+
+test('auto range: coolwarm centres one-signed data on zero too (a saddle is blue)', () => {
+  const v = [];
+  for (let i = 0; i <= 100; i++) v.push(-3 + (2 * i) / 100); // -3 .. -1
+  const diverging = autoRange(v, 'coolwarm');
+  near(diverging[0], -2.96, 1e-12, 'lo');
+  assert.equal(diverging[1], -diverging[0]);
+  for (const x of v) assert.ok(position(diverging, x) < 0.5, `${x} is on the blue side`);
+  const [lo, hi] = autoRange(v, 'viridis');
+  near(lo, -2.96, 1e-12, 'viridis lo');
+  near(hi, -1.04, 1e-12, 'viridis hi');
+});
+
+test('auto range: the magnitudes\' percentile sees bumps of both signs', () => {
+  const v = new Array(1000).fill(0);
+  for (let i = 0; i < 15; i++) {
+    v[10 * i] = 5;
+    v[10 * i + 1] = -5;
+  }
+  assert.deepEqual(autoRange(v, 'coolwarm'), [-1, 1]); // one value, 0
+  for (let i = 0; i < 7; i++) v[600 + i] = -1e-3; // these move the 2nd percentile off 0
+  assert.deepEqual(autoRange(v, 'coolwarm'), [-5, 5]);
+});
+
+test('auto range: values that agree to 1e-5 relative are one value', () => {
+  // A unit sphere's H as the library computes it: 1 up to float noise of a few 1e-7.
+  const sphere = [];
+  for (let i = 0; i <= 1000; i++) sphere.push(1 + 2.4e-7 * (((i * 37) % 1001) / 1000 - 0.3));
+  const warm = autoRange(sphere, 'coolwarm');
+  near(warm[1], 1 + 2.4e-7 * 0.68, 1e-15, 'the 98th percentile');
+  assert.equal(warm[0], -warm[1]);
+  const jet = autoRange(sphere, 'jet');
+  assert.deepEqual(jet, [0, warm[1]]);
+  for (const x of sphere) {
+    assert.ok(position(warm, x) > 1 - 1e-6, 'coolwarm\'s red');
+    assert.ok(position(jet, x) > 1 - 1e-6, 'jet\'s dark red');
+  }
+  const concave = sphere.map((x) => -0.25 * x);
+  const cool = autoRange(concave, 'coolwarm');
+  near(cool[0], -0.25 * warm[1], 1e-15, 'concave');
+  assert.equal(cool[1], -cool[0]);
+  const gray = autoRange(concave, 'gray');
+  assert.deepEqual(gray, [cool[0], 0]);
+  for (const x of concave) assert.ok(position(gray, x) < 1e-6, 'gray\'s black');
+  assert.deepEqual(autoRange(new Array(50).fill(0.5), 'coolwarm'), [-0.5, 0.5]);
+  assert.deepEqual(autoRange(new Array(50).fill(0.5), 'viridis'), [0, 0.5]);
+  for (const map of ['coolwarm', 'jet']) {
+    assert.deepEqual(autoRange(new Array(50).fill(0), map), [-1, 1]);
+    assert.deepEqual(autoRange([NaN, NaN, NaN], map), [-1, 1]);
+    assert.deepEqual(autoRange([], map), [-1, 1]);
+  }
+});
+
+test('auto range: values that differ by more than the tolerance span the map', () => {
+  const v = [];
+  for (let i = 0; i <= 100; i++) v.push(1 + (3e-5 * i) / 100);
+  const [lo, hi] = autoRange(v, 'jet');
+  near(lo, 1 + 0.06e-5, 1e-15, 'lo');
+  near(hi, 1 + 2.94e-5, 1e-15, 'hi');
+});
+
+test('the viewer\'s automatic range: the file\'s for maps of its kind, the rule over the curvature for the other', () => {
+  const geometry = triangle([0.5, 2, 1]);
+  const surface = { mesh: null, curvature: geometry.getAttribute(curvatureAttribute), undefinedMask: new Uint8Array([0, 1, 0]) };
+  const model = { surfaces: [surface], extras: { colormap: 'coolwarm', range: [-3, 3], rangeFromFile: true } };
+  assert.deepEqual(automaticRange(model, 'coolwarm'), [-3, 3]);
+  // The defined values are 0.5 and 1 (the 2 is undefined): on jet, [0.51, 0.99].
+  const [lo, hi] = automaticRange(model, 'jet');
+  near(lo, 0.51, 1e-12, 'jet lo');
+  near(hi, 0.99, 1e-12, 'jet hi');
+  const sequentialFile = { surfaces: [surface], extras: { colormap: 'viridis', range: [0, 4], rangeFromFile: true } };
+  assert.deepEqual(automaticRange(sequentialFile, 'gray'), [0, 4]);
+  assert.deepEqual(automaticRange(sequentialFile, 'coolwarm'), [-0.99, 0.99]);
+  const noRange = { surfaces: [surface], extras: { colormap: 'coolwarm', range: [-1, 1], rangeFromFile: false } };
+  assert.deepEqual(automaticRange(noRange, 'coolwarm'), [-0.99, 0.99]);
 });
 
 test('page options: src, colormap, range and unlit, with bad values reported', () => {
