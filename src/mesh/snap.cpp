@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory_resource>
 #include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+
+#include "mesh/huge_pages.hpp"
 
 namespace imp {
 
@@ -33,39 +36,64 @@ struct Near {
     bool operator<(const Near& o) const { return point != o.point ? point < o.point : vertex < o.vertex; }
 };
 
-std::vector<Near> vertices_near_grid_points(const Mesh& mesh, const Grid& grid, double reach) {
-    const double reach_cells = reach / grid.cell;
-    tbb::enumerable_thread_specific<std::vector<Near>> found;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 1 << 14),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-        auto& mine = found.local();
-        for (std::size_t v = range.begin(); v != range.end(); ++v) {
-            const glm::dvec3 p(mesh.positions[v]);
+// In blocks of vertices, counted first and then written into one array from huge
+// pages: growing arrays per thread, or an array of fresh small pages, cost more in page
+// faults than the pass itself. In vertex order, then sorted by point.
+class NearGridPoints {
+public:
+    NearGridPoints(const Mesh& mesh, const Grid& grid, double reach)
+        : mesh_(mesh), grid_(grid), reach_(reach), reach_cells_(reach / grid.cell), per_cell_(1.0 / grid.cell) {}
+
+    std::pmr::vector<Near> find(std::pmr::memory_resource& memory) const {
+        const std::size_t n = mesh_.positions.size(), blocks = (n + kBlock - 1) / kBlock;
+        std::vector<std::size_t> start(blocks + 1, 0);
+        tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+            visit(b, [&](const Near&) { ++start[b + 1]; });
+        });
+        for (std::size_t b = 0; b < blocks; ++b) start[b + 1] += start[b];
+        std::pmr::vector<Near> near(start[blocks], &memory);
+        tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+            std::size_t at = start[b];
+            visit(b, [&](const Near& found) { near[at++] = found; });
+        });
+        // Most are alone at their point: a face on a grid plane puts one vertex next to
+        // each grid point of the face.
+        tbb::parallel_sort(near.begin(), near.end());
+        return near;
+    }
+
+private:
+    static constexpr std::size_t kBlock = std::size_t{1} << 14;
+
+    template <class Found>
+    void visit(std::size_t block, Found found) const {
+        const std::size_t end = std::min(mesh_.positions.size(), (block + 1) * kBlock);
+        for (std::size_t v = block * kBlock; v < end; ++v) {
+            const glm::dvec3 p(mesh_.positions[v]);
             // First in cells from the origin, which is exact but for the last cell
             // (thicker or thinner than the rest): most vertices are far from any point.
-            const glm::dvec3 u = (p - grid.origin) / grid.cell;
-            const glm::dvec3 off = u - glm::round(u);
-            const bool last = u.x > double(grid.cells[0] - 1) || u.y > double(grid.cells[1] - 1) ||
-                              u.z > double(grid.cells[2] - 1);
-            if (!last && glm::dot(off, off) >= 1.0001 * reach_cells * reach_cells) continue;
+            // u >= -0.5 inside the grid, so truncating u + 0.5 rounds (without libm).
+            const glm::dvec3 u = (p - grid_.origin) * per_cell_;
+            const glm::dvec3 off = u - glm::dvec3(glm::i64vec3(u + 0.5));
+            const bool last = u.x > double(grid_.cells[0] - 1) || u.y > double(grid_.cells[1] - 1) ||
+                              u.z > double(grid_.cells[2] - 1);
+            if (!last && glm::dot(off, off) >= 1.0001 * reach_cells_ * reach_cells_) continue;
             std::int64_t at[3];
             glm::dvec3 offset;
             for (int a = 0; a < 3; ++a) {
-                at[a] = nearest_plane(grid, a, p[a]);
-                offset[a] = p[a] - grid.coordinate(a, at[a]);
+                at[a] = nearest_plane(grid_, a, p[a]);
+                offset[a] = p[a] - grid_.coordinate(a, at[a]);
             }
             const double d = glm::length(offset);
-            if (d < reach)
-                mine.push_back({edge_key(at[0], at[1], at[2], 0), static_cast<std::uint32_t>(v), static_cast<float>(d)});
+            if (d < reach_)
+                found(Near{edge_key(at[0], at[1], at[2], 0), static_cast<std::uint32_t>(v), static_cast<float>(d)});
         }
-    });
-    std::vector<Near> all;
-    for (auto& mine : found) all.insert(all.end(), mine.begin(), mine.end());
-    // Most are alone at their point: a face on a grid plane puts one vertex next to
-    // each grid point of the face.
-    tbb::parallel_sort(all.begin(), all.end());
-    return all;
-}
+    }
+
+    const Mesh& mesh_;
+    const Grid& grid_;
+    double reach_, reach_cells_, per_cell_;
+};
 
 // The vertices near one grid point, nearest first, and the triangles that use them.
 struct Crowd {
@@ -73,7 +101,7 @@ struct Crowd {
     std::vector<std::uint32_t> triangles;
 };
 
-std::vector<Crowd> crowds_of(const Mesh& mesh, const std::vector<Near>& near) {
+std::vector<Crowd> crowds_of(const Mesh& mesh, const std::pmr::vector<Near>& near, std::pmr::memory_resource& memory) {
     std::vector<Crowd> crowds;
     // (vertex, crowd), sorted by vertex, for the pass over the triangles.
     std::vector<std::pair<std::uint32_t, std::uint32_t>> crowd_of;
@@ -98,7 +126,7 @@ std::vector<Crowd> crowds_of(const Mesh& mesh, const std::vector<Near>& near) {
     std::sort(crowd_of.begin(), crowd_of.end());
 
     // Bytes, not bits: the pass below reads one per corner of every triangle.
-    std::vector<std::uint8_t> crowded(mesh.positions.size(), 0);
+    std::pmr::vector<std::uint8_t> crowded(mesh.positions.size(), 0, &memory);
     for (const auto& [v, c] : crowd_of) crowded[v] = 1;
     tbb::enumerable_thread_specific<std::vector<std::pair<std::uint32_t, std::uint32_t>>> uses;
     const std::size_t triangles = mesh.triangle_count();
@@ -307,7 +335,8 @@ void compact(Mesh& mesh, std::vector<std::uint32_t> removed, std::vector<std::ui
 
 SnapReport snap_to_grid_points(Mesh& mesh, const Grid& grid, double reach, double spread_to) {
     SnapReport report;
-    const std::vector<Crowd> crowds = crowds_of(mesh, vertices_near_grid_points(mesh, grid, reach));
+    HugePageArena memory;
+    const std::vector<Crowd> crowds = crowds_of(mesh, NearGridPoints(mesh, grid, reach).find(memory), memory);
     if (crowds.empty()) return report;
     std::vector<std::uint32_t> removed, dropped;
     for (const Crowd& crowd : crowds) {
