@@ -28,11 +28,13 @@ inline Unary unary(Op op, double u) {
         return {s, 0.5 / s, -0.25 / (u * s)};
     }
     case Op::Sin: {
-        const double s = std::sin(u), c = std::cos(u);
+        double s, c;
+        ::sincos(u, &s, &c);   // glibc's: both for the price of one
         return {s, c, -s};
     }
     case Op::Cos: {
-        const double s = std::sin(u), c = std::cos(u);
+        double s, c;
+        ::sincos(u, &s, &c);
         return {c, -s, -c};
     }
     case Op::Tan: {
