@@ -167,7 +167,8 @@ private:
     SyntaxError unclosed(const Token& open, std::string_view close) const {
         SyntaxError e = error_here(fmt::format("`{}` to close the `{}`", close,
                                                file_.text().substr(open.span.begin, 1)));
-        e.diagnostic.notes.push_back(Diagnostic::note(open.span, "opened here"));
+        // A token the scanner could not read speaks for itself: the bracket is not the news.
+        if (peek().kind != TokenKind::Error) e.diagnostic.notes.push_back(Diagnostic::note(open.span, "opened here"));
         return e;
     }
 
