@@ -125,7 +125,7 @@ int Repl::run(LineReader& reader) {
         if (read.status == ReadStatus::EndOfInput) {
             if (!lines.empty()) submit(join_lines(lines), true);
             out_.flush();
-            return 0;
+            return exit_status(reader);
         }
         if (lines.empty()) {
             std::string_view line = trim(read.text);
@@ -134,7 +134,7 @@ int Repl::run(LineReader& reader) {
                 reader.remember(line);
                 if (!run_command(line)) {
                     out_.flush();
-                    return 0;
+                    return exit_status(reader);
                 }
                 continue;
             }
@@ -183,13 +183,20 @@ Repl::Submitted Repl::submit_unguarded(const std::string& text, bool at_end) {
     return Submitted::Done;
 }
 
+int Repl::exit_status(const LineReader& reader) const {
+    // A person at a terminal saw each error as it came; a pipe's caller sees only this.
+    return failed_ && !reader.interactive() ? 1 : 0;
+}
+
 void Repl::print_errors(const std::vector<Diagnostic>& errors) const {
     out_.flush();
+    for (const Diagnostic& d : errors) failed_ = failed_ || d.severity == Severity::Error;
     interpreter().render(err_, errors);
     err_.flush();
 }
 
 void Repl::error(std::string_view message) const {
+    failed_ = true;
     out_.flush();
     err_ << "error: " << message << '\n';
     err_.flush();
@@ -268,6 +275,7 @@ bool Repl::import_script(State& state, const std::string& path) {
         state.interpreter->render(err_, outcome.warnings);
         return true;
     }
+    failed_ = true;
     state.interpreter->render(err_, outcome.errors);
     return false;
 }
@@ -490,7 +498,7 @@ void Repl::command_mesh(std::string_view arguments) {
     if (!shape) return;
     std::vector<std::string> rest(words.begin() + 1, words.end());
     out_.flush();
-    options_.mesh(*shape, rest, out_, err_);
+    if (options_.mesh(*shape, rest, out_, err_) != 0) failed_ = true;
     err_.flush();
 }
 

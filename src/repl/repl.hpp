@@ -52,8 +52,9 @@ public:
     // with their errors shown). If a script fails, the session is kept as it was.
     bool reload();
 
-    // Reads and runs inputs until :quit or the end of input; returns the exit status
-    // (0, even when inputs failed: errors are part of a session).
+    // Reads and runs inputs until :quit or the end of input; returns the exit status:
+    // 1 if an input failed and the inputs came from a pipe or file, else 0 (at a
+    // terminal, errors are part of a session).
     int run(LineReader& reader);
 
     // One whole input, as `run` would handle it (a command line, or statements).
@@ -94,6 +95,7 @@ private:
     bool run_command(std::string_view line);
     void print_errors(const std::vector<Diagnostic>& errors) const;   // or warnings
     void error(std::string_view message) const;
+    int exit_status(const LineReader& reader) const;
 
     void command_help(std::string_view topic);
     void command_load(std::string_view arguments);
@@ -110,6 +112,7 @@ private:
     std::ostream& err_;
     std::unique_ptr<State> state_;
     std::vector<Replay> replay_;
+    mutable bool failed_ = false;   // some input failed (its errors were printed)
 };
 
 // How a multi-line input is kept in history: joined into one line when no line has a
