@@ -8,16 +8,48 @@ namespace imp {
 
 namespace {
 
-// Lines "  left   right" with the right column aligned.
+constexpr std::size_t kWidth = 80;   // columns the text is wrapped to
+
+// `text` in lines of at most `width` columns where its words allow, broken at spaces;
+// lines after the first start with `indent` spaces.
+std::string wrapped(std::string_view text, std::size_t indent, std::size_t width) {
+    std::string out;
+    std::size_t line = 0;   // columns on the current line
+    while (!text.empty()) {
+        const std::size_t space = text.find(' ');
+        const std::string_view word = text.substr(0, space);
+        text = space == std::string_view::npos ? std::string_view() : text.substr(space + 1);
+        if (word.empty()) continue;
+        if (line > 0 && line + 1 + word.size() > width) {
+            out += '\n';
+            out.append(indent, ' ');
+            line = 0;
+        } else if (line > 0) {
+            out += ' ';
+            ++line;
+        }
+        out += word;
+        line += word.size();
+    }
+    return out;
+}
+
+// Lines "  left   right" with the right column aligned and wrapped beneath itself (or,
+// where the left column leaves too little room, beneath the left column).
 std::string aligned(const std::vector<std::pair<std::string, std::string>>& rows) {
     std::size_t width = 0;
     for (const auto& [left, right] : rows) width = std::max(width, left.size());
+    const std::size_t column = 2 + width + 3;
     std::string out;
     for (const auto& [left, right] : rows) {
         out += "  " + left;
         if (!right.empty()) {
-            out.append(width + 3 - left.size(), ' ');
-            out += right;
+            if (column + 40 <= kWidth) {
+                out.append(column - 2 - left.size(), ' ');
+                out += wrapped(right, column, kWidth - column);
+            } else {
+                out += "\n      " + wrapped(right, 6, kWidth - 6);
+            }
         }
         out += '\n';
     }
@@ -26,31 +58,24 @@ std::string aligned(const std::vector<std::pair<std::string, std::string>>& rows
 
 std::string builtin_page(const Builtin& b) {
     std::string out = b.signature + "   [" + b.category + "]\n";
-    if (!b.doc.empty()) out += "  " + b.doc + "\n";
+    if (!b.doc.empty()) out += "  " + wrapped(b.doc, 2, kWidth - 2) + "\n";
     if (!b.example.empty()) out += "  example: " + b.example + "\n";
     return out;
 }
 
 std::string command_page(const Command& c) {
-    std::string out = command_usage(c) + "\n  " + std::string(c.summary) + "\n";
-    if (!c.details.empty()) out += "  " + std::string(c.details) + "\n";
+    std::string out = command_usage(c) + "\n  " + wrapped(c.summary, 2, kWidth - 2) + "\n";
+    if (!c.details.empty()) out += "  " + wrapped(c.details, 2, kWidth - 2) + "\n";
     return out;
 }
 
 std::string category_page(std::string_view category, const BuiltinRegistry& builtins) {
     std::vector<std::pair<std::string, std::string>> rows;
-    for (const Builtin* b : builtins.list(category)) rows.emplace_back(b->signature, first_sentence(b->doc));
+    for (const Builtin* b : builtins.list(category)) rows.emplace_back(b->signature, b->doc);
     return std::string(category) + ":\n" + aligned(rows);
 }
 
 }  // namespace
-
-std::string first_sentence(std::string_view doc) {
-    std::size_t end = doc.find(". ");
-    if (end == std::string_view::npos) end = doc.size();
-    else end += 1;   // keep the full stop
-    return std::string(doc.substr(0, end));
-}
 
 std::string help_overview(const BuiltinRegistry& builtins) {
     std::vector<std::pair<std::string, std::string>> rows;

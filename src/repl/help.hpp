@@ -1,7 +1,7 @@
 #pragma once
 // The text of :help: the overview (every command, then every builtin grouped by
-// category with its signature and the first sentence of its doc), and the page of
-// one topic: a builtin, a command or a category.
+// category with its signature and its doc), and the page of one topic: a builtin, a
+// command or a category. Long descriptions wrap at 80 columns, never cut.
 
 #include <optional>
 #include <string>
@@ -20,8 +20,5 @@ std::optional<std::string> help_page(std::string_view topic, const BuiltinRegist
 
 // Every topic help_page knows: builtins, commands (with their colon) and categories.
 std::vector<std::string> help_topics(const BuiltinRegistry& builtins);
-
-// "abs(x)   The absolute value." lines; the first sentence of a doc.
-std::string first_sentence(std::string_view doc);
 
 }  // namespace imp

@@ -1,5 +1,7 @@
 // The commands: :list, :ast, :help, :at and :mesh as a piped session sees them.
 
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "repl/commands.hpp"
@@ -60,6 +62,19 @@ TEST(HelpCommand, OverviewListsCommandsAndBuiltins) {
     EXPECT_NE(t.out.find(":mesh SHAPE OUT [options]"), std::string::npos);
     EXPECT_NE(t.out.find("clamp(v, lo, hi)"), std::string::npos);
     EXPECT_NE(t.out.find("\nmath:\n"), std::string::npos);
+}
+
+TEST(HelpCommand, LongDescriptionsWrapInsteadOfBeingCut) {
+    auto t = run_session(":help\n:help plane\n");
+    // plane's doc reads "normal . p <= offset": a cut at the first ". " ended it there.
+    std::size_t count = 0, at = 0;
+    while ((at = t.out.find("or use bounded().", at)) != std::string::npos) ++count, ++at;
+    EXPECT_EQ(count, 2u) << t.out;
+    std::istringstream lines(t.out);
+    for (std::string line; std::getline(lines, line);) {
+        const bool one_word = line.find(' ', line.find_first_not_of(' ')) == std::string::npos;
+        EXPECT_TRUE(line.size() <= 80 || one_word) << line;
+    }
 }
 
 TEST(HelpCommand, OneBuiltin) {
