@@ -13,6 +13,7 @@ namespace imp::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitScriptError = 1;   // the script has errors
 inline constexpr int kExitUsage = 2;         // the command line is wrong
+inline constexpr int kExitInternalError = 3; // a bug in imp
 
 // Prints "imp: error: message" to standard error.
 void print_usage_error(const std::string& message);

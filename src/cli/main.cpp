@@ -1,7 +1,9 @@
 // imp: the command-line entry point. Parses the command line with CLI11 and runs
-// the chosen subcommand. Exit status: 0 success, 1 errors in the script, 2 misuse
-// of the command line.
+// the chosen subcommand. Exit status: 0 success, 1 errors in the script or its
+// input, 2 misuse of the command line, 3 an internal error (a bug in imp).
 
+#include <algorithm>
+#include <cctype>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -44,6 +46,34 @@ std::optional<std::string> unknown_command(CLI::App& app, int argc, char** argv)
     return message + "; the commands are " + list;
 }
 
+// "unknown option `--resolutoin` for `imp mesh`; did you mean `--resolution`?" for the
+// first word on the command line that looks like an option and names none of the
+// subcommand's (CLI11 only lists the words it did not expect).
+std::optional<std::string> unknown_option(CLI::App& app, int argc, char** argv) {
+    if (argc < 2) return std::nullopt;
+    CLI::App* sub = nullptr;
+    for (CLI::App* s : app.get_subcommands([](const CLI::App*) { return true; }))
+        if (s->get_name() == argv[1]) sub = s;
+    if (!sub) return std::nullopt;
+    std::vector<std::string> long_names, short_names;   // one letter is too short to guess from
+    for (const CLI::Option* o : sub->get_options()) {
+        for (const std::string& n : o->get_lnames()) long_names.push_back("--" + n);
+        for (const std::string& n : o->get_snames()) short_names.push_back("-" + n);
+    }
+    for (int i = 2; i < argc; ++i) {
+        const std::string word = argv[i];
+        // Not an option: a lone -, a negative number, or an option's own value.
+        if (word.size() < 2 || word[0] != '-' || std::isdigit(static_cast<unsigned char>(word[1])) || word[1] == '.')
+            continue;
+        const std::string name = word.substr(0, word.find('='));
+        if (std::find(long_names.begin(), long_names.end(), name) != long_names.end() ||
+            std::find(short_names.begin(), short_names.end(), name) != short_names.end())
+            continue;
+        return "unknown option `" + name + "` for `imp " + sub->get_name() + "`" + imp::did_you_mean(name, long_names);
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,6 +98,10 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
+    } catch (const CLI::ExtrasError& e) {
+        print_usage_error(unknown_option(app, argc, argv).value_or(e.what()));
+        std::cerr << "Run `imp " << argv[1] << " --help` for usage.\n";
+        return kExitUsage;
     } catch (const CLI::ParseError& e) {
         print_usage_error(e.what());
         std::cerr << "Run `imp --help` for usage.\n";
@@ -80,8 +114,10 @@ int main(int argc, char** argv) {
         return imp::run_with_large_stack(action);
     } catch (const std::bad_alloc&) {
         std::cerr << "imp: error: out of memory\n";
-    } catch (const std::exception&) {
-        std::cerr << "imp: error: internal error (please report it)\n";
+        return kExitScriptError;
+    } catch (const std::exception& e) {
+        std::cerr << "imp: internal error: " << e.what()
+                  << "\nThis is a bug in imp. Please report it, with the script and the command line.\n";
     }
-    return kExitScriptError;
+    return kExitInternalError;
 }

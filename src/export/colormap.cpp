@@ -6,6 +6,7 @@
 #include <string>
 
 #include "export/export_error.hpp"
+#include "source/suggest.hpp"
 
 namespace imp {
 
@@ -94,7 +95,8 @@ Colormap parse_colormap(std::string_view name) {
     if (name == "viridis") return Colormap::viridis;
     if (name == "coolwarm") return Colormap::coolwarm;
     if (name == "gray" || name == "grey") return Colormap::gray;
-    throw ExportError("unknown colormap '" + std::string(name) + "' (expected one of " +
+    throw ExportError("unknown colormap '" + std::string(name) + "'" +
+                      did_you_mean(name, {"jet", "hsv", "viridis", "coolwarm", "gray"}) + " (expected one of " +
                       std::string(colormap_names()) + ")");
 }
 

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+#include <vector>
 
 #include "export/atomic_file.hpp"
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
+#include "source/suggest.hpp"
 
 namespace imp {
 
@@ -21,16 +24,20 @@ std::string cannot_write(const std::filesystem::path& path) { return "cannot wri
 }  // namespace
 
 FileFormat file_format_for(const std::filesystem::path& path) {
+    constexpr FileFormat kFormats[] = {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj,
+                                       FileFormat::ply};
     const std::string ext = lower(path.extension().string());
-    for (FileFormat f : {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj, FileFormat::ply}) {
+    for (FileFormat f : kFormats) {
         if (ext == file_format_extension(f)) return f;
     }
     if (ext.empty()) {
         throw ExportError(cannot_write(path) + "the file name has no extension to pick the format (supported: " +
                           std::string(supported_extensions()) + ")");
     }
-    throw ExportError(cannot_write(path) + "unknown format '" + path.extension().string() + "' (supported: " +
-                      std::string(supported_extensions()) + ")");
+    std::vector<std::string> known;
+    for (FileFormat f : kFormats) known.emplace_back(file_format_extension(f));
+    throw ExportError(cannot_write(path) + "unknown format '" + path.extension().string() + "'" +
+                      did_you_mean(ext, known) + " (supported: " + std::string(supported_extensions()) + ")");
 }
 
 std::string_view file_format_extension(FileFormat format) {
