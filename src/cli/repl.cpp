@@ -18,7 +18,7 @@ namespace imp::cli {
 
 namespace {
 
-// :mesh SHAPE OUT [options]: `arguments` are the words after SHAPE. OUT is what
+// :mesh SHAPE [OUT] [options]: `arguments` are the words after SHAPE. OUT is what
 // `imp mesh` takes as -o OUT; a first word that is an option (`--help`, `-o x.glb`)
 // means OUT was left out and the options say everything.
 int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments, std::ostream& out,

@@ -36,11 +36,13 @@ constexpr std::array kCommands = {
             "those of the level set through the point: mean H, Gaussian K, and the principal "
             "curvatures k1 >= k2.",
             ArgumentKind::Expression},
-    Command{CommandId::Mesh, "mesh", "SHAPE OUT [options]",
+    Command{CommandId::Mesh, "mesh", "SHAPE [OUT] [options]",
             "mesh a shape and write it, with the options of `imp mesh`",
-            "SHAPE is a bound name (or an expression without spaces); OUT is the file to write "
-            "(.glb, .gltf, .obj, .ply, .stl). The options are exactly those of `imp mesh`; "
-            "`:mesh SHAPE --help` lists them.",
+            "SHAPE is a bound name or any expression giving a shape or field, spaces and all; "
+            "OUT is the file to write (.glb, .gltf, .obj, .ply, .stl; quote a name with spaces), "
+            "by default NAME.glb for a bound name and mesh.glb otherwise. The options, from the "
+            "first word starting with --, are exactly those of `imp mesh`; `:mesh SHAPE --help` "
+            "lists them.",
             ArgumentKind::MeshArguments},
     Command{CommandId::Quit, "quit", "",
             "leave the REPL (so does Ctrl-D)",

@@ -9,6 +9,7 @@
 #include "repl/help.hpp"
 #include "repl/point_report.hpp"
 #include "repl/words.hpp"
+#include "scan/scanner.hpp"
 #include "source/read_file.hpp"
 #include "source/suggest.hpp"
 
@@ -485,18 +486,29 @@ void Repl::command_at(std::string_view arguments) {
 }
 
 void Repl::command_mesh(std::string_view arguments) {
-    std::vector<std::string> words = split_words(arguments);
-    if (words.size() < 2) {
-        error("`:mesh` needs a shape and a file to write: :mesh SHAPE OUT [options]");
+    MeshSplit split = split_mesh(arguments);
+    if (split.shape.empty()) {
+        error("`:mesh` needs a shape, and may take a file to write: :mesh SHAPE [OUT] [options]");
         return;
     }
     if (!options_.mesh) {
         error("meshing is not available here");
         return;
     }
-    std::optional<Shape> shape = shape_of(words[0], "mesh");
+    std::optional<Shape> shape = shape_of(split.shape, "mesh");
     if (!shape) return;
-    std::vector<std::string> rest(words.begin() + 1, words.end());
+    // Without a file (nor -o among the options, nor --help), a binding meshes to
+    // NAME.glb and any other expression to mesh.glb.
+    const auto has = [&](std::initializer_list<std::string_view> names) {
+        return std::any_of(split.options.begin(), split.options.end(), [&](const std::string& w) {
+            return std::find(names.begin(), names.end(), std::string_view(w).substr(0, w.find('='))) != names.end();
+        });
+    };
+    if (split.file.empty() && !has({"-o", "--output", "-h", "--help"}))
+        split.file = (is_name(split.shape) ? split.shape : std::string("mesh")) + ".glb";
+    std::vector<std::string> rest;
+    if (!split.file.empty()) rest.push_back(split.file);
+    rest.insert(rest.end(), split.options.begin(), split.options.end());
     out_.flush();
     if (options_.mesh(*shape, rest, out_, err_) != 0) failed_ = true;
     err_.flush();

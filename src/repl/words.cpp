@@ -1,5 +1,7 @@
 #include "repl/words.hpp"
 
+#include <algorithm>
+
 namespace imp {
 
 namespace {
@@ -81,6 +83,63 @@ PointSplit split_point(std::string_view text) {
     std::string_view shape = trim(text.substr(0, end));
     if (shape.empty()) return {};
     split.shape = std::string(shape);
+    return split;
+}
+
+namespace {
+
+// NAME.EXT with no call in it: imp writes a method with its call (a.f(b)), so a
+// word such as out.glb or part.xyz can only be a file name.
+bool names_file(std::string_view word) {
+    if (word.find_first_of("()[]") != std::string_view::npos) return false;
+    const std::size_t dot = word.rfind('.');
+    if (dot == std::string_view::npos || dot == 0 || dot + 1 == word.size()) return false;
+    const std::string_view ext = word.substr(dot + 1);
+    const auto letter = [](char c) { return (c | 0x20) >= 'a' && (c | 0x20) <= 'z'; };
+    if (!letter(ext.front())) return false;   // 1.5 is a number
+    return std::all_of(ext.begin(), ext.end(), [&](char c) { return letter(c) || (c >= '0' && c <= '9'); });
+}
+
+}  // namespace
+
+MeshSplit split_mesh(std::string_view text) {
+    text = trim(text);
+    MeshSplit split;
+    // Where the options start: the first word outside brackets and quotes that is one.
+    std::size_t options = text.size(), last_word = 0;
+    int depth = 0;
+    char quote = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (quote) {
+            if (c == quote) quote = 0;
+            continue;
+        }
+        if (c == '"' || c == '\'') quote = c;
+        else if (c == '(' || c == '[') ++depth;
+        else if (c == ')' || c == ']') --depth;
+        const bool word_start = i == 0 || is_space(text[i - 1]);
+        if (!word_start || depth != 0 || is_space(c)) continue;
+        // An option: "--name", or "-x" as imp mesh's short options are written.
+        const char next = i + 1 < text.size() ? static_cast<char>(text[i + 1] | 0x20) : '\0';
+        const bool option = c == '-' && (text.substr(i).starts_with("--") || (next >= 'a' && next <= 'z'));
+        if (option) {
+            options = i;
+            break;
+        }
+        last_word = i;
+    }
+    split.options = split_words(text.substr(options));
+    std::string_view head = trim(text.substr(0, options));
+    if (last_word > 0 && last_word < head.size()) {
+        const std::string_view word = head.substr(last_word);
+        const bool quoted = word.front() == '"' || word.front() == '\'';
+        if (quoted || names_file(word)) {
+            split.file = split_words(word).front();
+            head = trim(head.substr(0, last_word));
+        }
+    }
+    split.shape = std::string(head);
     return split;
 }
 

@@ -30,4 +30,16 @@ struct PointSplit {
 };
 PointSplit split_point(std::string_view text);
 
+// The arguments of :mesh: a shape expression (spaces allowed), then an optional file
+// name (a quoted last word, or one such as out.glb: NAME.EXT is no expression), then
+// options, from the first word outside brackets that starts with "--", or with "-"
+// and a letter (so a minus sign in the expression wants a space after it). `file` is
+// empty when none was given.
+struct MeshSplit {
+    std::string shape;
+    std::string file;
+    std::vector<std::string> options;
+};
+MeshSplit split_mesh(std::string_view text);
+
 }  // namespace imp

@@ -318,4 +318,11 @@ private:
 
 std::vector<Token> scan(const SourceFile& file, FileId id) { return Scanner(file, id).run(); }
 
+bool is_name(std::string_view text) {
+    if (text.empty() || !is_name_start(text.front())) return false;
+    for (char c : text)
+        if (!is_name_char(c)) return false;
+    return true;
+}
+
 }  // namespace imp

@@ -8,6 +8,7 @@
 // that starts in column 1 with `fn`, `import` or `name =` always begins a new
 // statement, since none of those can continue an expression.
 
+#include <string_view>
 #include <vector>
 
 #include "scan/token.hpp"
@@ -17,5 +18,9 @@ namespace imp {
 
 // The last token is always End.
 std::vector<Token> scan(const SourceFile& file, FileId id);
+
+// Whether `text` is one name as the scanner reads names: a letter or underscore, then
+// letters, digits and underscores.
+bool is_name(std::string_view text);
 
 }  // namespace imp

@@ -59,7 +59,7 @@ TEST(AstCommand, SyntaxErrorIsShown) {
 TEST(HelpCommand, OverviewListsCommandsAndBuiltins) {
     auto t = run_session(":help\n");
     EXPECT_NE(t.out.find(":at SHAPE x y z"), std::string::npos);
-    EXPECT_NE(t.out.find(":mesh SHAPE OUT [options]"), std::string::npos);
+    EXPECT_NE(t.out.find(":mesh SHAPE [OUT] [options]"), std::string::npos);
     EXPECT_NE(t.out.find("clamp(v, lo, hi)"), std::string::npos);
     EXPECT_NE(t.out.find("\nmath:\n"), std::string::npos);
 }
@@ -165,14 +165,35 @@ TEST(MeshCommand, PassesShapeAndOptionsThrough) {
     EXPECT_EQ(nodes, 10u);
 }
 
-TEST(MeshCommand, NeedsShapeAndOutput) {
+TEST(MeshCommand, NeedsAShape) {
     int calls = 0;
     auto mesh = [&](const Shape&, const std::vector<std::string>&, std::ostream&, std::ostream&) { return ++calls; };
-    auto t = run_session(":mesh f\n:mesh 3 out.glb\n", mesh);
+    auto t = run_session(":mesh\n:mesh 3 out.glb\n", mesh);
     EXPECT_EQ(calls, 0);
-    EXPECT_NE(t.err.find("error: `:mesh` needs a shape and a file to write: :mesh SHAPE OUT [options]"),
+    EXPECT_NE(t.err.find("error: `:mesh` needs a shape, and may take a file to write: :mesh SHAPE [OUT] [options]"),
               std::string::npos) << t.err;
     EXPECT_NE(t.err.find("error: `:mesh` needs a shape or a field; `3` is a number"), std::string::npos) << t.err;
+}
+
+TEST(MeshCommand, TakesAnyExpressionAndAnOptionalFile) {
+    std::vector<std::vector<std::string>> seen;
+    auto mesh = [&](const Shape&, const std::vector<std::string>& args, std::ostream&, std::ostream&) {
+        seen.push_back(args);
+        return 0;
+    };
+    auto t = run_session(
+        "ball = sphere(1)\n"
+        ":mesh gyroid(0.3, 0.05) & sphere(2) g.glb --resolution 24\n"
+        ":mesh ball --resolution 8\n"
+        ":mesh ball - sphere(0.5).move(1, 0, 0) \"cut ball.stl\"\n"
+        ":mesh ball -o out.ply\n",
+        mesh);
+    EXPECT_EQ(t.err, "");
+    ASSERT_EQ(seen.size(), 4u);
+    EXPECT_EQ(seen[0], (std::vector<std::string>{"g.glb", "--resolution", "24"}));
+    EXPECT_EQ(seen[1], (std::vector<std::string>{"ball.glb", "--resolution", "8"}));
+    EXPECT_EQ(seen[2], (std::vector<std::string>{"cut ball.stl"}));
+    EXPECT_EQ(seen[3], (std::vector<std::string>{"-o", "out.ply"}));
 }
 
 }  // namespace

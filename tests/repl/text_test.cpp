@@ -76,5 +76,24 @@ TEST(HistoryFile, OverrideAndOff) {
     EXPECT_FALSE(history_path([](const char* n) { return fake_env(n, nullptr, nullptr); }));
 }
 
+TEST(SplitMesh, ExpressionFileAndOptions) {
+    MeshSplit s = split_mesh("f(a, [1, 2]) | b  out.GLB --bounds \"-1,-1,-1,1,1,1\" -q");
+    EXPECT_EQ(s.shape, "f(a, [1, 2]) | b");
+    EXPECT_EQ(s.file, "out.GLB");
+    EXPECT_EQ(s.options, (std::vector<std::string>{"--bounds", "-1,-1,-1,1,1,1", "-q"}));
+}
+
+TEST(SplitMesh, NoFileAndMinusSigns) {
+    MeshSplit s = split_mesh("a - b --resolution 8");
+    EXPECT_EQ(s.shape, "a - b");
+    EXPECT_EQ(s.file, "");
+    EXPECT_EQ(s.options, (std::vector<std::string>{"--resolution", "8"}));
+    // Options inside brackets belong to the expression; a file name alone is a shape.
+    EXPECT_EQ(split_mesh("f([-1, --x]) 'my part.obj'").file, "my part.obj");
+    EXPECT_EQ(split_mesh("f([-1, --x]) 'my part.obj'").shape, "f([-1, --x])");
+    EXPECT_EQ(split_mesh("ball.glb").shape, "ball.glb");
+    EXPECT_TRUE(split_mesh("  ").shape.empty());
+}
+
 }  // namespace
 }  // namespace imp
