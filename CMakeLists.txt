@@ -41,8 +41,34 @@ endforeach()
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 
+include(GNUInstallDirs)
+
 # One library per pipeline stage; each folder's CMakeLists.txt lists its files.
 add_subdirectory(src)
+
+# Installed beside the program: the examples, and the web viewer with the three.js
+# files scripts/bootstrap copies into it.
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imp/examples)
+if(NOT EXISTS ${PROJECT_SOURCE_DIR}/docs/viewer/vendor/three/build/three.module.js)
+  message(WARNING "docs/viewer/vendor/three is missing (scripts/bootstrap copies it): the installed viewer would not load")
+endif()
+install(DIRECTORY docs/viewer/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imp/viewer
+        PATTERN package.json EXCLUDE PATTERN README.md EXCLUDE)
+
+# `cpack -G DEB` makes a Debian package; its dependencies are the Debian packages
+# of the shared libraries imp links (dpkg-shlibdeps finds them).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME imp)
+set(CPACK_PACKAGE_VENDOR "imp")
+set(CPACK_PACKAGE_CONTACT "imp maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "implicit-modeling language: fields, queries, meshes coloured by curvature")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY imp)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
 
 enable_testing()
 add_subdirectory(tests)

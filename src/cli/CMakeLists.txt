@@ -25,3 +25,24 @@ add_executable(imp
 )
 target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_large_allocations CLI11::CLI11)
 target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}")
+
+# Installed: the program, its man page (help2man, from the help texts), and bash and
+# zsh completions.
+install(TARGETS imp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+find_program(IMP_HELP2MAN help2man)
+if(IMP_HELP2MAN)
+  set(imp_man_page ${CMAKE_CURRENT_BINARY_DIR}/imp.1)
+  add_custom_command(OUTPUT ${imp_man_page}
+    COMMAND ${CMAKE_COMMAND} -DIMP=$<TARGET_FILE:imp> -DHELP2MAN=${IMP_HELP2MAN}
+            -DSECTIONS=${CMAKE_CURRENT_SOURCE_DIR}/man/sections.h2m -DOUT=${imp_man_page}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/man/man_page.cmake
+    DEPENDS imp man/man_page.cmake man/sections.h2m
+    COMMENT "Writing the man page"
+    VERBATIM)
+  add_custom_target(imp_man_page ALL DEPENDS ${imp_man_page})
+  install(FILES ${imp_man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man was not found, so there is no man page to install (scripts/bootstrap installs it)")
+endif()
+install(FILES completions/imp.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME imp)
+install(FILES completions/_imp DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
