@@ -3,7 +3,6 @@ add_library(imp_query
   tape_cache.cpp
   point_queries.cpp
   curvature.cpp
-  curvature_batch.cpp
   tighten_bounds.cpp
 )
 target_include_directories(imp_query PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "field/shapes.hpp"
-#include "query/curvature_batch.hpp"
 #include "query/point_queries.hpp"
 #include "query/tape_cache.hpp"
 #include "query/tighten_bounds.hpp"
@@ -101,31 +100,6 @@ TEST_F(Query, TightenedBoundsAreConservative) {
         EXPECT_GE(b.lo[i], s.bounds.lo[i]);
         EXPECT_LE(b.hi[i], s.bounds.hi[i]);
     }
-}
-
-TEST_F(Query, BatchCurvatureMatchesSingleQueries) {
-    const Shape t = make_torus(g, 1.0, 0.25);
-    std::vector<glm::dvec3> points;
-    for (int i = 0; i < 2000; ++i) {
-        const double u = 0.01 * i, v = 0.037 * i;
-        points.push_back({(1 + 0.25 * std::cos(v)) * std::cos(u), (1 + 0.25 * std::cos(v)) * std::sin(u),
-                          0.25 * std::sin(v)});
-    }
-    points.push_back({0, 0, 0.25 * 0});   // on the axis: fine, the field is smooth there
-    const auto batch = curvatures_at(t, points);
-    ASSERT_EQ(batch.size(), points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const auto one = curvatures(t, points[i]);
-        ASSERT_EQ(batch[i].has_value(), one.has_value());
-        if (one) {
-            EXPECT_DOUBLE_EQ(batch[i]->mean, one->mean);
-        }
-    }
-    // Float points (the mesher's) and undefined entries.
-    const std::vector<glm::vec3> fpoints{{0, 0, 0}, {1, 0, 0}};
-    const auto cone = curvatures_at(make_cone(g), fpoints);
-    EXPECT_FALSE(cone[0].has_value());
-    EXPECT_TRUE(cone[1].has_value());
 }
 
 TEST_F(Query, RepeatedQueriesReuseTheCompiledTape) {
