@@ -92,6 +92,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.threads = request.threads;
         options.cap = request.cap;
         options.vertex_tapes = request.coloring.by != ColorBy::none;
+        options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(*tape, options);
         bar.finish();
@@ -154,6 +155,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "time write     {:.3f} s\n", write_seconds);
         }
         return 0;
+    } catch (const MeshCancelled&) {
+        err << "imp: meshing cancelled; nothing was written\n";
     } catch (const ExportError& e) {
         err << "imp: error: " << e.what() << '\n';
     } catch (const std::invalid_argument& e) {

@@ -2,6 +2,7 @@
 // The options of `imp mesh` (and of the REPL's `:mesh`, which parses the same ones):
 // what to mesh, where, how finely, how to colour it and what to add beside it.
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,7 @@ struct MeshRequest {
     std::optional<int> gradients;           // --gradients[=N]: lines at N vertices
     double gradient_scale = 1.0;
     std::optional<SliceRequest> slice;      // --slice AXIS=VALUE
+    const std::atomic<bool>* cancel = nullptr;   // stops the meshing once true (the REPL's Ctrl-C)
 };
 
 // The text options, kept as given so they can be checked after parsing with messages

@@ -12,6 +12,7 @@
 #include "cli/common.hpp"
 #include "cli/mesh_job.hpp"
 #include "cli/mesh_request.hpp"
+#include "repl/interrupt.hpp"
 #include "repl/run_repl.hpp"
 
 namespace imp::cli {
@@ -25,7 +26,7 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
                    std::ostream& err) {
     MeshRequest request;
     MeshOptionText text;
-    CLI::App app{"Mesh a shape of the session and write it, with the options of `imp mesh`.", ":mesh SHAPE OUT"};
+    CLI::App app{"Mesh a shape of the session and write it, with the options of `imp mesh`.", ":mesh SHAPE [OUT]"};
     add_mesh_options(app, request, text);
 
     std::vector<std::string> words;
@@ -55,6 +56,7 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
         err << "error: " << e.what() << '\n';
         return kExitUsage;
     }
+    request.cancel = &interrupt_requested();   // Ctrl-C while it runs (the REPL catches it)
     int status = run_mesh_job(shape, request, out, err);
     if (status == kExitOk && !request.quiet) out << "wrote " << request.output << '\n';
     return status;

@@ -265,7 +265,12 @@ private:
         float* values = nullptr;   // its (cells + 1)^3 grid points; only owned ones set
     };
 
+    void stop_if_cancelled() const {
+        if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) throw MeshCancelled();
+    }
+
     void visit(const Node& node, const std::shared_ptr<const Tape>& tape_of_parent) {
+        stop_if_cancelled();
         const Tape& tape = *tape_of_parent;
         std::shared_ptr<const Tape> simpler;   // this node's tape, when simplification helps
         if (options_.prune) {
@@ -425,6 +430,7 @@ private:
         const LayerState& layer = layers_[l];
         for (std::size_t at = layer.begin; at < layer.end; ++at) {
             layer_tasks_.run([this, l, at] {
+                stop_if_cancelled();
                 evaluate_brick_at(at);
                 if (--layers_[l].evaluations_left == 0) {
                     if (l > 0) start_meshing_if_ready(l - 1);
@@ -442,6 +448,7 @@ private:
         if (!layer.evaluated() || !above_done || layer.meshing.exchange(true)) return;
         for (std::size_t at = layer.begin; at < layer.end; ++at) {
             layer_tasks_.run([this, l, at] {
+                stop_if_cancelled();
                 mesh_brick_at(at);
                 if (--layers_[l].meshes_left == 0) layer_meshed(l);
             });

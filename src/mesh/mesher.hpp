@@ -22,10 +22,12 @@
 // 1e-4 of a cell, and no triangle has an area below 1e-8 of a cell's face.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "field/shape.hpp"
@@ -52,6 +54,14 @@ struct MeshOptions {
     // Called with the fraction of the grid decided so far (0..1, increasing), from the
     // worker threads, one call at a time.
     std::function<void(double)> progress;
+    // Read before each box of the octree and each brick: once it is true, mesh_tape
+    // stops and throws MeshCancelled (Ctrl-C in the REPL sets it). Null: never.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+// What mesh_tape throws when MeshOptions::cancel turned true.
+struct MeshCancelled : std::runtime_error {
+    MeshCancelled() : std::runtime_error("meshing was cancelled") {}
 };
 
 struct MeshStats {

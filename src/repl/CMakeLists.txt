@@ -11,6 +11,7 @@ add_library(imp_repl
   point_report.cpp
   repl.cpp
   run_repl.cpp
+  interrupt.cpp
 )
 target_include_directories(imp_repl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_repl PUBLIC imp_eval imp_query PRIVATE imp_libedit)

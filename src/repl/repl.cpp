@@ -7,6 +7,7 @@
 
 #include "repl/commands.hpp"
 #include "repl/help.hpp"
+#include "repl/interrupt.hpp"
 #include "repl/point_report.hpp"
 #include "repl/words.hpp"
 #include "scan/scanner.hpp"
@@ -510,6 +511,8 @@ void Repl::command_mesh(std::string_view arguments) {
     if (!split.file.empty()) rest.push_back(split.file);
     rest.insert(rest.end(), split.options.begin(), split.options.end());
     out_.flush();
+    // Ctrl-C stops the meshing, not the session.
+    const CatchInterrupts interrupts;
     if (options_.mesh(*shape, rest, out_, err_) != 0) failed_ = true;
     err_.flush();
 }

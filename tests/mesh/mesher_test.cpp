@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -60,6 +61,24 @@ TEST(Mesher, SphereIsAClosedSphere) {
     const MeshResult r = mesh_of(f, cube_box(1.3), 40);
     expect_closed(r.mesh, 2);
     EXPECT_NEAR(analyze_topology(r.mesh).signed_volume, 4.0 / 3.0 * std::numbers::pi, 0.02);
+}
+
+TEST(Mesher, StopsOnceCancelled) {
+    const Field f = test::sphere(1.0);
+    std::atomic<bool> cancel{true};
+    MeshOptions o;
+    o.cancel = &cancel;
+    EXPECT_THROW(mesh_of(f, cube_box(1.3), 40, o), MeshCancelled);
+    // Turned on while the layers run (from the progress callback, as a signal would).
+    cancel = false;
+    int calls = 0;
+    o.progress = [&](double) {
+        if (++calls == 2) cancel = true;
+    };
+    EXPECT_THROW(mesh_of(f, cube_box(1.3), 64, o), MeshCancelled);
+    cancel = false;
+    o.progress = nullptr;
+    expect_closed(mesh_of(f, cube_box(1.3), 40, o).mesh, 2);
 }
 
 TEST(Mesher, SphereVerticesLieOnTheSphereAtResolution64) {

@@ -131,4 +131,19 @@ press C-d
 wait_for_exit
 [ "$(cat "$work/exit")" = 0 ] || fail "Ctrl-D exited with $(cat "$work/exit")"
 
-echo "ok: completion, history, multi-line input, Ctrl-C, :quit and Ctrl-D"
+# ---- Third session: Ctrl-C during a long :mesh stops the meshing, not the session.
+start
+type_text ":mesh gyroid(0.3, 0.05) & sphere(2) big.glb --resolution 900"
+press Enter
+wait_for '^meshing '
+press C-c
+wait_for '^imp: meshing cancelled; nothing was written$'
+wait_for_last '^imp>$'
+[ -e "$work/big.glb" ] && fail "a cancelled :mesh wrote its file"
+type_text "3 * 3"
+press Enter
+wait_for '^9$'
+press C-d
+wait_for_exit
+
+echo "ok: completion, history, multi-line input, Ctrl-C, :quit, Ctrl-D and a cancelled :mesh"
