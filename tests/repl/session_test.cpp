@@ -43,7 +43,8 @@ TEST(ReplSession, ErrorShowsCaretAndSessionGoesOn) {
     EXPECT_EQ(t.out, "20\n");
     EXPECT_NE(t.err.find("<repl>:1:9: error: unknown name `nope`"), std::string::npos) << t.err;
     EXPECT_NE(t.err.find("   |         ^~~~"), std::string::npos) << t.err;
-    EXPECT_EQ(t.status, 0);
+    // Piped, a session in which an input failed ends with status 1.
+    EXPECT_EQ(t.status, 1);
 }
 
 TEST(ReplSession, FailedInputLeavesNoBindings) {
@@ -68,7 +69,7 @@ TEST(ReplSession, InputLeftOpenAtEndIsReported) {
     auto t = run_session("[1,\n");
     EXPECT_EQ(t.out, "");
     EXPECT_NE(t.err.find("error: expected an expression, found end of file"), std::string::npos) << t.err;
-    EXPECT_EQ(t.status, 0);
+    EXPECT_EQ(t.status, 1);
 }
 
 TEST(ReplSession, QuitStopsReading) {
