@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "source/read_file.hpp"
 
 namespace imp::cli {
@@ -21,9 +23,21 @@ void exit_without_teardown(int status) {
     std::_Exit(status);
 }
 
+namespace {
+ColourMode colour_mode = ColourMode::automatic;
+}  // namespace
+
+void set_colour_mode(ColourMode mode) { colour_mode = mode; }
+
+DiagnosticStyle diagnostic_style() {
+    if (colour_mode != ColourMode::automatic) return {colour_mode == ColourMode::always};
+    const char* no_colour = std::getenv("NO_COLOR");
+    return {::isatty(STDERR_FILENO) == 1 && (no_colour == nullptr || *no_colour == '\0')};
+}
+
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors) {
     std::cout.flush();
-    interpreter.render(std::cerr, errors);
+    interpreter.render(std::cerr, errors, diagnostic_style());
 }
 
 LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out) {

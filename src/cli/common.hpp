@@ -15,6 +15,12 @@ inline constexpr int kExitScriptError = 1;   // the script has errors
 inline constexpr int kExitUsage = 2;         // the command line is wrong
 inline constexpr int kExitInternalError = 3; // a bug in imp
 
+// Whether diagnostics on standard error are coloured (--diagnostics-color): `auto`
+// colours them when standard error is a terminal and NO_COLOR is unset or empty.
+enum class ColourMode { automatic, always, never };
+void set_colour_mode(ColourMode mode);
+DiagnosticStyle diagnostic_style();
+
 // Prints "imp: error: message" to standard error.
 void print_usage_error(const std::string& message);
 // Prints diagnostics (errors or warnings) to standard error (after flushing standard output, so that a

@@ -84,6 +84,12 @@ int main(int argc, char** argv) {
 
     CommandAction action;
     for (AddCommand add : kCommands) add(app, action);
+    std::string colour = "auto";
+    for (CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        sub->add_option("--diagnostics-color", colour,
+                        "Colour errors and warnings: auto (on a terminal, unless NO_COLOR is set), always or never")
+            ->check(CLI::IsMember({"auto", "always", "never"}))
+            ->capture_default_str();
 
     if (auto message = unknown_command(app, argc, argv)) {
         print_usage_error(*message);
@@ -108,6 +114,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
 
+    set_colour_mode(colour == "always" ? ColourMode::always : colour == "never" ? ColourMode::never : ColourMode::automatic);
     try {
         // Deeply recursive scripts need a deep stack; the interpreter's own limits
         // stop them long before this one runs out.

@@ -73,6 +73,7 @@ void add_repl_command(CLI::App& app, CommandAction& action) {
             ReplLaunch launch;
             if (!file->empty()) launch.file = *file;
             launch.mesh = mesh_from_repl;
+            launch.diagnostics = diagnostic_style();
             launch.greeting = std::string("imp ") + IMP_VERSION +
                               ". Type :help for commands and builtins, :quit or Ctrl-D to leave.";
             return run_repl(launch);

@@ -262,10 +262,12 @@ const std::optional<Value>& Interpreter::last_value(ModuleId id) const { return 
 
 const std::string& Interpreter::module_name(ModuleId id) const { return modules_[id]->name; }
 
-void Interpreter::render(std::ostream& out, const Diagnostic& d) const { render_diagnostic(out, sources_, d); }
+void Interpreter::render(std::ostream& out, const Diagnostic& d, DiagnosticStyle style) const {
+    render_diagnostic(out, sources_, d, style);
+}
 
-void Interpreter::render(std::ostream& out, const std::vector<Diagnostic>& ds) const {
-    for (const Diagnostic& d : ds) render(out, d);
+void Interpreter::render(std::ostream& out, const std::vector<Diagnostic>& ds, DiagnosticStyle style) const {
+    for (const Diagnostic& d : ds) render(out, d, style);
 }
 
 // ---- Modules and statements

@@ -104,8 +104,8 @@ public:
     std::ostream& out() const { return *out_; }
     void set_output(std::ostream& out) { out_ = &out; }
 
-    void render(std::ostream& out, const Diagnostic& d) const;
-    void render(std::ostream& out, const std::vector<Diagnostic>& ds) const;
+    void render(std::ostream& out, const Diagnostic& d, DiagnosticStyle style = {}) const;
+    void render(std::ostream& out, const std::vector<Diagnostic>& ds, DiagnosticStyle style = {}) const;
 
 private:
     struct Module;

@@ -193,7 +193,7 @@ int Repl::exit_status(const LineReader& reader) const {
 void Repl::print_errors(const std::vector<Diagnostic>& errors) const {
     out_.flush();
     for (const Diagnostic& d : errors) failed_ = failed_ || d.severity == Severity::Error;
-    interpreter().render(err_, errors);
+    interpreter().render(err_, errors, options_.diagnostics);
     err_.flush();
 }
 
@@ -274,11 +274,11 @@ bool Repl::import_script(State& state, const std::string& path) {
     Session::Outcome outcome = state.session->submit("import " + quoted_literal(path));
     out_.flush();
     if (outcome.ok()) {
-        state.interpreter->render(err_, outcome.warnings);
+        state.interpreter->render(err_, outcome.warnings, options_.diagnostics);
         return true;
     }
     failed_ = true;
-    state.interpreter->render(err_, outcome.errors);
+    state.interpreter->render(err_, outcome.errors, options_.diagnostics);
     return false;
 }
 

@@ -31,6 +31,7 @@ struct ReplOptions {
     std::ostream* err = nullptr;   // errors; null: std::cerr
     MeshCommand mesh;              // unset: :mesh reports that meshing is not available
     std::string greeting;          // printed when the reader is interactive
+    DiagnosticStyle diagnostics;   // how errors and warnings are drawn on `err`
 };
 
 inline constexpr std::string_view kPrompt = "imp> ";

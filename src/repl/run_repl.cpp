@@ -27,6 +27,7 @@ int run_repl(const ReplLaunch& launch) {
     ReplOptions options;
     options.mesh = launch.mesh;
     options.greeting = launch.greeting;
+    options.diagnostics = launch.diagnostics;
     Repl repl(std::move(options));
     // A script with errors still opens the session (without its bindings), so that
     // the errors can be looked into.

@@ -13,6 +13,7 @@ struct ReplLaunch {
     std::optional<std::string> file;   // a script to load first
     MeshCommand mesh;                  // what :mesh runs
     std::string greeting;              // shown on a terminal
+    DiagnosticStyle diagnostics;       // how errors are drawn on standard error
 };
 
 // The exit status: 0 at the end of input or :quit; 2 when FILE cannot be read.

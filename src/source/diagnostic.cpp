@@ -57,7 +57,20 @@ std::vector<Glyph> glyphs_of(std::string_view line) {
     return out;
 }
 
-void render_snippet(std::ostream& out, const SourceFile& file, Span span) {
+// SGR sequences; empty where the style has no colour.
+struct Paint {
+    bool on;
+    const char* operator()(const char* sgr) const { return on ? sgr : ""; }
+};
+constexpr const char* kBold = "\033[1m";
+constexpr const char* kReset = "\033[0m";
+constexpr const char* kGreen = "\033[32m";
+
+const char* label_colour(Severity s) {
+    return s == Severity::Error ? "\033[1;31m" : s == Severity::Warning ? "\033[1;35m" : "\033[1;36m";
+}
+
+void render_snippet(std::ostream& out, const SourceFile& file, Span span, Paint paint) {
     LineCol at = file.location(span.begin);
     std::string_view line = file.line_text(at.line);
     std::uint32_t line_begin = file.line_start(at.line);
@@ -93,21 +106,23 @@ void render_snippet(std::ostream& out, const SourceFile& file, Span span) {
     for (std::size_t i = first + 1; i < last; ++i) marks += '~';
 
     out << ' ' << number << " | " << shown << '\n';
-    out << ' ' << gutter << " | " << marks << '\n';
+    out << ' ' << gutter << " | " << paint(kGreen) << marks << paint(kReset) << '\n';
 }
 
 }  // namespace
 
-void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagnostic& d) {
+void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagnostic& d, DiagnosticStyle style) {
+    const Paint paint{style.colour};
     const char* label = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "note";
-    out << describe_location(sources, d.span) << ": " << label << ": " << d.message << '\n';
-    if (d.show_source && d.span.has_file()) render_snippet(out, sources.file(d.span.file), d.span);
-    for (const Diagnostic& n : d.notes) render_diagnostic(out, sources, n);
+    out << paint(kBold) << describe_location(sources, d.span) << ":" << paint(kReset) << ' '
+        << paint(label_colour(d.severity)) << label << ":" << paint(kReset) << ' ' << d.message << '\n';
+    if (d.show_source && d.span.has_file()) render_snippet(out, sources.file(d.span.file), d.span, paint);
+    for (const Diagnostic& n : d.notes) render_diagnostic(out, sources, n, style);
 }
 
-std::string render_diagnostic(const SourceMap& sources, const Diagnostic& d) {
+std::string render_diagnostic(const SourceMap& sources, const Diagnostic& d, DiagnosticStyle style) {
     std::ostringstream out;
-    render_diagnostic(out, sources, d);
+    render_diagnostic(out, sources, d, style);
     return out.str();
 }
 

@@ -30,8 +30,15 @@ struct Diagnostic {
     static Diagnostic note(Span span, std::string message, bool show_source = true);
 };
 
-void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagnostic& d);
-std::string render_diagnostic(const SourceMap& sources, const Diagnostic& d);
+// How a diagnostic is drawn: plain text, or with a terminal's colours (the label bold
+// in red, magenta or cyan, the location bold, the underline green), as compilers do.
+struct DiagnosticStyle {
+    bool colour = false;
+};
+
+void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagnostic& d,
+                       DiagnosticStyle style = {});
+std::string render_diagnostic(const SourceMap& sources, const Diagnostic& d, DiagnosticStyle style = {});
 
 // "file:line:col" for a span (or just the file name when it has no position).
 std::string describe_location(const SourceMap& sources, Span span);

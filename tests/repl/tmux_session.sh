@@ -54,12 +54,15 @@ wait_for_exit() {
     fail "imp repl did not exit"
 }
 
+# start [VAR=VALUE...]: a session, with those variables set.
 start() {
     rm -f "$work/exit"
     tm new-session -d -x 100 -y 40 -s repl \
-        "cd '$work' && HOME='$work' IMP_HISTORY='$work/history' '$imp' repl; echo \$? > '$work/exit'"
+        "cd '$work' && env HOME='$work' IMP_HISTORY='$work/history' $* '$imp' repl; echo \$? > '$work/exit'"
     wait_for_last '^imp>$'
 }
+# tmux writes the screen's attributes back one by one: bold, then red.
+coloured_error() { tm capture-pane -e -p -t repl | grep -q $'\033\\[31merror:'; }
 
 # ---- First session
 start
@@ -131,8 +134,13 @@ press C-d
 wait_for_exit
 [ "$(cat "$work/exit")" = 0 ] || fail "Ctrl-D exited with $(cat "$work/exit")"
 
-# ---- Third session: Ctrl-C during a long :mesh stops the meshing, not the session.
+# ---- Third session: errors in colour on a terminal; Ctrl-C during a long :mesh
+# stops the meshing, not the session.
 start
+type_text "nope"
+press Enter
+wait_for 'error: unknown name `nope`'
+coloured_error || fail "an error at a terminal was not in colour"
 type_text ":mesh gyroid(0.3, 0.05) & sphere(2) big.glb --resolution 900"
 press Enter
 wait_for '^meshing '
@@ -146,4 +154,13 @@ wait_for '^9$'
 press C-d
 wait_for_exit
 
-echo "ok: completion, history, multi-line input, Ctrl-C, :quit, Ctrl-D and a cancelled :mesh"
+# ---- Fourth session: NO_COLOR turns colour off.
+start NO_COLOR=1
+type_text "nope"
+press Enter
+wait_for 'error: unknown name `nope`'
+coloured_error && fail "NO_COLOR=1 still coloured an error"
+press C-d
+wait_for_exit
+
+echo "ok: completion, history, multi-line input, Ctrl-C, :quit, Ctrl-D, a cancelled :mesh and colours"

@@ -15,6 +15,20 @@ TEST(Diagnostic, RendersLocationLineAndUnderline) {
               "   |     ^~~~~\n");
 }
 
+TEST(Diagnostic, InColourTheLabelLocationAndUnderlineArePainted) {
+    SourceMap map;
+    FileId f = map.add("shapes.imp", "r = 1\na = sphre(r)\n");
+    Diagnostic d = Diagnostic::error({f, 10, 15}, "unknown name `sphre`");
+    d.notes.push_back(Diagnostic::warning({f, 0, 1}, "defined here"));
+    EXPECT_EQ(render_diagnostic(map, d, DiagnosticStyle{true}),
+              "\033[1mshapes.imp:2:5:\033[0m \033[1;31merror:\033[0m unknown name `sphre`\n"
+              " 2 | a = sphre(r)\n"
+              "   | \033[32m    ^~~~~\033[0m\n"
+              "\033[1mshapes.imp:1:1:\033[0m \033[1;35mwarning:\033[0m defined here\n"
+              " 1 | r = 1\n"
+              "   | \033[32m^\033[0m\n");
+}
+
 TEST(Diagnostic, EmptySpanAtLineEndGetsACaret) {
     SourceMap map;
     FileId f = map.add("a.imp", "f(1, 2\n");
