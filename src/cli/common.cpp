@@ -1,6 +1,8 @@
 #include "cli/common.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -16,8 +18,19 @@ void print_usage_error(const std::string& message) {
     std::cerr << "imp: error: " << message << '\n';
 }
 
-void exit_without_teardown(int status) {
+int check_standard_output(int status) {
+    errno = 0;
     std::cout.flush();
+    const bool flushed = std::fflush(stdout) == 0;
+    const int error_number = errno;   // from whichever flush failed
+    if (flushed && !std::ferror(stdout) && std::cout.good()) return status;
+    std::cerr << "imp: error: cannot write standard output"
+              << (error_number != 0 ? std::string(": ") + std::strerror(error_number) : std::string()) << '\n';
+    return status == kExitOk ? kExitScriptError : status;
+}
+
+void exit_without_teardown(int status) {
+    status = check_standard_output(status);
     std::cerr.flush();
     std::fflush(nullptr);
     std::_Exit(status);

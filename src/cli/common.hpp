@@ -27,7 +27,12 @@ void print_usage_error(const std::string& message);
 // script's output and its errors appear in order on a terminal).
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors);
 
-// Ends the process with `status` once its output is flushed, without freeing what it
+// Flushes standard output. Where any of it could not be written (a full disk, a
+// closed descriptor), says so and returns a failing status (1 in place of 0), since
+// the output is lost; else returns `status`.
+int check_standard_output(int status);
+
+// Ends the process with `status` once its output is flushed (and checked, as above), without freeing what it
 // holds: a mesh job's script, mesh and threads take milliseconds to take apart piece
 // by piece, and the kernel takes the memory back at once anyway. For commands whose
 // work is done and whose files are closed.

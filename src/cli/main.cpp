@@ -99,11 +99,11 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return check_standard_output(app.exit(e));
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        return check_standard_output(app.exit(e));
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return check_standard_output(app.exit(e));
     } catch (const CLI::ExtrasError& e) {
         print_usage_error(unknown_option(app, argc, argv).value_or(e.what()));
         std::cerr << "Run `imp " << argv[1] << " --help` for usage.\n";
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     try {
         // Deeply recursive scripts need a deep stack; the interpreter's own limits
         // stop them long before this one runs out.
-        return imp::run_with_large_stack(action);
+        return check_standard_output(imp::run_with_large_stack(action));
     } catch (const std::bad_alloc&) {
         std::cerr << "imp: error: out of memory\n";
         return kExitScriptError;
