@@ -122,7 +122,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         double colour_seconds = seconds_since(start);
 
         start = Clock::now();
-        write_scene(request.output, scene);
+        write_scene(request.output, scene, {.replace_read_only = request.force});
         double write_seconds = seconds_since(start);
 
         if (request.stats) {

@@ -115,6 +115,7 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores)")->check(whole_number_in(0, 1024));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
     app.add_flag("--quiet", request.quiet, "No progress bar");
+    app.add_flag("--force", request.force, "Replace the output file even if it is read-only");
     // A bare --gradients takes the default_str as its value.
     app.add_option("--gradients", text.gradients, "Add gradient vectors at N vertices (--gradients alone: 500)")
         ->expected(0, 1)->type_name("N")->default_str(std::to_string(kDefaultGradientCount));

@@ -30,6 +30,7 @@ struct MeshRequest {
     int threads = 0;                        // 0: all cores
     bool stats = false;
     bool quiet = false;
+    bool force = false;                     // replace a read-only output file
     std::optional<int> gradients;           // --gradients[=N]: lines at N vertices
     double gradient_scale = 1.0;
     std::optional<SliceRequest> slice;      // --slice AXIS=VALUE

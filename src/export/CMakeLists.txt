@@ -1,6 +1,7 @@
 # export stage: colouring by curvature, and writing glTF/GLB/STL/OBJ/PLY atomically.
 add_library(imp_export
   atomic_file.cpp
+  interrupt_cleanup.cpp
   color_by.cpp
   color_range.cpp
   colormap.cpp

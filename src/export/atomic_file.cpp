@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include <fcntl.h>
@@ -11,31 +12,53 @@
 #include <unistd.h>
 
 #include "export/export_error.hpp"
+#include "export/interrupt_cleanup.hpp"
 
 namespace imp {
 
 namespace {
 
 ExportError write_error(const std::filesystem::path& target, int error_number) {
-    return ExportError("cannot write '" + target.string() + "': " + std::strerror(error_number));
+    std::string why = std::strerror(error_number);
+    // A full disk or the file size limit: named, since the plain sentences are vague.
+    if (error_number == EFBIG) why += " (EFBIG: over the file size limit)";
+    if (error_number == ENOSPC) why += " (ENOSPC)";
+    if (error_number == EDQUOT) why += " (EDQUOT: over the disk quota)";
+    return ExportError("cannot write '" + target.string() + "': " + why);
+}
+
+// An existing regular file at the target: its permissions, which the new file takes.
+// Refuses one that nobody may write to, unless told to replace it.
+std::optional<mode_t> existing_mode(const std::filesystem::path& target, const AtomicWriteOptions& options) {
+    struct stat existing {};
+    if (::lstat(target.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode)) return std::nullopt;
+    const mode_t mode = existing.st_mode & 07777;
+    if ((mode & 0222) == 0 && !options.replace_read_only)
+        throw ExportError("cannot write '" + target.string() + "': the file is read-only (--force replaces it)");
+    return mode;
 }
 
 // An open temporary file that removes itself unless committed.
 class TemporaryFile {
 public:
-    explicit TemporaryFile(const std::filesystem::path& target) : target_(target) {
+    TemporaryFile(const std::filesystem::path& target, const AtomicWriteOptions& options) : target_(target) {
+        const std::optional<mode_t> mode = existing_mode(target, options);
         const std::filesystem::path dir =
             target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
         static std::atomic<unsigned> counter{0};
         for (int attempt = 0; attempt < 100; ++attempt) {
-            path_ = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                           "-" + std::to_string(counter++));
+            // Short whatever the target's name, so that any name the system allows
+            // works; plainly imp's, for anyone who finds one left by a killed process.
+            path_ = dir / (".imp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".tmp");
+            cleanup_.emplace(path_);
             // 0666 so the umask decides, as for any new file.
             fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd_ >= 0) return;
+            if (fd_ >= 0) break;
+            cleanup_.reset();
             if (errno != EEXIST) throw write_error(target_, errno);
         }
-        throw write_error(target_, EEXIST);
+        if (fd_ < 0) throw write_error(target_, EEXIST);
+        if (mode && ::fchmod(fd_, *mode) != 0) throw write_error(target_, errno);
     }
 
     TemporaryFile(const TemporaryFile&) = delete;
@@ -44,6 +67,7 @@ public:
     ~TemporaryFile() {
         if (fd_ >= 0) ::close(fd_);
         if (!committed_) ::unlink(path_.c_str());
+        if (cleanup_) cleanup_->release();
     }
 
     void write(std::string_view bytes) {
@@ -94,22 +118,24 @@ private:
     std::filesystem::path path_;
     int fd_ = -1;
     bool committed_ = false;
+    std::optional<InterruptCleanup> cleanup_;
 };
 
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& target,
-                           const std::function<void(const ByteSink&)>& produce) {
+                           const std::function<void(const ByteSink&)>& produce, const AtomicWriteOptions& options) {
     if (!target.has_filename()) {
         throw ExportError("cannot write '" + target.string() + "': not a file name");
     }
-    TemporaryFile file(target);
+    TemporaryFile file(target, options);
     produce([&file](std::string_view bytes) { file.write(bytes); });
     file.commit();
 }
 
-void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
-    write_file_atomically(target, [bytes](const ByteSink& sink) { sink(bytes); });
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes,
+                           const AtomicWriteOptions& options) {
+    write_file_atomically(target, [bytes](const ByteSink& sink) { sink(bytes); }, options);
 }
 
 }  // namespace imp

@@ -64,7 +64,7 @@ std::string encode_scene(const ExportScene& scene, FileFormat format) {
     throw ExportError("unknown file format");
 }
 
-void write_scene(const std::filesystem::path& path, const ExportScene& scene) {
+void write_scene(const std::filesystem::path& path, const ExportScene& scene, const AtomicWriteOptions& options) {
     const FileFormat format = file_format_for(path);
     if (format == FileFormat::glb) {
         // Streamed, so the mesh goes to the file without a copy in memory. The file's
@@ -85,7 +85,7 @@ void write_scene(const std::filesystem::path& path, const ExportScene& scene) {
                 if (writing_failed) throw;
                 throw ExportError(cannot_write(path) + e.what());
             }
-        });
+        }, options);
         return;
     }
     std::string bytes;
@@ -94,7 +94,7 @@ void write_scene(const std::filesystem::path& path, const ExportScene& scene) {
     } catch (const ExportError& e) {
         throw ExportError(cannot_write(path) + e.what());
     }
-    write_file_atomically(path, bytes);
+    write_file_atomically(path, bytes, options);
 }
 
 }  // namespace imp

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "export/atomic_file.hpp"
 #include "export/scene.hpp"
 
 namespace imp {
@@ -23,6 +24,7 @@ std::string encode_scene(const ExportScene& scene, FileFormat format);
 
 // Encodes in memory first, so bad input fails before the disk is touched. Throws
 // ExportError whose message starts "cannot write '<path>': ".
-void write_scene(const std::filesystem::path& path, const ExportScene& scene);
+void write_scene(const std::filesystem::path& path, const ExportScene& scene,
+                 const AtomicWriteOptions& options = {});
 
 }  // namespace imp

@@ -8,3 +8,8 @@ gtest_discover_tests(cli_tests TEST_PREFIX "cli.")
 add_executable(large_allocations_tests large_allocations_test.cpp)
 target_link_libraries(large_allocations_tests PRIVATE imp_large_allocations imp_mesh GTest::gtest_main)
 gtest_discover_tests(large_allocations_tests TEST_PREFIX "cli.")
+
+# imp mesh against a full disk, read-only files, signals and concurrent runs, and
+# every command against a standard output that cannot be written.
+add_test(NAME cli.write_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_faults.sh $<TARGET_FILE:imp>)
+set_tests_properties(cli.write_faults PROPERTIES TIMEOUT 300)
