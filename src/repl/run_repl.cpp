@@ -37,8 +37,16 @@ int run_repl(const ReplLaunch& launch) {
         StreamLineReader reader(std::cin);
         return repl.run(reader);
     }
+    std::optional<std::filesystem::path> history = history_path();
+    if (history) {
+        if (auto problem = history_file_problem(*history)) {
+            std::cerr << "imp: warning: history is off: `" << history->string() << "` " << *problem
+                      << "; it is left as it is\n";
+            history.reset();
+        }
+    }
     EditLineReader reader(
-        "imp", [&repl](std::string_view before_cursor) { return repl.complete(before_cursor); }, history_path());
+        "imp", [&repl](std::string_view before_cursor) { return repl.complete(before_cursor); }, std::move(history));
     return repl.run(reader);
 }
 

@@ -25,4 +25,7 @@ if(TARGET imp)
   add_test(NAME repl.tmux_session
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tmux_session.sh $<TARGET_FILE:imp>)
   set_tests_properties(repl.tmux_session PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME repl.history_file_safety
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/history_file_safety.sh $<TARGET_FILE:imp>)
+  set_tests_properties(repl.history_file_safety PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()

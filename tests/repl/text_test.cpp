@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
+
+#include <unistd.h>
 
 #include "repl/history_file.hpp"
 #include "repl/repl.hpp"
@@ -93,6 +96,34 @@ TEST(SplitMesh, NoFileAndMinusSigns) {
     EXPECT_EQ(split_mesh("f([-1, --x]) 'my part.obj'").shape, "f([-1, --x])");
     EXPECT_EQ(split_mesh("ball.glb").shape, "ball.glb");
     EXPECT_TRUE(split_mesh("  ").shape.empty());
+}
+
+class HistoryFileProblem : public testing::Test {
+protected:
+    std::filesystem::path dir_ = std::filesystem::temp_directory_path() /
+                                 ("imp-history-test-" + std::to_string(::getpid()));
+    void SetUp() override { std::filesystem::create_directories(dir_); }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::filesystem::path write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name, std::ios::binary) << text;
+        return dir_ / name;
+    }
+};
+
+TEST_F(HistoryFileProblem, HistoryFilesAndMissingOnesAreUsed) {
+    EXPECT_FALSE(history_file_problem(dir_ / "missing"));
+    EXPECT_FALSE(history_file_problem(write("empty", "")));
+    EXPECT_FALSE(history_file_problem(write("h", "_HiStOrY_V2_\nsphere(1)\n")));
+}
+
+TEST_F(HistoryFileProblem, AnythingElseIsLeftAlone) {
+    EXPECT_EQ(history_file_problem(write("notes.txt", "my notes\n")),
+              "is not a history file (it does not start with _HiStOrY_V2_)");
+    EXPECT_EQ(history_file_problem(write("big", "_HiStOrY_V2_\n" + std::string(kMaxHistoryFileBytes, 'x'))),
+              "is larger than a history file (over 4 MiB)");
+    EXPECT_EQ(history_file_problem(dir_), "is not a regular file");
+    EXPECT_EQ(history_file_problem("/dev/zero"), "is not a regular file");
+    EXPECT_EQ(history_file_problem("/dev/null"), "is not a regular file");
 }
 
 }  // namespace
