@@ -10,12 +10,13 @@
 #include <unistd.h>
 
 #include "source/read_file.hpp"
+#include "source/utf8.hpp"
 
 namespace imp::cli {
 
 void print_usage_error(const std::string& message) {
     std::cout.flush();
-    std::cerr << "imp: error: " << message << '\n';
+    std::cerr << "imp: error: " << escape_control_characters(message) << '\n';
 }
 
 int check_standard_output(int status) {

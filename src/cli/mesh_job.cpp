@@ -19,6 +19,7 @@
 #include "mesh/vertex_curvature.hpp"
 #include "query/tape_cache.hpp"
 #include "query/tighten_bounds.hpp"
+#include "source/utf8.hpp"
 
 namespace imp::cli {
 
@@ -158,9 +159,9 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
     } catch (const MeshCancelled&) {
         err << "imp: meshing cancelled; nothing was written\n";
     } catch (const ExportError& e) {
-        err << "imp: error: " << e.what() << '\n';
+        err << "imp: error: " << escape_control_characters(e.what()) << '\n';
     } catch (const std::invalid_argument& e) {
-        err << "imp: error: " << e.what() << '\n';
+        err << "imp: error: " << escape_control_characters(e.what()) << '\n';
     } catch (const std::bad_alloc&) {
         err << "imp: error: out of memory while meshing; try a coarser --resolution or --cell\n";
     }

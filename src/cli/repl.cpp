@@ -14,6 +14,7 @@
 #include "cli/mesh_request.hpp"
 #include "repl/interrupt.hpp"
 #include "repl/run_repl.hpp"
+#include "source/utf8.hpp"
 
 namespace imp::cli {
 
@@ -43,7 +44,7 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
         out << app.help();
         return kExitOk;
     } catch (const CLI::ParseError& e) {
-        err << "error: " << e.what() << '\n';
+        err << "error: " << escape_control_characters(e.what()) << '\n';
         return kExitUsage;
     }
     if (!request.shape_name.empty()) {
@@ -53,7 +54,7 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
     try {
         finish_mesh_request(request, text);
     } catch (const std::invalid_argument& e) {
-        err << "error: " << e.what() << '\n';
+        err << "error: " << escape_control_characters(e.what()) << '\n';
         return kExitUsage;
     }
     request.cancel = &interrupt_requested();   // Ctrl-C while it runs (the REPL catches it)

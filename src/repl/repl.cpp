@@ -13,6 +13,7 @@
 #include "scan/scanner.hpp"
 #include "source/read_file.hpp"
 #include "source/suggest.hpp"
+#include "source/utf8.hpp"
 
 namespace imp {
 
@@ -200,7 +201,7 @@ void Repl::print_errors(const std::vector<Diagnostic>& errors) const {
 void Repl::error(std::string_view message) const {
     failed_ = true;
     out_.flush();
-    err_ << "error: " << message << '\n';
+    err_ << "error: " << escape_control_characters(message) << '\n';
     err_.flush();
 }
 

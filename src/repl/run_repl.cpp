@@ -8,6 +8,7 @@
 #include "repl/history_file.hpp"
 #include "repl/stream_line_reader.hpp"
 #include "source/read_file.hpp"
+#include "source/utf8.hpp"
 
 namespace imp {
 
@@ -20,7 +21,8 @@ int run_repl(const ReplLaunch& launch) {
         // A file that is not there is a mistake on the command line, not in a script.
         FileContents contents = read_source_file(*launch.file);
         if (!contents.text) {
-            std::cerr << "imp: error: cannot read `" << *launch.file << "`: " << contents.error << '\n';
+            std::cerr << "imp: error: cannot read `" << escape_control_characters(*launch.file) << "`: " << contents.error
+                      << '\n';
             return 2;
         }
     }
@@ -40,7 +42,8 @@ int run_repl(const ReplLaunch& launch) {
     std::optional<std::filesystem::path> history = history_path();
     if (history) {
         if (auto problem = history_file_problem(*history)) {
-            std::cerr << "imp: warning: history is off: `" << history->string() << "` " << *problem
+            std::cerr << "imp: warning: history is off: `" << escape_control_characters(history->string()) << "` "
+                      << *problem
                       << "; it is left as it is\n";
             history.reset();
         }

@@ -36,7 +36,8 @@ constexpr std::size_t kMaxShownColumns = 100;
 constexpr std::size_t kContextBefore = 40;
 
 // One printable glyph per source character: invalid bytes and control characters
-// become U+FFFD so that the terminal shows exactly one column for each.
+// (C0, DEL and C1) become U+FFFD so that the terminal shows exactly one column for
+// each.
 struct Glyph {
     std::string text;
     std::uint32_t offset;   // byte offset in the line
@@ -47,7 +48,7 @@ std::vector<Glyph> glyphs_of(std::string_view line) {
     for (std::size_t pos = 0; pos < line.size();) {
         Utf8Step step = decode_utf8(line, pos);
         std::string text;
-        if (!step.valid || (step.code < 0x20 && step.code != '\t') || step.code == 0x7F)
+        if (!step.valid || (step.code < 0x20 && step.code != '\t') || (step.code >= 0x7F && step.code < 0xA0))
             text = "\xEF\xBF\xBD";
         else
             text.assign(line.substr(pos, step.length));
@@ -115,7 +116,8 @@ void render_diagnostic(std::ostream& out, const SourceMap& sources, const Diagno
     const Paint paint{style.colour};
     const char* label = d.severity == Severity::Error ? "error" : d.severity == Severity::Warning ? "warning" : "note";
     out << paint(kBold) << describe_location(sources, d.span) << ":" << paint(kReset) << ' '
-        << paint(label_colour(d.severity)) << label << ":" << paint(kReset) << ' ' << d.message << '\n';
+        << paint(label_colour(d.severity)) << label << ":" << paint(kReset) << ' '
+        << escape_control_characters(d.message) << '\n';
     if (d.show_source && d.span.has_file()) render_snippet(out, sources.file(d.span.file), d.span, paint);
     for (const Diagnostic& n : d.notes) render_diagnostic(out, sources, n, style);
 }

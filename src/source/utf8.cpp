@@ -55,6 +55,27 @@ std::string encode_utf8(char32_t code) {
     return out;
 }
 
+std::string escape_control_characters(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t pos = 0; pos < text.size();) {
+        Utf8Step step = decode_utf8(text, pos);
+        if (!step.valid) {
+            out += fmt::format("\\x{:02x}", static_cast<unsigned char>(text[pos]));
+        } else if (step.code == '\n') {
+            out += "\\n";
+        } else if (step.code < 0x20 || step.code == 0x7F) {
+            out += fmt::format("\\x{:02x}", static_cast<unsigned>(step.code));
+        } else if (step.code >= 0x80 && step.code < 0xA0) {
+            out += fmt::format("\\u{:04x}", static_cast<unsigned>(step.code));
+        } else {
+            out.append(text.substr(pos, step.length));
+        }
+        pos += step.length;
+    }
+    return out;
+}
+
 std::optional<TextProblem> find_text_problem(std::string_view text) {
     for (std::size_t pos = 0; pos < text.size();) {
         Utf8Step step = decode_utf8(text, pos);

@@ -20,6 +20,12 @@ Utf8Step decode_utf8(std::string_view text, std::size_t pos);
 std::size_t count_code_points(std::string_view text);
 std::string encode_utf8(char32_t code);
 
+// `text` safe to show on a terminal: control characters (C0, DEL, C1) become
+// escapes such as `\x1b`, `\n` or `\u009b`, and bytes that are not UTF-8 become
+// `\xff`, so that a script's strings cannot move the cursor, change colours or ring
+// the bell inside an error message. Everything else is kept as it is.
+std::string escape_control_characters(std::string_view text);
+
 // Why a file cannot be source text: invalid UTF-8 or a NUL byte (binary data).
 struct TextProblem {
     std::size_t offset;

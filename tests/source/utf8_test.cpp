@@ -47,4 +47,12 @@ TEST(Utf8, FindsTheFirstProblem) {
 }
 
 }  // namespace
+TEST(Utf8, ControlCharactersAreEscapedAndTheRestKept) {
+    EXPECT_EQ(escape_control_characters("caf\u00e9 \u2014 ok\t"), "caf\u00e9 \u2014 ok\\x09");
+    EXPECT_EQ(escape_control_characters("\x1b[2J\x07\x7f"), "\\x1b[2J\\x07\\x7f");
+    EXPECT_EQ(escape_control_characters("a\nb"), "a\\nb");
+    EXPECT_EQ(escape_control_characters("\xc2\x9b" "1m"), "\\u009b1m");   // C1 CSI
+    EXPECT_EQ(escape_control_characters(std::string("\0\xff", 2)), "\\x00\\xff");
+}
+
 }  // namespace imp
