@@ -21,14 +21,19 @@ protected:
 }  // namespace
 
 void add_check_command(CLI::App& app, CommandAction& action) {
-    auto file = std::make_shared<std::string>();
+    struct CheckOptions {
+        std::string file;
+        bool allow_any_import = false;
+    };
+    auto options = std::make_shared<CheckOptions>();
     CLI::App* check = app.add_subcommand("check", "Parse and evaluate a script and report every error");
-    check->add_option("FILE", *file, "The script (- reads standard input)")->required();
-    check->callback([&action, file] {
-        action = [file] {
+    check->add_option("FILE", options->file, "The script (- reads standard input)")->required();
+    add_import_option(*check, options->allow_any_import);
+    check->callback([&action, options] {
+        action = [options] {
             NullBuffer discard;
             std::ostream quiet(&discard);
-            return load_script(*file, ErrorMode::KeepGoing, &quiet).exit_code;
+            return load_script(options->file, ErrorMode::KeepGoing, options->allow_any_import, &quiet).exit_code;
         };
     });
 }

@@ -16,6 +16,9 @@ namespace imp::cli {
 using CommandAction = std::function<int()>;
 using AddCommand = void (*)(CLI::App& app, CommandAction& action);
 
+// --allow-any-import on `command`: imports may then read any regular file.
+void add_import_option(CLI::App& command, bool& allow_any_import);
+
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_check_command(CLI::App& app, CommandAction& action);
 void add_eval_command(CLI::App& app, CommandAction& action);

@@ -1,5 +1,7 @@
 #include "cli/common.hpp"
 
+#include "cli/commands.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -49,15 +51,21 @@ DiagnosticStyle diagnostic_style() {
     return {::isatty(STDERR_FILENO) == 1 && (no_colour == nullptr || *no_colour == '\0')};
 }
 
+void add_import_option(CLI::App& command, bool& allow_any_import) {
+    command.add_flag("--allow-any-import", allow_any_import,
+                     "Let imports read files outside the script's folder and $IMP_PATH (absolute paths, ..)");
+}
+
 void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>& errors) {
     std::cout.flush();
     interpreter.render(std::cerr, errors, diagnostic_style());
 }
 
-LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out) {
+LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import, std::ostream* out) {
     LoadedScript loaded;
     InterpreterOptions options;
     options.out = out;
+    options.imports = import_policy_from_environment(allow_any_import);
     loaded.interpreter = std::make_unique<Interpreter>(options);
 
     FileContents contents = read_source_file(path);

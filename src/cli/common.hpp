@@ -45,6 +45,9 @@ struct LoadedScript {
 };
 
 // Reads and runs a script ("-" is standard input), printing its warnings and errors.
-LoadedScript load_script(const std::string& path, ErrorMode mode, std::ostream* out = nullptr);
+// Its imports follow the library path $IMP_PATH, and may leave its folder tree only
+// with `allow_any_import`.
+LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import,
+                         std::ostream* out = nullptr);
 
 }  // namespace imp::cli

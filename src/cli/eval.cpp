@@ -14,18 +14,21 @@ namespace {
 struct EvalOptions {
     std::string file;
     std::vector<std::string> expressions;
+    bool allow_any_import = false;
 };
 
 int run_eval(const EvalOptions& options) {
     std::unique_ptr<Interpreter> interpreter;
     ModuleId module;
     if (!options.file.empty()) {
-        LoadedScript loaded = load_script(options.file, ErrorMode::StopAtFirst);
+        LoadedScript loaded = load_script(options.file, ErrorMode::StopAtFirst, options.allow_any_import);
         if (loaded.exit_code != kExitOk) return loaded.exit_code;
         interpreter = std::move(loaded.interpreter);
         module = loaded.result.module;
     } else {
-        interpreter = std::make_unique<Interpreter>();
+        InterpreterOptions interpreter_options;
+        interpreter_options.imports = import_policy_from_environment(options.allow_any_import);
+        interpreter = std::make_unique<Interpreter>(interpreter_options);
         module = interpreter->new_module("<eval>");
     }
 
@@ -55,6 +58,7 @@ void add_eval_command(CLI::App& app, CommandAction& action) {
     eval->add_option("-e,--expr", options->expressions, "An expression to evaluate (repeatable)")
         ->required()
         ->allow_extra_args(false);
+    add_import_option(*eval, options->allow_any_import);
     eval->callback([&action, options] { action = [options] { return run_eval(*options); }; });
 }
 

@@ -16,6 +16,7 @@ struct MeshCommand {
     std::string file;
     MeshRequest request;
     MeshOptionText text;
+    bool allow_any_import = false;
 };
 
 // The shape to mesh: the binding --shape NAME, or the script's value. On failure,
@@ -58,6 +59,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
     CLI::App* mesh = app.add_subcommand("mesh", "Mesh a script's shape and export it, coloured by curvature");
     mesh->add_option("FILE", cmd->file, "The script (- reads standard input)")->required();
     add_mesh_options(*mesh, cmd->request, cmd->text);
+    add_import_option(*mesh, cmd->allow_any_import);
     mesh->callback([&action, cmd] {
         action = [cmd] {
             try {
@@ -67,7 +69,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
                 return kExitUsage;
             }
             auto start = std::chrono::steady_clock::now();
-            LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst);
+            LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst, cmd->allow_any_import);
             if (script.exit_code != kExitOk) return script.exit_code;
             double parse_seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -66,13 +66,19 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
 }  // namespace
 
 void add_repl_command(CLI::App& app, CommandAction& action) {
-    auto file = std::make_shared<std::string>();
+    struct ReplCommand {
+        std::string file;
+        bool allow_any_import = false;
+    };
+    auto options = std::make_shared<ReplCommand>();
     CLI::App* repl = app.add_subcommand("repl", "Explore shapes interactively: statements, expressions and commands");
-    repl->add_option("FILE", *file, "A script to load first; its bindings join the session");
-    repl->callback([&action, file] {
-        action = [file] {
+    repl->add_option("FILE", options->file, "A script to load first; its bindings join the session");
+    add_import_option(*repl, options->allow_any_import);
+    repl->callback([&action, options] {
+        action = [options] {
             ReplLaunch launch;
-            if (!file->empty()) launch.file = *file;
+            if (!options->file.empty()) launch.file = options->file;
+            launch.allow_any_import = options->allow_any_import;
             launch.mesh = mesh_from_repl;
             launch.diagnostics = diagnostic_style();
             launch.greeting = std::string("imp ") + IMP_VERSION +

@@ -8,11 +8,16 @@
 namespace imp::cli {
 
 void add_run_command(CLI::App& app, CommandAction& action) {
-    auto file = std::make_shared<std::string>();
+    struct RunOptions {
+        std::string file;
+        bool allow_any_import = false;
+    };
+    auto options = std::make_shared<RunOptions>();
     CLI::App* run = app.add_subcommand("run", "Evaluate a script, showing its print and assert output");
-    run->add_option("FILE", *file, "The script (- reads standard input)")->required();
-    run->callback([&action, file] {
-        action = [file] { return load_script(*file, ErrorMode::StopAtFirst).exit_code; };
+    run->add_option("FILE", options->file, "The script (- reads standard input)")->required();
+    add_import_option(*run, options->allow_any_import);
+    run->callback([&action, options] {
+        action = [options] { return load_script(options->file, ErrorMode::StopAtFirst, options->allow_any_import).exit_code; };
     });
 }
 

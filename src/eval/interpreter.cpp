@@ -396,11 +396,24 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
 }
 
 void Interpreter::import(Module& module, const ImportStmt& stmt) {
-    std::filesystem::path path = (module.directory / stmt.path).lexically_normal();
+    // The folder tree imports may come from: that of the chain's first module. What a
+    // REPL session imports is the user's own choice, and starts a chain of its own.
+    const bool from_session = loading_.empty() && module.rebindable;
+    ImportPolicy policy = options_.imports;
+    policy.allow_any = policy.allow_any || from_session;
+    const std::filesystem::path& tree = loading_.empty() ? module.directory : modules_[loading_.front()]->directory;
+    ResolvedImport where = resolve_import(policy, module.directory, tree, stmt.path);
+    std::filesystem::path path = where.path;
     std::string shown = path.string();
     if (shown == "-") shown = "./-";   // a file named "-", not standard input
     std::error_code ec;
     std::string key = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
+
+    auto refuse = [&](const std::string& why) {
+        module.failed_import = true;
+        throw ScriptError(stmt.path_span, fmt::format("cannot import `{}`: {}", shown, why));
+    };
+    if (!where.error.empty()) refuse(where.error);
 
     auto fail_quietly = [&] {
         module.failed_import = true;
@@ -424,11 +437,22 @@ void Interpreter::import(Module& module, const ImportStmt& stmt) {
         break;
     }
     if (!imported) {
-        FileContents contents = read_source_file(shown);
-        if (!contents.text) {
-            module.failed_import = true;
-            throw ScriptError(stmt.path_span, fmt::format("cannot import `{}`: {}", shown, contents.error));
-        }
+        if (loading_.size() >= kMaxImportDepth)
+            refuse(fmt::format("imports are nested more than {} deep", kMaxImportDepth));
+        FileContents contents = read_regular_file(shown, kMaxImportBytes);
+        if (!contents.text) refuse(contents.error);
+        // Shown nowhere: a file that is not text may hold anything.
+        if (auto problem = find_text_problem(*contents.text))
+            refuse("it is not imp source (" + problem->message.substr(0, problem->message.find(';')) + ")");
+        // The first module's folder stays the chain's tree while the imports load.
+        struct ChainStart {
+            std::vector<ModuleId>& loading;
+            bool pushed;
+            ~ChainStart() {
+                if (pushed) loading.pop_back();
+            }
+        } chain_start{loading_, loading_.empty() && !from_session};
+        if (chain_start.pushed) loading_.push_back(module.id);
         ModuleId id = load_module(shown, std::move(*contents.text), path.parent_path(), key);
         imported = modules_[id].get();
     }

@@ -22,6 +22,7 @@
 #include "eval/builtin_registry.hpp"
 #include "eval/environment.hpp"
 #include "eval/error.hpp"
+#include "eval/import_policy.hpp"
 #include "eval/stack.hpp"
 #include "eval/value.hpp"
 #include "parse/ast.hpp"
@@ -37,6 +38,7 @@ struct InterpreterOptions {
     std::ostream* out = nullptr;                   // where print() writes; null: std::cout
     const BuiltinRegistry* builtins = nullptr;     // null: default_builtins()
     std::size_t max_call_depth = kDefaultMaxCallDepth;
+    ImportPolicy imports{};                        // which files `import` may read
 };
 
 // After the first runtime error, stop the file (run), or go on with the next

@@ -105,6 +105,7 @@ std::unique_ptr<Repl::State> Repl::make_state() const {
     auto state = std::make_unique<State>();
     InterpreterOptions options;
     options.out = &out_;
+    options.imports = options_.imports;
     state->interpreter = std::make_unique<Interpreter>(options);
     state->session = std::make_unique<Session>(*state->interpreter, kSessionName);
     return state;

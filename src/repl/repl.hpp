@@ -32,6 +32,7 @@ struct ReplOptions {
     MeshCommand mesh;              // unset: :mesh reports that meshing is not available
     std::string greeting;          // printed when the reader is interactive
     DiagnosticStyle diagnostics;   // how errors and warnings are drawn on `err`
+    ImportPolicy imports;          // which files `import` and :load's imports may read
 };
 
 inline constexpr std::string_view kPrompt = "imp> ";

@@ -30,6 +30,7 @@ int run_repl(const ReplLaunch& launch) {
     options.mesh = launch.mesh;
     options.greeting = launch.greeting;
     options.diagnostics = launch.diagnostics;
+    options.imports = import_policy_from_environment(launch.allow_any_import);
     Repl repl(std::move(options));
     // A script with errors still opens the session (without its bindings), so that
     // the errors can be looked into.

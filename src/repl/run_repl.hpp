@@ -14,6 +14,7 @@ struct ReplLaunch {
     MeshCommand mesh;                  // what :mesh runs
     std::string greeting;              // shown on a terminal
     DiagnosticStyle diagnostics;       // how errors are drawn on standard error
+    bool allow_any_import = false;     // --allow-any-import
 };
 
 // The exit status: 0 at the end of input or :quit; 2 when FILE cannot be read.

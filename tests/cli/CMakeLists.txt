@@ -13,3 +13,6 @@ gtest_discover_tests(large_allocations_tests TEST_PREFIX "cli.")
 # every command against a standard output that cannot be written.
 add_test(NAME cli.write_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_faults.sh $<TARGET_FILE:imp>)
 set_tests_properties(cli.write_faults PROPERTIES TIMEOUT 300)
+
+# Which files `import` may read: the script's folder tree, $IMP_PATH, regular files.
+add_test(NAME cli.import_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_rules.sh $<TARGET_FILE:imp>)
