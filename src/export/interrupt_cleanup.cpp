@@ -3,7 +3,6 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
-#include <stdexcept>
 
 #include <limits.h>
 #include <unistd.h>
@@ -39,9 +38,10 @@ extern "C" void remove_registered_and_reraise(int signal_number) {
 
 InterruptCleanup::InterruptCleanup(const std::filesystem::path& path) {
     const std::string& text = path.native();
-    if (text.size() >= sizeof registered_path) throw std::length_error("temporary path too long");
-    std::memcpy(registered_path, text.c_str(), text.size() + 1);
-    armed.store(true);
+    // A path this long cannot be created anyway (ENAMETOOLONG): nothing to remove.
+    const bool fits = text.size() < sizeof registered_path;
+    if (fits) std::memcpy(registered_path, text.c_str(), text.size() + 1);
+    armed.store(fits);
     struct sigaction ignore {};
     ignore.sa_handler = SIG_IGN;
     ::sigaction(SIGXFSZ, &ignore, &previous_file_size_limit);
