@@ -201,7 +201,7 @@ private:
         std::string value = "...";
         try {
             ExprPtr v = expression();
-            std::string_view text = file_.text().substr(v->span.begin, v->span.end - v->span.begin);
+            std::string_view text = std::string_view(file_.text()).substr(v->span.begin, v->span.end - v->span.begin);
             if (text.find('\n') == std::string_view::npos && text.size() <= kShownValueBytes) value = text;
         } catch (SyntaxError&) {
             // The value has a mistake of its own; the separator is reported first.
