@@ -77,7 +77,9 @@ EditLineReader::EditLineReader(const char* program, Completer completer,
     el_set(el_, EL_HIST, history, history_);
     el_source(el_, nullptr);   // the user's ~/.editrc, if any
     // After the user's settings, which may choose another keymap (`bind -v`).
-    el_set(el_, EL_ADDFN, "imp-complete", "complete a name, command or file", &EditLineReader::complete);
+    // The wide call keeps pointers to these literals; the narrow el_set would copy them
+    // into wide strings that el_end never frees.
+    el_wset(el_, EL_ADDFN, L"imp-complete", L"complete a name, command or file", &EditLineReader::complete);
     el_set(el_, EL_BIND, "^I", "imp-complete", nullptr);
 }
 

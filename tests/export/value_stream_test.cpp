@@ -19,7 +19,8 @@ std::vector<float> streamed(std::size_t count) {
                          [&bytes](std::string_view piece) { bytes += piece; });
     std::vector<float> out(bytes.size() / sizeof(float));
     EXPECT_EQ(bytes.size(), count * sizeof(float));
-    std::memcpy(out.data(), bytes.data(), out.size() * sizeof(float));
+    // memcpy may not be given the null data() of an empty vector, even for 0 bytes.
+    if (!out.empty()) std::memcpy(out.data(), bytes.data(), out.size() * sizeof(float));
     return out;
 }
 
