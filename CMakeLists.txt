@@ -15,9 +15,34 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # out the loops over a brick's grid points and a mesh's vertices, whose counts are known
 # only at run time; the dynamic cost model (-O3's) weighs the epilogue and vectorises
 # them. It changes no result: floating-point sums stay in order without -ffast-math.
-add_compile_options(-fvect-cost-model=dynamic)
+# Clang has no such option (its vectoriser always weighs the epilogue).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fvect-cost-model=dynamic)
+else()
+  # Tests of several conditions without short-circuits, so that loops vectorise, are
+  # written with & on purpose.
+  add_compile_options(-Wno-bitwise-instead-of-logical)
+endif()
 if(IMP_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# The sanitizer build (scripts/test --sanitize, scripts/fuzz): AddressSanitizer and
+# UndefinedBehaviorSanitizer on every target; IMP_FUZZ adds libFuzzer's coverage
+# instrumentation and the fuzz targets of fuzz/ (Clang only). See docs/reliability.md.
+option(IMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(IMP_FUZZ "Build the libFuzzer targets of fuzz/ (needs Clang and IMP_SANITIZE)" OFF)
+if(IMP_FUZZ AND NOT (IMP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  message(FATAL_ERROR "IMP_FUZZ needs IMP_SANITIZE=ON and Clang (CXX=clang++)")
+endif()
+if(IMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(IMP_SANITIZED=1)
+endif()
+if(IMP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(glm CONFIG REQUIRED)
@@ -31,13 +56,19 @@ find_package(PkgConfig REQUIRED)
 # four shared libraries fewer to map and relocate make every run of imp start about
 # 1 ms sooner where page faults are dear (a virtual machine). The Debian packages that
 # ship the shared libraries ship the archives too.
+# The sanitizer build links the shared libraries: the archives are not instrumented,
+# and their allocations would be invisible to LeakSanitizer's stack traces.
 pkg_check_modules(LIBEDIT REQUIRED libedit)
 add_library(imp_libedit INTERFACE)
 target_include_directories(imp_libedit INTERFACE ${LIBEDIT_INCLUDE_DIRS})
-foreach(name edit tinfo bsd md)   # in link order: each needs those after it
-  find_library(IMP_${name}_ARCHIVE NAMES lib${name}.a REQUIRED)
-  target_link_libraries(imp_libedit INTERFACE ${IMP_${name}_ARCHIVE})
-endforeach()
+if(IMP_SANITIZE)
+  target_link_libraries(imp_libedit INTERFACE ${LIBEDIT_LINK_LIBRARIES})
+else()
+  foreach(name edit tinfo bsd md)   # in link order: each needs those after it
+    find_library(IMP_${name}_ARCHIVE NAMES lib${name}.a REQUIRED)
+    target_link_libraries(imp_libedit INTERFACE ${IMP_${name}_ARCHIVE})
+  endforeach()
+endif()
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 
@@ -72,4 +103,9 @@ include(CPack)
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT IMP_SANITIZE)   # timings mean nothing under the sanitizers
+  add_subdirectory(bench)
+endif()
+if(IMP_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -23,7 +23,11 @@ add_executable(imp
   mesh.cpp
   repl.cpp
 )
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_large_allocations CLI11::CLI11)
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11)
+# Under the sanitizers AddressSanitizer's own operator new must see every allocation.
+if(NOT IMP_SANITIZE)
+  target_link_libraries(imp PRIVATE imp_large_allocations)
+endif()
 target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}")
 
 # Installed: the program, its man page (help2man, from the help texts), and bash and

@@ -53,7 +53,7 @@ class BrickMesher {
 public:
     BrickMesher(const Grid& grid, const BrickRange& range, MeshField& field,
                 const VertexPlacement& placement, BrickScratch& scratch)
-        : grid_(grid), range_(range), field_(field), placement_(placement), scratch_(scratch),
+        : range_(range), field_(field), placement_(placement), scratch_(scratch),
           points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1},
           tables_(edge_tables()), piece_(&scratch.pieces) {
         // The grid planes through the brick, once per axis.
@@ -335,7 +335,6 @@ private:
         return {c[0][i], c[1][j], c[2][k]};
     }
 
-    const Grid& grid_;
     const BrickRange& range_;
     MeshField& field_;
     const VertexPlacement& placement_;

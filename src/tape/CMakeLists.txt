@@ -23,5 +23,10 @@ set_source_files_properties(batch_evaluator.cpp PROPERTIES COMPILE_OPTIONS -fno-
 # The derivative evaluators' lane loops read and write several rows of one slot, which
 # GCC cannot prove apart; -O2's very cheap cost model will not add the one runtime
 # overlap check per loop that vectorising them needs, the dynamic one does.
-set_source_files_properties(batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fvect-cost-model=dynamic")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
+    PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fvect-cost-model=dynamic")
+else()
+  set_source_files_properties(batch_gradient_evaluator.cpp batch_jet_evaluator.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()

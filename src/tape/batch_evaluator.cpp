@@ -9,6 +9,7 @@
 
 #include "tape/evaluators.hpp"
 #include "tape/lane_math.hpp"
+#include "tape/target_clones.hpp"
 
 namespace imp {
 
@@ -50,7 +51,7 @@ BatchEvaluator::BatchEvaluator(const Tape& tape)
 }
 
 // Cloned for AVX2 (8 lanes per instruction instead of SSE2's 4), picked at load time.
-[[gnu::target_clones("avx2", "default")]]
+IMP_AVX2_CLONES
 void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, float* out,
                           std::size_t n) {
     // The three input rows sit after the slots; lanes past n are zero so that the

@@ -9,6 +9,7 @@
 
 #include "tape/evaluators.hpp"
 #include "tape/lane_math.hpp"
+#include "tape/target_clones.hpp"
 
 namespace imp {
 
@@ -212,7 +213,7 @@ BatchGradientEvaluator::BatchGradientEvaluator(const Tape& tape)
 }
 
 // Cloned for AVX2, picked at load time, as the batch evaluator is.
-[[gnu::target_clones("avx2", "default")]]
+IMP_AVX2_CLONES
 void BatchGradientEvaluator::eval(const float* xs, const float* ys, const float* zs,
                                   std::size_t n, float* value, float* gx, float* gy, float* gz) {
     float* const base = slots_.data();

@@ -16,6 +16,7 @@
 
 #include "tape/derivative_rules.hpp"
 #include "tape/evaluators.hpp"
+#include "tape/target_clones.hpp"
 
 namespace imp {
 
@@ -237,7 +238,7 @@ BatchJetEvaluator::BatchJetEvaluator(const Tape& tape)
     if (tape.empty()) throw std::invalid_argument("BatchJetEvaluator: the tape is empty");
 }
 
-[[gnu::target_clones("avx2", "default")]]
+IMP_AVX2_CLONES
 void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, std::size_t n,
                              Jet* out) {
     double* const base = slots_.data();
