@@ -17,6 +17,7 @@ target_include_directories(imp_large_allocations PRIVATE ${PROJECT_SOURCE_DIR}/s
 add_executable(imp
   main.cpp
   common.cpp
+  limits.cpp
   run.cpp
   check.cpp
   eval.cpp

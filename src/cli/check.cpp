@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 
 namespace imp::cli {
 
@@ -27,6 +28,7 @@ void add_check_command(CLI::App& app, CommandAction& action) {
     };
     auto options = std::make_shared<CheckOptions>();
     CLI::App* check = app.add_subcommand("check", "Parse and evaluate a script and report every error");
+    add_limit_options(*check);
     check->add_option("FILE", options->file, "The script (- reads standard input)")->required();
     add_import_option(*check, options->allow_any_import);
     check->callback([&action, options] {

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 
 namespace imp::cli {
 
@@ -52,6 +53,7 @@ int run_eval(const EvalOptions& options) {
 void add_eval_command(CLI::App& app, CommandAction& action) {
     auto options = std::make_shared<EvalOptions>();
     CLI::App* eval = app.add_subcommand("eval", "Evaluate expressions, in a script's scope or an empty one");
+    add_limit_options(*eval);
     eval->add_option("FILE", options->file, "A script whose bindings the expressions may use (- reads standard input)");
     // One word per -e, verbatim: CLI11 would otherwise read `[1, 2]` as a list of two
     // values and let one -e swallow the words after it.

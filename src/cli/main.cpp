@@ -13,6 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 #include "eval/stack.hpp"
 #include "source/suggest.hpp"
 
@@ -91,6 +92,10 @@ int main(int argc, char** argv) {
             ->check(CLI::IsMember({"auto", "always", "never"}))
             ->capture_default_str();
 
+    if (auto message = read_limits_from_environment()) {
+        print_usage_error(*message);
+        return kExitUsage;
+    }
     if (auto message = unknown_command(app, argc, argv)) {
         print_usage_error(*message);
         std::cerr << "Run `imp --help` for usage.\n";

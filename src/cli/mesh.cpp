@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 #include "cli/mesh_job.hpp"
 
 namespace imp::cli {
@@ -57,6 +58,7 @@ const Shape* shape_to_mesh(const LoadedScript& script, const MeshRequest& reques
 void add_mesh_command(CLI::App& app, CommandAction& action) {
     auto cmd = std::make_shared<MeshCommand>();
     CLI::App* mesh = app.add_subcommand("mesh", "Mesh a script's shape and export it, coloured by curvature");
+    add_limit_options(*mesh);
     mesh->add_option("FILE", cmd->file, "The script (- reads standard input)")->required();
     add_mesh_options(*mesh, cmd->request, cmd->text);
     add_import_option(*mesh, cmd->allow_any_import);

@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 #include "cli/mesh_job.hpp"
 #include "cli/mesh_request.hpp"
 #include "repl/interrupt.hpp"
@@ -72,6 +73,7 @@ void add_repl_command(CLI::App& app, CommandAction& action) {
     };
     auto options = std::make_shared<ReplCommand>();
     CLI::App* repl = app.add_subcommand("repl", "Explore shapes interactively: statements, expressions and commands");
+    add_limit_options(*repl);
     repl->add_option("FILE", options->file, "A script to load first; its bindings join the session");
     add_import_option(*repl, options->allow_any_import);
     repl->callback([&action, options] {

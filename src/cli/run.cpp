@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 
 namespace imp::cli {
 
@@ -14,6 +15,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
     };
     auto options = std::make_shared<RunOptions>();
     CLI::App* run = app.add_subcommand("run", "Evaluate a script, showing its print and assert output");
+    add_limit_options(*run);
     run->add_option("FILE", options->file, "The script (- reads standard input)")->required();
     add_import_option(*run, options->allow_any_import);
     run->callback([&action, options] {

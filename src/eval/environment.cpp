@@ -1,6 +1,21 @@
 #include "eval/environment.hpp"
 
+#include <cctype>
+
+#include "source/suggest.hpp"
+
 namespace imp {
+
+namespace {
+
+// The buckets of names `length` long whose first (end 0) or last (end 1) letter,
+// ignoring case, is `letter`.
+std::uint64_t bucket_key(std::size_t length, int end, char letter) {
+    auto lower = static_cast<std::uint64_t>(std::tolower(static_cast<unsigned char>(letter)));
+    return (static_cast<std::uint64_t>(length) << 9) | (static_cast<std::uint64_t>(end) << 8) | lower;
+}
+
+}  // namespace
 
 const Binding* Environment::find_local(std::string_view name) const {
     if (!index_.empty()) {
@@ -22,10 +37,25 @@ const Binding* Environment::find(std::string_view name) const {
 void Environment::define(Binding binding) {
     bindings_.push_back(std::move(binding));
     if (!index_.empty()) {
-        index_[bindings_.back().name] = bindings_.size() - 1;
+        index_binding(bindings_.size() - 1);
     } else if (bindings_.size() >= kIndexFrom) {
-        for (std::size_t i = 0; i < bindings_.size(); ++i) index_[bindings_[i].name] = i;
+        for (std::size_t i = 0; i < bindings_.size(); ++i) index_binding(i);
     }
+}
+
+void Environment::index_binding(std::size_t position) {
+    const std::string& name = bindings_[position].name;
+    index_[name] = position;
+    if (name.empty() || name.size() > kMaxSuggestedLength) return;
+    similar_[bucket_key(name.size(), 0, name.front())].push_back(position);
+    similar_[bucket_key(name.size(), 1, name.back())].push_back(position);
+}
+
+std::size_t Environment::name_count() const {
+    if (!index_.empty()) return index_.size();
+    std::size_t count = 0;
+    for (const Binding& b : bindings_) count += find_local(b.name) == &b ? 1 : 0;
+    return count;
 }
 
 void Environment::truncate(std::size_t size) {
@@ -34,6 +64,11 @@ void Environment::truncate(std::size_t size) {
         bindings_.pop_back();
         if (index_.empty()) continue;
         index_.erase(name);
+        if (!name.empty() && name.size() <= kMaxSuggestedLength)
+            for (std::uint64_t key : {bucket_key(name.size(), 0, name.front()), bucket_key(name.size(), 1, name.back())}) {
+                auto& bucket = similar_[key];
+                while (!bucket.empty() && bucket.back() >= bindings_.size()) bucket.pop_back();
+            }
         // An older binding of the same name is visible again.
         for (std::size_t i = bindings_.size(); i-- > 0;)
             if (bindings_[i].name == name) {
@@ -46,12 +81,29 @@ void Environment::truncate(std::size_t size) {
 void Environment::clear() {
     bindings_.clear();
     index_.clear();
+    similar_.clear();
 }
 
-std::vector<std::string> Environment::visible_names() const {
+std::vector<std::string> Environment::suggestion_candidates(std::string_view name) const {
     std::vector<std::string> out;
-    for (const Environment* env = this; env; env = env->parent_.get())
-        for (const Binding& b : env->bindings_) out.push_back(b.name);
+    if (name.empty() || name.size() > kMaxSuggestedLength) return out;
+    const std::size_t allowed = allowed_edits(name.size());
+    for (const Environment* env = this; env; env = env->parent_.get()) {
+        if (env->index_.empty()) {
+            for (const Binding& b : env->bindings_) out.push_back(b.name);
+            continue;
+        }
+        std::size_t shortest = name.size() > allowed ? name.size() - allowed : 1;
+        for (std::size_t length = shortest; length <= name.size() + allowed; ++length)
+            for (int end = 0; end < 2; ++end) {
+                auto it = env->similar_.find(bucket_key(length, end, end == 0 ? name.front() : name.back()));
+                if (it == env->similar_.end()) continue;
+                const std::vector<std::size_t>& bucket = it->second;
+                std::size_t taken = std::min(bucket.size(), kCandidatesPerBucket);
+                for (std::size_t i = bucket.size() - taken; i < bucket.size(); ++i)
+                    out.push_back(env->bindings_[bucket[i]].name);
+            }
+    }
     return out;
 }
 

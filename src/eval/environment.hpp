@@ -43,19 +43,30 @@ public:
     // In the order they were made; a name bound again appears once per binding.
     const std::vector<Binding>& bindings() const { return bindings_; }
     std::size_t size() const { return bindings_.size(); }
+    // Distinct names bound here (a name bound again counts once).
+    std::size_t name_count() const;
     void truncate(std::size_t size);
     void clear();
     const std::shared_ptr<Environment>& parent() const { return parent_; }
 
-    // Every name visible from here (for "did you mean" suggestions).
-    std::vector<std::string> visible_names() const;
+    // The names visible from here worth comparing with the unknown `name` for "did you
+    // mean": all of a small scope's, and from a large scope the newest few of about
+    // the same length that share the first or the last letter, found in an index so
+    // that the cost does not grow with the scope.
+    std::vector<std::string> suggestion_candidates(std::string_view name) const;
 
 private:
     std::shared_ptr<Environment> parent_;
     std::vector<Binding> bindings_;
     // Only large scopes get an index; parameter scopes are searched linearly.
     std::unordered_map<std::string, std::size_t> index_;
+    // Binding positions, in order, by (length, first or last letter); see
+    // suggestion_candidates.
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> similar_;
     static constexpr std::size_t kIndexFrom = 8;
+    static constexpr std::size_t kCandidatesPerBucket = 32;
+
+    void index_binding(std::size_t position);
 };
 
 }  // namespace imp

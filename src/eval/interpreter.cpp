@@ -54,7 +54,10 @@ public:
         : in_(in), saved_errors_(in.errors_), saved_warnings_(in.warnings_), saved_mode_(in.mode_) {
         if (in_.run_depth_++ == 0) {
             in_.stack_limit_ = StackLimit::for_current_thread();
+            in_.value_budget_.emplace(in_.options_.max_memory);
             in_.call_depth_ = 0;
+            in_.steps_ = 0;
+            in_.out_of_steps_ = false;
         }
         in_.errors_ = &errors;
         in_.warnings_ = warnings;
@@ -63,9 +66,11 @@ public:
     ~RunScope() {
         // A file that failed was reported in this run. Forget it, so that importing
         // it again in a later run (a REPL input, after fixing it) reads it afresh.
-        if (--in_.run_depth_ == 0)
+        if (--in_.run_depth_ == 0) {
             for (auto& m : in_.modules_)
                 if (m->failed) m->key.clear();
+            in_.value_budget_.reset();
+        }
         in_.errors_ = saved_errors_;
         in_.warnings_ = saved_warnings_;
         in_.mode_ = saved_mode_;
@@ -94,6 +99,11 @@ Diagnostic internal_failure(Span span, const std::exception& e) {
 }  // namespace
 
 // ---- Construction
+
+EvalLimits& default_eval_limits() {
+    static EvalLimits limits;
+    return limits;
+}
 
 Interpreter::Interpreter(InterpreterOptions options)
     : options_(options),
@@ -258,6 +268,8 @@ std::vector<std::string> Interpreter::binding_names(ModuleId id) const {
     return out;
 }
 
+std::size_t Interpreter::binding_count(ModuleId id) const { return modules_[id]->scope->name_count(); }
+
 const std::optional<Value>& Interpreter::last_value(ModuleId id) const { return modules_[id]->last_value; }
 
 const std::string& Interpreter::module_name(ModuleId id) const { return modules_[id]->name; }
@@ -328,7 +340,7 @@ void Interpreter::execute(Module& module, const Program& program) {
             // reporting "unknown name" for a mistake already shown.
             if (auto* let = std::get_if<LetStmt>(&stmt.node); let && !module.scope->find_local(let->name))
                 module.scope->define({let->name, Value(), let->name_span, kNoModule, true});
-            if (mode_ == ErrorMode::StopAtFirst) return;
+            if (mode_ == ErrorMode::StopAtFirst || out_of_steps_) return;
         } catch (const std::exception& e) {
             errors_->push_back(internal_failure(stmt.span, e));
             module.failed = true;
@@ -484,7 +496,21 @@ Value Interpreter::eval(const Expr& expr, Environment& env) {
     if (stack_limit_.exceeded())
         throw ScriptError(expr.span, "evaluation needs more stack than is available here "
                                      "(the nesting of calls and expressions is too deep)");
-    return std::visit([&](const auto& node) { return eval_node(node, expr, env); }, expr.node);
+    if (++steps_ > options_.max_steps) out_of_steps(expr.span);
+    try {
+        return std::visit([&](const auto& node) { return eval_node(node, expr, env); }, expr.node);
+    } catch (const LimitExceeded& e) {
+        // The innermost expression that was being evaluated made the value.
+        throw ScriptError(expr.span, e.what());
+    }
+}
+
+void Interpreter::out_of_steps(Span span) {
+    out_of_steps_ = true;
+    throw ScriptError(span, fmt::format("evaluation stopped after {} steps: the script may loop for ever "
+                                        "through recursion (raise the limit with --max-steps or "
+                                        "IMP_MAX_STEPS)",
+                                        options_.max_steps));
 }
 
 Value Interpreter::eval_node(const NumberLiteral& n, const Expr&, Environment&) { return Value::number(n.value); }
@@ -518,7 +544,12 @@ void Interpreter::unknown_name(const std::string& name, Span span, const Environ
             }
             if (!file) file = m.get();
         }
-    const Stmt* pending = file && file->running_program ? find_definition(*file->running_program, name) : nullptr;
+    const Stmt* pending = nullptr;
+    if (file && file->running_program) {
+        auto& definitions = definitions_[file->running_program];
+        if (!definitions) definitions = std::make_unique<Definitions>(*file->running_program);
+        pending = definitions->find(name);
+    }
     bool running = pending && pending == file->running_statement;
     throw ScriptError(span, unknown_name_message(name, env, pending, running, sources_));
 }
@@ -645,10 +676,12 @@ Value Interpreter::call_user(const Function& fn, CallArgs& args, Span call_span)
     }
     std::vector<std::optional<Value>> slots(decl.params.size());
     for (std::size_t i = 0; i < args.values.size(); ++i) slots[i] = std::move(args.values[i]);
+    std::unordered_map<std::string_view, std::size_t> positions;   // of the parameters, by name
+    if (!args.named.empty())
+        for (std::size_t i = 0; i < decl.params.size(); ++i) positions.emplace(decl.params[i].name, i);
     for (CallArgs::Named& named : args.named) {
-        std::size_t index = decl.params.size();
-        for (std::size_t i = 0; i < decl.params.size(); ++i)
-            if (decl.params[i].name == named.name) index = i;
+        auto found = positions.find(named.name);
+        std::size_t index = found == positions.end() ? decl.params.size() : found->second;
         if (index == decl.params.size()) {
             std::vector<std::string> names;
             for (const Param& p : decl.params) names.push_back(p.name);

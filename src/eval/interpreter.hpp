@@ -12,19 +12,23 @@
 // Errors never escape as exceptions: each entry point returns the diagnostics, and
 // render() prints them against this interpreter's sources.
 
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "eval/builtin_registry.hpp"
 #include "eval/environment.hpp"
+#include "eval/name_hints.hpp"
 #include "eval/error.hpp"
 #include "eval/import_policy.hpp"
 #include "eval/stack.hpp"
 #include "eval/value.hpp"
+#include "eval/value_budget.hpp"
 #include "parse/ast.hpp"
 #include "parse/parser.hpp"
 #include "source/diagnostic.hpp"
@@ -33,12 +37,26 @@
 namespace imp {
 
 inline constexpr std::size_t kDefaultMaxCallDepth = 10000;
+// Steps of evaluation (one per expression evaluated) in one run: a runaway recursion
+// stops within seconds, while real scripts, which build fields rather than compute
+// with numbers, use a tiny part of it.
+inline constexpr std::uint64_t kDefaultMaxSteps = 30000000;
+
+struct EvalLimits {
+    std::uint64_t max_steps = kDefaultMaxSteps;    // per run (a file, an input of a session)
+    std::size_t max_memory = kDefaultMaxMemory;    // bytes that string and vector values may hold
+};
+// The limits each new interpreter starts with; the command line sets them once, from
+// --max-steps, --max-memory and the environment.
+EvalLimits& default_eval_limits();
 
 struct InterpreterOptions {
     std::ostream* out = nullptr;                   // where print() writes; null: std::cout
     const BuiltinRegistry* builtins = nullptr;     // null: default_builtins()
     std::size_t max_call_depth = kDefaultMaxCallDepth;
     ImportPolicy imports{};                        // which files `import` may read
+    std::uint64_t max_steps = default_eval_limits().max_steps;
+    std::size_t max_memory = default_eval_limits().max_memory;
 };
 
 // After the first runtime error, stop the file (run), or go on with the next
@@ -94,6 +112,7 @@ public:
     // A module's binding (imported ones included), or null.
     const Value* lookup(ModuleId module, std::string_view name) const;
     std::vector<std::string> binding_names(ModuleId module) const;
+    std::size_t binding_count(ModuleId module) const;   // binding_names(module).size()
     const std::optional<Value>& last_value(ModuleId module) const;
     const std::string& module_name(ModuleId module) const;
 
@@ -140,6 +159,7 @@ private:
     Value call_user(const Function& fn, CallArgs& args, Span call_span);
     Value call_builtin(const Builtin& builtin, CallArgs& args, Span call_span);
     [[noreturn]] void unknown_name(const std::string& name, Span span, const Environment& env);
+    [[noreturn]] void out_of_steps(Span span);
 
     InterpreterOptions options_;
     const BuiltinRegistry* builtins_;
@@ -150,13 +170,18 @@ private:
     std::vector<std::unique_ptr<Module>> modules_;
     std::vector<std::shared_ptr<const Program>> programs_;   // function bodies point into these
     std::vector<ModuleId> loading_;                          // import chain being loaded
+    // Made on the first unknown name of a program, for the ones after it.
+    std::unordered_map<const Program*, std::unique_ptr<Definitions>> definitions_;
 
     // State of the current run (set up by RunScope).
     std::vector<Diagnostic>* errors_ = nullptr;
     std::vector<Diagnostic>* warnings_ = nullptr;   // null: this run drops them
     ErrorMode mode_ = ErrorMode::StopAtFirst;
     StackLimit stack_limit_;
+    std::optional<ValueBudget> value_budget_;
     std::size_t call_depth_ = 0;
+    std::uint64_t steps_ = 0;
+    bool out_of_steps_ = false;   // the run stops: every later statement would fail too
     int run_depth_ = 0;
 };
 

@@ -28,12 +28,16 @@ std::optional<std::string_view> imp_name_for(std::string_view name) {
     return std::nullopt;
 }
 
-const Stmt* find_definition(const Program& program, std::string_view name) {
+Definitions::Definitions(const Program& program) {
     for (const Stmt& stmt : program.statements) {
-        if (const auto* let = std::get_if<LetStmt>(&stmt.node); let && let->name == name) return &stmt;
-        if (const auto* fn = std::get_if<FnStmt>(&stmt.node); fn && fn->name == name) return &stmt;
+        if (const auto* let = std::get_if<LetStmt>(&stmt.node)) first_.emplace(let->name, &stmt);
+        if (const auto* fn = std::get_if<FnStmt>(&stmt.node)) first_.emplace(fn->name, &stmt);
     }
-    return nullptr;
+}
+
+const Stmt* Definitions::find(std::string_view name) const {
+    auto it = first_.find(name);
+    return it == first_.end() ? nullptr : it->second;
 }
 
 std::string unknown_name_message(std::string_view name, const Environment& env, const Stmt* pending,
@@ -49,10 +53,13 @@ std::string unknown_name_message(std::string_view name, const Environment& env, 
                            "move it above this use",
                            name, describe_location(sources, at));
     }
-    std::string message = fmt::format("unknown name `{}`", name);
+    // A name too long for a suggestion is cut short, so the message stays readable.
+    std::string message = name.size() > kMaxSuggestedLength
+                              ? fmt::format("unknown name `{}...` ({} characters)", name.substr(0, kMaxSuggestedLength), name.size())
+                              : fmt::format("unknown name `{}`", name);
     if (auto other = imp_name_for(name); other && env.find(*other))
         return message + fmt::format("; imp calls it `{}`", *other);
-    if (auto near = nearest_name(name, env.visible_names())) message += fmt::format("; did you mean `{}`?", *near);
+    if (auto near = nearest_name(name, env.suggestion_candidates(name))) message += fmt::format("; did you mean `{}`?", *near);
     return message;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "eval/builtin_registry.hpp"
 #include "eval/environment.hpp"
@@ -17,8 +18,16 @@ namespace imp {
 // imp's name for what other modelling tools call `name` (translate: move), if any.
 std::optional<std::string_view> imp_name_for(std::string_view name);
 
-// The statement of `program` that binds `name` (with `=` or `fn`), if any.
-const Stmt* find_definition(const Program& program, std::string_view name);
+// The statements of a program that bind names (with `=` or `fn`), by name: the first
+// for each, so that a name used too early can be told apart from one never defined.
+class Definitions {
+public:
+    explicit Definitions(const Program& program);
+    const Stmt* find(std::string_view name) const;
+
+private:
+    std::unordered_map<std::string_view, const Stmt*> first_;
+};
 
 // The message for `name`, bound in no scope visible from `env`. `pending` is a
 // definition of it in the file being run that has not run yet (`pending_is_running`:

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "eval/error.hpp"
+#include "eval/value_budget.hpp"
 #include "field/csg.hpp"
 
 namespace imp {
@@ -67,8 +68,10 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
     case BinaryOp::Add:
     case BinaryOp::Subtract:
         if (a.is_vector() && b.is_vector()) return vector_op(op, a, b, span);
-        if (op == BinaryOp::Add && a.is_string() && b.is_string())
+        if (op == BinaryOp::Add && a.is_string() && b.is_string()) {
+            check_value_room(a.as_string().size() + b.as_string().size());
             return Value::string(a.as_string() + b.as_string());
+        }
         if (op == BinaryOp::Subtract && (a.is_shape() || b.is_shape()))
             fail(span, fmt::format("`-` needs two shapes, {}", got(a, b)));
         if ((a.is_vector() && is_scalar(b)) || (is_scalar(a) && b.is_vector()))

@@ -3,6 +3,10 @@
 #include <charconv>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "eval/value_budget.hpp"
+
 namespace imp {
 
 std::string_view type_name(ValueType type) {
@@ -31,15 +35,45 @@ Value Value::boolean(bool v) {
     return out;
 }
 
+namespace {
+
+// What a payload holds besides itself: heap storage only (short strings live inside).
+std::size_t heap_bytes(const std::string& s) { return s.capacity() > 15 ? s.capacity() + 1 : 0; }
+
+std::uint32_t nesting_of(const std::vector<Value>& items) {
+    std::uint32_t deepest = 0;
+    for (const Value& v : items) deepest = std::max(deepest, v.vector_depth());
+    if (deepest >= kMaxVectorNesting)
+        throw LimitExceeded(fmt::format("vectors nest more than {} deep here; imp stops there so that "
+                                        "printing and comparing them stays quick",
+                                        kMaxVectorNesting));
+    return deepest + 1;
+}
+
+}  // namespace
+
+StringData::StringData(std::string s) : text(std::move(s)), charged(sizeof(StringData) + heap_bytes(text)) {
+    charge_value_bytes(charged);
+}
+
+StringData::~StringData() { release_value_bytes(charged); }
+
+VectorData::VectorData(std::vector<Value> v)
+    : items(std::move(v)), charged(sizeof(VectorData) + items.capacity() * sizeof(Value)), depth(nesting_of(items)) {
+    charge_value_bytes(charged);
+}
+
+VectorData::~VectorData() { release_value_bytes(charged); }
+
 Value Value::string(std::string v) {
     Value out;
-    out.data_ = std::make_shared<const std::string>(std::move(v));
+    out.data_ = std::make_shared<const StringData>(std::move(v));
     return out;
 }
 
 Value Value::vector(std::vector<Value> items) {
     Value out;
-    out.data_ = std::make_shared<const std::vector<Value>>(std::move(items));
+    out.data_ = std::make_shared<const VectorData>(std::move(items));
     return out;
 }
 
@@ -112,21 +146,32 @@ std::string shape_summary(const Shape& s) {
     return out;
 }
 
-std::string format_value(const Value& v) {
+namespace {
+
+std::string format_item(const Value& v);
+
+// Appends in place, so that nested vectors print in time linear in their text.
+void append_value(std::string& out, const Value& v) {
+    if (!v.is_vector()) {
+        out += format_item(v);
+        return;
+    }
+    out += '[';
+    const auto& items = v.as_vector();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (i) out += ", ";
+        append_value(out, items[i]);
+    }
+    out += ']';
+}
+
+std::string format_item(const Value& v) {
     switch (v.type()) {
     case ValueType::Nil: return "nil";
     case ValueType::Number: return format_number(v.as_number());
     case ValueType::Bool: return v.as_bool() ? "true" : "false";
     case ValueType::String: return quoted(v.as_string());
-    case ValueType::Vector: {
-        std::string out = "[";
-        const auto& items = v.as_vector();
-        for (std::size_t i = 0; i < items.size(); ++i) {
-            if (i) out += ", ";
-            out += format_value(items[i]);
-        }
-        return out + "]";
-    }
+    case ValueType::Vector: break;
     case ValueType::Function: {
         const Function& f = v.as_function();
         return (f.is_builtin() ? "<builtin " : "<function ") + f.name + ">";
@@ -139,6 +184,14 @@ std::string format_value(const Value& v) {
     case ValueType::Shape: return "<" + shape_summary(v.as_shape()) + ">";
     }
     return "?";
+}
+
+}  // namespace
+
+std::string format_value(const Value& v) {
+    std::string out;
+    append_value(out, v);
+    return out;
 }
 
 std::string display_value(const Value& v) {

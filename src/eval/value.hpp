@@ -11,6 +11,7 @@
 //   field     a scalar field over x, y, z: a node of the run's expression graph
 //   shape     an imp::Shape (field plus bounds), combined with | & -
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,6 +30,8 @@ class Environment;
 struct Builtin;
 struct FnStmt;
 class Value;
+struct StringData;
+struct VectorData;
 
 struct Field {
     std::shared_ptr<Graph> graph;
@@ -75,8 +78,11 @@ public:
     // Accessors; each requires the matching type.
     double as_number() const { return std::get<double>(data_); }
     bool as_bool() const { return std::get<bool>(data_); }
-    const std::string& as_string() const { return *std::get<StringPtr>(data_); }
-    const std::vector<Value>& as_vector() const { return *std::get<VectorPtr>(data_); }
+    const std::string& as_string() const;
+    const std::vector<Value>& as_vector() const;
+    // How deeply vectors nest in this value: 0 for anything but a vector, 1 for a
+    // vector of non-vectors.
+    std::uint32_t vector_depth() const;
     const Function& as_function() const { return *std::get<FunctionPtr>(data_); }
     const std::shared_ptr<const Function>& function_ptr() const { return std::get<FunctionPtr>(data_); }
     const Field& as_field() const { return std::get<Field>(data_); }
@@ -86,13 +92,40 @@ public:
     std::optional<glm::dvec3> to_vec3() const;
 
 private:
-    using StringPtr = std::shared_ptr<const std::string>;
-    using VectorPtr = std::shared_ptr<const std::vector<Value>>;
+    using StringPtr = std::shared_ptr<const StringData>;
+    using VectorPtr = std::shared_ptr<const VectorData>;
     using FunctionPtr = std::shared_ptr<const Function>;
     using ShapePtr = std::shared_ptr<const Shape>;
     // The order matches ValueType.
     std::variant<std::monostate, double, bool, StringPtr, VectorPtr, FunctionPtr, Field, ShapePtr> data_;
 };
+
+// The payloads of strings and vectors. Each counts its bytes against the value budget
+// (value_budget.hpp) while it lives.
+struct StringData {
+    explicit StringData(std::string s);
+    ~StringData();
+    StringData(const StringData&) = delete;
+    StringData& operator=(const StringData&) = delete;
+    std::string text;
+    std::size_t charged;
+};
+
+struct VectorData {
+    explicit VectorData(std::vector<Value> v);   // throws LimitExceeded past kMaxVectorNesting
+    ~VectorData();
+    VectorData(const VectorData&) = delete;
+    VectorData& operator=(const VectorData&) = delete;
+    std::vector<Value> items;
+    std::size_t charged;
+    std::uint32_t depth;
+};
+
+inline const std::string& Value::as_string() const { return std::get<StringPtr>(data_)->text; }
+inline const std::vector<Value>& Value::as_vector() const { return std::get<VectorPtr>(data_)->items; }
+inline std::uint32_t Value::vector_depth() const {
+    return is_vector() ? std::get<VectorPtr>(data_)->depth : 0;
+}
 
 // Numbers in shortest round-trip form: 14, 0.5, -0.25, 1e+20, inf, nan.
 std::string format_number(double v);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -338,15 +339,14 @@ private:
         FnStmt fn{name.text, name.span, {}, nullptr};
         const Token& open = expect(TokenKind::LeftParen, "`(` to start the parameter list");
         bool seen_default = false;
+        std::unordered_map<std::string, std::size_t> declared;   // name: position in fn.params
         while (!check(TokenKind::RightParen)) {
             const Token& param = expect(TokenKind::Identifier, "a parameter name");
-            for (const Param& p : fn.params)
-                if (p.name == param.text) {
-                    SyntaxError e = error_at(param.span, fmt::format("parameter `{}` is declared twice",
-                                                                     param.text));
-                    e.diagnostic.notes.push_back(Diagnostic::note(p.span, "first declared here"));
-                    throw e;
-                }
+            if (auto [at, fresh] = declared.emplace(param.text, fn.params.size()); !fresh) {
+                SyntaxError e = error_at(param.span, fmt::format("parameter `{}` is declared twice", param.text));
+                e.diagnostic.notes.push_back(Diagnostic::note(fn.params[at->second].span, "first declared here"));
+                throw e;
+            }
             Param p{param.text, param.span, nullptr};
             if (check(TokenKind::Colon)) throw wrong_separator(param, "parameter defaults", TokenKind::Equal);
             if (match(TokenKind::Equal)) {
@@ -449,17 +449,16 @@ private:
         Span start = method ? args.front()->span : callee->span;
         const Token& open = advance();
         std::vector<NamedArg> named;
+        std::unordered_map<std::string, std::size_t> given;   // name: position in `named`
         while (!check(TokenKind::RightParen)) {
             if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Colon) {
                 const Token& name = advance();
                 advance();  // :
-                for (const NamedArg& n : named)
-                    if (n.name == name.text) {
-                        SyntaxError e = error_at(name.span,
-                                                 fmt::format("argument `{}` is given twice", name.text));
-                        e.diagnostic.notes.push_back(Diagnostic::note(n.name_span, "first given here"));
-                        throw e;
-                    }
+                if (auto [at, fresh] = given.emplace(name.text, named.size()); !fresh) {
+                    SyntaxError e = error_at(name.span, fmt::format("argument `{}` is given twice", name.text));
+                    e.diagnostic.notes.push_back(Diagnostic::note(named[at->second].name_span, "first given here"));
+                    throw e;
+                }
                 named.push_back({name.text, name.span, expression()});
             } else if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Equal) {
                 throw wrong_separator(advance(), "named arguments", TokenKind::Colon);

@@ -90,7 +90,7 @@ bool has_comment(std::string_view line) {
 struct Repl::State {
     std::unique_ptr<Interpreter> interpreter;
     std::unique_ptr<Session> session;
-    std::size_t binding_count() const { return interpreter->binding_names(session->module()).size(); }
+    std::size_t binding_count() const { return interpreter->binding_count(session->module()); }
 };
 
 Repl::Repl(ReplOptions options)

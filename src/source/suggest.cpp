@@ -5,7 +5,21 @@
 
 namespace imp {
 
+namespace {
+
+thread_local std::size_t distances_computed = 0;
+
+}  // namespace
+
+std::size_t allowed_edits(std::size_t length) {
+    // A third of the name's length (at least one edit) separates typos from other words.
+    return std::max<std::size_t>(1, length / 3);
+}
+
+std::size_t edit_distance_count() { return distances_computed; }
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
+    ++distances_computed;
     // Optimal string alignment distance, three rolling rows.
     std::vector<std::size_t> before(b.size() + 1), previous(b.size() + 1), current(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
@@ -25,12 +39,15 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::optional<std::string> nearest_name(std::string_view name,
                                         const std::vector<std::string>& candidates) {
-    // A third of the name's length (at least one edit) separates typos from other words.
-    std::size_t allowed = std::max<std::size_t>(1, name.size() / 3);
+    if (name.size() > kMaxSuggestedLength) return std::nullopt;
+    std::size_t allowed = allowed_edits(name.size());
     std::optional<std::string> best;
     std::size_t best_distance = allowed + 1;
     for (const std::string& candidate : candidates) {
         if (candidate == name) continue;
+        // The distance is at least the difference in length.
+        std::size_t gap = candidate.size() > name.size() ? candidate.size() - name.size() : name.size() - candidate.size();
+        if (gap > allowed) continue;
         std::size_t d = edit_distance(name, candidate);
         // A different letter case alone is always a plausible slip.
         bool same_ignoring_case = name.size() == candidate.size() &&
