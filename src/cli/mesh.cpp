@@ -66,6 +66,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
         action = [cmd] {
             try {
                 finish_mesh_request(cmd->request, cmd->text);
+                cmd->request.max_memory = default_eval_limits().max_memory;
             } catch (const std::invalid_argument& e) {
                 print_usage_error(e.what());
                 return kExitUsage;

@@ -53,6 +53,29 @@ std::vector<double> vertex_curvature(const Tape& tape, const MeshResult& meshed,
     return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
 }
 
+// The memory meshing the box at this cell size would take, from the surface rather
+// than the volume: pruning skips the cells the surface misses, so a fine grid over a
+// small surface is cheap. The surface is taken to be about the box's own area (exact
+// for a box, more than for a sphere), with a vertex per cell it crosses and two
+// triangles per vertex.
+double estimated_mesh_bytes(const MeshBox& where) {
+    const glm::dvec3 d = where.box.hi - where.box.lo;
+    const double area = 2.0 * (d.x * d.y + d.y * d.z + d.z * d.x);
+    const double vertices = area / (where.cell * where.cell);
+    return 2.0 * vertices * kMeshBytesPerTriangle;
+}
+
+void check_mesh_memory(const MeshBox& where, std::size_t max_memory) {
+    const double bytes = estimated_mesh_bytes(where);
+    if (bytes <= double(max_memory)) return;
+    const glm::dvec3 d = where.box.hi - where.box.lo;
+    throw std::invalid_argument(fmt::format(
+        "the mesh would take about {:.3g} GB (a grid of {:.0f} x {:.0f} x {:.0f} cells of {:.3g}), more than "
+        "--max-memory allows ({:.3g} GB); use a coarser --resolution or a larger --cell, or raise --max-memory",
+        bytes / 1e9, std::ceil(d.x / where.cell), std::ceil(d.y / where.cell), std::ceil(d.z / where.cell),
+        where.cell, double(max_memory) / 1e9));
+}
+
 }  // namespace
 
 MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
@@ -83,6 +106,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         const ThreadLimit limit(request.threads);
         auto start = Clock::now();
         MeshBox where = choose_mesh_box(shape, request);
+        check_mesh_memory(where, request.max_memory);
         auto tape = tape_for(shape);
         double compile_seconds = seconds_since(start);
 
@@ -91,6 +115,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.box = where.box;
         options.cell_size = where.cell;
         options.threads = request.threads;
+        options.max_memory = request.max_memory;
         options.cap = request.cap;
         options.vertex_tapes = request.coloring.by != ColorBy::none;
         options.cancel = request.cancel;
@@ -161,6 +186,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
     } catch (const ExportError& e) {
         err << "imp: error: " << escape_control_characters(e.what()) << '\n';
     } catch (const std::invalid_argument& e) {
+        err << "imp: error: " << escape_control_characters(e.what()) << '\n';
+    } catch (const std::length_error& e) {
         err << "imp: error: " << escape_control_characters(e.what()) << '\n';
     } catch (const std::bad_alloc&) {
         err << "imp: error: out of memory while meshing; try a coarser --resolution or --cell\n";

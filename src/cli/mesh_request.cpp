@@ -1,10 +1,12 @@
 #include "cli/mesh_request.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
+#include <tbb/info.h>
 
 #include "export/color_by.hpp"
 #include "export/colormap.hpp"
@@ -16,6 +18,8 @@ namespace imp::cli {
 namespace {
 
 constexpr int kDefaultGradientCount = 500;
+// Any count is accepted and capped at the cores; only nonsense is refused.
+constexpr int kMaxThreadsOption = 1000000;
 
 std::optional<double> parse_double(std::string_view s) {
     while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
@@ -112,7 +116,8 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("--range", text.range, "Colour range: auto or LO,HI")->capture_default_str();
     app.add_flag("--unlit", request.unlit, "Add KHR_materials_unlit (colours shown as they are)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
-    app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores)")->check(whole_number_in(0, 1024));
+    app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores; more than the cores: all cores)")
+        ->check(whole_number_in(0, kMaxThreadsOption));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
     app.add_flag("--quiet", request.quiet, "No progress bar");
     app.add_flag("--force", request.force, "Replace the output file even if it is read-only");
@@ -133,6 +138,8 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
     } catch (const ExportError& e) {
         throw std::invalid_argument(e.what());
     }
+    // More threads than cores would only queue.
+    request.threads = std::min(request.threads, tbb::info::default_concurrency());
     if (!text.bounds.empty()) request.bounds = parse_bounds(text.bounds);
     if (!text.slice.empty()) request.slice = parse_slice(text.slice);
     if (!text.gradients.empty()) {

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eval/value_budget.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"
 
@@ -27,7 +28,8 @@ struct MeshRequest {
     SurfaceColoring coloring;
     bool unlit = false;
     bool cap = false;
-    int threads = 0;                        // 0: all cores
+    int threads = 0;                        // 0: all cores; at most the cores
+    std::size_t max_memory = kDefaultMaxMemory;   // bytes the grid and mesh may take (--max-memory)
     bool stats = false;
     bool quiet = false;
     bool force = false;                     // replace a read-only output file

@@ -54,6 +54,7 @@ int mesh_from_repl(const Shape& shape, const std::vector<std::string>& arguments
     }
     try {
         finish_mesh_request(request, text);
+        request.max_memory = default_eval_limits().max_memory;
     } catch (const std::invalid_argument& e) {
         err << "error: " << escape_control_characters(e.what()) << '\n';
         return kExitUsage;

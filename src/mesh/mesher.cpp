@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cfloat>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -34,6 +35,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string gigabytes(double bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+    return text;
 }
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("mesh: " + what); }
@@ -512,12 +519,25 @@ private:
         MeshField field(*brick.tape, cap_);
         BrickPiece piece = mesh_brick(grid_, brick.range, field, placement_, scratch);
         piece.order = brick.order;
+        check_memory(piece.index_count() / 3);
         if (piece.index_count() > 0) {
             std::lock_guard lock(pieces_mutex_);
             pieces_.push_back(std::move(piece));
         }
         const auto& c = brick.range.cells;
         report_progress(double(c[0]) * double(c[1]) * double(c[2]));
+    }
+
+    // Throwing here cancels the other bricks' tasks; the job stops with the message.
+    void check_memory(std::size_t new_triangles) {
+        if (options_.max_memory == 0) return;
+        const std::size_t triangles = triangles_found_ += new_triangles;
+        const double bytes = double(triangles) * kMeshBytesPerTriangle;
+        if (bytes > double(options_.max_memory))
+            throw std::length_error("mesh: the mesh passed " + std::to_string(triangles) + " triangles, about " +
+                                    gigabytes(bytes) + ", more than the memory limit of " +
+                                    gigabytes(double(options_.max_memory)) +
+                                    "; use a coarser --resolution or --cell, or raise --max-memory");
     }
 
     // The brick's grid points, each region copied from its owner.
@@ -574,6 +594,7 @@ private:
     std::atomic<std::size_t> interval_evaluations_{0};
     SimplificationCache simplified_tapes_;
     std::mutex pieces_mutex_;
+    std::atomic<std::size_t> triangles_found_{0};
     std::vector<SampledBrick> sampled_;
     std::mutex blocks_mutex_;
     // Blocks of values, in huge pages, until the last layer is meshed.

@@ -36,11 +36,19 @@
 
 namespace imp {
 
+// What a mesh takes per triangle, all told, at its peak: its share of the vertices
+// (about half a vertex each), of the pieces the bricks make and of the weld, colours
+// and export that follow.
+inline constexpr double kMeshBytesPerTriangle = 105.0;
+
 struct MeshOptions {
     Bounds box;                   // must be finite and non-empty
     double cell_size = 0.0;       // edge of a grid cell; if 0, resolution decides
     int resolution = 0;           // cells along the box's longest side
     int threads = 0;              // 0: all cores
+    // Stop with std::length_error once the triangles found would take more memory
+    // than this (kMeshBytesPerTriangle each); 0: no limit.
+    std::size_t max_memory = 0;
     bool cap = false;             // close shapes cut by the box on its faces
     bool prune = true;            // skip boxes whose interval excludes 0
     bool simplify = true;         // with prune: simplify the tape per surviving node

@@ -81,6 +81,22 @@ TEST(Mesher, StopsOnceCancelled) {
     expect_closed(mesh_of(f, cube_box(1.3), 40, o).mesh, 2);
 }
 
+TEST(Mesher, StopsOnceTheTrianglesPassTheMemoryLimit) {
+    const Field f = test::sphere(1.0);
+    MeshOptions o;
+    // A sphere at resolution 40 has several thousand triangles; room for a hundred.
+    o.max_memory = static_cast<std::size_t>(100 * kMeshBytesPerTriangle);
+    try {
+        mesh_of(f, cube_box(1.3), 40, o);
+        FAIL() << "the mesher ignored max_memory";
+    } catch (const std::length_error& e) {
+        EXPECT_EQ(std::string(e.what()).find("mesh: the mesh passed "), 0u) << e.what();
+        EXPECT_NE(std::string(e.what()).find("raise --max-memory"), std::string::npos) << e.what();
+    }
+    o.max_memory = static_cast<std::size_t>(1e6 * kMeshBytesPerTriangle);
+    EXPECT_GT(mesh_of(f, cube_box(1.3), 40, o).mesh.triangle_count(), 100u);
+}
+
 TEST(Mesher, SphereVerticesLieOnTheSphereAtResolution64) {
     const Field f = test::sphere(0.8, {0.1, -0.05, 0.02});
     const MeshResult r = mesh_of(f, cube_box(1.0), 64);
