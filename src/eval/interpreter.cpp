@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <new>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -93,6 +94,7 @@ constexpr std::size_t kListedInnerCalls = 3;
 Diagnostic internal_failure(Span span, const std::exception& e) {
     if (dynamic_cast<const std::bad_alloc*>(&e))
         return Diagnostic::error(span, "out of memory while evaluating this");
+    if (dynamic_cast<const std::length_error*>(&e)) return Diagnostic::error(span, e.what());   // a limit, such as a tape's
     return Diagnostic::error(span, "internal error while evaluating this (please report it)");
 }
 

@@ -12,7 +12,7 @@ constexpr std::uint32_t kUnvisited = std::numeric_limits<std::uint32_t>::max();
 
 }  // namespace
 
-Tape Tape::compile(const Graph& graph, NodeId root) {
+Tape Tape::compile(const Graph& graph, NodeId root, std::size_t max_instructions) {
     if (root >= graph.size())
         throw std::invalid_argument("Tape::compile: node " + std::to_string(root) +
                                     " is not in the graph (it has " +
@@ -40,6 +40,9 @@ Tape Tape::compile(const Graph& graph, NodeId root) {
         SsaInstruction ins{n.op, 0, 0, n.op == Op::Const ? n.value : 0.0};
         if (arity >= 1) ins.a = position[n.a];
         if (arity == 2) ins.b = position[n.b];
+        if (tape.ssa_.size() >= max_instructions)
+            throw std::length_error("the shape's field needs more than " + std::to_string(max_instructions) +
+                                    " instructions to evaluate; imp evaluates fields of at most that many");
         position[id] = static_cast<std::uint32_t>(tape.ssa_.size());
         tape.ssa_.push_back(ins);
     }

@@ -11,12 +11,17 @@
 // result while reading the operands (the batch evaluator relies on this for its
 // __restrict lane loops).
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "field/graph.hpp"
 
 namespace imp {
+
+// The most instructions a tape may have: far beyond any modelled shape, and well
+// inside the 32-bit indices its instructions use.
+inline constexpr std::size_t kMaxTapeInstructions = std::size_t{1} << 24;
 
 struct Instruction {
     Op op;
@@ -33,7 +38,8 @@ enum class Choice : std::uint8_t { Both, Left, Right };
 class Tape {
 public:
     // Throws std::invalid_argument when root is not a node of graph.
-    static Tape compile(const Graph& graph, NodeId root);
+    // Throws std::length_error past max_instructions (a field too large to evaluate).
+    static Tape compile(const Graph& graph, NodeId root, std::size_t max_instructions = kMaxTapeInstructions);
 
     const std::vector<Instruction>& instructions() const { return code_; }
     std::uint32_t slot_count() const { return slots_; }

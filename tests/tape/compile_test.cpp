@@ -109,3 +109,22 @@ TEST(TapeCompile, DeepChainCompilesWithoutRecursion) {
 
 }  // namespace
 }  // namespace imp
+
+namespace imp {
+namespace {
+
+TEST(TapeCompile, StopsPastTheInstructionLimit) {
+    Graph g;
+    NodeId sum = g.add(g.x(), g.y());   // x, y, add: three instructions
+    EXPECT_EQ(Tape::compile(g, sum, 3).size(), 3u);
+    try {
+        Tape::compile(g, sum, 2);
+        FAIL() << "compiled past the limit";
+    } catch (const std::length_error& e) {
+        EXPECT_STREQ(e.what(), "the shape's field needs more than 2 instructions to evaluate; imp evaluates "
+                               "fields of at most that many");
+    }
+}
+
+}  // namespace
+}  // namespace imp
