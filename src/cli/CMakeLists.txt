@@ -22,6 +22,7 @@ add_executable(imp
   check.cpp
   eval.cpp
   mesh.cpp
+  script_shape.cpp
   repl.cpp
 )
 target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -61,7 +62,8 @@ void print_errors(const Interpreter& interpreter, const std::vector<Diagnostic>&
     interpreter.render(std::cerr, errors, diagnostic_style());
 }
 
-LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import, std::ostream* out) {
+LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import, std::ostream* out,
+                         std::string* errors) {
     LoadedScript loaded;
     InterpreterOptions options;
     options.out = out;
@@ -70,7 +72,9 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any
 
     FileContents contents = read_source_file(path);
     if (!contents.text) {
-        print_usage_error("cannot read `" + path + "`: " + contents.error);
+        const std::string message = "cannot read `" + path + "`: " + contents.error;
+        print_usage_error(message);
+        if (errors) *errors = "imp: error: " + message + "\n";
         loaded.exit_code = kExitUsage;
         return loaded;
     }
@@ -81,6 +85,11 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any
                                                        std::filesystem::path(path).parent_path());
     print_errors(*loaded.interpreter, loaded.result.warnings);
     print_errors(*loaded.interpreter, loaded.result.errors);
+    if (errors) {
+        std::ostringstream text;
+        loaded.interpreter->render(text, loaded.result.errors);
+        *errors = text.str();
+    }
     loaded.exit_code = loaded.result.ok() ? kExitOk : kExitScriptError;
     return loaded;
 }

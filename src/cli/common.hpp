@@ -46,8 +46,8 @@ struct LoadedScript {
 
 // Reads and runs a script ("-" is standard input), printing its warnings and errors.
 // Its imports follow the library path $IMP_PATH, and may leave its folder tree only
-// with `allow_any_import`.
+// with `allow_any_import`. With `errors`, the errors are also kept there as printed.
 LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import,
-                         std::ostream* out = nullptr);
+                         std::ostream* out = nullptr, std::string* errors = nullptr);
 
 }  // namespace imp::cli

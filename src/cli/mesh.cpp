@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/limits.hpp"
 #include "cli/mesh_job.hpp"
+#include "cli/script_shape.hpp"
 
 namespace imp::cli {
 
@@ -19,39 +20,6 @@ struct MeshCommand {
     MeshOptionText text;
     bool allow_any_import = false;
 };
-
-// The shape to mesh: the binding --shape NAME, or the script's value. On failure,
-// prints why and sets `exit_code` (a wrong --shape is misuse; a script whose value is
-// no shape is the script's error).
-const Shape* shape_to_mesh(const LoadedScript& script, const MeshRequest& request, int& exit_code) {
-    exit_code = kExitUsage;
-    const Interpreter& in = *script.interpreter;
-    if (!request.shape_name.empty()) {
-        const Value* v = in.lookup(script.result.module, request.shape_name);
-        if (!v) {
-            print_usage_error("the script has no binding `" + request.shape_name + "`");
-            return nullptr;
-        }
-        if (!v->is_shape()) {
-            print_usage_error("`" + request.shape_name + "` is a " + std::string(v->type_name()) +
-                              ", not a shape");
-            return nullptr;
-        }
-        return &v->as_shape();
-    }
-    exit_code = kExitScriptError;
-    if (!script.result.value) {
-        print_usage_error("the script has no value to mesh: end it with a shape expression, or "
-                          "name one with --shape NAME");
-        return nullptr;
-    }
-    if (!script.result.value->is_shape()) {
-        print_usage_error("the script's value is a " + std::string(script.result.value->type_name()) +
-                          ", not a shape");
-        return nullptr;
-    }
-    return &script.result.value->as_shape();
-}
 
 }  // namespace
 
@@ -76,10 +44,12 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
             if (script.exit_code != kExitOk) return script.exit_code;
             double parse_seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            int failure = kExitOk;
-            const Shape* shape = shape_to_mesh(script, cmd->request, failure);
-            if (!shape) return failure;
-            exit_without_teardown(run_mesh_job(*shape, cmd->request, std::cout, std::cerr, parse_seconds));
+            const ShapeChoice chosen = choose_shape(script, cmd->request);
+            if (!chosen.shape) {
+                print_usage_error(chosen.error);
+                return chosen.exit_code;
+            }
+            exit_without_teardown(run_mesh_job(*chosen.shape, cmd->request, std::cout, std::cerr, parse_seconds));
         };
     });
 }

@@ -101,7 +101,7 @@ MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
 }
 
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
-                 std::ostream& err, double parse_seconds) {
+                 std::ostream& err, double parse_seconds, std::string* glb) {
     try {
         const ThreadLimit limit(request.threads);
         auto start = Clock::now();
@@ -148,7 +148,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         double colour_seconds = seconds_since(start);
 
         start = Clock::now();
-        write_scene(request.output, scene, {.replace_read_only = request.force});
+        if (glb) *glb = encode_scene(scene, FileFormat::glb);
+        else write_scene(request.output, scene, {.replace_read_only = request.force});
         double write_seconds = seconds_since(start);
 
         if (request.stats) {

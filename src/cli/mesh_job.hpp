@@ -4,6 +4,7 @@
 // The REPL's `:mesh` calls the same function.
 
 #include <iosfwd>
+#include <string>
 
 #include "cli/mesh_request.hpp"
 #include "field/shape.hpp"
@@ -13,8 +14,9 @@ namespace imp::cli {
 // Meshes `shape` and writes request.output. Errors are printed to `err` as
 // "imp: error: ..." and give a non-zero exit code; `out` receives --stats.
 // `parse_seconds` is the time the caller spent reading and running the script.
+// With `glb`, the scene is encoded into it as glTF binary instead (imp view).
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
-                 std::ostream& err, double parse_seconds = 0.0);
+                 std::ostream& err, double parse_seconds = 0.0, std::string* glb = nullptr);
 
 // The box to mesh and its cell size: --bounds, then the shape's bounded() box, then
 // its field bounds padded by two cells. Throws std::invalid_argument for an unbounded

@@ -451,6 +451,7 @@ void Interpreter::import(Module& module, const ImportStmt& stmt) {
         break;
     }
     if (!imported) {
+        imported_paths_.push_back(path);
         if (loading_.size() >= kMaxImportDepth)
             refuse(fmt::format("imports are nested more than {} deep", kMaxImportDepth));
         FileContents contents = read_regular_file(shown, kMaxImportBytes);

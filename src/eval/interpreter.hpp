@@ -120,6 +120,9 @@ public:
     Value call(const Value& function, std::vector<Value> args, Span call_span);
 
     const SourceMap& sources() const { return sources_; }
+    // Every file an import asked for, read or not, in the order asked (for watching a
+    // script's files).
+    const std::vector<std::filesystem::path>& imported_paths() const { return imported_paths_; }
     const std::shared_ptr<Graph>& graph() const { return graph_; }
     const BuiltinRegistry& builtins() const { return *builtins_; }
     std::ostream& out() const { return *out_; }
@@ -172,6 +175,7 @@ private:
     std::vector<ModuleId> loading_;                          // import chain being loaded
     // Made on the first unknown name of a program, for the ones after it.
     std::unordered_map<const Program*, std::unique_ptr<Definitions>> definitions_;
+    std::vector<std::filesystem::path> imported_paths_;
 
     // State of the current run (set up by RunScope).
     std::vector<Diagnostic>* errors_ = nullptr;
