@@ -5,13 +5,14 @@
 //   &unlit=1           flat colours (no lighting): pixels show the colormap exactly
 //   &up=z|y            which model axis points up (default: y, glTF's; z turns a file
 //                      whose z-up parts are not turned upright in the file itself)
+//   &live              follow `imp view`'s preview (its /events and /mesh.glb)
 // Malformed values are reported, not guessed at.
 
 import { colormapNames, isColormap } from './colormaps.js';
 
 export function readOptions(search) {
   const params = new URLSearchParams(search);
-  const options = { src: null, colormap: null, range: null, unlit: false, up: null, problems: [] };
+  const options = { src: null, colormap: null, range: null, unlit: false, up: null, live: false, problems: [] };
 
   const src = params.get('src');
   if (src) options.src = src;
@@ -41,5 +42,6 @@ export function readOptions(search) {
     if (up === 'y' || up === 'z') options.up = up;
     else options.problems.push(`up must be y or z, not "${up}"`);
   }
+  options.live = params.has('live');
   return options;
 }

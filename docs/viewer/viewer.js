@@ -4,12 +4,17 @@
 // The page tells scripts what it is doing through attributes on <body>:
 //   data-state = starting | empty | loading | ready | error
 //   data-frame = how many frames have been drawn (it grows after every redraw)
+// and in live mode (?live, the page `imp view` opens):
+//   data-live-mesh  = the version of the preview's mesh on show
+//   data-live-error = true while the script's last run failed
+//   data-camera     = the camera's position, x,y,z
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { colormapNames } from './colormaps.js';
 import { drawLegend, formatValue } from './legend.js';
 import { frameModel } from './framing.js';
+import { describeStage, followPreview, meshUrl } from './live.js';
 import { fetchGlb, parseGlb } from './loader.js';
 import { readOptions } from './options.js';
 import { curvatureUnderPointer } from './pick.js';
@@ -18,7 +23,7 @@ import { recolourSurface } from './recolour.js';
 
 const ui = Object.fromEntries(
   ['file', 'colouring', 'colormap', 'range-auto', 'range-lo', 'range-hi', 'unlit', 'status', 'file-info',
-    'stage', 'view', 'legend', 'readout'].map((id) => [id, document.getElementById(id)]),
+    'stage', 'view', 'legend', 'readout', 'live', 'live-error'].map((id) => [id, document.getElementById(id)]),
 );
 
 const options = readOptions(window.location.search);
@@ -54,6 +59,7 @@ controls.addEventListener('change', render);
 
 function render() {
   renderer.render(scene, camera);
+  if (options.live) document.body.dataset.camera = camera.position.toArray().map((v) => v.toFixed(4)).join(',');
   state.frame += 1;
   document.body.dataset.frame = String(state.frame);
 }
@@ -92,12 +98,12 @@ function showError(err) {
 // Opening is asynchronous; only the latest request may show its model or its error.
 let latestOpen = 0;
 
-async function open(name, readBuffer) {
+async function open(name, readBuffer, how = {}) {
   const request = ++latestOpen;
   setState('loading', `Opening ${name}\u2026`);
   try {
     const model = await parseGlb(await readBuffer(), name);
-    if (request === latestOpen) show(model);
+    if (request === latestOpen) show(model, how);
   } catch (err) {
     if (request === latestOpen) showError(err);
   }
@@ -111,7 +117,10 @@ const openUrl = (url) => open(url.split('/').pop() || url, () => fetchGlb(url));
 const holder = new THREE.Group();
 scene.add(holder);
 
-function show(model) {
+// `how.keep`: a new version of the model on show (live mode), which keeps the camera and
+// the colouring chosen in the panel.
+function show(model, how = {}) {
+  const keep = how.keep && state.model !== null;
   if (state.model) disposeModel(state.model);
   state.model = model;
   for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
@@ -122,9 +131,13 @@ function show(model) {
 
   const canColour = model.surfaces.length > 0 && model.extras.kind !== 'none';
   ui.colouring.disabled = !canColour;
-  state.colormap = options.colormap ?? model.extras.colormap;
-  state.autoRange = options.range === null;
-  state.range = options.range ?? automaticRange(model, state.colormap);
+  if (keep) {
+    if (state.autoRange) state.range = automaticRange(model, state.colormap);
+  } else {
+    state.colormap = options.colormap ?? model.extras.colormap;
+    state.autoRange = options.range === null;
+    state.range = options.range ?? automaticRange(model, state.colormap);
+  }
   ui.colormap.value = state.colormap;
   ui['range-auto'].checked = state.autoRange;
   showRange();
@@ -132,7 +145,7 @@ function show(model) {
   applyMaterials();
   if (canColour) recolourAll();
   else ui.legend.hidden = true;
-  frame(holder);
+  if (!keep) frame(holder);
 
   const notes = [...model.extras.notes];
   if (!canColour) notes.push('no per-vertex curvature: showing the file\'s own colours');
@@ -145,6 +158,7 @@ function show(model) {
 
   render();
   setState('ready', `Showing ${model.name}`);
+  how.shown?.();
 }
 
 function disposeModel(model) {
@@ -303,11 +317,41 @@ window.addEventListener('drop', (event) => {
 
 window.addEventListener('unhandledrejection', (event) => showError(event.reason));
 
+// --- Live mode --------------------------------------------------------------------
+
+let liveRequested = 0;
+
+function followLive(preview) {
+  ui.live.hidden = false;
+  ui.live.textContent = describeStage(preview);
+  ui['live-error'].textContent = preview.error;
+  ui['live-error'].hidden = !preview.error;
+  document.body.dataset.liveError = String(Boolean(preview.error));
+  if (preview.mesh > liveRequested) {
+    const version = preview.mesh;
+    liveRequested = version;
+    const shown = () => { document.body.dataset.liveMesh = String(version); };
+    open(`the ${preview.stage} mesh`, () => fetchGlb(meshUrl(version)), { keep: true, shown });
+  } else if (preview.mesh === 0 && !preview.error) {
+    setState('loading', 'Meshing the script\u2026');
+  }
+}
+
+function startLive() {
+  setState('loading', 'Connecting to imp view\u2026');
+  followPreview({
+    onState: followLive,
+    onLost: () => { ui.live.textContent = 'Live: connection lost; is imp view still running?'; },
+  });
+}
+
 // --- Start ------------------------------------------------------------------------
 
 resize();
 if (options.problems.length > 0) {
   showError(new Error(`Bad page options: ${options.problems.join('; ')}.`));
+} else if (options.live) {
+  startLive();
 } else if (options.src) {
   openUrl(options.src);
 } else {

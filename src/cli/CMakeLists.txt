@@ -22,15 +22,25 @@ add_executable(imp
   check.cpp
   eval.cpp
   mesh.cpp
-  script_shape.cpp
   repl.cpp
+  script_shape.cpp
+  script_mesh_run.cpp
+  file_watcher.cpp
+  stop_signal.cpp
+  mesh_watch.cpp
+  live_server.cpp
+  view.cpp
 )
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11)
+# imp view serves the viewer with cpp-httplib; the source tree's copy is its fallback
+# when the program runs from the build folder.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11 PkgConfig::HTTPLIB)
 # Under the sanitizers AddressSanitizer's own operator new must see every allocation.
 if(NOT IMP_SANITIZE)
   target_link_libraries(imp PRIVATE imp_large_allocations)
 endif()
-target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}"
+                           IMP_SOURCE_VIEWER_DIR="${PROJECT_SOURCE_DIR}/docs/viewer")
 
 # Installed: the program, its man page (help2man, from the help texts), and bash and
 # zsh completions.

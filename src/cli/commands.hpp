@@ -24,5 +24,6 @@ void add_check_command(CLI::App& app, CommandAction& action);
 void add_eval_command(CLI::App& app, CommandAction& action);
 void add_mesh_command(CLI::App& app, CommandAction& action);
 void add_repl_command(CLI::App& app, CommandAction& action);
+void add_view_command(CLI::App& app, CommandAction& action);
 
 }  // namespace imp::cli

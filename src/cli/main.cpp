@@ -26,6 +26,7 @@ constexpr AddCommand kCommands[] = {
     add_run_command,
     add_check_command,
     add_mesh_command,
+    add_view_command,
     add_eval_command,
     add_repl_command,
 };

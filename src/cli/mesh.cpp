@@ -8,6 +8,7 @@
 #include "cli/common.hpp"
 #include "cli/limits.hpp"
 #include "cli/mesh_job.hpp"
+#include "cli/mesh_watch.hpp"
 #include "cli/script_shape.hpp"
 
 namespace imp::cli {
@@ -19,6 +20,7 @@ struct MeshCommand {
     MeshRequest request;
     MeshOptionText text;
     bool allow_any_import = false;
+    bool watch = false;
 };
 
 }  // namespace
@@ -30,6 +32,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
     mesh->add_option("FILE", cmd->file, "The script (- reads standard input)")->required();
     add_mesh_options(*mesh, cmd->request, cmd->text);
     add_import_option(*mesh, cmd->allow_any_import);
+    mesh->add_flag("--watch", cmd->watch, "Write OUT again whenever the script or a file it imports changes");
     mesh->callback([&action, cmd] {
         action = [cmd] {
             try {
@@ -39,6 +42,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
                 print_usage_error(e.what());
                 return kExitUsage;
             }
+            if (cmd->watch) return watch_and_mesh(cmd->file, cmd->request);
             auto start = std::chrono::steady_clock::now();
             LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst, cmd->allow_any_import);
             if (script.exit_code != kExitOk) return script.exit_code;

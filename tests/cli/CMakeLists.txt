@@ -16,3 +16,9 @@ set_tests_properties(cli.write_faults PROPERTIES TIMEOUT 300)
 
 # Which files `import` may read: the script's folder tree, $IMP_PATH, regular files.
 add_test(NAME cli.import_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_rules.sh $<TARGET_FILE:imp>)
+
+# imp mesh --watch, run in the background on a temporary script.
+if(TARGET imp)
+  add_test(NAME cli.mesh_watch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_watch.sh $<TARGET_FILE:imp>)
+  set_tests_properties(cli.mesh_watch PROPERTIES TIMEOUT 120)
+endif()

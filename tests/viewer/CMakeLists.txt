@@ -64,3 +64,10 @@ endif()
 add_test(NAME viewer.colours_match_export
   COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs ${viewer_sample_range} --glb ${viewer_sample})
 set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)
+
+# imp view: its server's file policy, and the live page following edits of a script.
+if(TARGET imp)
+  add_test(NAME viewer.live
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live.mjs --imp $<TARGET_FILE:imp>)
+  set_tests_properties(viewer.live PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

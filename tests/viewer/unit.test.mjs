@@ -7,6 +7,7 @@ import { test } from 'node:test';
 import * as THREE from 'three';
 import { colormapNames, isColormap, isDiverging, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
 import { formatValue } from '../../docs/viewer/legend.js';
+import { describeStage, meshUrl } from '../../docs/viewer/live.js';
 import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
 import { curvatureUnderPointer, interpolateOnTriangle } from '../../docs/viewer/pick.js';
@@ -205,7 +206,8 @@ test('the viewer\'s automatic range: the file\'s for maps of its kind, the rule 
 
 test('page options: src, colormap, range and unlit, with bad values reported', () => {
   const good = readOptions('?src=models/a.glb&colormap=viridis&range=-1,2.5&unlit=1');
-  assert.deepEqual(good, { src: 'models/a.glb', colormap: 'viridis', range: [-1, 2.5], unlit: true, up: null, problems: [] });
+  assert.deepEqual(good, { src: 'models/a.glb', colormap: 'viridis', range: [-1, 2.5], unlit: true, up: null, live: false, problems: [] });
+  assert.equal(readOptions('?live').live, true);
   assert.equal(readOptions('?up=z').up, 'z');
   assert.match(readOptions('?up=x').problems[0], /up must be y or z/);
   const bad = readOptions('?colormap=rainbow&range=3,1&unlit=maybe');
@@ -216,6 +218,15 @@ test('page options: src, colormap, range and unlit, with bad values reported', (
   assert.match(bad.problems[1], /lo < hi/);
   assert.match(readOptions('?range=1').problems[0], /"1"/);
   assert.deepEqual(readOptions('').problems, []);
+});
+
+test('live mode: the stage line says which mesh is on show and what imp is doing', () => {
+  assert.equal(describeStage({ mesh: 0, stage: '', resolution: 0, busy: 'meshing (coarse)', error: '' }),
+    'Live: no mesh yet\nmeshing (coarse)\u2026');
+  assert.equal(describeStage({ mesh: 3, stage: 'coarse', resolution: 32, busy: 'meshing (full)', error: '' }),
+    'Live: coarse mesh, resolution 32 (version 3)\nmeshing (full)\u2026');
+  assert.equal(describeStage({ mesh: 4, stage: 'full', resolution: 0, busy: '', error: '' }), 'Live: full mesh (version 4)');
+  assert.equal(meshUrl(4), '/mesh.glb?v=4');
 });
 
 test('legend labels are short', () => {

@@ -1,0 +1,188 @@
+#include "cli/live_server.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <httplib.h>
+#include <sys/socket.h>
+
+namespace imp::cli {
+
+namespace {
+
+// How long an idle event stream waits before a comment line, which finds closed pages.
+constexpr auto kKeepAlive = std::chrono::seconds(10);
+
+std::string json_string(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\r': out += "\\r"; break;
+        case '\t': out += "\\t"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
+            else out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string content_type(const std::filesystem::path& file) {
+    const std::string ext = file.extension().string();
+    if (ext == ".html") return "text/html; charset=utf-8";
+    if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+    if (ext == ".css") return "text/css; charset=utf-8";
+    if (ext == ".json") return "application/json";
+    if (ext == ".md" || ext == ".txt") return "text/plain; charset=utf-8";
+    return "application/octet-stream";
+}
+
+bool read_whole(const std::filesystem::path& file, std::string& text) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+    return true;
+}
+
+}  // namespace
+
+ServedFiles list_viewer_files(const std::filesystem::path& folder) {
+    ServedFiles files;
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.starts_with(".")) {
+            if (it->is_directory()) it.disable_recursion_pending();
+            continue;
+        }
+        if (it->symlink_status().type() != std::filesystem::file_type::regular) continue;
+        files["/" + it->path().lexically_relative(folder).generic_string()] = it->path();
+    }
+    if (auto index = files.find("/index.html"); index != files.end()) files["/"] = index->second;
+    return files;
+}
+
+LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(std::make_unique<httplib::Server>()) {
+    // httplib's default also sets SO_REUSEPORT, which would let a second server share a
+    // port that is in use; a busy port must be an error instead.
+    server_->set_socket_options([](socket_t sock) {
+        int yes = 1;
+        ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
+    server_->Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+        res.set_header("Cache-Control", "no-store");
+        auto sent = std::make_shared<std::uint64_t>(0);
+        res.set_chunked_content_provider("text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
+            std::unique_lock lock(mutex_);
+            changed_.wait_for(lock, kKeepAlive, [&] { return stopping_ || sequence_ != *sent; });
+            if (stopping_) {
+                lock.unlock();
+                sink.done();
+                return true;
+            }
+            std::string event = sequence_ != *sent ? state_event() : std::string(": still here\n\n");
+            *sent = sequence_;
+            lock.unlock();
+            return sink.write(event.data(), event.size());
+        });
+    });
+    server_->Get("/mesh.glb", [this](const httplib::Request&, httplib::Response& res) {
+        std::shared_ptr<const std::string> glb;
+        {
+            std::lock_guard lock(mutex_);
+            glb = glb_;
+        }
+        res.set_header("Cache-Control", "no-store");
+        if (!glb) {
+            res.status = 404;
+            res.set_content("no mesh yet", "text/plain; charset=utf-8");
+            return;
+        }
+        res.set_content(*glb, "model/gltf-binary");
+    });
+    // Anything else must name one of the viewer's files exactly.
+    server_->Get(".*", [this](const httplib::Request& req, httplib::Response& res) {
+        auto file = files_.find(req.path);
+        std::string body;
+        if (file == files_.end() || !read_whole(file->second, body)) {
+            res.status = 404;
+            res.set_content("not found", "text/plain; charset=utf-8");
+            return;
+        }
+        res.set_header("Cache-Control", "no-store");
+        res.set_content(body, content_type(file->second).c_str());
+    });
+}
+
+LiveServer::~LiveServer() {
+    stop();
+    if (thread_.joinable()) thread_.join();
+}
+
+int LiveServer::bind(const std::string& host, int port) {
+    const int bound = port == 0 ? server_->bind_to_any_port(host.c_str()) : (server_->bind_to_port(host.c_str(), port) ? port : -1);
+    if (bound <= 0) throw std::runtime_error(fmt::format("cannot listen on {}:{}", host, port));
+    return bound;
+}
+
+void LiveServer::start() {
+    thread_ = std::thread([this] { server_->listen_after_bind(); });
+}
+
+void LiveServer::stop() {
+    {
+        std::lock_guard lock(mutex_);
+        stopping_ = true;
+    }
+    changed_.notify_all();
+    server_->stop();
+}
+
+std::string LiveServer::state_event() {
+    const PreviewState& s = state_;
+    return fmt::format("event: state\ndata: {{\"mesh\": {}, \"stage\": {}, \"resolution\": {}, \"busy\": {}, \"error\": {}}}\n\n",
+                       s.mesh_version, json_string(s.stage), s.resolution, json_string(s.busy), json_string(s.error));
+}
+
+void LiveServer::publish(const std::function<void(PreviewState&)>& change) {
+    {
+        std::lock_guard lock(mutex_);
+        change(state_);
+        ++sequence_;
+    }
+    changed_.notify_all();
+}
+
+void LiveServer::publish_mesh(std::string glb, std::string stage, int resolution) {
+    auto shared = std::make_shared<const std::string>(std::move(glb));
+    publish([&](PreviewState& s) {
+        glb_ = shared;
+        ++s.mesh_version;
+        s.stage = std::move(stage);
+        s.resolution = resolution;
+        s.busy.clear();
+        s.error.clear();
+    });
+}
+
+void LiveServer::publish_error(std::string error) {
+    publish([&](PreviewState& s) {
+        s.busy.clear();
+        s.error = std::move(error);
+    });
+}
+
+void LiveServer::publish_busy(std::string busy) {
+    publish([&](PreviewState& s) { s.busy = std::move(busy); });
+}
+
+}  // namespace imp::cli
