@@ -96,6 +96,7 @@ int run_view(ViewCommand& cmd) {
         print_usage_error("cannot find the viewer's files (share/imp/viewer beside the program)");
         return kExitScriptError;
     }
+    const int stop = stop_signal_fd();   // before anything runs that a signal should stop cleanly
     LiveServer server(list_viewer_files(viewer));
     int port = 0;
     try {
@@ -111,7 +112,6 @@ int run_view(ViewCommand& cmd) {
 
     // A signal stops the server and ends the program at once, even in the middle of
     // meshing: nothing is left to save.
-    const int stop = stop_signal_fd();
     std::thread stopper([&server, stop] {
         pollfd p{stop, POLLIN, 0};
         while (::poll(&p, 1, -1) <= 0) {}
