@@ -327,6 +327,7 @@ function followLive(preview) {
   ui['live-error'].textContent = preview.error;
   ui['live-error'].hidden = !preview.error;
   document.body.dataset.liveError = String(Boolean(preview.error));
+  if (preview.mesh < liveRequested) liveRequested = 0; // imp view started again: its versions start again
   if (preview.mesh > liveRequested) {
     const version = preview.mesh;
     liveRequested = version;
