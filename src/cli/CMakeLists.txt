@@ -9,6 +9,10 @@ add_library(imp_mesh_job
 target_include_directories(imp_mesh_job PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_mesh_job PUBLIC imp_field imp_query imp_mesh imp_export CLI11::CLI11 fmt::fmt TBB::tbb)
 
+# Waiting for files to change, and for SIGINT or SIGTERM (imp view, imp mesh --watch).
+add_library(imp_watch file_watcher.cpp stop_signal.cpp)
+target_include_directories(imp_watch PUBLIC ${PROJECT_SOURCE_DIR}/src)
+
 # The programs' operator new, which maps large blocks in huge pages.
 add_library(imp_large_allocations OBJECT large_allocations.cpp)
 target_include_directories(imp_large_allocations PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -25,8 +29,6 @@ add_executable(imp
   repl.cpp
   script_shape.cpp
   script_mesh_run.cpp
-  file_watcher.cpp
-  stop_signal.cpp
   mesh_watch.cpp
   live_server.cpp
   view.cpp
@@ -34,7 +36,7 @@ add_executable(imp
 # imp view serves the viewer with cpp-httplib; the source tree's copy is its fallback
 # when the program runs from the build folder.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job CLI11::CLI11 PkgConfig::HTTPLIB)
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_watch CLI11::CLI11 PkgConfig::HTTPLIB)
 # Under the sanitizers AddressSanitizer's own operator new must see every allocation.
 if(NOT IMP_SANITIZE)
   target_link_libraries(imp PRIVATE imp_large_allocations)
