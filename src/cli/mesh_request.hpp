@@ -37,6 +37,7 @@ struct MeshRequest {
     double gradient_scale = 1.0;
     std::optional<SliceRequest> slice;      // --slice AXIS=VALUE
     const std::atomic<bool>* cancel = nullptr;   // stops the meshing once true (the REPL's Ctrl-C)
+    bool allow_any_import = false;          // --allow-any-import, for the script a command loads
 };
 
 // The text options, kept as given so they can be checked after parsing with messages

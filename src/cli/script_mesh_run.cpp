@@ -12,7 +12,7 @@ namespace imp::cli {
 ScriptMeshRun run_script_mesh(const std::string& path, const MeshRequest& request, bool in_memory) {
     ScriptMeshRun run;
     run.files.push_back(path);
-    LoadedScript script = load_script(path, ErrorMode::StopAtFirst, nullptr, &run.errors);
+    LoadedScript script = load_script(path, ErrorMode::StopAtFirst, request.allow_any_import, nullptr, &run.errors);
     const auto& imported = script.interpreter->imported_paths();
     run.files.insert(run.files.end(), imported.begin(), imported.end());
     run.exit_code = script.exit_code;

@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/limits.hpp"
 #include "cli/file_watcher.hpp"
 #include "cli/live_server.hpp"
 #include "cli/script_mesh_run.hpp"
@@ -139,6 +140,8 @@ void add_view_command(CLI::App& app, CommandAction& action) {
     CLI::App* view = app.add_subcommand("view", "Preview a script's shape in the browser, meshed again on every change");
     view->add_option("FILE", cmd->file, "The script")->required();
     add_mesh_options(*view, cmd->request, cmd->text);
+    add_import_option(*view, cmd->request.allow_any_import);
+    add_limit_options(*view);
     view->remove_option(view->get_option("--output"));   // the mesh goes to the page
     view->add_option("--port", cmd->port, "Port to serve on (0: any free port; the URL is printed)")
         ->capture_default_str()->check(CLI::Range(0, 65535));
