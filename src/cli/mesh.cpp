@@ -52,7 +52,9 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
                 print_usage_error(chosen.error);
                 return chosen.exit_code;
             }
-            exit_without_teardown(run_mesh_job(*chosen.shape, cmd->request, std::cout, std::cerr, parse_seconds));
+            // With -o -, standard output carries the file, so --stats goes to standard error.
+            std::ostream& stats = cmd->request.output == "-" ? std::cerr : std::cout;
+            exit_without_teardown(run_mesh_job(*chosen.shape, cmd->request, stats, std::cerr, parse_seconds));
         };
     });
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <ostream>
 #include <stdexcept>
 
@@ -74,6 +75,14 @@ void check_mesh_memory(const MeshBox& where, std::size_t max_memory) {
         "--max-memory allows ({:.3g} GB); use a coarser --resolution or a larger --cell, or raise --max-memory",
         bytes / 1e9, std::ceil(d.x / where.cell), std::ceil(d.y / where.cell), std::ceil(d.z / where.cell),
         where.cell, double(max_memory) / 1e9));
+}
+
+// -o -: the whole file, once it is made, so that a failure to make it writes nothing.
+// A failed write is reported, with exit status 1, where imp checks standard output
+// before it ends (check_standard_output).
+void write_to_standard_output(const std::string& bytes) {
+    std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::cout.flush();
 }
 
 }  // namespace
@@ -149,6 +158,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
 
         start = Clock::now();
         if (glb) *glb = encode_scene(scene, FileFormat::glb);
+        else if (request.output == "-") write_to_standard_output(encode_scene(scene, *request.format));
         else write_scene(request.output, scene, {.replace_read_only = request.force});
         double write_seconds = seconds_since(start);
 

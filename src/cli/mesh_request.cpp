@@ -104,7 +104,9 @@ SliceRequest parse_slice(const std::string& text) {
 }  // namespace
 
 void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text) {
-    app.add_option("-o,--output", request.output, "Output file: .glb, .gltf, .stl, .obj or .ply")->required();
+    app.add_option("-o,--output", request.output, "Output file: .glb, .gltf, .stl, .obj or .ply; - is standard output")
+        ->required();
+    app.add_option("--format", text.format, "With -o -: glb, gltf, stl, obj or ply");
     app.add_option("--shape", request.shape_name, "Mesh the binding NAME instead of the script's value");
     auto* res = app.add_option("--resolution", request.resolution, "Cells along the longest side of the bounds")
                     ->capture_default_str()->check(whole_number_in(1, 1 << 15));
@@ -134,7 +136,15 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
         request.coloring.by = parse_color_by(text.color);
         request.coloring.colormap = parse_colormap(text.colormap);
         request.coloring.range = parse_range(text.range);
-        file_format_for(request.output);   // an unknown extension is a usage error
+        if (request.output == "-") {
+            if (text.format.empty())
+                throw std::invalid_argument("-o - writes to standard output and needs --format glb, gltf, stl, obj or ply");
+            request.format = parse_file_format(text.format);
+        } else {
+            if (!text.format.empty())
+                throw std::invalid_argument("--format is for -o - (standard output); a file's extension picks its format");
+            file_format_for(request.output);   // an unknown extension is a usage error
+        }
     } catch (const ExportError& e) {
         throw std::invalid_argument(e.what());
     }

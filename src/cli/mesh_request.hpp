@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "eval/value_budget.hpp"
+#include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"
 
@@ -38,12 +39,13 @@ struct MeshRequest {
     std::optional<SliceRequest> slice;      // --slice AXIS=VALUE
     const std::atomic<bool>* cancel = nullptr;   // stops the meshing once true (the REPL's Ctrl-C)
     bool allow_any_import = false;          // --allow-any-import, for the script a command loads
+    std::optional<FileFormat> format;       // --format, with -o - (standard output)
 };
 
 // The text options, kept as given so they can be checked after parsing with messages
 // of imp's own.
 struct MeshOptionText {
-    std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice;
+    std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice, format;
     std::string gradients;   // "" when absent
 };
 

@@ -40,6 +40,17 @@ FileFormat file_format_for(const std::filesystem::path& path) {
                       did_you_mean(ext, known) + " (supported: " + std::string(supported_extensions()) + ")");
 }
 
+FileFormat parse_file_format(std::string_view name) {
+    const std::string ext = name.starts_with('.') ? lower(std::string(name)) : "." + lower(std::string(name));
+    std::vector<std::string> known;
+    for (FileFormat f : {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj, FileFormat::ply}) {
+        if (ext == file_format_extension(f)) return f;
+        known.emplace_back(file_format_extension(f).substr(1));
+    }
+    throw ExportError("unknown format '" + std::string(name) + "'" + did_you_mean(name, known) +
+                      " (expected one of glb, gltf, stl, obj, ply)");
+}
+
 std::string_view file_format_extension(FileFormat format) {
     switch (format) {
         case FileFormat::glb: return ".glb";

@@ -17,6 +17,8 @@ enum class FileFormat { glb, gltf, stl, obj, ply };
 // Throws ExportError: "cannot write 'out.xyz': unknown format '.xyz' (supported: .glb,
 // .gltf, .stl, .obj, .ply)".
 FileFormat file_format_for(const std::filesystem::path& path);
+// A format by its name, "glb" or ".glb" (any case). Throws ExportError naming the names.
+FileFormat parse_file_format(std::string_view name);
 std::string_view file_format_extension(FileFormat format);   // ".glb"
 std::string_view supported_extensions();                     // ".glb, .gltf, .stl, .obj, .ply"
 
