@@ -110,6 +110,9 @@ interrupt_mid_write() {
 cp old.glb reference.glb
 for signal in INT TERM; do
   if interrupt_mid_write $signal; then
+    # The signal may land just after the file took its name: then big.glb is whole.
+    # Either way no temporary may be left.
+    rm -f big.glb
     expect_entries old.glb reference.glb
     cmp -s old.glb reference.glb || fail "SIG$signal: the old file changed"
   fi
