@@ -22,6 +22,14 @@ actual=$(mktemp -d)
 trap 'rm -rf "$actual"' EXIT
 (cd "$work" && "$imp" "${args[@]}" <"$stdin" >"$actual/stdout" 2>"$actual/stderr")
 echo $? >"$actual/code"
+# Under AddressSanitizer, an exception thrown on imp's own large stack (a script's deep
+# recursion runs there) makes the runtime warn once that it cannot clean up a stack
+# that size; the warning and its two lines of advice are the runtime's, not imp's.
+if grep -q 'WARNING: ASan is ignoring requested __asan_handle_no_return' "$actual/stderr"; then
+  sed -i -e '/^==[0-9]*==WARNING: ASan is ignoring requested __asan_handle_no_return/d' \
+         -e '/^False positive error reports may follow$/d' \
+         -e '/^For details see https:\/\/github.com\/google\/sanitizers\/issues\/189$/d' "$actual/stderr"
+fi
 
 if [ "${IMP_GOLDEN_UPDATE:-}" = 1 ]; then
   for part in stdout stderr; do
