@@ -23,9 +23,11 @@ std::string cannot_write(const std::filesystem::path& path) { return "cannot wri
 
 }  // namespace
 
+// Every format, in the order the messages list them.
+constexpr FileFormat kFormats[] = {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj,
+                                   FileFormat::ply};
+
 FileFormat file_format_for(const std::filesystem::path& path) {
-    constexpr FileFormat kFormats[] = {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj,
-                                       FileFormat::ply};
     const std::string ext = lower(path.extension().string());
     for (FileFormat f : kFormats) {
         if (ext == file_format_extension(f)) return f;
@@ -43,7 +45,7 @@ FileFormat file_format_for(const std::filesystem::path& path) {
 FileFormat parse_file_format(std::string_view name) {
     const std::string ext = name.starts_with('.') ? lower(std::string(name)) : "." + lower(std::string(name));
     std::vector<std::string> known;
-    for (FileFormat f : {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj, FileFormat::ply}) {
+    for (FileFormat f : kFormats) {
         if (ext == file_format_extension(f)) return f;
         known.emplace_back(file_format_extension(f).substr(1));
     }
