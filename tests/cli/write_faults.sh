@@ -40,14 +40,16 @@ grep -q "cannot write 'dir.glb': Is a directory" <<<"$err" || fail "folder as ou
 rmdir dir.glb
 expect_entries old.glb reference.glb
 
-# A read-only folder (root may write anywhere, so only checked for others).
-if [ "$(id -u)" != 0 ]; then
-  mkdir ro && chmod 555 ro
-  err=$(mesh -o ro/x.glb 2>&1) && fail "read-only folder accepted"
-  grep -q "Permission denied" <<<"$err" || fail "read-only folder: '$err'"
-  [ -z "$(ls -A ro)" ] || fail "read-only folder: something was left in it"
-  chmod 755 ro && rmdir ro
-fi
+# A read-only folder. Root may write anywhere, so as root imp runs as nobody here.
+as_writer() {
+  if [ "$(id -u)" = 0 ]; then setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; else "$@"; fi
+}
+chmod 755 "$work"
+mkdir ro && chmod 555 ro
+err=$(as_writer "$imp" mesh s.imp --quiet -o ro/x.glb 2>&1) && fail "read-only folder accepted"
+grep -q "cannot write 'ro/x.glb': Permission denied" <<<"$err" || fail "read-only folder: '$err'"
+[ -z "$(ls -A ro)" ] || fail "read-only folder: something was left in it"
+chmod 755 ro && rmdir ro
 
 # Permissions carry over; a read-only file is refused without --force.
 chmod 600 old.glb
