@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imp::FileId id = sources.add("fuzz.imp", std::string(reinterpret_cast<const char*>(data), size));
     const imp::SourceFile& file = sources.file(id);
 
-    (void)imp::scan(file, id);
+    imp::MemoryCharge token_memory;
+    (void)imp::scan(file, id, token_memory);
     imp::ParseResult program = imp::parse_program(file, id);
     std::ostringstream out;
     out << imp::print_ast(*program.program);

@@ -1,5 +1,6 @@
-# Pipeline order: source -> scan (tokens) -> parse (AST) -> eval (values) and field
+# base (memory budget) under everything; then pipeline order: source -> scan (tokens) -> parse (AST) -> eval (values) and field
 # (expression graph, shapes) -> tape -> query / mesh -> export, then the CLI and REPL.
+add_subdirectory(base)
 add_subdirectory(source)
 add_subdirectory(scan)
 add_subdirectory(parse)

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 #include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"

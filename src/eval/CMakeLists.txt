@@ -2,7 +2,6 @@
 # of builtins is a file with a register function, called from builtins.cpp.
 add_library(imp_eval
   value.cpp
-  value_budget.cpp
   environment.cpp
   builtin_registry.cpp
   builtins.cpp

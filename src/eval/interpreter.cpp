@@ -55,10 +55,11 @@ public:
         : in_(in), saved_errors_(in.errors_), saved_warnings_(in.warnings_), saved_mode_(in.mode_) {
         if (in_.run_depth_++ == 0) {
             in_.stack_limit_ = StackLimit::for_current_thread();
-            in_.value_budget_.emplace(in_.options_.max_memory);
+            in_.memory_budget_.emplace(in_.options_.max_memory);
             in_.call_depth_ = 0;
             in_.steps_ = 0;
             in_.out_of_steps_ = false;
+            in_.streamed_errors_ = in_.streamed_warnings_ = 0;
         }
         in_.errors_ = &errors;
         in_.warnings_ = warnings;
@@ -70,7 +71,7 @@ public:
         if (--in_.run_depth_ == 0) {
             for (auto& m : in_.modules_)
                 if (m->failed) m->key.clear();
-            in_.value_budget_.reset();
+            in_.memory_budget_.reset();
         }
         in_.errors_ = saved_errors_;
         in_.warnings_ = saved_warnings_;
@@ -228,6 +229,7 @@ EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text
     // Keep the expression alive: values made from it may refer to it later.
     auto program = std::make_shared<Program>();
     program->file = file;
+    program->memory = std::move(parsed.memory);
     Stmt stmt;
     stmt.span = parsed.expr->span;
     stmt.node = ExprStmt{std::move(parsed.expr)};
@@ -246,6 +248,7 @@ EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text
 }
 
 ParseResult Interpreter::parse(std::string name, std::string text) {
+    MemoryBudget budget(options_.max_memory);
     FileId file = sources_.add(std::move(name), std::move(text));
     if (auto problem = find_text_problem(sources_.file(file).text())) {
         ParseResult result;
@@ -298,6 +301,7 @@ ModuleId Interpreter::load_module(std::string name, std::string text, std::files
         auto at = static_cast<std::uint32_t>(problem->offset);
         errors_->push_back(Diagnostic::error({file, at, at + 1}, problem->message));
         module.failed = true;
+        stream_diagnostics();
         return id;
     }
     ParseResult parsed = parse_program(source, file);
@@ -305,6 +309,7 @@ ModuleId Interpreter::load_module(std::string name, std::string text, std::files
         // A script with syntax errors is not run: its meaning is unclear.
         for (Diagnostic& d : parsed.errors) errors_->push_back(std::move(d));
         module.failed = true;
+        stream_diagnostics();
         return id;
     }
     std::shared_ptr<const Program> program = std::move(parsed.program);
@@ -333,6 +338,7 @@ void Interpreter::execute(Module& module, const Program& program) {
     } running(module, program);
     for (const Stmt& stmt : program.statements) {
         module.running_statement = &stmt;
+        bool stop = false;
         try {
             execute_statement(module, stmt);
         } catch (ScriptError& e) {
@@ -342,13 +348,23 @@ void Interpreter::execute(Module& module, const Program& program) {
             // reporting "unknown name" for a mistake already shown.
             if (auto* let = std::get_if<LetStmt>(&stmt.node); let && !module.scope->find_local(let->name))
                 module.scope->define({let->name, Value(), let->name_span, kNoModule, true});
-            if (mode_ == ErrorMode::StopAtFirst || out_of_steps_) return;
+            stop = mode_ == ErrorMode::StopAtFirst || out_of_steps_;
         } catch (const std::exception& e) {
             errors_->push_back(internal_failure(stmt.span, e));
             module.failed = true;
-            if (mode_ == ErrorMode::StopAtFirst) return;
+            stop = mode_ == ErrorMode::StopAtFirst;
         }
+        stream_diagnostics();
+        if (stop) return;
     }
+}
+
+void Interpreter::stream_diagnostics() {
+    if (!options_.on_diagnostic || run_depth_ != 1) return;
+    if (warnings_)
+        for (; streamed_warnings_ < warnings_->size(); ++streamed_warnings_)
+            options_.on_diagnostic((*warnings_)[streamed_warnings_]);
+    for (; streamed_errors_ < errors_->size(); ++streamed_errors_) options_.on_diagnostic((*errors_)[streamed_errors_]);
 }
 
 void Interpreter::report(ScriptError& e) {

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -28,7 +29,7 @@
 #include "eval/import_policy.hpp"
 #include "eval/stack.hpp"
 #include "eval/value.hpp"
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 #include "parse/ast.hpp"
 #include "parse/parser.hpp"
 #include "source/diagnostic.hpp"
@@ -44,7 +45,7 @@ inline constexpr std::uint64_t kDefaultMaxSteps = 30000000;
 
 struct EvalLimits {
     std::uint64_t max_steps = kDefaultMaxSteps;    // per run (a file, an input of a session)
-    std::size_t max_memory = kDefaultMaxMemory;    // bytes that string and vector values may hold
+    std::size_t max_memory = kDefaultMaxMemory;    // bytes that the syntax tree and values may hold
 };
 // The limits each new interpreter starts with; the command line sets them once, from
 // --max-steps, --max-memory and the environment.
@@ -57,6 +58,10 @@ struct InterpreterOptions {
     ImportPolicy imports{};                        // which files `import` may read
     std::uint64_t max_steps = default_eval_limits().max_steps;
     std::size_t max_memory = default_eval_limits().max_memory;
+    // Called with each diagnostic of an outermost run as soon as the statement that
+    // found it ends, so that `imp check` shows errors while it goes on. The result
+    // still holds them all.
+    std::function<void(const Diagnostic&)> on_diagnostic{};
 };
 
 // After the first runtime error, stop the file (run), or go on with the next
@@ -144,6 +149,7 @@ private:
     void check_not_bound(const Module& module, const std::string& name, Span span);
     void warn_if_hiding_builtin(const Module& module, const std::string& name, Span span);
     void report(ScriptError& error);
+    void stream_diagnostics();   // to options_.on_diagnostic, if set
 
     Value eval(const Expr& expr, Environment& env);
     Value eval_node(const NumberLiteral& n, const Expr& e, Environment& env);
@@ -182,11 +188,12 @@ private:
     std::vector<Diagnostic>* warnings_ = nullptr;   // null: this run drops them
     ErrorMode mode_ = ErrorMode::StopAtFirst;
     StackLimit stack_limit_;
-    std::optional<ValueBudget> value_budget_;
+    std::optional<MemoryBudget> memory_budget_;
     std::size_t call_depth_ = 0;
     std::uint64_t steps_ = 0;
     bool out_of_steps_ = false;   // the run stops: every later statement would fail too
     int run_depth_ = 0;
+    std::size_t streamed_errors_ = 0, streamed_warnings_ = 0;   // passed to on_diagnostic so far
 };
 
 }  // namespace imp

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "eval/error.hpp"
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 #include "field/csg.hpp"
 
 namespace imp {
@@ -69,7 +69,7 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
     case BinaryOp::Subtract:
         if (a.is_vector() && b.is_vector()) return vector_op(op, a, b, span);
         if (op == BinaryOp::Add && a.is_string() && b.is_string()) {
-            check_value_room(a.as_string().size() + b.as_string().size());
+            check_memory_room(a.as_string().size() + b.as_string().size());
             return Value::string(a.as_string() + b.as_string());
         }
         if (op == BinaryOp::Subtract && (a.is_shape() || b.is_shape()))

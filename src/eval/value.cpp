@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 
 namespace imp {
 
@@ -37,9 +37,6 @@ Value Value::boolean(bool v) {
 
 namespace {
 
-// What a payload holds besides itself: heap storage only (short strings live inside).
-std::size_t heap_bytes(const std::string& s) { return s.capacity() > 15 ? s.capacity() + 1 : 0; }
-
 std::uint32_t nesting_of(const std::vector<Value>& items) {
     std::uint32_t deepest = 0;
     for (const Value& v : items) deepest = std::max(deepest, v.vector_depth());
@@ -53,17 +50,17 @@ std::uint32_t nesting_of(const std::vector<Value>& items) {
 }  // namespace
 
 StringData::StringData(std::string s) : text(std::move(s)), charged(sizeof(StringData) + heap_bytes(text)) {
-    charge_value_bytes(charged);
+    charge_memory(charged);
 }
 
-StringData::~StringData() { release_value_bytes(charged); }
+StringData::~StringData() { release_memory(charged); }
 
 VectorData::VectorData(std::vector<Value> v)
     : items(std::move(v)), charged(sizeof(VectorData) + items.capacity() * sizeof(Value)), depth(nesting_of(items)) {
-    charge_value_bytes(charged);
+    charge_memory(charged);
 }
 
-VectorData::~VectorData() { release_value_bytes(charged); }
+VectorData::~VectorData() { release_memory(charged); }
 
 Value Value::string(std::string v) {
     Value out;

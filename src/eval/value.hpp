@@ -100,8 +100,8 @@ private:
     std::variant<std::monostate, double, bool, StringPtr, VectorPtr, FunctionPtr, Field, ShapePtr> data_;
 };
 
-// The payloads of strings and vectors. Each counts its bytes against the value budget
-// (value_budget.hpp) while it lives.
+// The payloads of strings and vectors. Each counts its bytes against the memory budget
+// (base/memory_budget.hpp) while it lives.
 struct StringData {
     explicit StringData(std::string s);
     ~StringData();

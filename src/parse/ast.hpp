@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "base/memory_budget.hpp"
 #include "source/source.hpp"
 
 namespace imp {
@@ -78,6 +79,7 @@ struct Stmt {
 struct Program {
     FileId file = kNoFile;
     std::vector<Stmt> statements;
+    MemoryCharge memory;   // the tree's nodes, counted against the memory budget
 };
 
 }  // namespace imp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <type_traits>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -58,7 +59,7 @@ constexpr std::size_t kShownValueBytes = 40;
 
 class Parser {
 public:
-    Parser(const SourceFile& file, FileId id) : file_(file), tokens_(scan(file, id)) {
+    Parser(const SourceFile& file, FileId id) : file_(file), tokens_(scan(file, id, token_memory_)) {
         skip_soft();
     }
 
@@ -82,8 +83,11 @@ public:
             }
         } catch (TooDeep& e) {
             report_fatal(std::move(e));
+        } catch (const LimitExceeded& e) {
+            report_fatal(out_of_memory(e));
         }
         finish(result.errors, result.incomplete);
+        result.program->memory = std::move(syntax_memory_);
         return result;
     }
 
@@ -99,9 +103,12 @@ public:
             report(std::move(e));
         } catch (TooDeep& e) {
             report_fatal(std::move(e));
+        } catch (const LimitExceeded& e) {
+            report_fatal(out_of_memory(e));
         }
         finish(result.errors, result.incomplete);
         if (!result.errors.empty()) result.expr.reset();
+        result.memory = std::move(syntax_memory_);
         return result;
     }
 
@@ -276,9 +283,21 @@ private:
         DepthGuard& operator=(const DepthGuard&) = delete;
     };
 
+    // A new node, its memory charged to the budget: the node, the allocator's header,
+    // its slot in the parent and `payload` (a name's or a string's heap storage).
+    ExprPtr new_expr(std::size_t payload = 0) {
+        syntax_memory_.add(sizeof(Expr) + 16 + sizeof(ExprPtr) + payload);
+        return std::make_unique<Expr>();
+    }
+
+    TooDeep out_of_memory(const LimitExceeded& e) const { return {Diagnostic::error(peek().span, e.what())}; }
+
     template <typename Node>
     ExprPtr make(Span span, Node node, std::initializer_list<const Expr*> children) {
-        auto e = std::make_unique<Expr>();
+        std::size_t payload = 0;
+        if constexpr (std::is_same_v<Node, NameRef>) payload = heap_bytes(node.name);
+        if constexpr (std::is_same_v<Node, StringLiteral>) payload = heap_bytes(node.value);
+        auto e = new_expr(payload);
         e->span = span;
         e->node = std::move(node);
         std::uint32_t below = 0;
@@ -476,7 +495,7 @@ private:
         Span span = Span::cover(start, advance().span);
         std::uint32_t below = std::max(callee->height, max_height(args));
         for (const NamedArg& n : named) below = std::max(below, n.value->height);
-        auto e = std::make_unique<Expr>();
+        auto e = new_expr();
         e->span = span;
         e->node = CallExpr{std::move(callee), std::move(args), std::move(named), method};
         e->height = below + 1;
@@ -528,7 +547,7 @@ private:
     ExprPtr vector() {
         auto [items, span] = bracket_list();
         std::uint32_t below = max_height(items);
-        auto e = std::make_unique<Expr>();
+        auto e = new_expr();
         e->span = span;
         e->node = VectorLiteral{std::move(items)};
         e->height = below + 1;
@@ -540,7 +559,7 @@ private:
         Span keyword = advance().span;
         auto [items, span] = bracket_list();
         std::uint32_t below = max_height(items);
-        auto e = std::make_unique<Expr>();
+        auto e = new_expr();
         e->span = Span::cover(keyword, span);
         e->node = QuadricLiteral{std::move(items)};
         e->height = below + 1;
@@ -564,7 +583,9 @@ private:
     }
 
     const SourceFile& file_;
+    MemoryCharge token_memory_;    // released with the tokens, when parsing ends
     std::vector<Token> tokens_;
+    MemoryCharge syntax_memory_;   // handed to the tree
     std::size_t pos_ = 0;
     Span previous_;
     TokenKind previous_kind_ = TokenKind::End;

@@ -32,6 +32,7 @@ ParseResult parse_program(const SourceFile& file, FileId id);
 
 struct ExpressionParseResult {
     ExprPtr expr;   // null when there were errors
+    MemoryCharge memory;   // the tree's nodes, counted against the memory budget
     std::vector<Diagnostic> errors;
     bool incomplete = false;
     bool ok() const { return errors.empty(); }

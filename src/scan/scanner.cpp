@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "base/memory_budget.hpp"
 #include "source/utf8.hpp"
 
 namespace imp {
@@ -30,14 +31,31 @@ const std::unordered_map<std::string_view, TokenKind>& keywords() {
 
 class Scanner {
 public:
-    Scanner(const SourceFile& file, FileId id) : text_(file.text()), file_(id) {}
+    Scanner(const SourceFile& file, FileId id, MemoryCharge& memory)
+        : text_(file.text()), file_(id), memory_(memory) {}
 
     std::vector<Token> run() {
-        while (true) {
-            skip_blanks();
-            if (pos_ >= text_.size()) break;
-            start_ = pos_;
-            scan_token();
+        try {
+            while (true) {
+                skip_blanks();
+                if (pos_ >= text_.size()) break;
+                start_ = pos_;
+                scan_token();
+                charge_last_text();
+            }
+        } catch (const LimitExceeded& e) {
+            // The tokens so far stay (they parse as far as they go); the error marks
+            // where the budget ran out, and the rest of the file is not read.
+            start_ = std::min(start_, text_.size());
+            pos_ = std::min(start_ + 1, text_.size());
+            Token t;
+            t.kind = TokenKind::Error;
+            t.span = {file_, static_cast<std::uint32_t>(start_), static_cast<std::uint32_t>(pos_)};
+            t.text = e.what();
+            out_of_memory_ = true;
+            tokens_.reserve(tokens_.size() + 2);
+            tokens_.push_back(std::move(t));
+            start_ = pos_ = text_.size();
         }
         start_ = pos_;
         push(TokenKind::End);
@@ -203,7 +221,9 @@ private:
                                       "\\\\ and \\n",
                                       shown),
                           0.0, false};
+                make_room();
                 tokens_.push_back(std::move(bad));
+                charge_last_text();
             }
         }
         push(TokenKind::String);
@@ -297,7 +317,20 @@ private:
         tokens_.back().text = std::move(message);
     }
 
+    // The token list grows by doubling, each step charged before it is allocated.
+    void make_room() {
+        if (tokens_.size() < tokens_.capacity() || out_of_memory_) return;
+        std::size_t grown = std::max<std::size_t>(64, 2 * tokens_.capacity());
+        memory_.add((grown - tokens_.capacity()) * sizeof(Token));
+        tokens_.reserve(grown);
+    }
+
+    void charge_last_text() {
+        if (!tokens_.empty()) memory_.add(heap_bytes(tokens_.back().text));
+    }
+
     void push(TokenKind kind) {
+        make_room();
         Token t;
         t.kind = kind;
         t.span = {file_, static_cast<std::uint32_t>(start_), static_cast<std::uint32_t>(pos_)};
@@ -311,12 +344,16 @@ private:
     std::size_t start_ = 0;
     std::size_t depth_ = 0;             // open brackets
     std::optional<TokenKind> last_;     // last significant token
+    MemoryCharge& memory_;
+    bool out_of_memory_ = false;
     std::vector<Token> tokens_;
 };
 
 }  // namespace
 
-std::vector<Token> scan(const SourceFile& file, FileId id) { return Scanner(file, id).run(); }
+std::vector<Token> scan(const SourceFile& file, FileId id, MemoryCharge& memory) {
+    return Scanner(file, id, memory).run();
+}
 
 bool is_name(std::string_view text) {
     if (text.empty() || !is_name_start(text.front())) return false;

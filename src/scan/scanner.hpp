@@ -11,13 +11,16 @@
 #include <string_view>
 #include <vector>
 
+#include "base/memory_budget.hpp"
 #include "scan/token.hpp"
 #include "source/source.hpp"
 
 namespace imp {
 
-// The last token is always End.
-std::vector<Token> scan(const SourceFile& file, FileId id);
+// The last token is always End. The list's memory is charged to `memory` (the
+// memory budget, base/memory_budget.hpp); where the budget runs out, an Error token
+// says so and the rest of the file is not read.
+std::vector<Token> scan(const SourceFile& file, FileId id, MemoryCharge& memory);
 
 // Whether `text` is one name as the scanner reads names: a letter or underscore, then
 // letters, digits and underscores.

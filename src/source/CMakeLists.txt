@@ -7,4 +7,4 @@ add_library(imp_source
   suggest.cpp
 )
 target_include_directories(imp_source PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_source PUBLIC fmt::fmt)
+target_link_libraries(imp_source PUBLIC imp_base fmt::fmt)

@@ -8,7 +8,7 @@
 
 #include "eval/interpreter.hpp"
 #include "eval/stack.hpp"
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 #include "source/suggest.hpp"
 
 namespace imp {
@@ -17,6 +17,7 @@ namespace {
 struct Outcome {
     RunResult result;
     std::string rendered;
+    std::string printed;
 };
 
 Outcome run_with(InterpreterOptions options, const std::string& text, ErrorMode mode = ErrorMode::StopAtFirst) {
@@ -31,6 +32,7 @@ Outcome run_with(InterpreterOptions options, const std::string& text, ErrorMode 
         outcome.rendered = rendered.str();
         return 0;
     });
+    outcome.printed = out.str();
     return outcome;
 }
 
@@ -79,38 +81,62 @@ TEST(Limits, RecursionDepthIsBounded) {
 TEST(Limits, DoublingAStringStopsAtTheMemoryBudgetWhereItGrows) {
     InterpreterOptions options;
     options.max_memory = 1000000;
-    const std::size_t before = value_bytes_in_use();
+    const std::size_t before = memory_in_use();
     Outcome o = run_with(options, "fn d(s, n) = if n == 0 then s else d(s + s, n - 1)\nd(\"a\", 33)\n");
     ASSERT_EQ(o.result.errors.size(), 1u);
-    EXPECT_EQ(o.result.errors[0].message.find("out of memory budget: string and vector values would hold"), 0u)
+    EXPECT_EQ(o.result.errors[0].message.find("out of memory budget: the script holds "), 0u)
         << o.result.errors[0].message;
-    EXPECT_NE(o.result.errors[0].message.find("more than the limit of 1 MB"), std::string::npos);
+    EXPECT_NE(o.result.errors[0].message.find("more, past the limit of 1 MB"), std::string::npos);
     EXPECT_NE(o.rendered.find("t.imp:1:38: error"), std::string::npos) << o.rendered;   // at `s + s`
     // Everything the run held is given back once the interpreter is gone.
-    EXPECT_EQ(value_bytes_in_use(), before);
+    EXPECT_EQ(memory_in_use(), before);
 }
 
 TEST(Limits, VectorsCountTowardsTheMemoryBudget) {
+    // 300 vectors of 100 items each, alive at once, from a short script: the values
+    // (about 1 MB) pass a budget that the script's syntax fits in many times over.
+    std::string items, calls;
+    for (int i = 0; i < 100; ++i) items += (i ? ", " : "") + std::to_string(i);
+    for (int i = 0; i < 300; ++i) calls += i ? ", v()" : "v()";
+    const std::string text = "fn v() = [" + items + "]\nw = [" + calls + "]\n";
     InterpreterOptions options;
-    options.max_memory = 100000;
+    options.max_memory = 500000;
+    Outcome o = run_with(options, text);
+    ASSERT_EQ(o.result.errors.size(), 1u);
+    EXPECT_NE(o.rendered.find("t.imp:1:10: error: out of memory budget"), std::string::npos) << o.rendered;
+    EXPECT_NE(o.rendered.find("note: in `v`, called here"), std::string::npos) << o.rendered;
+    options.max_memory = 3000000;
+    EXPECT_TRUE(run_with(options, text).result.ok());
+}
+
+TEST(Limits, ALongLiteralIsStoppedByTheBudgetWhileItIsRead) {
+    // The tokens and the syntax tree count too: a literal of 5000 items stops part of
+    // the way along its line, before the script runs.
     std::string items;
     for (int i = 0; i < 5000; ++i) items += (i ? ", " : "") + std::to_string(i);
-    Outcome o = run_with(options, "v = [" + items + "]\n");
+    const std::size_t before = memory_in_use();
+    InterpreterOptions options;
+    options.max_memory = 100000;
+    Outcome o = run_with(options, "print(\"never\")\nv = [" + items + "]\n");
     ASSERT_EQ(o.result.errors.size(), 1u);
-    EXPECT_NE(o.rendered.find("t.imp:1:5: error: out of memory budget"), std::string::npos) << o.rendered;
-    options.max_memory = 1000000;
+    EXPECT_EQ(o.rendered.find("t.imp:2:"), 0u) << o.rendered.substr(0, 300);
+    EXPECT_NE(o.rendered.find("error: out of memory budget"), std::string::npos) << o.rendered.substr(0, 300);
+    EXPECT_EQ(o.rendered.find("t.imp:2:5:"), std::string::npos) << "stopped at the start of the literal";
+    EXPECT_EQ(o.printed, "") << "a script that could not be read is not run";
+    EXPECT_EQ(memory_in_use(), before);
+    options.max_memory = 3000000;
     EXPECT_TRUE(run_with(options, "v = [" + items + "]\n").result.ok());
 }
 
 TEST(Limits, StringsAndVectorsChargeWhatTheyHoldWhileTheyLive) {
-    const std::size_t before = value_bytes_in_use();
+    const std::size_t before = memory_in_use();
     {
         Value s = Value::string(std::string(1000, 'x'));
-        EXPECT_GE(value_bytes_in_use(), before + 1000);
+        EXPECT_GE(memory_in_use(), before + 1000);
         Value v = Value::vector(std::vector<Value>(100, s));
-        EXPECT_GE(value_bytes_in_use(), before + 1000 + 100 * sizeof(Value));
+        EXPECT_GE(memory_in_use(), before + 1000 + 100 * sizeof(Value));
     }
-    EXPECT_EQ(value_bytes_in_use(), before);
+    EXPECT_EQ(memory_in_use(), before);
 }
 
 TEST(Limits, VectorsNestOnlySoDeep) {

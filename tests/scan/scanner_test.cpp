@@ -7,7 +7,8 @@ namespace {
 
 std::vector<Token> lex(const std::string& text) {
     SourceFile file("t.imp", text);
-    return scan(file, 0);
+    MemoryCharge memory;
+    return scan(file, 0, memory);
 }
 
 std::vector<TokenKind> kinds(const std::string& text) {

@@ -1,4 +1,4 @@
-#include "eval/value_budget.hpp"
+#include "base/memory_budget.hpp"
 
 #include <atomic>
 #include <limits>
@@ -14,25 +14,26 @@ std::atomic<std::size_t> budget{std::numeric_limits<std::size_t>::max()};
 
 [[noreturn]] void over_budget(std::size_t wanted) {
     throw LimitExceeded(fmt::format(
-        "out of memory budget: string and vector values would hold {}, more than the limit of {} "
+        "out of memory budget: the script holds {} and asks for {} more, past the limit of {} "
         "(raise it with --max-memory or IMP_MAX_MEMORY)",
-        format_bytes(static_cast<double>(in_use.load(std::memory_order_relaxed)) + static_cast<double>(wanted)),
+        format_bytes(static_cast<double>(in_use.load(std::memory_order_relaxed))),
+        format_bytes(static_cast<double>(wanted)),
         format_bytes(static_cast<double>(budget.load(std::memory_order_relaxed)))));
 }
 
 }  // namespace
 
-std::size_t value_bytes_in_use() { return in_use.load(std::memory_order_relaxed); }
+std::size_t memory_in_use() { return in_use.load(std::memory_order_relaxed); }
 
-std::size_t value_byte_budget() { return budget.load(std::memory_order_relaxed); }
+std::size_t memory_budget() { return budget.load(std::memory_order_relaxed); }
 
-void check_value_room(std::size_t bytes) {
+void check_memory_room(std::size_t bytes) {
     std::size_t limit = budget.load(std::memory_order_relaxed);
     std::size_t used = in_use.load(std::memory_order_relaxed);
     if (bytes > limit || used > limit - bytes) over_budget(bytes);
 }
 
-void charge_value_bytes(std::size_t bytes) {
+void charge_memory(std::size_t bytes) {
     std::size_t limit = budget.load(std::memory_order_relaxed);
     std::size_t used = in_use.fetch_add(bytes, std::memory_order_relaxed);
     if (bytes > limit || used > limit - bytes) {
@@ -41,7 +42,7 @@ void charge_value_bytes(std::size_t bytes) {
     }
 }
 
-void release_value_bytes(std::size_t bytes) { in_use.fetch_sub(bytes, std::memory_order_relaxed); }
+void release_memory(std::size_t bytes) { in_use.fetch_sub(bytes, std::memory_order_relaxed); }
 
 std::string format_bytes(double bytes) {
     if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
@@ -50,8 +51,8 @@ std::string format_bytes(double bytes) {
     return fmt::format("{} bytes", bytes);
 }
 
-ValueBudget::ValueBudget(std::size_t max_bytes) : saved_(budget.exchange(max_bytes)) {}
+MemoryBudget::MemoryBudget(std::size_t max_bytes) : saved_(budget.exchange(max_bytes)) {}
 
-ValueBudget::~ValueBudget() { budget.store(saved_); }
+MemoryBudget::~MemoryBudget() { budget.store(saved_); }
 
 }  // namespace imp
