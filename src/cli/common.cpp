@@ -68,7 +68,17 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any
     InterpreterOptions options;
     options.out = out;
     options.imports = import_policy_from_environment(allow_any_import);
+    // Keep-going runs (`imp check`) show each error as soon as it is found.
+    const bool streaming = mode == ErrorMode::KeepGoing;
+    auto streaming_to = std::make_shared<const Interpreter*>(nullptr);
+    if (streaming)
+        options.on_diagnostic = [streaming_to](const Diagnostic& d) {
+            std::cout.flush();
+            (*streaming_to)->render(std::cerr, d, diagnostic_style());
+            std::cerr.flush();
+        };
     loaded.interpreter = std::make_unique<Interpreter>(options);
+    *streaming_to = loaded.interpreter.get();
 
     FileContents contents = read_source_file(path);
     if (!contents.text) {
@@ -83,8 +93,10 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any
     else
         loaded.result = loaded.interpreter->run_source(path, std::move(*contents.text), mode,
                                                        std::filesystem::path(path).parent_path());
-    print_errors(*loaded.interpreter, loaded.result.warnings);
-    print_errors(*loaded.interpreter, loaded.result.errors);
+    if (!streaming) {
+        print_errors(*loaded.interpreter, loaded.result.warnings);
+        print_errors(*loaded.interpreter, loaded.result.errors);
+    }
     if (errors) {
         std::ostringstream text;
         loaded.interpreter->render(text, loaded.result.errors);

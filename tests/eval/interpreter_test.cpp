@@ -222,6 +222,26 @@ TEST(Interpreter, EvaluateInAFileScopeAndLookup) {
     EXPECT_TRUE(bad.incomplete);
 }
 
+TEST(Interpreter, KeepGoingRunsPassEachDiagnosticOnAsItsStatementEnds) {
+    // `imp check` prints each error while the script goes on: the first arrives
+    // before the statement after it has run.
+    std::ostringstream out;
+    std::vector<std::pair<std::string, std::string>> seen;   // message, output printed by then
+    InterpreterOptions options;
+    options.out = &out;
+    options.on_diagnostic = [&](const Diagnostic& d) { seen.emplace_back(d.message, out.str()); };
+    Interpreter in(options);
+    RunResult r = in.run_source("t.imp", "a = nope\nprint(\"after\")\nsqrt = 2\nb = nada\n", ErrorMode::KeepGoing);
+    ASSERT_EQ(r.errors.size(), 2u);
+    ASSERT_EQ(r.warnings.size(), 1u);
+    ASSERT_EQ(seen.size(), 3u);
+    EXPECT_EQ(seen[0].first, r.errors[0].message);
+    EXPECT_EQ(seen[0].second, "");
+    EXPECT_EQ(seen[1].first, r.warnings[0].message);
+    EXPECT_EQ(seen[1].second, "after\n");
+    EXPECT_EQ(seen[2].first, r.errors[1].message);
+}
+
 TEST(Interpreter, FieldsBuildOneSharedGraph) {
     std::ostringstream out;
     Interpreter in({&out});
