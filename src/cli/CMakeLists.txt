@@ -32,11 +32,14 @@ add_executable(imp
   mesh_watch.cpp
   live_server.cpp
   view.cpp
+  params.cpp
+  parameters_json.cpp
 )
 # imp view serves the viewer with cpp-httplib; the source tree's copy is its fallback
 # when the program runs from the build folder.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_watch CLI11::CLI11 PkgConfig::HTTPLIB)
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_watch CLI11::CLI11 PkgConfig::HTTPLIB
+                      nlohmann_json::nlohmann_json)
 # Under the sanitizers AddressSanitizer's own operator new must see every allocation.
 if(NOT IMP_SANITIZE)
   target_link_libraries(imp PRIVATE imp_large_allocations)

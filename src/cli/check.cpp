@@ -24,18 +24,18 @@ protected:
 void add_check_command(CLI::App& app, CommandAction& action) {
     struct CheckOptions {
         std::string file;
-        bool allow_any_import = false;
+        ScriptInputs inputs;
     };
     auto options = std::make_shared<CheckOptions>();
     CLI::App* check = app.add_subcommand("check", "Parse and evaluate a script and report every error");
     add_limit_options(*check);
     check->add_option("FILE", options->file, "The script (- reads standard input)")->required();
-    add_import_option(*check, options->allow_any_import);
+    add_script_input_options(*check, options->inputs);
     check->callback([&action, options] {
         action = [options] {
             NullBuffer discard;
             std::ostream quiet(&discard);
-            return load_script(options->file, ErrorMode::KeepGoing, options->allow_any_import, &quiet).exit_code;
+            return load_script(options->file, ErrorMode::KeepGoing, options->inputs, &quiet).exit_code;
         };
     });
 }

@@ -16,8 +16,12 @@ namespace imp::cli {
 using CommandAction = std::function<int()>;
 using AddCommand = void (*)(CLI::App& app, CommandAction& action);
 
+struct ScriptInputs;
+
 // --allow-any-import on `command`: imports may then read any regular file.
 void add_import_option(CLI::App& command, bool& allow_any_import);
+// --allow-any-import and -D NAME=VALUE (repeatable) for a command that runs a script.
+void add_script_input_options(CLI::App& command, ScriptInputs& inputs);
 
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_check_command(CLI::App& app, CommandAction& action);
@@ -25,5 +29,6 @@ void add_eval_command(CLI::App& app, CommandAction& action);
 void add_mesh_command(CLI::App& app, CommandAction& action);
 void add_repl_command(CLI::App& app, CommandAction& action);
 void add_view_command(CLI::App& app, CommandAction& action);
+void add_params_command(CLI::App& app, CommandAction& action);
 
 }  // namespace imp::cli

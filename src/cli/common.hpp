@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/script_inputs.hpp"
 #include "eval/interpreter.hpp"
 
 namespace imp::cli {
@@ -46,8 +47,10 @@ struct LoadedScript {
 
 // Reads and runs a script ("-" is standard input), printing its warnings and errors.
 // Its imports follow the library path $IMP_PATH, and may leave its folder tree only
-// with `allow_any_import`. With `errors`, the errors are also kept there as printed.
-LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any_import,
+// with `inputs.allow_any_import`; its parameters take `inputs.settings`, whose names
+// are checked against the script's before it runs (a name it does not declare is a
+// usage error). With `errors`, the errors are also kept there as printed.
+LoadedScript load_script(const std::string& path, ErrorMode mode, const ScriptInputs& inputs,
                          std::ostream* out = nullptr, std::string* errors = nullptr);
 
 }  // namespace imp::cli

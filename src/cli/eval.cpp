@@ -15,20 +15,24 @@ namespace {
 struct EvalOptions {
     std::string file;
     std::vector<std::string> expressions;
-    bool allow_any_import = false;
+    ScriptInputs inputs;
 };
 
 int run_eval(const EvalOptions& options) {
     std::unique_ptr<Interpreter> interpreter;
     ModuleId module;
     if (!options.file.empty()) {
-        LoadedScript loaded = load_script(options.file, ErrorMode::StopAtFirst, options.allow_any_import);
+        LoadedScript loaded = load_script(options.file, ErrorMode::StopAtFirst, options.inputs);
         if (loaded.exit_code != kExitOk) return loaded.exit_code;
         interpreter = std::move(loaded.interpreter);
         module = loaded.result.module;
     } else {
+        if (!options.inputs.settings.empty()) {
+            print_usage_error("-D sets a parameter of a script: give the script's FILE before -e");
+            return kExitUsage;
+        }
         InterpreterOptions interpreter_options;
-        interpreter_options.imports = import_policy_from_environment(options.allow_any_import);
+        interpreter_options.imports = import_policy_from_environment(options.inputs.allow_any_import);
         interpreter = std::make_unique<Interpreter>(interpreter_options);
         module = interpreter->new_module("<eval>");
     }
@@ -60,7 +64,7 @@ void add_eval_command(CLI::App& app, CommandAction& action) {
     eval->add_option("-e,--expr", options->expressions, "An expression to evaluate (repeatable)")
         ->required()
         ->allow_extra_args(false);
-    add_import_option(*eval, options->allow_any_import);
+    add_script_input_options(*eval, options->inputs);
     eval->callback([&action, options] { action = [options] { return run_eval(*options); }; });
 }
 

@@ -28,6 +28,7 @@ constexpr AddCommand kCommands[] = {
     add_mesh_command,
     add_view_command,
     add_eval_command,
+    add_params_command,
     add_repl_command,
 };
 

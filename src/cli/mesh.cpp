@@ -30,7 +30,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
     add_limit_options(*mesh);
     mesh->add_option("FILE", cmd->file, "The script (- reads standard input)")->required();
     add_mesh_options(*mesh, cmd->request, cmd->text);
-    add_import_option(*mesh, cmd->request.allow_any_import);
+    add_script_input_options(*mesh, cmd->request.script);
     mesh->add_flag("--watch", cmd->watch, "Write OUT again whenever the script or a file it imports changes");
     mesh->callback([&action, cmd] {
         action = [cmd] {
@@ -43,7 +43,7 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
             }
             if (cmd->watch) return watch_and_mesh(cmd->file, cmd->request);
             auto start = std::chrono::steady_clock::now();
-            LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst, cmd->request.allow_any_import);
+            LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst, cmd->request.script);
             if (script.exit_code != kExitOk) return script.exit_code;
             double parse_seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "base/memory_budget.hpp"
+#include "cli/script_inputs.hpp"
 #include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"
@@ -38,7 +39,7 @@ struct MeshRequest {
     double gradient_scale = 1.0;
     std::optional<SliceRequest> slice;      // --slice AXIS=VALUE
     const std::atomic<bool>* cancel = nullptr;   // stops the meshing once true (the REPL's Ctrl-C)
-    bool allow_any_import = false;          // --allow-any-import, for the script a command loads
+    ScriptInputs script;                    // --allow-any-import and -D, for the script a command loads
     std::optional<FileFormat> format;       // --format, with -o - (standard output)
 };
 

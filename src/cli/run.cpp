@@ -11,15 +11,15 @@ namespace imp::cli {
 void add_run_command(CLI::App& app, CommandAction& action) {
     struct RunOptions {
         std::string file;
-        bool allow_any_import = false;
+        ScriptInputs inputs;
     };
     auto options = std::make_shared<RunOptions>();
     CLI::App* run = app.add_subcommand("run", "Evaluate a script, showing its print and assert output");
     add_limit_options(*run);
     run->add_option("FILE", options->file, "The script (- reads standard input)")->required();
-    add_import_option(*run, options->allow_any_import);
+    add_script_input_options(*run, options->inputs);
     run->callback([&action, options] {
-        action = [options] { return load_script(options->file, ErrorMode::StopAtFirst, options->allow_any_import).exit_code; };
+        action = [options] { return load_script(options->file, ErrorMode::StopAtFirst, options->inputs).exit_code; };
     });
 }
 

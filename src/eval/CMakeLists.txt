@@ -11,6 +11,7 @@ add_library(imp_eval
   builtins_shapes.cpp
   builtins_queries.cpp
   operators.cpp
+  parameters.cpp
   import_policy.cpp
   interpreter.cpp
   name_hints.cpp

@@ -29,6 +29,7 @@ struct Interpreter::Module {
     bool failed = false;
     bool failed_import = false;        // unknown names may stem from it: don't report them
     bool rebindable = false;           // a REPL session: binding a name again replaces it
+    bool takes_settings = false;       // the file run: its parameters take -D settings
     // While its statements run: the program and the statement now running, so that a
     // name used before its definition can be told apart from one never defined.
     const Program* running_program = nullptr;
@@ -157,7 +158,7 @@ RunResult Interpreter::run_source(std::string name, std::string text, ErrorMode 
         std::error_code ec;
         key = std::filesystem::weakly_canonical(std::filesystem::absolute(name, ec), ec).string();
     }
-    result.module = load_module(std::move(name), std::move(text), std::move(directory), std::move(key));
+    result.module = load_module(std::move(name), std::move(text), std::move(directory), std::move(key), true);
     result.value = modules_[result.module]->last_value;
     return result;
 }
@@ -290,9 +291,10 @@ void Interpreter::render(std::ostream& out, const std::vector<Diagnostic>& ds, D
 // ---- Modules and statements
 
 ModuleId Interpreter::load_module(std::string name, std::string text, std::filesystem::path directory,
-                                  std::string key) {
+                                  std::string key, bool takes_settings) {
     ModuleId id = new_module(std::move(name), std::move(directory));
     modules_[id]->key = std::move(key);
+    modules_[id]->takes_settings = takes_settings;
     Module& module = *modules_[id];
 
     FileId file = sources_.add(module.name, std::move(text));
@@ -346,8 +348,9 @@ void Interpreter::execute(Module& module, const Program& program) {
             module.failed = true;
             // Later uses of a binding that failed stop quietly instead of
             // reporting "unknown name" for a mistake already shown.
-            if (auto* let = std::get_if<LetStmt>(&stmt.node); let && !module.scope->find_local(let->name))
-                module.scope->define({let->name, Value(), let->name_span, kNoModule, true});
+            if (auto binder = binder_of(stmt); binder && !std::holds_alternative<FnStmt>(stmt.node) &&
+                                               !module.scope->find_local(binder->name))
+                module.scope->define({std::string(binder->name), Value(), binder->name_span, kNoModule, true});
             stop = mode_ == ErrorMode::StopAtFirst || out_of_steps_;
         } catch (const std::exception& e) {
             errors_->push_back(internal_failure(stmt.span, e));
@@ -408,6 +411,12 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
                 Value v = eval(*node.value, *m->scope);
                 warn_if_hiding_builtin(*m, node.name, node.name_span);
                 m->scope->define({node.name, std::move(v), node.name_span, self, false});
+            } else if constexpr (std::is_same_v<T, ParamStmt>) {
+                check_not_bound(*m, node.name, node.name_span);
+                ScriptParameter p = declare_parameter(*m, node);
+                warn_if_hiding_builtin(*m, node.name, node.name_span);
+                m->scope->define({node.name, p.value, node.name_span, self, false});
+                if (m->takes_settings) parameters_.push_back(std::move(p));
             } else if constexpr (std::is_same_v<T, FnStmt>) {
                 check_not_bound(*m, node.name, node.name_span);
                 auto f = std::make_shared<Function>();
@@ -423,6 +432,75 @@ void Interpreter::execute_statement(Module& module, const Stmt& stmt) {
             }
         },
         stmt.node);
+}
+
+ScriptParameter Interpreter::declare_parameter(Module& module, const ParamStmt& node) {
+    ScriptParameter p;
+    p.name = node.name;
+    p.description = node.description;
+    p.span = node.name_span;
+    p.default_value = eval(*node.value, *module.scope);
+    for (const NamedArg& option : node.options) {
+        Value v = eval(*option.value, *module.scope);
+        if (option.name == "choices") {
+            if (!v.is_vector() || v.as_vector().empty())
+                throw ScriptError(option.value->span, "choices must be a vector of one value or more");
+            p.choices = v.as_vector();
+        } else {
+            if (!v.is_number() || !std::isfinite(v.as_number()))
+                throw ScriptError(option.value->span, fmt::format("{} must be a finite number", option.name));
+            (option.name == "min" ? p.min : p.max) = v.as_number();
+        }
+    }
+    if (std::string problem = check_parameter_declaration(p); !problem.empty())
+        throw ScriptError(node.value->span, problem);
+    p.value = p.default_value;
+    if (!module.takes_settings) return p;
+    for (const ParameterSetting& setting : options_.parameter_settings)
+        if (setting.name == p.name) {
+            p.value = setting_value(setting, p);
+            p.set = true;
+        }
+    return p;
+}
+
+// Reads a -D setting as an expression of its own (named `-D NAME` in messages), in a
+// scope with the builtins and nothing of the script's.
+Value Interpreter::setting_value(const ParameterSetting& setting, const ScriptParameter& p) {
+    auto declared_here = [&](ScriptError e) {
+        e.diagnostic.notes.push_back(Diagnostic::note(p.span, fmt::format("`{}` is declared here", p.name)));
+        return e;
+    };
+    if (auto problem = find_text_problem(setting.text))
+        throw declared_here(ScriptError(p.span, fmt::format("-D {}: {}", p.name, problem->message)));
+    if (settings_module_ == kNoModule) settings_module_ = new_module("-D");
+    FileId file = sources_.add("-D " + setting.name, setting.text);
+    const Span whole{file, 0, static_cast<std::uint32_t>(setting.text.size())};
+    ExpressionParseResult parsed = parse_expression(sources_.file(file), file);
+    Value value;
+    if (parsed.ok()) {
+        auto program = std::make_shared<Program>();
+        program->memory = std::move(parsed.memory);
+        const Expr& expr = *parsed.expr;
+        Stmt stmt;
+        stmt.span = expr.span;
+        stmt.node = ExprStmt{std::move(parsed.expr)};
+        program->statements.push_back(std::move(stmt));
+        programs_.push_back(program);
+        try {
+            value = eval(expr, *modules_[settings_module_]->scope);
+        } catch (ScriptError& e) {
+            if (!p.default_value.is_string()) throw declared_here(std::move(e));
+            value = Value::string(setting.text);
+        }
+    } else if (p.default_value.is_string()) {
+        value = Value::string(setting.text);
+    } else {
+        throw declared_here(ScriptError(parsed.errors.front()));
+    }
+    if (std::string problem = check_parameter_value(p, value); !problem.empty())
+        throw declared_here(ScriptError(whole, problem));
+    return value;
 }
 
 void Interpreter::import(Module& module, const ImportStmt& stmt) {
@@ -484,7 +562,7 @@ void Interpreter::import(Module& module, const ImportStmt& stmt) {
             }
         } chain_start{loading_, loading_.empty() && !from_session};
         if (chain_start.pushed) loading_.push_back(module.id);
-        ModuleId id = load_module(shown, std::move(*contents.text), path.parent_path(), key);
+        ModuleId id = load_module(shown, std::move(*contents.text), path.parent_path(), key, false);
         imported = modules_[id].get();
     }
     if (imported->failed) fail_quietly();

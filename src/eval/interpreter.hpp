@@ -28,6 +28,7 @@
 #include "eval/error.hpp"
 #include "eval/import_policy.hpp"
 #include "eval/stack.hpp"
+#include "eval/parameters.hpp"
 #include "eval/value.hpp"
 #include "base/memory_budget.hpp"
 #include "parse/ast.hpp"
@@ -62,6 +63,9 @@ struct InterpreterOptions {
     // found it ends, so that `imp check` shows errors while it goes on. The result
     // still holds them all.
     std::function<void(const Diagnostic&)> on_diagnostic{};
+    // -D settings for the parameters of the file run (run_file, run_source). Imported
+    // files' parameters keep their defaults.
+    std::vector<ParameterSetting> parameter_settings{};
 };
 
 // After the first runtime error, stop the file (run), or go on with the next
@@ -128,6 +132,8 @@ public:
     // Every file an import asked for, read or not, in the order asked (for watching a
     // script's files).
     const std::vector<std::filesystem::path>& imported_paths() const { return imported_paths_; }
+    // The parameters of the files run so far, as declared and set, in order.
+    const std::vector<ScriptParameter>& parameters() const { return parameters_; }
     const std::shared_ptr<Graph>& graph() const { return graph_; }
     const BuiltinRegistry& builtins() const { return *builtins_; }
     std::ostream& out() const { return *out_; }
@@ -142,12 +148,14 @@ private:
     class RunScope;
 
     ModuleId load_module(std::string name, std::string text, std::filesystem::path directory,
-                         std::string key);
+                         std::string key, bool takes_settings);
     void execute(Module& module, const Program& program);
     void execute_statement(Module& module, const Stmt& stmt);
     void import(Module& module, const ImportStmt& stmt);
     void check_not_bound(const Module& module, const std::string& name, Span span);
     void warn_if_hiding_builtin(const Module& module, const std::string& name, Span span);
+    ScriptParameter declare_parameter(Module& module, const ParamStmt& stmt);
+    Value setting_value(const ParameterSetting& setting, const ScriptParameter& p);
     void report(ScriptError& error);
     void stream_diagnostics();   // to options_.on_diagnostic, if set
 
@@ -193,6 +201,8 @@ private:
     std::uint64_t steps_ = 0;
     bool out_of_steps_ = false;   // the run stops: every later statement would fail too
     int run_depth_ = 0;
+    std::vector<ScriptParameter> parameters_;
+    ModuleId settings_module_ = kNoModule;   // where -D settings are evaluated
     std::size_t streamed_errors_ = 0, streamed_warnings_ = 0;   // passed to on_diagnostic so far
 };
 

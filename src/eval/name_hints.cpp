@@ -29,10 +29,8 @@ std::optional<std::string_view> imp_name_for(std::string_view name) {
 }
 
 Definitions::Definitions(const Program& program) {
-    for (const Stmt& stmt : program.statements) {
-        if (const auto* let = std::get_if<LetStmt>(&stmt.node)) first_.emplace(let->name, &stmt);
-        if (const auto* fn = std::get_if<FnStmt>(&stmt.node)) first_.emplace(fn->name, &stmt);
-    }
+    for (const Stmt& stmt : program.statements)
+        if (auto binder = binder_of(stmt)) first_.emplace(binder->name, &stmt);
 }
 
 const Stmt* Definitions::find(std::string_view name) const {
@@ -47,8 +45,7 @@ std::string unknown_name_message(std::string_view name, const Environment& env, 
                            "before it",
                            name);
     if (pending) {
-        const auto* let = std::get_if<LetStmt>(&pending->node);
-        Span at = let ? let->name_span : std::get<FnStmt>(pending->node).name_span;
+        Span at = binder_of(*pending)->name_span;
         return fmt::format("`{}` is used before it is defined: its definition at {} comes later; "
                            "move it above this use",
                            name, describe_location(sources, at));

@@ -1,5 +1,7 @@
 #include "parse/ast.hpp"
 
+#include <type_traits>
+
 namespace imp {
 
 std::string_view unary_op_symbol(UnaryOp op) {
@@ -25,6 +27,18 @@ std::string_view binary_op_symbol(BinaryOp op) {
     case BinaryOp::Or: return "||";
     }
     return "?";
+}
+
+std::optional<Binder> binder_of(const Stmt& stmt) {
+    return std::visit(
+        [](const auto& s) -> std::optional<Binder> {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, LetStmt> || std::is_same_v<T, FnStmt> || std::is_same_v<T, ParamStmt>)
+                return Binder{s.name, s.name_span};
+            else
+                return std::nullopt;
+        },
+        stmt.node);
 }
 
 }  // namespace imp

@@ -6,6 +6,7 @@
 // arguments (a, b), marked `method` only so that the printer can show it.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -68,13 +69,29 @@ struct Param {
 
 struct LetStmt { std::string name; Span name_span; ExprPtr value; };
 struct FnStmt { std::string name; Span name_span; std::vector<Param> params; ExprPtr body; };
+// param NAME = DEFAULT, min: A, max: B, choices: [...]   # description
+// A script's input: bound to DEFAULT unless the command line sets it (-D NAME=VALUE).
+struct ParamStmt {
+    std::string name;
+    Span name_span;
+    ExprPtr value;
+    std::vector<NamedArg> options;   // min, max and choices, as written
+    std::string description;         // the comment that ends its line, without `#`
+};
 struct ImportStmt { std::string path; Span path_span; };
 struct ExprStmt { ExprPtr expr; };
 
 struct Stmt {
     Span span;
-    std::variant<LetStmt, FnStmt, ImportStmt, ExprStmt> node;
+    std::variant<LetStmt, FnStmt, ParamStmt, ImportStmt, ExprStmt> node;
 };
+
+// The name a statement binds (a binding, a function or a parameter), if any.
+struct Binder {
+    std::string_view name;
+    Span name_span;
+};
+std::optional<Binder> binder_of(const Stmt& stmt);
 
 struct Program {
     FileId file = kNoFile;

@@ -124,6 +124,18 @@ private:
         out += ')';
     }
 
+    void print(const ParamStmt& s) {
+        out += "(param " + s.name + ' ';
+        expr(*s.value);
+        for (const NamedArg& option : s.options) {
+            out += " (" + option.name + ' ';
+            expr(*option.value);
+            out += ')';
+        }
+        if (!s.description.empty()) out += ' ' + quoted(s.description);
+        out += ')';
+    }
+
     void print(const ImportStmt& s) { out += "(import " + quoted(s.path) + ')'; }
     void print(const ExprStmt& s) { expr(*s.expr); }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "scan/scanner.hpp"
+#include "source/suggest.hpp"
 
 namespace imp {
 
@@ -330,6 +331,8 @@ private:
             stmt.node = function_definition();
         } else if (check(TokenKind::Import)) {
             stmt.node = import_statement();
+        } else if (check(TokenKind::Identifier) && peek().text == "param" && peek_next().kind == TokenKind::Identifier) {
+            stmt.node = parameter();
         } else if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Equal) {
             stmt.node = binding();
         } else {
@@ -385,6 +388,48 @@ private:
         expect(TokenKind::Equal, "`=` before the function body");
         fn.body = expression();
         return fn;
+    }
+
+    ParamStmt parameter() {
+        advance();  // param
+        const Token& name = advance();
+        ParamStmt param{name.text, name.span, nullptr, {}, {}};
+        if (check(TokenKind::Colon)) throw wrong_separator(name, "parameter defaults", TokenKind::Equal);
+        expect(TokenKind::Equal, fmt::format("`=` and a default value after `param {}`", name.text));
+        param.value = expression();
+        while (match(TokenKind::Comma)) {
+            const Token& option = expect(TokenKind::Identifier, "an option of `param`: min, max or choices");
+            static const std::vector<std::string> kOptions{"min", "max", "choices"};
+            if (std::find(kOptions.begin(), kOptions.end(), option.text) == kOptions.end())
+                throw error_at(option.span, fmt::format("`param` has no option `{}` (its options are min, max "
+                                                        "and choices){}",
+                                                        option.text, did_you_mean(option.text, kOptions)));
+            for (const NamedArg& earlier : param.options)
+                if (earlier.name == option.text) {
+                    SyntaxError e = error_at(option.span, fmt::format("option `{}` is given twice", option.text));
+                    e.diagnostic.notes.push_back(Diagnostic::note(earlier.name_span, "first given here"));
+                    throw e;
+                }
+            if (check(TokenKind::Equal)) throw wrong_separator(option, "`param` options", TokenKind::Colon);
+            expect(TokenKind::Colon, fmt::format("`:` after `{}`", option.text));
+            param.options.push_back({option.text, option.span, expression()});
+        }
+        param.description = line_comment_after(previous_.end);
+        return param;
+    }
+
+    // The text of a `#` comment that follows `at` on its line, trimmed; "" if none.
+    std::string line_comment_after(std::uint32_t at) const {
+        std::string_view text = file_.text();
+        std::size_t i = at;
+        while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) ++i;
+        if (i >= text.size() || text[i] != '#') return {};
+        std::size_t end = text.find('\n', i);
+        std::string_view comment = text.substr(i + 1, (end == std::string_view::npos ? text.size() : end) - i - 1);
+        while (!comment.empty() && (comment.front() == ' ' || comment.front() == '\t')) comment.remove_prefix(1);
+        while (!comment.empty() && (comment.back() == ' ' || comment.back() == '\t' || comment.back() == '\r'))
+            comment.remove_suffix(1);
+        return std::string(comment);
     }
 
     ImportStmt import_statement() {

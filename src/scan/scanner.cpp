@@ -140,6 +140,7 @@ private:
         std::string_view word = text_.substr(at, end - at);
         if (word == "fn" || word == "import") return true;
         while (end < text_.size() && (text_[end] == ' ' || text_[end] == '\t')) ++end;
+        if (word == "param" && end < text_.size() && is_name_start(text_[end])) return true;
         return end < text_.size() && text_[end] == '=' &&
                (end + 1 >= text_.size() || text_[end + 1] != '=');
     }

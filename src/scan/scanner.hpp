@@ -5,8 +5,8 @@
 // Line breaks become Newline tokens. A newline is soft (it does not end the
 // statement) while a bracket is open or when the line ends with a binary operator.
 // One exception keeps a forgotten `)` from swallowing the rest of the file: a line
-// that starts in column 1 with `fn`, `import` or `name =` always begins a new
-// statement, since none of those can continue an expression.
+// that starts in column 1 with `fn`, `import`, `param name` or `name =` always begins
+// a new statement, since none of those can continue an expression.
 
 #include <string_view>
 #include <vector>

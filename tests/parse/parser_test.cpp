@@ -44,6 +44,17 @@ TEST(Parser, Statements) {
               "(let a 1)\n(fn f (x (y 2)) (+ x y))\n(import \"b.imp\")\n(call f a)\n");
 }
 
+TEST(Parser, ParametersTakeOptionsAndTheirLinesComment) {
+    EXPECT_EQ(program("param r = 2, min: 0.5, max: 10   # the  radius \nparam s = \"a\", choices: [\"a\", \"b\"]\n"),
+              "(param r 2 (min 0.5) (max 10) \"the  radius\")\n(param s \"a\" (choices [\"a\" \"b\"]))\n");
+    // `param` is a name unless a name follows it at the start of a statement.
+    EXPECT_EQ(program("param = 1\nparam + 1\n"), "(let param 1)\n(+ param 1)\n");
+    // A line starting with `param NAME` begins a statement even after an unclosed `(`.
+    EXPECT_EQ(errors("a = (1 +\nparam b = 2\n").size(), 1u);
+    EXPECT_EQ(errors("param r = 1, min: 0, min: 1\n").front(),
+              "1:22: option `min` is given twice");
+}
+
 TEST(Parser, SemicolonsAndBlankLinesSeparate) {
     EXPECT_EQ(program("a = 1; b = 2\n\n\n; c\n"), "(let a 1)\n(let b 2)\nc\n");
 }
