@@ -15,6 +15,7 @@ import { colormapNames } from './colormaps.js';
 import { drawLegend, formatValue } from './legend.js';
 import { frameModel } from './framing.js';
 import { describeStage, followPreview, meshUrl } from './live.js';
+import { ParameterPanel, postSettings } from './parameters.js';
 import { fetchGlb, parseGlb } from './loader.js';
 import { readOptions } from './options.js';
 import { curvatureUnderPointer } from './pick.js';
@@ -320,8 +321,20 @@ window.addEventListener('unhandledrejection', (event) => showError(event.reason)
 // --- Live mode --------------------------------------------------------------------
 
 let liveRequested = 0;
+let liveParameters = [];
+// Posts go one at a time, so that imp view takes the settings in the order they were made.
+let posting = Promise.resolve();
+const parameterPanel = new ParameterPanel(document.getElementById('parameters'), (settings) => {
+  posting = posting.then(async () => {
+    const res = await postSettings(settings);
+    if (!res.ok) showError(new Error(`imp view refused the settings: ${await res.text()}`));
+  }).catch(showError);
+});
+document.getElementById('parameters-reset').addEventListener('click', () => parameterPanel.reset(liveParameters));
 
 function followLive(preview) {
+  liveParameters = preview.parameters;
+  parameterPanel.show(preview.parameters);
   ui.live.hidden = false;
   ui.live.textContent = describeStage(preview);
   ui['live-error'].textContent = preview.error;

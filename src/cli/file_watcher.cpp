@@ -1,10 +1,13 @@
 #include "cli/file_watcher.hpp"
 
 #include <poll.h>
+#include <sys/eventfd.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -22,24 +25,37 @@ std::filesystem::path absolute_folder(const std::filesystem::path& file) {
     return full.parent_path();
 }
 
-// Waits until `fd` or `stop_fd` is readable or `timeout_ms` passes (-1: forever).
-// Returns the revents of both.
-std::pair<short, short> poll_two(int fd, int stop_fd, int timeout_ms) {
-    pollfd fds[2] = {{fd, POLLIN, 0}, {stop_fd, POLLIN, 0}};
-    const nfds_t count = stop_fd >= 0 ? 2 : 1;
-    while (::poll(fds, count, timeout_ms) < 0) {
+// Waits until one of `fds` (a negative one is left out) is readable or `timeout_ms`
+// passes (-1: forever). Returns whether each was readable.
+template <std::size_t N>
+std::array<bool, N> poll_all(const std::array<int, N>& fds, int timeout_ms) {
+    std::array<pollfd, N> polled{};
+    for (std::size_t i = 0; i < N; ++i) polled[i] = {fds[i], POLLIN, 0};   // poll skips negative fds
+    while (::poll(polled.data(), N, timeout_ms) < 0) {
         if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "poll");
     }
-    return {fds[0].revents, count == 2 ? fds[1].revents : short{0}};
+    std::array<bool, N> readable{};
+    for (std::size_t i = 0; i < N; ++i) readable[i] = polled[i].revents != 0;
+    return readable;
 }
 
 }  // namespace
 
-FileWatcher::FileWatcher() : fd_(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC)) {
-    if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "cannot watch files (inotify)");
+FileWatcher::FileWatcher()
+    : fd_(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC)), poke_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
+    if (fd_ < 0 || poke_fd_ < 0)
+        throw std::system_error(errno, std::generic_category(), "cannot watch files (inotify)");
 }
 
-FileWatcher::~FileWatcher() { ::close(fd_); }
+FileWatcher::~FileWatcher() {
+    ::close(fd_);
+    ::close(poke_fd_);
+}
+
+void FileWatcher::poke() {
+    const std::uint64_t one = 1;
+    [[maybe_unused]] ssize_t written = ::write(poke_fd_, &one, sizeof one);   // only fails when it is already poked
+}
 
 void FileWatcher::watch(const std::vector<std::filesystem::path>& files) {
     names_.clear();
@@ -65,6 +81,8 @@ void FileWatcher::watch(const std::vector<std::filesystem::path>& files) {
 }
 
 bool FileWatcher::read_events(bool& relevant) {
+    std::uint64_t pokes = 0;
+    if (::read(poke_fd_, &pokes, sizeof pokes) == sizeof pokes) relevant = true;
     alignas(inotify_event) char buffer[16384];
     const ssize_t n = ::read(fd_, buffer, sizeof buffer);
     if (n <= 0) return false;
@@ -87,15 +105,15 @@ bool FileWatcher::changed_since() {
 
 FileWatcher::Wake FileWatcher::wait(int stop_fd, std::chrono::milliseconds quiet) {
     while (!pending_) {
-        auto [events, stop] = poll_two(fd_, stop_fd, -1);
+        auto [events, poked, stop] = poll_all<3>({fd_, poke_fd_, stop_fd}, -1);
         if (stop) return Wake::stopped;
-        if (events) changed_since();
+        if (events || poked) changed_since();
     }
     // The burst ends when the folders have been quiet for `quiet`.
     while (true) {
-        auto [events, stop] = poll_two(fd_, stop_fd, static_cast<int>(quiet.count()));
+        auto [events, poked, stop] = poll_all<3>({fd_, poke_fd_, stop_fd}, static_cast<int>(quiet.count()));
         if (stop) return Wake::stopped;
-        if (!events) break;
+        if (!events && !poked) break;
         bool ignored = false;
         while (read_events(ignored)) {}
     }

@@ -31,11 +31,15 @@ public:
     Wake wait(int stop_fd, std::chrono::milliseconds quiet = std::chrono::milliseconds(150));
     // Whether a change has arrived since the last wait (does not block).
     bool changed_since();
+    // Counts as a change of the watched files, for wait() and changed_since() (imp
+    // view: the page set new parameters). Safe to call from any thread.
+    void poke();
 
 private:
     bool read_events(bool& relevant);   // false when nothing was there to read
 
     int fd_ = -1;
+    int poke_fd_ = -1;   // an eventfd
     std::map<int, std::filesystem::path> folders_;           // watch descriptor -> folder
     std::set<std::pair<std::filesystem::path, std::string>> names_;   // folder, file name
     bool pending_ = false;

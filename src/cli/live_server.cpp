@@ -16,23 +16,6 @@ namespace {
 // How long an idle event stream waits before a comment line, which finds closed pages.
 constexpr auto kKeepAlive = std::chrono::seconds(10);
 
-std::string json_string(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
-            else out += c;
-        }
-    }
-    return out + "\"";
-}
-
 std::string content_type(const std::filesystem::path& file) {
     const std::string ext = file.extension().string();
     if (ext == ".html") return "text/html; charset=utf-8";
@@ -109,6 +92,25 @@ LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(st
         }
         res.set_content(*glb, "model/gltf-binary");
     });
+    // New parameter settings from the page: a JSON object of NAME: imp source text.
+    // Only JSON is taken, so that another site's page cannot post a form here (a JSON
+    // post from elsewhere needs a CORS preflight, which this server never grants).
+    server_->Post("/parameters", [this](const httplib::Request& req, httplib::Response& res) {
+        res.set_header("Cache-Control", "no-store");
+        std::string problem = "the settings must be JSON";
+        if (req.get_header_value("Content-Type").starts_with("application/json")) {
+            nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+            std::map<std::string, std::string> settings;
+            problem = body.is_object() ? "" : "the settings must be a JSON object of NAME: text";
+            for (auto it = body.begin(); problem.empty() && it != body.end(); ++it) {
+                if (!it.value().is_string()) problem = "the setting of `" + it.key() + "` must be a string of imp source";
+                else settings[it.key()] = it.value().get<std::string>();
+            }
+            if (problem.empty()) problem = on_settings_ ? on_settings_(settings) : "this preview takes no settings";
+        }
+        res.status = problem.empty() ? 204 : 400;
+        if (!problem.empty()) res.set_content(problem, "text/plain; charset=utf-8");
+    });
     // Anything else must name one of the viewer's files exactly.
     server_->Get(".*", [this](const httplib::Request& req, httplib::Response& res) {
         auto file = files_.find(req.path);
@@ -149,8 +151,9 @@ void LiveServer::stop() {
 
 std::string LiveServer::state_event() {
     const PreviewState& s = state_;
-    return fmt::format("event: state\ndata: {{\"mesh\": {}, \"stage\": {}, \"resolution\": {}, \"busy\": {}, \"error\": {}}}\n\n",
-                       s.mesh_version, json_string(s.stage), s.resolution, json_string(s.busy), json_string(s.error));
+    nlohmann::json state{{"mesh", s.mesh_version}, {"stage", s.stage},   {"resolution", s.resolution},
+                         {"busy", s.busy},         {"error", s.error},   {"parameters", s.parameters}};
+    return "event: state\ndata: " + state.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n\n";
 }
 
 void LiveServer::publish(const std::function<void(PreviewState&)>& change) {
@@ -180,6 +183,12 @@ void LiveServer::publish_error(std::string error) {
         s.error = std::move(error);
     });
 }
+
+void LiveServer::publish_parameters(nlohmann::json parameters) {
+    publish([&](PreviewState& s) { s.parameters = std::move(parameters); });
+}
+
+void LiveServer::on_settings(SettingsHandler handler) { on_settings_ = std::move(handler); }
 
 void LiveServer::publish_busy(std::string busy) {
     publish([&](PreviewState& s) { s.busy = std::move(busy); });

@@ -3,6 +3,7 @@
 // at start (a request names one of them exactly, or gets 404: no other file and no
 // path outside them is reachable), the current mesh at /mesh.glb, and the preview's
 // state as server-sent events at /events, pushed to every open page when it changes.
+// The page posts new parameter settings to /parameters.
 
 #include <condition_variable>
 #include <cstdint>
@@ -13,6 +14,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 namespace httplib {
 class Server;
@@ -28,7 +31,12 @@ struct PreviewState {
     int resolution = 0;               // cells along the longest side, 0 when --cell chose
     std::string busy;                 // "meshing (coarse)", "" when idle
     std::string error;                // the diagnostics as printed, without colour
+    nlohmann::json parameters = nlohmann::json::array();   // as `imp params --json` lists them
 };
+
+// Takes the page's settings (parameter name -> imp source text); returns "" or why
+// they were refused.
+using SettingsHandler = std::function<std::string(const std::map<std::string, std::string>&)>;
 
 // The page's files: URL path ("/viewer.js") -> file. "/" is index.html.
 using ServedFiles = std::map<std::string, std::filesystem::path>;
@@ -52,12 +60,16 @@ public:
     void publish_mesh(std::string glb, std::string stage, int resolution);
     void publish_error(std::string error);
     void publish_busy(std::string busy);
+    void publish_parameters(nlohmann::json parameters);
+    // Set before start().
+    void on_settings(SettingsHandler handler);
 
 private:
     void publish(const std::function<void(PreviewState&)>& change);
     std::string state_event();   // the state as one event, under the lock
 
     ServedFiles files_;
+    SettingsHandler on_settings_;
     std::unique_ptr<httplib::Server> server_;
     std::thread thread_;
 

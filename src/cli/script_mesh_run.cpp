@@ -5,6 +5,7 @@
 
 #include "cli/common.hpp"
 #include "cli/mesh_job.hpp"
+#include "cli/parameters_json.hpp"
 #include "cli/script_shape.hpp"
 
 namespace imp::cli {
@@ -12,11 +13,12 @@ namespace imp::cli {
 ScriptMeshRun run_script_mesh(const std::string& path, const MeshRequest& request, bool in_memory) {
     ScriptMeshRun run;
     run.files.push_back(path);
-    LoadedScript script = load_script(path, ErrorMode::StopAtFirst, request.allow_any_import, nullptr, &run.errors);
+    LoadedScript script = load_script(path, ErrorMode::StopAtFirst, request.script, nullptr, &run.errors);
     const auto& imported = script.interpreter->imported_paths();
     run.files.insert(run.files.end(), imported.begin(), imported.end());
     run.exit_code = script.exit_code;
     if (run.exit_code != kExitOk) return run;
+    run.parameters = parameters_json(script.interpreter->parameters(), script.interpreter->sources())["parameters"];
 
     const ShapeChoice chosen = choose_shape(script, request);
     if (!chosen.shape) {

@@ -4,8 +4,11 @@
 // files the run read, to watch them.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/mesh_request.hpp"
 
@@ -16,6 +19,8 @@ struct ScriptMeshRun {
     std::string errors;                        // as printed on standard error, when it failed
     std::vector<std::filesystem::path> files;  // the script and every file it asked to import
     std::string glb;                           // the mesh, when asked for in memory
+    // The script's parameters as `imp params --json` lists them, once the script ran.
+    std::optional<nlohmann::json> parameters;
 };
 
 // Runs the script at `path`, meshes its shape and writes request.output, or with

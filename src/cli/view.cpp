@@ -7,7 +7,9 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -64,12 +66,37 @@ std::optional<MeshRequest> coarse_request(const MeshRequest& full) {
 
 int resolution_of(const MeshRequest& r) { return r.cell > 0.0 ? 0 : r.resolution; }
 
+// The parameter settings the page gave last, which take the place of the command
+// line's -D for the same names.
+class PageSettings {
+public:
+    void replace(std::map<std::string, std::string> settings) {
+        std::lock_guard lock(mutex_);
+        settings_ = std::move(settings);
+    }
+    MeshRequest applied_to(MeshRequest request) const {
+        std::lock_guard lock(mutex_);
+        std::vector<std::string>& given = request.script.settings;
+        std::erase_if(given, [&](const std::string& s) {
+            auto setting = parse_parameter_setting(s);
+            return setting && settings_.count(setting->name);
+        });
+        for (const auto& [name, text] : settings_) given.push_back(name + "=" + text);
+        return request;
+    }
+
+private:
+    mutable std::mutex mutex_;
+    std::map<std::string, std::string> settings_;
+};
+
 // Meshes with `request` and shows the result; false when it failed.
 bool mesh_stage(LiveServer& server, FileWatcher& watcher, const std::string& file, const MeshRequest& request,
                 const char* stage) {
     server.publish_busy(fmt::format("meshing ({})", stage));
     ScriptMeshRun run = run_script_mesh(file, request, true);
     watcher.watch(run.files);
+    if (run.parameters) server.publish_parameters(std::move(*run.parameters));
     if (run.exit_code != kExitOk) {
         server.publish_error(run.errors);
         return false;
@@ -98,7 +125,14 @@ int run_view(ViewCommand& cmd) {
         return kExitScriptError;
     }
     const int stop = stop_signal_fd();   // before anything runs that a signal should stop cleanly
+    FileWatcher watcher;
+    PageSettings page;
     LiveServer server(list_viewer_files(viewer));
+    server.on_settings([&](const std::map<std::string, std::string>& settings) {
+        page.replace(settings);
+        watcher.poke();
+        return std::string();
+    });
     int port = 0;
     try {
         port = server.bind(cmd.host, cmd.port);
@@ -121,12 +155,11 @@ int run_view(ViewCommand& cmd) {
     });
     stopper.detach();
 
-    FileWatcher watcher;
     watcher.watch({cmd.file});
     const std::optional<MeshRequest> coarse = coarse_request(cmd.request);
     while (true) {
-        bool ok = coarse ? mesh_stage(server, watcher, cmd.file, *coarse, "coarse") : true;
-        if (ok && !watcher.changed_since()) mesh_stage(server, watcher, cmd.file, cmd.request, "full");
+        bool ok = coarse ? mesh_stage(server, watcher, cmd.file, page.applied_to(*coarse), "coarse") : true;
+        if (ok && !watcher.changed_since()) mesh_stage(server, watcher, cmd.file, page.applied_to(cmd.request), "full");
         if (watcher.wait(stop) == FileWatcher::Wake::stopped) {
             while (true) std::this_thread::sleep_for(std::chrono::hours(1));   // the stopper ends the program
         }
@@ -140,7 +173,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
     CLI::App* view = app.add_subcommand("view", "Preview a script's shape in the browser, meshed again on every change");
     view->add_option("FILE", cmd->file, "The script")->required();
     add_mesh_options(*view, cmd->request, cmd->text);
-    add_import_option(*view, cmd->request.allow_any_import);
+    add_script_input_options(*view, cmd->request.script);
     add_limit_options(*view);
     view->remove_option(view->get_option("--output"));   // the mesh goes to the page
     view->add_option("--port", cmd->port, "Port to serve on (0: any free port; the URL is printed)")

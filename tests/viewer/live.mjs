@@ -13,7 +13,10 @@
 //   4. a syntax error shows in the page as the terminal prints it (file:line:col, no
 //      colour codes) over the last good mesh; fixing it clears it with a new mesh;
 //   5. an edit of an imported file brings a new mesh;
-//   6. SIGINT stops imp view with exit status 0.
+//   6. a script with a `param` gets an input for it in the page's panel; a new value
+//      there brings a new mesh, a value out of range shows the error, and Defaults
+//      goes back; the server takes settings only as JSON;
+//   7. SIGINT stops imp view with exit status 0.
 // Exits 77 (skipped) only when chromium is not installed.
 
 import { spawn, spawnSync } from 'node:child_process';
@@ -41,6 +44,19 @@ function rawRequest(origin, rawPath, method = 'GET') {
     });
     req.on('error', reject);
     req.end();
+  });
+}
+
+function postRequest(origin, rawPath, type, body) {
+  const { hostname, port } = new URL(origin);
+  return new Promise((resolve, reject) => {
+    const req = request({ hostname, port, path: rawPath, method: 'POST', headers: { 'Content-Type': type } }, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => resolve({ status: res.statusCode, body: Buffer.concat(chunks).toString() }));
+    });
+    req.on('error', reject);
+    req.end(body);
   });
 }
 
@@ -207,6 +223,40 @@ async function main() {
     writeFileSync(imported, 'r = 0.5\n');
     s = await waitFor(page, 'the mesh after the import changed', (p) => p.mesh > fixed && p.state === 'ready');
     check(true, `an edit of the imported file brings a new mesh (version ${s.mesh})`);
+
+    // Parameters: the panel lists them, and a change there meshes again.
+    saveByRename(script, 'param radius = 0.5, min: 0.25, max: 2   # the sphere\'s radius\nsphere(radius)\n');
+    const input = page.locator('#parameters input[name="radius"]');
+    await input.waitFor({ state: 'visible', timeout: 60000 });
+    const idle = (p) => p.state === 'ready' && /full mesh/.test(p.live) && !p.live.includes('meshing');
+    s = await waitFor(page, 'the parametric mesh', (p) => p.mesh > fixed && idle(p));
+    const small = s.triangles;
+    const shown = await page.evaluate(() => ({
+      value: document.querySelector('#parameters input[name="radius"]').value,
+      min: document.querySelector('#parameters input[name="radius"]').min,
+      max: document.querySelector('#parameters input[name="radius"]').max,
+      hint: document.querySelector('#parameters .parameter-hint')?.textContent,
+    }));
+    check(shown.value === '0.5' && shown.min === '0.25' && shown.max === '2' && shown.hint === "the sphere's radius",
+      `the panel shows the parameter, its range and description (${JSON.stringify(shown)})`);
+    let version = s.mesh;
+    await input.fill('1');
+    await input.press('Enter');
+    s = await waitFor(page, 'the mesh with radius 1', (p) => p.mesh > version && idle(p));
+    check(s.triangles > 3 * small, `a new radius in the panel brings a new mesh (${small} -> ${s.triangles} triangles)`);
+    version = s.mesh;
+    await input.fill('5');
+    await input.press('Enter');
+    s = await waitFor(page, 'the range error', (p) => p.error);
+    check(/-D radius:1:1: error: 5 is above the maximum, 2/.test(s.errorText), `a value out of range shows the error: ${s.errorText.split('\n')[0]}`);
+    check(s.mesh === version, 'the last good mesh stays on show under it');
+    await page.click('#parameters-reset');
+    s = await waitFor(page, 'the default mesh', (p) => !p.error && p.mesh > version && idle(p));
+    check(s.triangles === small, `Defaults goes back to the script's radius (${s.triangles} triangles)`);
+    const form = await postRequest(origin, '/parameters', 'application/x-www-form-urlencoded', 'radius=2');
+    check(form.status === 400, `a form post of settings is refused (${form.status}: ${form.body})`);
+    const bad = await postRequest(origin, '/parameters', 'application/json', '{"radius": 2}');
+    check(bad.status === 400 && /must be a string/.test(bad.body), `a setting that is not imp text is refused (${bad.status}: ${bad.body})`);
 
     check(outside.length === 0, `the page asked for nothing outside imp view (${outside.join(', ') || 'none'})`);
     check(pageErrors.length === 0, `the page raised no errors (${pageErrors.join('; ') || 'none'})`);

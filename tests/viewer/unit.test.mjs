@@ -1,6 +1,6 @@
 // Unit tests of the viewer's modules, in Node (node --test): colormaps, the automatic
 // range, page options, legend labels, reading a .glb, recolouring and interpolating
-// curvature.
+// curvature, and the settings the parameter panel posts.
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -10,6 +10,7 @@ import { formatValue } from '../../docs/viewer/legend.js';
 import { describeStage, meshUrl } from '../../docs/viewer/live.js';
 import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
+import { impText, layoutKey, settingFromInput } from '../../docs/viewer/parameters.js';
 import { curvatureUnderPointer, interpolateOnTriangle } from '../../docs/viewer/pick.js';
 import { autoRange, automaticRange } from '../../docs/viewer/range.js';
 import { findUndefinedVertices, linearColour, recolourSurface, tabulatedLinearColour, undefinedSrgb } from '../../docs/viewer/recolour.js';
@@ -387,4 +388,23 @@ test('the test server serves its folder and the extra files, and nothing else', 
     rmSync(folder, { recursive: true, force: true });
     rmSync(outside, { recursive: true, force: true });
   }
+});
+
+test('the parameter panel posts settings as imp source', () => {
+  assert.equal(impText(2.5), '2.5');
+  assert.equal(impText(true), 'true');
+  assert.equal(impText('say "hi" \\ bye'), '"say \\"hi\\" \\\\ bye"');
+  assert.equal(impText([1, [2, 'a']]), '[1, [2, "a"]]');
+  const number = { name: 'r', type: 'number', value: 2, text: '2' };
+  assert.equal(settingFromInput(number, { value: ' 3.25 ' }), '3.25');
+  // A string parameter's text is quoted, so that a builtin's name stays text.
+  assert.equal(settingFromInput({ name: 's', type: 'string' }, { value: 'sphere' }), '"sphere"');
+  assert.equal(settingFromInput({ name: 'b', type: 'bool' }, { checked: false }), 'false');
+  const choice = { name: 'c', type: 'string', choices: ['round', 'square'] };
+  assert.equal(settingFromInput(choice, { value: '1' }), '"square"');
+  assert.equal(settingFromInput({ name: 'v', type: 'vector', text: '[1, 2]' }, { value: '[3, 4]' }), '[3, 4]');
+  // New values keep the inputs; another range builds them anew.
+  const key = layoutKey([{ ...number, min: 0, max: 5 }]);
+  assert.equal(layoutKey([{ ...number, value: 4, text: '4', min: 0, max: 5 }]), key);
+  assert.notEqual(layoutKey([{ ...number, min: 0, max: 6 }]), key);
 });
