@@ -176,6 +176,34 @@ ModuleId Interpreter::new_module(std::string name, std::filesystem::path directo
 void Interpreter::allow_rebinding(ModuleId module) { modules_[module]->rebindable = true; }
 
 RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string text, bool undo_on_error) {
+    return run_undoable(id, undo_on_error, [&]() -> std::shared_ptr<const Program> {
+        FileId file = sources_.add(std::move(name), std::move(text));
+        if (auto problem = find_text_problem(sources_.file(file).text())) {
+            auto at = static_cast<std::uint32_t>(problem->offset);
+            errors_->push_back(Diagnostic::error({file, at, at + 1}, problem->message));
+            return nullptr;
+        }
+        ParseResult parsed = parse_program(sources_.file(file), file);
+        if (!parsed.ok()) {
+            for (Diagnostic& d : parsed.errors) errors_->push_back(std::move(d));
+            return nullptr;
+        }
+        return std::move(parsed.program);
+    });
+}
+
+RunResult Interpreter::import_into(ModuleId id, const std::string& path) {
+    return run_undoable(id, true, [&] {
+        auto program = std::make_shared<Program>();
+        Stmt stmt;
+        stmt.node = ImportStmt{path, Span{}};
+        program->statements.push_back(std::move(stmt));
+        return program;
+    });
+}
+
+RunResult Interpreter::run_undoable(ModuleId id, bool undo_on_error,
+                                    const std::function<std::shared_ptr<const Program>()>& make_program) {
     RunResult result;
     result.module = id;
     RunScope scope(*this, result.errors, &result.warnings, undo_on_error ? ErrorMode::StopAtFirst : mode_);
@@ -185,19 +213,9 @@ RunResult Interpreter::run_in_module(ModuleId id, std::string name, std::string 
     bool failed_before = module.failed, failed_import_before = module.failed_import;
     module.last_value.reset();
 
-    FileId file = sources_.add(std::move(name), std::move(text));
-    if (auto problem = find_text_problem(sources_.file(file).text())) {
-        auto at = static_cast<std::uint32_t>(problem->offset);
-        result.errors.push_back(Diagnostic::error({file, at, at + 1}, problem->message));
-    } else {
-        ParseResult parsed = parse_program(sources_.file(file), file);
-        if (!parsed.ok()) {
-            for (Diagnostic& d : parsed.errors) result.errors.push_back(std::move(d));
-        } else {
-            std::shared_ptr<const Program> program = std::move(parsed.program);
-            programs_.push_back(program);
-            execute(module, *program);
-        }
+    if (std::shared_ptr<const Program> program = make_program()) {
+        programs_.push_back(program);
+        execute(module, *program);
     }
     if (!result.errors.empty() && undo_on_error) {
         module.scope->truncate(bindings_before);

@@ -111,6 +111,9 @@ public:
     // failure removes every binding these statements made and keeps the previous
     // last value, leaving the module as it was.
     RunResult run_in_module(ModuleId module, std::string name, std::string text, bool undo_on_error);
+    // Imports the file at `path` into a module, as `import "path"` there would; a
+    // failure leaves the module as it was.
+    RunResult import_into(ModuleId module, const std::string& path);
     // Evaluates one expression (the text named `name` in errors) in a module's scope.
     EvalResult evaluate(ModuleId module, std::string name, std::string text);
 
@@ -147,6 +150,10 @@ private:
     struct CallArgs;
     class RunScope;
 
+    // Runs the program `make_program` gives (none: it reported why) in a module; with
+    // `undo_on_error`, a failure removes its bindings again.
+    RunResult run_undoable(ModuleId module, bool undo_on_error,
+                           const std::function<std::shared_ptr<const Program>()>& make_program);
     ModuleId load_module(std::string name, std::string text, std::filesystem::path directory,
                          std::string key, bool takes_settings);
     void execute(Module& module, const Program& program);

@@ -24,7 +24,13 @@ Session::Outcome Session::submit(std::string text) {
             }
         }
     }
-    RunResult result = interpreter_.run_in_module(module_, name_, std::move(text), true);
+    return outcome_of(interpreter_.run_in_module(module_, name_, std::move(text), true));
+}
+
+Session::Outcome Session::import_file(const std::string& path) { return outcome_of(interpreter_.import_into(module_, path)); }
+
+Session::Outcome Session::outcome_of(RunResult result) {
+    Outcome outcome;
     outcome.errors = std::move(result.errors);
     outcome.warnings = std::move(result.warnings);
     outcome.value = std::move(result.value);

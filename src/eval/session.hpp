@@ -26,6 +26,8 @@ public:
 
     // Parses and runs one input (one or more statements).
     Outcome submit(std::string text);
+    // Imports a script into the session (:load): everything it binds is bound here.
+    Outcome import_file(const std::string& path);
     // The input's syntax tree as S-expressions, one statement per line (for :ast);
     // syntax errors are returned in `errors` instead.
     std::string ast(std::string text, std::vector<Diagnostic>& errors);
@@ -34,6 +36,8 @@ public:
     Interpreter& interpreter() const { return interpreter_; }
 
 private:
+    static Outcome outcome_of(RunResult result);
+
     Interpreter& interpreter_;
     std::string name_;
     ModuleId module_;

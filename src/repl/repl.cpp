@@ -22,20 +22,6 @@ namespace {
 constexpr const char* kSessionName = "<repl>";
 constexpr std::string_view kKeywords[] = {"fn", "import", "if", "then", "else", "true", "false"};
 
-// An imp string literal holding `text`.
-std::string quoted_literal(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (c == '\n') {
-            out += "\\n";
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
-
 std::string canonical(const std::string& path) {
     std::error_code ec;
     return std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec).string();
@@ -273,7 +259,7 @@ void Repl::report_dropped(const Rebuilt& rebuilt) const {
 bool Repl::import_script(State& state, const std::string& path) {
     // An import runs the script as its own file (its imports relative to its folder)
     // and binds everything it defines here; a failed one is undone by the session.
-    Session::Outcome outcome = state.session->submit("import " + quoted_literal(path));
+    Session::Outcome outcome = state.session->import_file(path);
     out_.flush();
     if (outcome.ok()) {
         state.interpreter->render(err_, outcome.warnings, options_.diagnostics);
@@ -302,6 +288,12 @@ bool Repl::reload() {
 
 // ---- Commands
 
+// In CommandId's order.
+const Repl::Handler Repl::kHandlers[] = {
+    &Repl::command_help, &Repl::command_load, &Repl::command_reload, &Repl::command_list,
+    &Repl::command_ast,  &Repl::command_at,   &Repl::command_mesh,   &Repl::command_quit,
+};
+
 bool Repl::run_command(std::string_view line) {
     auto [name, arguments] = split_first_word(line);
     CommandLookup lookup = find_command(name.substr(1));
@@ -327,74 +319,71 @@ bool Repl::run_command(std::string_view line) {
         error("`:" + std::string(command.name) + "` takes no arguments");
         return true;
     }
+    static_assert(std::size(kHandlers) == static_cast<std::size_t>(CommandId::Quit) + 1);
     try {
-        switch (command.id) {
-        case CommandId::Help: command_help(arguments); break;
-        case CommandId::Load: command_load(arguments); break;
-        case CommandId::Reload: command_reload(); break;
-        case CommandId::List: command_list(); break;
-        case CommandId::Ast: command_ast(arguments); break;
-        case CommandId::At: command_at(arguments); break;
-        case CommandId::Mesh: command_mesh(arguments); break;
-        case CommandId::Quit: return false;
-        }
+        return (this->*kHandlers[static_cast<std::size_t>(command.id)])(arguments);
     } catch (const std::exception& e) {
         error(e.what());
     }
     return true;
 }
 
-void Repl::command_help(std::string_view topic) {
+
+bool Repl::command_quit(std::string_view) { return false; }
+
+bool Repl::command_help(std::string_view topic) {
     const BuiltinRegistry& builtins = interpreter().builtins();
     if (topic.empty()) {
         out_ << help_overview(builtins);
-        return;
+        return true;
     }
     if (auto page = help_page(topic, builtins)) {
         out_ << *page;
-        return;
+        return true;
     }
     std::string name(topic);
     if (const Value* v = interpreter().lookup(module(), name)) {
         out_ << name << ": a " << v->type_name() << " bound in this session: " << describe_binding(*v) << '\n';
-        return;
+        return true;
     }
     std::vector<std::string> topics = help_topics(builtins);
     for (const std::string& bound : interpreter().binding_names(module())) topics.push_back(bound);
     std::string message = "no help for `" + name + "`";
     if (auto near = nearest_name(name, topics)) message += "; did you mean `" + *near + "`?";
     error(message + " (:help lists every topic)");
+    return true;
 }
 
-void Repl::command_load(std::string_view arguments) {
+bool Repl::command_load(std::string_view arguments) {
     std::vector<std::string> words = split_words(arguments);
     if (words.size() != 1) {
         error("`:load` needs one file: :load FILE");
-        return;
+        return true;
     }
     bool again = std::any_of(replay_.begin(), replay_.end(),
                              [&](const Replay& r) { return r.is_load && canonical(r.text) == canonical(words[0]); });
     if (again) {
-        command_reload();
-        return;
+        return command_reload({});
     }
     std::size_t before = state_->binding_count();
-    if (!load(words[0])) return;
+    if (!load(words[0])) return true;
     std::size_t added = state_->binding_count() - before;
     out_ << "loaded " << words[0] << ": " << count_text(added, "binding") << " added, "
          << state_->binding_count() << " in the session\n";
+    return true;
 }
 
-void Repl::command_reload() {
-    if (!reload()) return;
+bool Repl::command_reload(std::string_view) {
+    if (!reload()) return true;
     std::size_t count = state_->binding_count();
     std::string scripts;
     for (const Replay& r : replay_)
         if (r.is_load) scripts += (scripts.empty() ? "" : ", ") + r.text;
     out_ << "reloaded " << scripts << ": " << count_text(count, "binding") << " in the session\n";
+    return true;
 }
 
-void Repl::command_list() {
+bool Repl::command_list(std::string_view) {
     struct Row {
         std::string name, type, text;
     };
@@ -409,27 +398,29 @@ void Repl::command_list() {
     }
     if (rows.empty()) {
         out_ << "no bindings yet\n";
-        return;
+        return true;
     }
     for (const Row& r : rows) {
         out_ << "  " << r.name << std::string(name_width + 2 - r.name.size(), ' ') << r.type
              << std::string(type_width + 2 - r.type.size(), ' ') << r.text << '\n';
     }
+    return true;
 }
 
-void Repl::command_ast(std::string_view text) {
+bool Repl::command_ast(std::string_view text) {
     if (text.empty()) {
         error("`:ast` needs an expression or statement: :ast EXPR");
-        return;
+        return true;
     }
     std::vector<Diagnostic> errors;
     std::string tree = state_->session->ast(std::string(text), errors);
     if (!errors.empty()) {
         print_errors(errors);
-        return;
+        return true;
     }
     out_ << tree;
     if (!tree.empty() && tree.back() != '\n') out_ << '\n';
+    return true;
 }
 
 std::optional<Shape> Repl::shape_of(std::string_view expression, std::string_view command) {
@@ -452,54 +443,55 @@ std::optional<Shape> Repl::shape_of(std::string_view expression, std::string_vie
     return std::nullopt;
 }
 
-void Repl::command_at(std::string_view arguments) {
+bool Repl::command_at(std::string_view arguments) {
     constexpr std::string_view usage = "`:at` needs a shape and a point: :at SHAPE x y z, or :at SHAPE [x, y, z]";
     PointSplit split = split_point(arguments);
     if (split.shape.empty() || split.point.empty()) {
         error(usage);
-        return;
+        return true;
     }
     glm::dvec3 p;
     for (std::size_t i = 0; i < split.point.size(); ++i) {
         EvalResult r = interpreter().evaluate(module(), "<at>", split.point[i]);
         if (!r.ok()) {
             print_errors(r.errors);
-            return;
+            return true;
         }
         if (split.point.size() == 1) {
             std::optional<glm::dvec3> v = r.value->to_vec3();
             if (!v) {
                 error("the point must be a vector of three numbers; `" + split.point[i] + "` is " +
                       format_value(*r.value));
-                return;
+                return true;
             }
             p = *v;
         } else {
             if (!r.value->is_number()) {
                 error(std::string("the point's ") + "xyz"[i] + " must be a number; `" + split.point[i] + "` is " +
                       with_article(r.value->type_name()));
-                return;
+                return true;
             }
             p[static_cast<int>(i)] = r.value->as_number();
         }
     }
     std::optional<Shape> shape = shape_of(split.shape, "at");
-    if (!shape) return;
+    if (!shape) return true;
     out_ << split.shape << " at " << vector_text(p) << '\n' << format_point_report(point_report(*shape, p));
+    return true;
 }
 
-void Repl::command_mesh(std::string_view arguments) {
+bool Repl::command_mesh(std::string_view arguments) {
     MeshSplit split = split_mesh(arguments);
     if (split.shape.empty()) {
         error("`:mesh` needs a shape, and may take a file to write: :mesh SHAPE [OUT] [options]");
-        return;
+        return true;
     }
     if (!options_.mesh) {
         error("meshing is not available here");
-        return;
+        return true;
     }
     std::optional<Shape> shape = shape_of(split.shape, "mesh");
-    if (!shape) return;
+    if (!shape) return true;
     // Without a file (nor -o among the options, nor --help), a binding meshes to
     // NAME.glb and any other expression to mesh.glb.
     const auto has = [&](std::initializer_list<std::string_view> names) {
@@ -517,6 +509,7 @@ void Repl::command_mesh(std::string_view arguments) {
     const CatchInterrupts interrupts;
     if (options_.mesh(*shape, rest, out_, err_) != 0) failed_ = true;
     err_.flush();
+    return true;
 }
 
 // ---- History

@@ -99,13 +99,18 @@ private:
     void error(std::string_view message) const;
     int exit_status(const LineReader& reader) const;
 
-    void command_help(std::string_view topic);
-    void command_load(std::string_view arguments);
-    void command_reload();
-    void command_list();
-    void command_ast(std::string_view text);
-    void command_at(std::string_view arguments);
-    void command_mesh(std::string_view arguments);
+    // The command handlers, one for each CommandId (kHandlers in repl.cpp). Each takes
+    // the words after the command; false ends the session.
+    using Handler = bool (Repl::*)(std::string_view arguments);
+    static const Handler kHandlers[];
+    bool command_help(std::string_view topic);
+    bool command_load(std::string_view arguments);
+    bool command_reload(std::string_view);
+    bool command_list(std::string_view);
+    bool command_ast(std::string_view text);
+    bool command_at(std::string_view arguments);
+    bool command_mesh(std::string_view arguments);
+    bool command_quit(std::string_view);
     // The shape (or field, as a shape) an expression typed after a command gives.
     std::optional<Shape> shape_of(std::string_view expression, std::string_view command);
 

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "eval/session.hpp"
 
 namespace imp {
@@ -48,6 +50,29 @@ TEST_F(SessionTest, AFailedInputLeavesTheStateUnchanged) {
     // A failed rebinding leaves the old value in place.
     EXPECT_FALSE(session_.submit("a = 3; oops").ok());
     EXPECT_EQ(in_.lookup(session_.module(), "a")->as_number(), 1.0);
+}
+
+TEST_F(SessionTest, ImportingAFileBindsWhatItDefinesOrNothing) {
+    const auto folder = std::filesystem::temp_directory_path() / ("imp-session-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "good.imp") << "r = 2\nfn twice(v) = 2 * v\n";
+    std::ofstream(folder / "a \"quoted\" name.imp") << "q = 1\n";
+    std::ofstream(folder / "bad.imp") << "s = 1\nt = nope\n";
+    Session::Outcome good = session_.import_file((folder / "good.imp").string());
+    ASSERT_TRUE(good.ok());
+    EXPECT_EQ(session_.submit("twice(r)").value->as_number(), 4.0);
+    // Any file name, quotes included: the path is not spliced into source text.
+    EXPECT_TRUE(session_.import_file((folder / "a \"quoted\" name.imp").string()).ok());
+    EXPECT_NE(in_.lookup(session_.module(), "q"), nullptr);
+    Session::Outcome bad = session_.import_file((folder / "bad.imp").string());
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.errors[0].message, "unknown name `nope`");
+    EXPECT_EQ(in_.lookup(session_.module(), "s"), nullptr);
+    EXPECT_EQ(in_.binding_names(session_.module()), (std::vector<std::string>{"r", "twice", "q"}));
+    Session::Outcome missing = session_.import_file((folder / "missing.imp").string());
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.errors[0].message.find("cannot import"), 0u) << missing.errors[0].message;
+    std::filesystem::remove_all(folder);
 }
 
 // Trying a variation is what a session is for: a name bound again replaces its
