@@ -7,18 +7,12 @@
 
 #include <fmt/format.h>
 
+#include "base/text.hpp"
 #include "eval/error.hpp"
 
 namespace imp {
 
 namespace {
-
-std::string trim(std::string_view s) {
-    std::size_t b = s.find_first_not_of(" \t");
-    if (b == std::string_view::npos) return "";
-    std::size_t e = s.find_last_not_of(" \t");
-    return std::string(s.substr(b, e - b + 1));
-}
 
 bool is_identifier(std::string_view s) {
     if (s.empty()) return false;
@@ -42,11 +36,11 @@ std::vector<std::string> split_parameters(std::string_view list) {
         else if (c == '(' || c == '[') ++depth;
         else if (c == ')' || c == ']') --depth;
         else if (c == ',' && depth == 0) {
-            out.push_back(trim(list.substr(start, i - start)));
+            out.emplace_back(trim(list.substr(start, i - start), kBlanks));
             start = i + 1;
         }
     }
-    std::string last = trim(list.substr(start));
+    std::string last(trim(list.substr(start), kBlanks));
     if (!last.empty() || !out.empty()) out.push_back(last);
     return out;
 }
@@ -58,12 +52,12 @@ void parse_signature(Builtin& b) {
     std::string_view sig = b.signature;
     std::size_t open = sig.find('(');
     if (open == std::string_view::npos) {
-        b.name = trim(sig);
+        b.name = trim(sig, kBlanks);
         b.is_constant = true;
         if (!is_identifier(b.name)) bad("not a name");
         return;
     }
-    b.name = trim(sig.substr(0, open));
+    b.name = trim(sig.substr(0, open), kBlanks);
     if (!is_identifier(b.name)) bad("the function name is not a name");
     if (sig.back() != ')') bad("must end with `)`");
     for (const std::string& p : split_parameters(sig.substr(open + 1, sig.size() - open - 2))) {
@@ -72,12 +66,12 @@ void parse_signature(Builtin& b) {
         if (!b.params.empty() && b.params.back().variadic) bad("only the last parameter may be variadic");
         if (text.size() > 3 && text.ends_with("...")) {
             param.variadic = true;
-            text = trim(text.substr(0, text.size() - 3));
+            text = trim(text.substr(0, text.size() - 3), kBlanks);
         }
         std::size_t eq = text.find('=');
         if (eq != std::string::npos) {
             param.optional = true;
-            text = trim(text.substr(0, eq));
+            text = trim(text.substr(0, eq), kBlanks);
         } else if (!param.variadic && !b.params.empty() && b.params.back().optional) {
             bad("a required parameter follows an optional one");
         }

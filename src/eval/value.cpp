@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "base/memory_budget.hpp"
+#include "base/text.hpp"
 
 namespace imp {
 
@@ -116,17 +117,6 @@ std::string format_number(double v) {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"') out += "\\\"";
-        else if (c == '\\') out += "\\\\";
-        else if (c == '\n') out += "\\n";
-        else out += c;
-    }
-    return out + "\"";
-}
-
 std::string point_text(glm::dvec3 p) {
     return "[" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z) + "]";
 }
@@ -167,7 +157,7 @@ std::string format_item(const Value& v) {
     case ValueType::Nil: return "nil";
     case ValueType::Number: return format_number(v.as_number());
     case ValueType::Bool: return v.as_bool() ? "true" : "false";
-    case ValueType::String: return quoted(v.as_string());
+    case ValueType::String: return quoted_literal(v.as_string());
     case ValueType::Vector: break;
     case ValueType::Function: {
         const Function& f = v.as_function();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/text.hpp"
 #include "export/export_error.hpp"
 #include "export/order_statistics.hpp"
 
@@ -14,14 +15,8 @@ namespace imp {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-    return s;
-}
-
 std::optional<double> parse_number(std::string_view s) {
-    s = trim(s);
+    s = trim(s, kBlanks);
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);   // from_chars refuses '+'
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -69,7 +64,7 @@ ColorRange one_value_range(double v, Colormap map) {
 }  // namespace
 
 RangeSpec parse_range(std::string_view text) {
-    const std::string_view body = trim(text);
+    const std::string_view body = trim(text, kBlanks);
     if (body == "auto") return RangeSpec::automatic();
     const auto fail = [&](const std::string& why) -> ExportError {
         return ExportError("invalid range '" + std::string(text) + "': " + why);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/text.hpp"
 #include "repl/commands.hpp"
 #include "repl/help.hpp"
 #include "repl/interrupt.hpp"
@@ -21,20 +22,6 @@ namespace {
 
 constexpr const char* kSessionName = "<repl>";
 constexpr std::string_view kKeywords[] = {"fn", "import", "if", "then", "else", "true", "false"};
-
-// An imp string literal holding `text`.
-std::string quoted_literal(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (c == '\n') {
-            out += "\\n";
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
 
 std::string canonical(const std::string& path) {
     std::error_code ec;

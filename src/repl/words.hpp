@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-namespace imp {
+#include "base/text.hpp"
 
-std::string_view trim(std::string_view text);
+namespace imp {
 
 // The lines of one input, with their line breaks put back.
 std::string join_lines(const std::vector<std::string>& lines);

@@ -1,0 +1,5 @@
+add_executable(base_tests
+  text_test.cpp
+)
+target_link_libraries(base_tests PRIVATE imp_base GTest::gtest_main)
+gtest_discover_tests(base_tests TEST_PREFIX "base.")

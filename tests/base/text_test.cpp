@@ -1,0 +1,34 @@
+// Trimming and imp string literals.
+
+#include "base/text.hpp"
+
+#include <gtest/gtest.h>
+
+namespace imp {
+namespace {
+
+TEST(Text, TrimDropsBlanksAndLineBreaksAtBothEnds) {
+    EXPECT_EQ(trim(" \t\r\n a \t b\n\r\t "), "a \t b");
+    EXPECT_EQ(trim("ab"), "ab");
+    EXPECT_EQ(trim(""), "");
+    const std::string_view blank = " \t\n";
+    EXPECT_TRUE(trim(blank).empty());
+    EXPECT_EQ(trim(blank).data(), blank.data() + blank.size());   // still inside the text
+}
+
+TEST(Text, TrimDropsOnlyTheCharactersItIsGiven) {
+    EXPECT_EQ(trim(" 1.5\n\t", kBlanks), "1.5\n");
+    EXPECT_EQ(trim("\n 2 ", kBlanks), "\n 2");
+    EXPECT_EQ(trim("xxyxx", "x"), "y");
+}
+
+TEST(Text, QuotedLiteralEscapesQuotesBackslashesAndLineBreaks) {
+    EXPECT_EQ(quoted_literal("plain"), "\"plain\"");
+    EXPECT_EQ(quoted_literal("say \"hi\""), R"("say \"hi\"")");
+    EXPECT_EQ(quoted_literal("C:\\parts\\a.imp"), R"("C:\\parts\\a.imp")");
+    EXPECT_EQ(quoted_literal("two\nlines\ttab"), "\"two\\nlines\ttab\"");
+    EXPECT_EQ(quoted_literal(""), "\"\"");
+}
+
+}  // namespace
+}  // namespace imp
