@@ -14,4 +14,4 @@ add_library(imp_field
   bounded.cpp
 )
 target_include_directories(imp_field PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_field PUBLIC glm::glm)
+target_link_libraries(imp_field PUBLIC imp_base glm::glm)

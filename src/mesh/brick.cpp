@@ -1,21 +1,15 @@
 #include "mesh/brick.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "base/stopwatch.hpp"
 #include "mesh/case_table.hpp"
 
 namespace imp {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Local grid-point numbering inside a brick (x fastest).
 struct LocalPoints {
@@ -73,13 +67,11 @@ public:
         scratch_.triangles.clear();
         scratch_.shared.clear();
         if (!has_sign_change()) return std::move(piece_);
-        auto start = Clock::now();
+        Stopwatch watch;
         extract();
-        piece_.seconds_extract = seconds_since(start);
-        start = Clock::now();
+        piece_.seconds_extract = watch.lap();
         place_vertices();
-        piece_.seconds_refine = seconds_since(start);
-        start = Clock::now();
+        piece_.seconds_refine = watch.lap();
         triangulate();
         // Built in the thread's reused buffers; handed over at their exact sizes.
         if (piece_.vertices.size() <= 65536)
@@ -87,7 +79,7 @@ public:
         else
             piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
         piece_.shared.assign(scratch_.shared.begin(), scratch_.shared.end());
-        piece_.seconds_extract += seconds_since(start);
+        piece_.seconds_extract += watch.seconds();
         return std::move(piece_);
     }
 

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cfloat>
 #include <cstdio>
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -20,6 +19,7 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "base/stopwatch.hpp"
 #include "mesh/brick.hpp"
 #include "mesh/huge_pages.hpp"
 #include "mesh/snap.hpp"
@@ -30,12 +30,6 @@
 namespace imp {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string gigabytes(double bytes) {
     char text[32];
@@ -129,7 +123,7 @@ public:
     }
 
     MeshResult run() {
-        const auto start = Clock::now();
+        const Stopwatch total;
         // More threads than cores would only queue; TBB caps them anyway.
         const int cores = tbb::info::default_concurrency();
         const int threads = options_.threads > 0 ? std::min(options_.threads, cores) : cores;
@@ -158,17 +152,17 @@ public:
                   [](const BrickPiece* a, const BrickPiece* b) { return a->order < b->order; });
         MeshResult result;
         MeshStats& s = result.stats;
-        const auto weld_start = Clock::now();
+        const Stopwatch weld_time;
         const WeldNumbering numbering = options_.weld_serially ? WeldNumbering::serial : WeldNumbering::by_owners;
         WeldResult welded = arena.execute([&] { return weld_pieces(in_order, numbering); });
-        s.seconds_weld = seconds_since(weld_start);
+        s.seconds_weld = weld_time.seconds();
         s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
-        const auto snap_start = Clock::now();
+        const Stopwatch snap_time;
         const SnapReport snapped =
             arena.execute([&] { return snap_to_grid_points(result.mesh, grid_, kSnapReach * grid_.cell,
                                                                   kSpreadTo * grid_.cell); });
-        s.seconds_snap = seconds_since(snap_start);
+        s.seconds_snap = snap_time.seconds();
         s.crowds_merged = snapped.crowds_merged;
         s.crowds_spread = snapped.crowds_spread;
         if (options_.vertex_tapes)
@@ -197,7 +191,7 @@ public:
             s.refined_in_double += p.refined_in_double;
             s.fallback_triangulations += p.fallback_triangulations;
         }
-        s.seconds_total = seconds_since(start);
+        s.seconds_total = total.seconds();
         if (options_.progress) options_.progress(1.0);
         return result;
     }
@@ -281,7 +275,7 @@ private:
         const Tape& tape = *tape_of_parent;
         std::shared_ptr<const Tape> simpler;   // this node's tape, when simplification helps
         if (options_.prune) {
-            const auto start = Clock::now();
+            const Stopwatch prune_time;
             const auto [lo, hi] = node_box(node);
             IntervalEvaluator intervals(tape);
             Interval range = intervals.eval(lo, hi);
@@ -299,7 +293,7 @@ private:
                                 [](Choice c) { return c != Choice::Both; }))
                     simpler = simplified_tapes_.simplified(tape_of_parent, choices);
             }
-            times_.local().prune += seconds_since(start);
+            times_.local().prune += prune_time.seconds();
             if (decided) {
                 report_progress(node_cells(node));
                 return;
@@ -495,7 +489,7 @@ private:
     }
 
     void evaluate_brick_at(std::size_t at) {
-        const auto start = Clock::now();
+        const Stopwatch watch;
         SampledBrick& brick = sampled_[at];
         brick.values = take_block();
         MeshField field(*brick.tape, cap_);
@@ -509,7 +503,7 @@ private:
         ThreadTimes& t = times_.local();
         t.points += counts.evaluated;
         t.rechecked += counts.rechecked;
-        t.evaluate += seconds_since(start);
+        t.evaluate += watch.seconds();
     }
 
     void mesh_brick_at(std::size_t at) {

@@ -1,4 +1,5 @@
 add_executable(base_tests
+  stopwatch_test.cpp
   text_test.cpp
 )
 target_link_libraries(base_tests PRIVATE imp_base GTest::gtest_main)
