@@ -6,6 +6,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "mesh/area_normals.hpp"
+
 namespace imp {
 
 namespace {
@@ -29,21 +31,6 @@ glm::vec3 unit_of_nonzero(glm::dvec3 n) {
 std::optional<glm::vec3> own_normal(const Mesh& mesh, std::size_t v) {
     if (!has_own_normal(mesh, v)) return std::nullopt;
     return unit_of_nonzero(glm::dvec3(mesh.normals[v]));
-}
-
-// Area-weighted face normals summed at each vertex: the fallback where the mesh's own
-// normal is missing or degenerate.
-std::vector<glm::dvec3> face_normal_sums(const Mesh& mesh) {
-    std::vector<glm::dvec3> sums(mesh.positions.size(), glm::dvec3(0.0));
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t i = mesh.indices[t], j = mesh.indices[t + 1], k = mesh.indices[t + 2];
-        const glm::dvec3 a(mesh.positions[i]), b(mesh.positions[j]), c(mesh.positions[k]);
-        const glm::dvec3 n = glm::cross(b - a, c - a);
-        sums[i] += n;
-        sums[j] += n;
-        sums[k] += n;
-    }
-    return sums;
 }
 
 // What the mesh's own normals are, found in one pass on all cores.
@@ -88,7 +75,7 @@ UnitNormals::UnitNormals(const Mesh& mesh) : mesh_(&mesh) {
     const OwnNormals own = survey_own_normals(mesh);
     as_stored_ = own.unit;
     if (own.everywhere) return;
-    const std::vector<glm::dvec3> fallback = face_normal_sums(mesh);
+    const std::vector<glm::dvec3> fallback = area_normal_sums(mesh);
     repaired_.resize(mesh.positions.size());
     for (std::size_t v = 0; v < repaired_.size(); ++v) {
         std::optional<glm::vec3> n = own_normal(mesh, v);

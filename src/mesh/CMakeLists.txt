@@ -1,6 +1,7 @@
 # mesh stage: marching cubes over bricks, welding, mesh topology checks, and curvature at
 # vertices for colouring.
 add_library(imp_mesh
+  area_normals.cpp
   huge_pages.cpp
   case_table.cpp
   mesh_field.cpp

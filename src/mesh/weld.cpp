@@ -9,26 +9,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "mesh/area_normals.hpp"
 #include "mesh/huge_pages.hpp"
 
 namespace imp {
-
-std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh) {
-    std::vector<glm::dvec3> sum(mesh.positions.size(), glm::dvec3(0.0));
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const glm::dvec3 a = mesh.positions[mesh.indices[t]];
-        const glm::dvec3 b = mesh.positions[mesh.indices[t + 1]];
-        const glm::dvec3 c = mesh.positions[mesh.indices[t + 2]];
-        const glm::dvec3 area_normal = glm::cross(b - a, c - a);   // twice the area, outward
-        for (int k = 0; k < 3; ++k) sum[mesh.indices[t + k]] += area_normal;
-    }
-    std::vector<glm::vec3> normals(sum.size(), glm::vec3(0.0f));
-    for (std::size_t v = 0; v < sum.size(); ++v) {
-        const double len = glm::length(sum[v]);
-        if (len > 0.0 && std::isfinite(len)) normals[v] = glm::vec3(sum[v] / len);
-    }
-    return normals;
-}
 
 namespace {
 
@@ -233,12 +217,14 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
     // faces around.
     if (missing > 0) {
         const glm::vec3 none(0.0f);
-        const std::vector<glm::vec3> faces = face_normals_at_vertices(mesh);
+        const std::vector<glm::dvec3> faces = area_normal_sums(mesh);
         for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
             if (mesh.normals[v] != none) continue;
             // A vertex whose triangles have no area has no direction at all; any unit
             // vector keeps the normals valid.
-            mesh.normals[v] = glm::length(faces[v]) > 0.0f ? faces[v] : glm::vec3(0.0f, 0.0f, 1.0f);
+            const double length = glm::length(faces[v]);
+            mesh.normals[v] = length > 0.0 && std::isfinite(length) ? glm::vec3(faces[v] / length)
+                                                                    : glm::vec3(0.0f, 0.0f, 1.0f);
         }
     }
     result.normal_fallbacks = missing;

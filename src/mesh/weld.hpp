@@ -33,8 +33,4 @@ enum class WeldNumbering { by_owners, serial };
 WeldResult weld_pieces(std::span<const BrickPiece* const> pieces,
                        WeldNumbering numbering = WeldNumbering::by_owners);
 
-// The area-weighted average of the normals of the triangles around each vertex
-// (unit, or zero for a vertex no triangle with area uses).
-std::vector<glm::vec3> face_normals_at_vertices(const Mesh& mesh);
-
 }  // namespace imp

@@ -4,6 +4,7 @@ add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
   mesher_test.cpp
+  area_normals_test.cpp
   weld_test.cpp
   huge_page_arena_test.cpp
   vertex_curvature_test.cpp
