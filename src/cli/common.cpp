@@ -6,13 +6,11 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include <unistd.h>
 
-#include "source/read_file.hpp"
 #include "source/utf8.hpp"
 
 namespace imp::cli {
@@ -80,19 +78,14 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, bool allow_any
     loaded.interpreter = std::make_unique<Interpreter>(options);
     *streaming_to = loaded.interpreter.get();
 
-    FileContents contents = read_source_file(path);
-    if (!contents.text) {
-        const std::string message = "cannot read `" + path + "`: " + contents.error;
-        print_usage_error(message);
-        if (errors) *errors = "imp: error: " + message + "\n";
+    std::string unreadable;
+    loaded.result = loaded.interpreter->run_file(path, mode, &unreadable);
+    if (!unreadable.empty()) {
+        print_usage_error(unreadable);
+        if (errors) *errors = "imp: error: " + unreadable + "\n";
         loaded.exit_code = kExitUsage;
         return loaded;
     }
-    if (path == "-")
-        loaded.result = loaded.interpreter->run_source("<stdin>", std::move(*contents.text), mode, ".");
-    else
-        loaded.result = loaded.interpreter->run_source(path, std::move(*contents.text), mode,
-                                                       std::filesystem::path(path).parent_path());
     if (!streaming) {
         print_errors(*loaded.interpreter, loaded.result.warnings);
         print_errors(*loaded.interpreter, loaded.result.errors);

@@ -137,11 +137,13 @@ Interpreter::~Interpreter() {
 
 // ---- Entry points
 
-RunResult Interpreter::run_file(const std::string& path, ErrorMode mode) {
+RunResult Interpreter::run_file(const std::string& path, ErrorMode mode, std::string* unreadable) {
     FileContents contents = read_source_file(path);
     if (!contents.text) {
         RunResult result;
-        result.errors.push_back(Diagnostic::error(Span{}, fmt::format("cannot read `{}`: {}", path, contents.error)));
+        std::string why = fmt::format("cannot read `{}`: {}", path, contents.error);
+        if (unreadable) *unreadable = std::move(why);
+        else result.errors.push_back(Diagnostic::error(Span{}, std::move(why)));
         return result;
     }
     if (path == "-") return run_source("<stdin>", std::move(*contents.text), mode, ".");

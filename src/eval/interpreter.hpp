@@ -91,8 +91,10 @@ public:
     Interpreter& operator=(const Interpreter&) = delete;
 
     // Runs a script file; "-" reads standard input (shown as <stdin>). Imports are
-    // relative to the file's folder.
-    RunResult run_file(const std::string& path, ErrorMode mode = ErrorMode::StopAtFirst);
+    // relative to the file's folder. A file that cannot be read is an error of the
+    // result, or, given `unreadable`, an empty result and the reason there.
+    RunResult run_file(const std::string& path, ErrorMode mode = ErrorMode::StopAtFirst,
+                       std::string* unreadable = nullptr);
     // Runs script text shown under `name`; imports are relative to `directory`.
     RunResult run_source(std::string name, std::string text,
                          ErrorMode mode = ErrorMode::StopAtFirst,

@@ -96,5 +96,26 @@ TEST_F(ImportTest, SyntaxErrorsInTheImportedFile) {
     EXPECT_EQ(r.errors[0].message, "expected an expression, found end of file");
 }
 
+TEST_F(ImportTest, AFileThatCannotBeReadIsAnErrorOrItsReasonWhereAsked) {
+    const std::string missing = (dir_ / "missing.imp").string();
+    const std::string why = "cannot read `" + missing + "`: no such file or directory";
+    RunResult r = run("missing.imp");
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].message, why);
+
+    std::string unreadable;
+    r = in_.run_file(missing, ErrorMode::KeepGoing, &unreadable);
+    EXPECT_EQ(unreadable, why);
+    EXPECT_TRUE(r.ok());
+    EXPECT_TRUE(r.warnings.empty());
+
+    write("main.imp", "1 + 2\n");
+    unreadable.clear();
+    r = in_.run_file((dir_ / "main.imp").string(), ErrorMode::StopAtFirst, &unreadable);
+    EXPECT_TRUE(unreadable.empty());
+    ASSERT_TRUE(r.ok()) << first_error(r);
+    EXPECT_EQ(r.value->as_number(), 3.0);
+}
+
 }  // namespace
 }  // namespace imp
