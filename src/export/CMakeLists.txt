@@ -9,10 +9,9 @@ add_library(imp_export
   gltf_writer.cpp
   linear_light.cpp
   obj_writer.cpp
-  order_statistics.cpp
+  percentiles.cpp
   ply_writer.cpp
   prepared.cpp
-  radix_select.cpp
   stl_writer.cpp
   surface_colors.cpp
   unit_normals.cpp

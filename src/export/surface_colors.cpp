@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "export/export_error.hpp"
-#include "export/order_statistics.hpp"
+#include "export/percentiles.hpp"
 
 namespace imp {
 

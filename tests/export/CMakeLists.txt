@@ -11,7 +11,7 @@ add_executable(export_tests
   gltf_test.cpp
   linear_light_test.cpp
   mesh_formats_test.cpp
-  order_statistics_test.cpp
+  percentiles_test.cpp
   surface_colors_test.cpp
   unit_normals_test.cpp
   value_stream_test.cpp
