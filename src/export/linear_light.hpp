@@ -1,23 +1,16 @@
 #pragma once
-// sRGB colours in linear light, as glTF's COLOR_0 holds them: each component through
-// srgb_to_linear (colormap.hpp) in double and rounded to float, bit for bit, in about
-// half the time, and a fraction of it where components repeat. The transfer function's
-// pow, three per vertex, is most of the cost of colouring a mesh.
-
-#include <cstddef>
+// sRGB colours in linear light, as glTF's COLOR_0 holds them: srgb_to_linear
+// (colormap.hpp) from a table, a few times cheaper than its pow, three per vertex.
 
 #include <glm/glm.hpp>
 
 namespace imp {
 
-// static_cast<float>(srgb_to_linear(static_cast<double>(c))), for every float c.
+// srgb_to_linear(c) in float, linear between a table of it at 4096 steps over [0, 1]:
+// within 1e-7 of the double conversion (an 8-bit step is 4e-3), and that conversion
+// itself at 0, at 1 and outside (0, 1).
 float srgb_to_linear_float(float c);
 
 glm::vec3 linear_light(glm::vec3 srgb);
-
-// out[i] = srgb_to_linear_float(in[i]) for i < n, four at a time in AVX2 lanes where
-// the CPU has them (allow_avx2 false forces the portable path, for tests): a few times
-// cheaper per component than one by one. in and out may be the same.
-void srgb_to_linear_floats(const float* in, float* out, std::size_t n, bool allow_avx2 = true);
 
 }  // namespace imp

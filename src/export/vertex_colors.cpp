@@ -42,9 +42,7 @@ void VertexColors::linear(std::size_t first, std::size_t n, glm::vec3* out) cons
             }
         }
     }
-    static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "a vec3 is its three floats");
-    float* components = &out[0].x;
-    srgb_to_linear_floats(components, components, 3 * n);
+    for (std::size_t k = 0; k < n; ++k) out[k] = linear_light(out[k]);
 }
 
 }  // namespace imp

@@ -32,7 +32,7 @@ public:
     bool empty() const { return stored_.empty() && values_.empty(); }   // no vertex colours
     glm::vec3 srgb(std::size_t v) const;
     glm::vec3 linear(std::size_t v) const { return linear_light(srgb(v)); }
-    // out[k] = linear(first + k) for k < n, converting the components together.
+    // out[k] = linear(first + k) for k < n.
     void linear(std::size_t first, std::size_t n, glm::vec3* out) const;
 
 private:

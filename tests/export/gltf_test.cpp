@@ -16,6 +16,7 @@
 
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
+#include "export/linear_light.hpp"
 #include "export/surface_colors.hpp"
 #include "export/unit_normals.hpp"
 #include "sample_meshes.hpp"
@@ -175,7 +176,7 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
     const std::vector<glm::vec3> srgb = colors_for(mean, Colormap::viridis, part.legend->range);
     ASSERT_EQ(colors.size(), srgb.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {
-        EXPECT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
+        EXPECT_EQ(colors[i], linear_light(srgb[i])) << i;
     }
     EXPECT_NEAR(colors[5].r, srgb_to_linear(0.4), 1e-6);   // the undefined vertex is grey
 
@@ -269,7 +270,7 @@ void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart
         const glm::vec3 own = part.mesh.normals[i];
         ASSERT_EQ(normals[i], unit_as_stored(own) ? own : *unit_in_float(glm::dvec3(own))) << i;
         ASSERT_NEAR(glm::dot(glm::dvec3(normals[i]), glm::dvec3(normals[i])), 1.0, 0x1p-21) << i;
-        ASSERT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
+        ASSERT_EQ(colors[i], linear_light(srgb[i])) << i;
         const float want = std::isfinite(part.curvature[i]) ? static_cast<float>(part.curvature[i]) : 0.0f;
         ASSERT_EQ(k[i], want) << i;
         lo = std::min(lo, want);

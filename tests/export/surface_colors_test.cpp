@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "export/export_error.hpp"
+#include "export/linear_light.hpp"
 #include "sample_meshes.hpp"
 
 namespace imp {
@@ -73,7 +74,7 @@ TEST(SurfaceColors, ColoursMadePerVertexEqualTheWholeArrayOnes) {
         ASSERT_FALSE(colors.empty());
         for (std::size_t v = 0; v < k.size(); ++v) {
             ASSERT_EQ(colors.srgb(v), whole[v]) << colormap_name(map) << " " << v;
-            ASSERT_EQ(colors.linear(v), glm::vec3(srgb_to_linear(glm::dvec3(whole[v])))) << colormap_name(map) << " " << v;
+            ASSERT_EQ(colors.linear(v), linear_light(whole[v])) << colormap_name(map) << " " << v;
         }
     }
 }
@@ -85,7 +86,7 @@ TEST(SurfaceColors, StoredColoursAreTakenAsTheyAre) {
     part.curvature.assign(part.mesh.positions.size(), 1.0);   // written, but not the colour
     const VertexColors colors(part);
     EXPECT_EQ(colors.srgb(3), glm::vec3(0.25f, 0.5f, 1.0f));
-    EXPECT_EQ(colors.linear(3), glm::vec3(srgb_to_linear(glm::dvec3(0.25f, 0.5f, 1.0f))));
+    EXPECT_EQ(colors.linear(3), linear_light(glm::vec3(0.25f, 0.5f, 1.0f)));
 }
 
 TEST(SurfaceColors, ConvertsOptionalAndFloatCurvature) {
