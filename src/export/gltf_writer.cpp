@@ -27,6 +27,7 @@
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
 #include "export/linear_light.hpp"
+#include "export/little_endian.hpp"
 #include "export/prepared.hpp"
 #include "export/value_stream.hpp"
 
@@ -260,22 +261,46 @@ private:
     std::size_t buffer_size_ = 0;
 };
 
-// The model's JSON without its buffer, which the caller describes.
-std::string json_without_buffers(tinygltf::Model model) {
+// The model's JSON, with the BIN chunk as its one buffer, described last: tinygltf
+// would put the buffer in its sorted place among the members and want its bytes in
+// memory, so it writes the rest, one object on one line.
+std::string glb_json(tinygltf::Model model, std::size_t bin_size) {
     model.buffers.clear();
     std::ostringstream out;
     tinygltf::TinyGLTF gltf;
     if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/false, /*writeBinary=*/false) || !out) {
         throw ExportError("the glTF encoder failed");
     }
-    return std::move(out).str();
+    std::string text = std::move(out).str();
+    if (text.ends_with('\n')) text.pop_back();
+    if (!text.starts_with('{') || !text.ends_with('}')) throw ExportError("the glTF encoder failed");
+    text.back() = ',';
+    return text + "\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}";
 }
 
-void put_u32_le(char* at, std::uint32_t v) {
-    for (int k = 0; k < 4; ++k) at[k] = static_cast<char>((v >> (8 * k)) & 0xffu);
+// A .glb up to the BIN chunk's bytes: the 12-byte header, the JSON chunk (padded with
+// spaces to 4 bytes) and, when the BIN chunk has any bytes, its 8-byte header.
+std::string glb_head(std::string json, std::size_t bin_size) {
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    if (json.size() + bin_size + 28 > std::numeric_limits<std::uint32_t>::max()) {
+        throw ExportError("the mesh is too large for a .glb file (4 GiB at most)");
+    }
+    const std::size_t total = 12 + 8 + json.size() + (bin_size > 0 ? 8 + bin_size : 0);
+    std::string head;
+    head.reserve(28 + json.size());
+    put_u32(head, 0x46546C67u);   // "glTF"
+    put_u32(head, 2u);            // the container's version
+    put_u32(head, static_cast<std::uint32_t>(total));
+    put_u32(head, static_cast<std::uint32_t>(json.size()));
+    put_u32(head, 0x4E4F534Au);   // "JSON"
+    head += json;
+    if (bin_size > 0) {
+        put_u32(head, static_cast<std::uint32_t>(bin_size));
+        put_u32(head, 0x004E4942u);   // "BIN"
+    }
+    return head;
 }
 
-// A .glb: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk.
 void write_glb(const ExportScene& scene, const ByteSink& sink) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
     check_lines(scene);
@@ -283,32 +308,7 @@ void write_glb(const ExportScene& scene, const ByteSink& sink) {
     for (const PreparedSurface& s : surfaces) builder.add_surface(s);
     for (const LinePart& l : scene.lines) builder.add_lines(l);
     const std::size_t bin_size = builder.buffer_size();
-
-    // The JSON is one object: its buffer goes in as the last member.
-    std::string text = json_without_buffers(builder.finish(scene));
-    const std::size_t close = text.find_last_of('}');
-    if (close == std::string::npos) throw ExportError("the glTF encoder failed");
-    text.replace(close, std::string::npos, ",\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}");
-    text.resize((text.size() + 3) / 4 * 4, ' ');
-    if (text.size() + bin_size + 28 > std::numeric_limits<std::uint32_t>::max()) {
-        throw ExportError("the mesh is too large for a .glb file (4 GiB at most)");
-    }
-
-    const std::size_t total = 12 + 8 + text.size() + (bin_size > 0 ? 8 + bin_size : 0);
-    std::string head(20, '\0');
-    put_u32_le(&head[0], 0x46546C67u);   // "glTF"
-    put_u32_le(&head[4], 2u);
-    put_u32_le(&head[8], static_cast<std::uint32_t>(total));
-    put_u32_le(&head[12], static_cast<std::uint32_t>(text.size()));
-    put_u32_le(&head[16], 0x4E4F534Au);   // "JSON"
-    head += text;
-    if (bin_size > 0) {
-        char bin[8];
-        put_u32_le(bin, static_cast<std::uint32_t>(bin_size));
-        put_u32_le(bin + 4, 0x004E4942u);   // "BIN"
-        head.append(bin, 8);
-    }
-    sink(head);
+    sink(glb_head(glb_json(builder.finish(scene), bin_size), bin_size));
     builder.write_buffer(sink);
 }
 

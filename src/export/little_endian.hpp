@@ -1,6 +1,6 @@
 #pragma once
 // Appending binary numbers in little-endian order, whatever the host's order (STL and
-// PLY files are little-endian).
+// PLY files and the GLB container are little-endian).
 
 #include <bit>
 #include <cstdint>

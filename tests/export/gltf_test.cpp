@@ -315,6 +315,34 @@ TEST(Gltf, StreamedAndInMemoryGlbAreTheSameBytes) {
     EXPECT_GT(pieces, 10u);   // in blocks, not one whole array at a time
 }
 
+TEST(Gltf, TheContainerIsAHeaderTheJsonChunkAndTheBinChunk) {
+    const std::string bytes = encode_glb(sphere_scene(1.0f, 2));
+    const auto u32_at = [&bytes](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t k = 4; k-- > 0;) v = v << 8 | static_cast<unsigned char>(bytes.at(at + k));
+        return v;
+    };
+    EXPECT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_EQ(u32_at(4), 2u);
+    EXPECT_EQ(u32_at(8), bytes.size());
+    const std::uint32_t json_size = u32_at(12);
+    EXPECT_EQ(json_size % 4, 0u);
+    EXPECT_EQ(bytes.substr(16, 4), "JSON");
+    const std::string json = bytes.substr(20, json_size);
+    EXPECT_EQ(json.front(), '{');
+    // The one buffer, the BIN chunk, is the JSON's last member; spaces pad it.
+    const std::size_t bin_at = 20 + json_size;
+    const std::uint32_t bin_size = u32_at(bin_at);
+    EXPECT_EQ(bin_at + 8 + bin_size, bytes.size());
+    EXPECT_EQ(bytes.substr(bin_at + 4, 4), std::string("BIN\0", 4));
+    const std::string last = ",\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}";
+    const std::size_t end = json.find_last_not_of(' ') + 1;
+    ASSERT_GE(end, last.size());
+    EXPECT_EQ(json.substr(end - last.size(), last.size()), last);
+    EXPECT_LT(json_size - end, 4u);
+    EXPECT_EQ(json.find("\"buffers\""), end - last.size() + 1);   // no other buffers member
+}
+
 TEST(Gltf, LinePartsBecomeLinesPrimitivesBesideTheSurface) {
     ExportScene scene = sphere_scene(1.0f, 1);
     LinePart lines;
