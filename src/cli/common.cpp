@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <variant>
@@ -136,14 +135,13 @@ LoadedScript load_script(const std::string& path, ErrorMode mode, const ScriptIn
 
     FileContents contents = read_source_file(path);
     if (!contents.text) return usage_error("cannot read `" + path + "`: " + contents.error);
-    const std::string name = path == "-" ? "<stdin>" : path;
+    const std::string name = script_name(path);
     auto settings = check_settings(inputs.settings, name, *contents.text);
     if (auto* problem = std::get_if<std::string>(&settings)) return usage_error(*problem);
     options.parameter_settings = std::get<std::vector<ParameterSetting>>(std::move(settings));
     loaded.interpreter = std::make_unique<Interpreter>(options);
     *streaming_to = loaded.interpreter.get();
-    loaded.result = loaded.interpreter->run_source(name, std::move(*contents.text), mode,
-                                                   path == "-" ? "." : std::filesystem::path(path).parent_path());
+    loaded.result = loaded.interpreter->run_source(name, std::move(*contents.text), mode, script_folder(path));
     if (!streaming) {
         print_errors(*loaded.interpreter, loaded.result.warnings);
         print_errors(*loaded.interpreter, loaded.result.errors);

@@ -138,15 +138,22 @@ Interpreter::~Interpreter() {
 
 // ---- Entry points
 
-RunResult Interpreter::run_file(const std::string& path, ErrorMode mode) {
+RunResult Interpreter::run_file(const std::string& path, ErrorMode mode, std::string* unreadable) {
     FileContents contents = read_source_file(path);
     if (!contents.text) {
         RunResult result;
-        result.errors.push_back(Diagnostic::error(Span{}, fmt::format("cannot read `{}`: {}", path, contents.error)));
+        std::string why = fmt::format("cannot read `{}`: {}", path, contents.error);
+        if (unreadable) *unreadable = std::move(why);
+        else result.errors.push_back(Diagnostic::error(Span{}, std::move(why)));
         return result;
     }
-    if (path == "-") return run_source("<stdin>", std::move(*contents.text), mode, ".");
-    return run_source(path, std::move(*contents.text), mode, std::filesystem::path(path).parent_path());
+    return run_source(script_name(path), std::move(*contents.text), mode, script_folder(path));
+}
+
+std::string script_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+std::filesystem::path script_folder(const std::string& path) {
+    return path == "-" ? std::filesystem::path(".") : std::filesystem::path(path).parent_path();
 }
 
 RunResult Interpreter::run_source(std::string name, std::string text, ErrorMode mode,

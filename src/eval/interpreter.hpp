@@ -87,6 +87,11 @@ struct EvalResult {
     bool ok() const { return errors.empty(); }
 };
 
+// How run_file names a script in messages ("-" is <stdin>), and the folder its
+// imports are relative to (standard input's: the working folder).
+std::string script_name(const std::string& path);
+std::filesystem::path script_folder(const std::string& path);
+
 class Interpreter {
 public:
     explicit Interpreter(InterpreterOptions options = {});
@@ -95,8 +100,10 @@ public:
     Interpreter& operator=(const Interpreter&) = delete;
 
     // Runs a script file; "-" reads standard input (shown as <stdin>). Imports are
-    // relative to the file's folder.
-    RunResult run_file(const std::string& path, ErrorMode mode = ErrorMode::StopAtFirst);
+    // relative to the file's folder. A file that cannot be read is an error of the
+    // result, or, given `unreadable`, an empty result and the reason there.
+    RunResult run_file(const std::string& path, ErrorMode mode = ErrorMode::StopAtFirst,
+                       std::string* unreadable = nullptr);
     // Runs script text shown under `name`; imports are relative to `directory`.
     RunResult run_source(std::string name, std::string text,
                          ErrorMode mode = ErrorMode::StopAtFirst,

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "base/text.hpp"
 #include "repl/commands.hpp"
 #include "repl/help.hpp"
 #include "repl/interrupt.hpp"

@@ -16,6 +16,7 @@
 
 #include "export/encoders.hpp"
 #include "export/export_error.hpp"
+#include "export/linear_light.hpp"
 #include "export/surface_colors.hpp"
 #include "export/unit_normals.hpp"
 #include "sample_meshes.hpp"
@@ -175,7 +176,7 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
     const std::vector<glm::vec3> srgb = colors_for(mean, Colormap::viridis, part.legend->range);
     ASSERT_EQ(colors.size(), srgb.size());
     for (std::size_t i = 0; i < colors.size(); ++i) {
-        EXPECT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
+        EXPECT_EQ(colors[i], linear_light(srgb[i])) << i;
     }
     EXPECT_NEAR(colors[5].r, srgb_to_linear(0.4), 1e-6);   // the undefined vertex is grey
 
@@ -269,7 +270,7 @@ void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart
         const glm::vec3 own = part.mesh.normals[i];
         ASSERT_EQ(normals[i], unit_as_stored(own) ? own : *unit_in_float(glm::dvec3(own))) << i;
         ASSERT_NEAR(glm::dot(glm::dvec3(normals[i]), glm::dvec3(normals[i])), 1.0, 0x1p-21) << i;
-        ASSERT_EQ(colors[i], glm::vec3(srgb_to_linear(glm::dvec3(srgb[i])))) << i;
+        ASSERT_EQ(colors[i], linear_light(srgb[i])) << i;
         const float want = std::isfinite(part.curvature[i]) ? static_cast<float>(part.curvature[i]) : 0.0f;
         ASSERT_EQ(k[i], want) << i;
         lo = std::min(lo, want);
@@ -312,6 +313,34 @@ TEST(Gltf, StreamedAndInMemoryGlbAreTheSameBytes) {
     });
     EXPECT_EQ(streamed, encode_glb(scene));
     EXPECT_GT(pieces, 10u);   // in blocks, not one whole array at a time
+}
+
+TEST(Gltf, TheContainerIsAHeaderTheJsonChunkAndTheBinChunk) {
+    const std::string bytes = encode_glb(sphere_scene(1.0f, 2));
+    const auto u32_at = [&bytes](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t k = 4; k-- > 0;) v = v << 8 | static_cast<unsigned char>(bytes.at(at + k));
+        return v;
+    };
+    EXPECT_EQ(bytes.substr(0, 4), "glTF");
+    EXPECT_EQ(u32_at(4), 2u);
+    EXPECT_EQ(u32_at(8), bytes.size());
+    const std::uint32_t json_size = u32_at(12);
+    EXPECT_EQ(json_size % 4, 0u);
+    EXPECT_EQ(bytes.substr(16, 4), "JSON");
+    const std::string json = bytes.substr(20, json_size);
+    EXPECT_EQ(json.front(), '{');
+    // The one buffer, the BIN chunk, is the JSON's last member; spaces pad it.
+    const std::size_t bin_at = 20 + json_size;
+    const std::uint32_t bin_size = u32_at(bin_at);
+    EXPECT_EQ(bin_at + 8 + bin_size, bytes.size());
+    EXPECT_EQ(bytes.substr(bin_at + 4, 4), std::string("BIN\0", 4));
+    const std::string last = ",\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}";
+    const std::size_t end = json.find_last_not_of(' ') + 1;
+    ASSERT_GE(end, last.size());
+    EXPECT_EQ(json.substr(end - last.size(), last.size()), last);
+    EXPECT_LT(json_size - end, 4u);
+    EXPECT_EQ(json.find("\"buffers\""), end - last.size() + 1);   // no other buffers member
 }
 
 TEST(Gltf, LinePartsBecomeLinesPrimitivesBesideTheSurface) {

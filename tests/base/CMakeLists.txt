@@ -1,0 +1,6 @@
+add_executable(base_tests
+  stopwatch_test.cpp
+  text_test.cpp
+)
+target_link_libraries(base_tests PRIVATE imp_base GTest::gtest_main)
+gtest_discover_tests(base_tests TEST_PREFIX "base.")
