@@ -1,9 +1,9 @@
 // imp mesh FILE -o OUT: mesh the script's shape and export it, coloured by curvature.
 
-#include <chrono>
 #include <iostream>
 #include <memory>
 
+#include "base/stopwatch.hpp"
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/limits.hpp"
@@ -42,11 +42,10 @@ void add_mesh_command(CLI::App& app, CommandAction& action) {
                 return kExitUsage;
             }
             if (cmd->watch) return watch_and_mesh(cmd->file, cmd->request);
-            auto start = std::chrono::steady_clock::now();
+            Stopwatch stopwatch;
             LoadedScript script = load_script(cmd->file, ErrorMode::StopAtFirst, cmd->request.script);
             if (script.exit_code != kExitOk) return script.exit_code;
-            double parse_seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            double parse_seconds = stopwatch.seconds();
             const ShapeChoice chosen = choose_shape(script, cmd->request);
             if (!chosen.shape) {
                 print_usage_error(chosen.error);

@@ -1,6 +1,7 @@
 #include "cli/mesh_job.hpp"
 
-#include <chrono>
+#include "base/stopwatch.hpp"
+
 #include <cmath>
 #include <iostream>
 #include <ostream>
@@ -25,12 +26,6 @@
 namespace imp::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 double longest_side(const Bounds& b) {
     glm::dvec3 d = b.hi - b.lo;
@@ -113,11 +108,11 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
                  std::ostream& err, double parse_seconds, std::string* glb) {
     try {
         const ThreadLimit limit(request.threads);
-        auto start = Clock::now();
+        Stopwatch stopwatch;
         MeshBox where = choose_mesh_box(shape, request);
         check_mesh_memory(where, request.max_memory);
         auto tape = tape_for(shape);
-        double compile_seconds = seconds_since(start);
+        double compile_seconds = stopwatch.lap();
 
         ProgressBar bar("meshing", !request.quiet);
         MeshOptions options;
@@ -144,7 +139,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
                                    report.smallest_triangle_area / (cell * cell));
         }
 
-        start = Clock::now();
+        stopwatch.lap();
         std::vector<double> curvature = vertex_curvature(*tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
@@ -154,13 +149,13 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         const std::size_t triangles = result.mesh.triangle_count();
         scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
         if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
-        double colour_seconds = seconds_since(start);
+        double colour_seconds = stopwatch.lap();
 
-        start = Clock::now();
+        stopwatch.lap();
         if (glb) *glb = encode_scene(scene, FileFormat::glb);
         else if (request.output == "-") write_to_standard_output(encode_scene(scene, *request.format));
         else write_scene(request.output, scene, {.replace_read_only = request.force});
-        double write_seconds = seconds_since(start);
+        double write_seconds = stopwatch.lap();
 
         if (request.stats) {
             const MeshStats& s = result.stats;

@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "base/text.hpp"
+
 namespace imp {
 
 namespace {
@@ -12,16 +14,6 @@ std::string number_text(double v) {
     return std::string(buffer, end);
 }
 
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"') out += "\\\"";
-        else if (c == '\\') out += "\\\\";
-        else if (c == '\n') out += "\\n";
-        else out += c;
-    }
-    return out + "\"";
-}
 
 class Printer {
 public:
@@ -37,7 +29,7 @@ public:
 
 private:
     void print(const NumberLiteral& n) { out += number_text(n.value); }
-    void print(const StringLiteral& s) { out += quoted(s.value); }
+    void print(const StringLiteral& s) { out += quoted_literal(s.value); }
     void print(const BoolLiteral& b) { out += b.value ? "true" : "false"; }
     void print(const NameRef& n) { out += n.name; }
 
@@ -132,11 +124,11 @@ private:
             expr(*option.value);
             out += ')';
         }
-        if (!s.description.empty()) out += ' ' + quoted(s.description);
+        if (!s.description.empty()) out += ' ' + quoted_literal(s.description);
         out += ')';
     }
 
-    void print(const ImportStmt& s) { out += "(import " + quoted(s.path) + ')'; }
+    void print(const ImportStmt& s) { out += "(import " + quoted_literal(s.path) + ')'; }
     void print(const ExprStmt& s) { expr(*s.expr); }
 
     // Items separated by spaces; `lead` goes before the first one.
