@@ -32,3 +32,13 @@ string(REPEAT "(" 200000 open)
 string(REPEAT ")" 200000 close)
 file(WRITE ${generated}/deep_nesting.imp "a = ${open}1${close}\n")
 add_golden_case(deep_nesting ${generated})
+
+# The one-file case format's runner (run_case.py) and its own checks: the format's
+# parsing and spelling, and its failure report.
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
+# The interpreter itself rather than a launcher in front of it (such as a version
+# manager's shim), which can take longer to start than a case takes to run.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
+                OUTPUT_VARIABLE golden_python OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+add_test(NAME golden_runner.case_file
+         COMMAND ${golden_python} ${CMAKE_CURRENT_SOURCE_DIR}/case_file_test.py)
