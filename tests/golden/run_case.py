@@ -27,11 +27,22 @@ characters other than space, or such a quoted string (for a word with spaces, an
 empty word, or one holding `"`, `\` or a control character).
 
 The block is the run of such lines that ends the file; one anywhere else is an error.
+unknown_name.imp, for one, ends so (its quoted source line begins with a space, its caret
+line with three):
+
+    # exit: 1
+    # expect-error: unknown_name.imp:2:13: error: unknown name `radus`; did you mean `radius`?
+    # expect-error:  2 | area = pi * radus * radius
+    # expect-error:    |             ^~~~~
 
 NAME.case takes the place of NAME.imp for a case that runs no script of its own (such
-as `imp --version`) or whose script cannot hold a comment (binary input): it holds the
-block alone, after any lines of notes, and a NAME.imp beside it is its input, not a
-case. Scripts named lib_*.imp are imported by other cases and are not cases.
+as `imp --version`, or one that runs another case's script with other arguments) or
+whose script cannot hold a comment: it holds the block alone, after any lines of
+notes, and a NAME.imp beside it is that case's input, not a case. binary_garbage.imp is
+such an input (binary bytes with no final newline); scripts that are text apart from a
+few odd bytes (control characters, invalid UTF-8) carry their block. deep_nesting.case
+runs a script that the build generates, in the folder it is generated in. Scripts named
+lib_*.imp are imported by other cases and are not cases.
 
 With IMP_GOLDEN_UPDATE=1 in the environment the block is rewritten from this run
 (exit status and output; the script, `# args:` and `# stdin:` lines are kept).
