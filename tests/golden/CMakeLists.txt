@@ -5,11 +5,7 @@
 # describes the format. To refresh expectations after a deliberate change:
 # IMP_GOLDEN_UPDATE=1 ctest -R golden, then review the diff.
 
-find_package(Python3 3.9 COMPONENTS Interpreter)
-if(NOT Python3_Interpreter_FOUND)
-  message(WARNING "python3 not found: the golden tests are not registered (scripts/bootstrap installs it)")
-  return()
-endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 # The interpreter itself rather than a launcher in front of it (such as a version
 # manager's shim), which can take longer to start than a case takes to run.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
