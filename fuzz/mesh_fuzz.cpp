@@ -9,7 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
+#include "fuzz/limits.hpp"
 #include "fuzz/script_shape.hpp"
 
 namespace {
@@ -26,12 +27,17 @@ const std::string& output_file() {
 
 }  // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    imp::fuzz::set_fuzzing_limits();
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     auto run = imp::fuzz::run_script(data, size);
     const imp::Shape* shape = run->shape();
     if (!shape) return 0;
 
-    imp::cli::MeshRequest request;
+    imp::MeshRequest request;
     request.output = output_file();
     request.resolution = 8;
     request.threads = 1;
@@ -40,6 +46,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (data[size - 1] & 1) request.bounds = imp::Bounds{glm::dvec3(-2.0), glm::dvec3(2.0)};
     imp::fuzz::NullStream out;
     imp::fuzz::NullStream err;
-    (void)imp::cli::run_mesh_job(*shape, request, out, err);
+    (void)imp::run_mesh_job(*shape, request, out, err);
     return 0;
 }

@@ -1,14 +1,3 @@
-# The mesh job (options, box choice, meshing, colour, extras, writing) is a library
-# of its own, because both `imp mesh` and the REPL's `:mesh` run it.
-add_library(imp_mesh_job
-  mesh_request.cpp
-  mesh_job.cpp
-  scene_extras.cpp
-  progress_bar.cpp
-)
-target_include_directories(imp_mesh_job PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_mesh_job PUBLIC imp_field imp_query imp_mesh imp_export CLI11::CLI11 fmt::fmt TBB::tbb)
-
 # Waiting for files to change, and for SIGINT or SIGTERM (imp view, imp mesh --watch).
 add_library(imp_watch file_watcher.cpp stop_signal.cpp)
 target_include_directories(imp_watch PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -38,7 +27,7 @@ add_executable(imp
 # imp view serves the viewer with cpp-httplib; the source tree's copy is its fallback
 # when the program runs from the build folder.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(imp PRIVATE imp_eval imp_repl imp_mesh_job imp_watch CLI11::CLI11 PkgConfig::HTTPLIB
+target_link_libraries(imp PRIVATE imp_eval imp_repl imp_app imp_watch CLI11::CLI11 PkgConfig::HTTPLIB
                       nlohmann_json::nlohmann_json)
 # Under the sanitizers AddressSanitizer's own operator new must see every allocation.
 if(NOT IMP_SANITIZE)

@@ -11,12 +11,14 @@
 
 #include <CLI/CLI.hpp>
 
+namespace imp {
+struct ScriptInputs;
+}
+
 namespace imp::cli {
 
 using CommandAction = std::function<int()>;
 using AddCommand = void (*)(CLI::App& app, CommandAction& action);
-
-struct ScriptInputs;
 
 // --allow-any-import on `command`: imports may then read any regular file.
 void add_import_option(CLI::App& command, bool& allow_any_import);

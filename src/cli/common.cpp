@@ -1,7 +1,7 @@
 #include "cli/common.hpp"
 
 #include "cli/commands.hpp"
-#include "cli/script_inputs.hpp"
+#include "app/script_inputs.hpp"
 
 #include <algorithm>
 #include <cerrno>

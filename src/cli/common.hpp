@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "cli/script_inputs.hpp"
+#include "app/script_inputs.hpp"
 #include "eval/interpreter.hpp"
 
 namespace imp::cli {

@@ -7,7 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/limits.hpp"
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
 #include "cli/mesh_watch.hpp"
 #include "cli/script_shape.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 
 namespace imp::cli {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "cli/common.hpp"
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
 #include "cli/parameters_json.hpp"
 #include "cli/script_shape.hpp"
 

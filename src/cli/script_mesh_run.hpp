@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 
 namespace imp::cli {
 

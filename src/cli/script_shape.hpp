@@ -1,16 +1,17 @@
 #pragma once
 // Which shape of a script a mesh command meshes: the binding --shape NAME, or the
-// script's value.
+// script's value, meshable by the rule of app/meshable.hpp.
 
+#include <optional>
 #include <string>
 
 #include "cli/common.hpp"
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 
 namespace imp::cli {
 
 struct ShapeChoice {
-    const Shape* shape = nullptr;   // null: `error` says why
+    std::optional<Shape> shape;     // none: `error` says why
     std::string error;              // "the script's value is a number, not a shape"
     int exit_code = kExitOk;        // a wrong --shape is misuse; no shape is the script's error
 };

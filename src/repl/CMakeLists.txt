@@ -14,4 +14,4 @@ add_library(imp_repl
   interrupt.cpp
 )
 target_include_directories(imp_repl PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_repl PUBLIC imp_eval imp_query PRIVATE imp_libedit)
+target_link_libraries(imp_repl PUBLIC imp_eval imp_query imp_app PRIVATE imp_libedit)

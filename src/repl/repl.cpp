@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/text.hpp"
+#include "app/meshable.hpp"
 #include "repl/commands.hpp"
 #include "repl/help.hpp"
 #include "repl/interrupt.hpp"
@@ -430,18 +431,11 @@ std::optional<Shape> Repl::shape_of(std::string_view expression, std::string_vie
         print_errors(result.errors);
         return std::nullopt;
     }
-    const Value& v = *result.value;
-    if (v.is_shape()) return v.as_shape();
-    if (v.is_field()) {
-        Shape s;
-        s.graph = v.as_field().graph;
-        s.node = v.as_field().node;
-        s.kind = "field";
-        return s;
-    }
-    error("`:" + std::string(command) + "` needs a shape or a field; `" + std::string(expression) + "` is " +
-          with_article(v.type_name()));
-    return std::nullopt;
+    Meshable m = meshable(*result.value);
+    if (!m.shape)
+        error("`:" + std::string(command) + "` needs a shape or a field; `" + std::string(expression) + "` is " +
+              with_article(result.value->type_name()));
+    return m.shape;
 }
 
 bool Repl::command_at(std::string_view arguments) {

@@ -11,7 +11,9 @@
 
 #include <tiny_gltf.h>
 
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
+#include "app/meshable.hpp"
+#include "eval/interpreter.hpp"
 #include "export/colormap.hpp"
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
@@ -106,6 +108,30 @@ TEST_F(MeshJobTest, GaussianCurvatureOfATorusMatchesTheClosedForm) {
     }
     EXPECT_TRUE(saw_negative && saw_positive);
     EXPECT_EQ(m.asset.extras.Get("curvature").Get<std::string>(), "gauss");
+}
+
+// One rule for `imp mesh` and `:mesh`: a shape, or a field meshed as an unbounded
+// shape; anything else says what it is.
+TEST_F(MeshJobTest, AFieldIsMeshableAsAShapeAndANumberIsNot) {
+    std::ostringstream out;
+    Interpreter in({&out});
+    RunResult r = in.run_source("t.imp", "f = sqrt(x * x + y * y + z * z) - 1.5\nn = 3\n");
+    ASSERT_TRUE(r.ok());
+    Meshable field = meshable(*in.lookup(r.module, "f"));
+    ASSERT_TRUE(field.shape);
+    EXPECT_EQ(field.shape->kind, "field");
+    Meshable number = meshable(*in.lookup(r.module, "n"));
+    EXPECT_FALSE(number.shape);
+    EXPECT_EQ(number.problem, "a number, not a shape or a field");
+
+    MeshRequest request;
+    request.output = (dir_ / "field.glb").string();
+    request.resolution = 48;
+    tinygltf::Model m = run_and_load(*field.shape, request);
+    std::vector<float> positions = floats(m, m.meshes[0].primitives[0].attributes.at("POSITION"));
+    ASSERT_GT(positions.size(), 3000u);
+    for (std::size_t i = 0; i < positions.size(); i += 3)
+        ASSERT_NEAR(std::hypot(positions[i], positions[i + 1], positions[i + 2]), 1.5, 1e-5) << "vertex " << i / 3;
 }
 
 TEST_F(MeshJobTest, AFailedRunKeepsTheExistingFile) {

@@ -12,8 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <tbb/info.h>
 
-#include "cli/mesh_job.hpp"
-#include "cli/mesh_request.hpp"
+#include "app/mesh_job.hpp"
+#include "app/mesh_request.hpp"
 #include "field/primitives.hpp"
 
 namespace imp::cli {

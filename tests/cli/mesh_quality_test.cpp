@@ -12,7 +12,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
 #include "eval/interpreter.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"

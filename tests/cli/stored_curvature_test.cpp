@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
 #include "eval/interpreter.hpp"
 #include "export/vertex_colors.hpp"
 #include "query/curvature.hpp"

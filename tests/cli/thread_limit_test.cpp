@@ -8,7 +8,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
-#include "cli/thread_limit.hpp"
+#include "app/thread_limit.hpp"
 
 namespace imp::cli {
 namespace {

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-namespace imp::cli {
+namespace imp {
 
 struct ScriptInputs {
     bool allow_any_import = false;       // --allow-any-import
     std::vector<std::string> settings;   // -D NAME=VALUE, as given
 };
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -1,11 +1,11 @@
-#include "cli/progress_bar.hpp"
+#include "app/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 
-namespace imp::cli {
+namespace imp {
 
 ProgressBar::ProgressBar(std::string label, bool enabled)
     : label_(std::move(label)), active_(enabled && isatty(STDERR_FILENO)) {}
@@ -34,4 +34,4 @@ void ProgressBar::finish() {
     active_ = false;
 }
 
-}  // namespace imp::cli
+}  // namespace imp

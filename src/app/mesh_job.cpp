@@ -1,4 +1,4 @@
-#include "cli/mesh_job.hpp"
+#include "app/mesh_job.hpp"
 
 #include "base/stopwatch.hpp"
 
@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "cli/progress_bar.hpp"
-#include "cli/scene_extras.hpp"
-#include "cli/thread_limit.hpp"
+#include "app/progress_bar.hpp"
+#include "app/scene_extras.hpp"
+#include "app/thread_limit.hpp"
 #include "export/export_error.hpp"
 #include "export/export_file.hpp"
 #include "mesh/closest_pair.hpp"
@@ -23,7 +23,7 @@
 #include "query/tighten_bounds.hpp"
 #include "source/utf8.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 namespace {
 
@@ -201,4 +201,4 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
     return 1;
 }
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -4,7 +4,7 @@
 #include <mutex>
 #include <string>
 
-namespace imp::cli {
+namespace imp {
 
 class ProgressBar {
 public:
@@ -27,4 +27,4 @@ private:
     std::mutex mutex_;
 };
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -4,12 +4,12 @@
 //   slice_plane      a plane through the box coloured by the field's value, with
 //                    iso-contour bands and a marked zero line (the scalar cut plane)
 
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 #include "export/scene.hpp"
 #include "field/shape.hpp"
 #include "mesh/mesh.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 // Lines from `count` vertices spread evenly over the mesh (every k-th by index, so
 // the choice is deterministic).
@@ -20,4 +20,4 @@ LinePart gradient_lines(const Shape& shape, const Mesh& mesh, int count, double 
 TrianglePart slice_plane(const Shape& shape, const Bounds& box, const SliceRequest& slice,
                          int cells = 256);
 
-}  // namespace imp::cli
+}  // namespace imp

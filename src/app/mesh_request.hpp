@@ -9,12 +9,12 @@
 #include <CLI/CLI.hpp>
 
 #include "base/memory_budget.hpp"
-#include "cli/script_inputs.hpp"
+#include "app/script_inputs.hpp"
 #include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 struct SliceRequest {
     int axis = 2;          // 0 x, 1 y, 2 z
@@ -58,4 +58,4 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
 // for the user ("--bounds needs six numbers X0,Y0,Z0,X1,Y1,Z1, got 4").
 void finish_mesh_request(MeshRequest& request, const MeshOptionText& text);
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -1,4 +1,4 @@
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -13,7 +13,7 @@
 #include "export/export_error.hpp"
 #include "export/export_file.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 namespace {
 
@@ -160,4 +160,4 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
     }
 }
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -6,10 +6,10 @@
 #include <iosfwd>
 #include <string>
 
-#include "cli/mesh_request.hpp"
+#include "app/mesh_request.hpp"
 #include "field/shape.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 // Meshes `shape` and writes request.output. Errors are printed to `err` as
 // "imp: error: ..." and give a non-zero exit code; `out` receives --stats.
@@ -27,4 +27,4 @@ struct MeshBox {
 };
 MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request);
 
-}  // namespace imp::cli
+}  // namespace imp

@@ -8,7 +8,7 @@
 
 #include <tbb/global_control.h>
 
-namespace imp::cli {
+namespace imp {
 
 class ThreadLimit {
 public:
@@ -20,4 +20,4 @@ private:
     std::optional<tbb::global_control> control_;
 };
 
-}  // namespace imp::cli
+}  // namespace imp

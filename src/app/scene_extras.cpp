@@ -1,4 +1,4 @@
-#include "cli/scene_extras.hpp"
+#include "app/scene_extras.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 
-namespace imp::cli {
+namespace imp {
 
 namespace {
 
@@ -108,4 +108,4 @@ TrianglePart slice_plane(const Shape& shape, const Bounds& box, const SliceReque
     return part;
 }
 
-}  // namespace imp::cli
+}  // namespace imp
