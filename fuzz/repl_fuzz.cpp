@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzz/limits.hpp"
 #include "fuzz/script_shape.hpp"
 #include "repl/commands.hpp"
 #include "repl/repl.hpp"
@@ -48,6 +49,11 @@ private:
 };
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    imp::fuzz::set_fuzzing_limits();
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     imp::fuzz::NullStream out;

@@ -5,9 +5,15 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fuzz/limits.hpp"
 #include "fuzz/script_shape.hpp"
 #include "tape/evaluators.hpp"
 #include "tape/tape.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    imp::fuzz::set_fuzzing_limits();
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // Odd first bytes run as `imp check` does: going on after errors.
