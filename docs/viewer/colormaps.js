@@ -1,6 +1,6 @@
 // The colormaps imp colours curvature with. Each maps t in [0, 1] to an sRGB colour
 // [r, g, b] with channels in [0, 1]. They are the exporter's colormaps (the C++ side,
-// export/colormap.cpp) sample for sample, so recolouring a file here reproduces the
+// color/colormap.cpp) sample for sample, so recolouring a file here reproduces the
 // colours it was written with; tests/viewer checks the two against each other.
 
 export const colormapNames = ['jet', 'hsv', 'viridis', 'coolwarm', 'gray'];

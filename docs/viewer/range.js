@@ -1,4 +1,4 @@
-// The automatic colour range: the exporter's rule (src/export/color_range.hpp), number
+// The automatic colour range: the exporter's rule (src/color/color_range.hpp), number
 // for number, so that a colormap chosen here gets the range imp would have written
 // for it. Over the defined values (NaN and infinities are left out):
 //   - lo and hi are the 2nd and 98th percentiles, so that a crease's few wild values

@@ -13,12 +13,12 @@
 #include "app/progress_bar.hpp"
 #include "app/scene_extras.hpp"
 #include "app/thread_limit.hpp"
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/export_file.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
-#include "mesh/vertex_curvature.hpp"
+#include "color/vertex_curvature.hpp"
 #include "query/tape_cache.hpp"
 #include "query/tighten_bounds.hpp"
 #include "source/utf8.hpp"
@@ -30,23 +30,6 @@ namespace {
 double longest_side(const Bounds& b) {
     glm::dvec3 d = b.hi - b.lo;
     return std::max({d.x, d.y, d.z});
-}
-
-CurvatureKind kind_of(ColorBy by) {
-    switch (by) {
-    case ColorBy::gauss: return CurvatureKind::gauss;
-    case ColorBy::kmax: return CurvatureKind::max;
-    case ColorBy::kmin: return CurvatureKind::min;
-    case ColorBy::mean: case ColorBy::none: break;
-    }
-    return CurvatureKind::mean;
-}
-
-// In double batches on all cores, on the tapes the mesher simplified for each region:
-// the point query's value at each vertex (NaN where curvature is undefined).
-std::vector<double> vertex_curvature(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads) {
-    if (by == ColorBy::none) return {};
-    return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
 }
 
 // The memory meshing the box at this cell size would take, from the surface rather
@@ -140,7 +123,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         stopwatch.lap();
-        std::vector<double> curvature = vertex_curvature(*tape, result, request.coloring.by, request.threads);
+        std::vector<double> curvature = vertex_curvatures_for(*tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         if (request.gradients)
@@ -189,7 +172,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         return 0;
     } catch (const MeshCancelled&) {
         err << "imp: meshing cancelled; nothing was written\n";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         err << "imp: error: " << escape_control_characters(e.what()) << '\n';
     } catch (const std::invalid_argument& e) {
         err << "imp: error: " << escape_control_characters(e.what()) << '\n';

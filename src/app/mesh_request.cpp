@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 #include <tbb/info.h>
 
-#include "export/color_by.hpp"
-#include "export/colormap.hpp"
-#include "export/export_error.hpp"
+#include "color/color_by.hpp"
+#include "color/colormap.hpp"
+#include "base/user_error.hpp"
 #include "export/export_file.hpp"
 
 namespace imp {
@@ -145,7 +145,7 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
                 throw std::invalid_argument("--format is for -o - (standard output); a file's extension picks its format");
             file_format_for(request.output);   // an unknown extension is a usage error
         }
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         throw std::invalid_argument(e.what());
     }
     // More threads than cores would only queue.

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "export/color_range.hpp"
-#include "export/colormap.hpp"
+#include "color/color_range.hpp"
+#include "color/colormap.hpp"
 #include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 

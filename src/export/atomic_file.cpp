@@ -11,20 +11,20 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/interrupt_cleanup.hpp"
 
 namespace imp {
 
 namespace {
 
-ExportError write_error(const std::filesystem::path& target, int error_number) {
+UserError write_error(const std::filesystem::path& target, int error_number) {
     std::string why = std::strerror(error_number);
     // A full disk or the file size limit: named, since the plain sentences are vague.
     if (error_number == EFBIG) why += " (EFBIG: over the file size limit)";
     if (error_number == ENOSPC) why += " (ENOSPC)";
     if (error_number == EDQUOT) why += " (EDQUOT: over the disk quota)";
-    return ExportError("cannot write '" + target.string() + "': " + why);
+    return UserError("cannot write '" + target.string() + "': " + why);
 }
 
 // An existing regular file at the target: its permissions, which the new file takes.
@@ -34,7 +34,7 @@ std::optional<mode_t> existing_mode(const std::filesystem::path& target, const A
     if (::lstat(target.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode)) return std::nullopt;
     const mode_t mode = existing.st_mode & 07777;
     if ((mode & 0222) == 0 && !options.replace_read_only)
-        throw ExportError("cannot write '" + target.string() + "': the file is read-only (--force replaces it)");
+        throw UserError("cannot write '" + target.string() + "': the file is read-only (--force replaces it)");
     return mode;
 }
 
@@ -126,7 +126,7 @@ private:
 void write_file_atomically(const std::filesystem::path& target,
                            const std::function<void(const ByteSink&)>& produce, const AtomicWriteOptions& options) {
     if (!target.has_filename()) {
-        throw ExportError("cannot write '" + target.string() + "': not a file name");
+        throw UserError("cannot write '" + target.string() + "': not a file name");
     }
     TemporaryFile file(target, options);
     produce([&file](std::string_view bytes) { file.write(bytes); });

@@ -19,7 +19,7 @@ struct AtomicWriteOptions {
 // Receives the file's bytes piece by piece.
 using ByteSink = std::function<void(std::string_view bytes)>;
 
-// Throws ExportError such as "cannot write 'out/x.glb': No such file or directory".
+// Throws UserError such as "cannot write 'out/x.glb': No such file or directory".
 // An existing regular file's permissions carry over to the new one; a symbolic link
 // at the target is replaced by the file, and what it pointed at is left alone.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes,

@@ -1,6 +1,6 @@
 #pragma once
 // The file formats, each encoded to bytes in memory (write_scene in export_file.hpp
-// puts them on disk atomically). All throw ExportError on a bad scene.
+// puts them on disk atomically). All throw UserError on a bad scene.
 //   glb   binary glTF 2.0: one JSON chunk, one BIN chunk
 //   gltf  glTF 2.0 JSON with the buffer embedded as a base64 data URI
 //   stl   binary STL, face normals; triangle surfaces only

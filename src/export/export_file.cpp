@@ -7,7 +7,7 @@
 
 #include "export/atomic_file.hpp"
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "source/suggest.hpp"
 
 namespace imp {
@@ -33,12 +33,12 @@ FileFormat file_format_for(const std::filesystem::path& path) {
         if (ext == file_format_extension(f)) return f;
     }
     if (ext.empty()) {
-        throw ExportError(cannot_write(path) + "the file name has no extension to pick the format (supported: " +
+        throw UserError(cannot_write(path) + "the file name has no extension to pick the format (supported: " +
                           std::string(supported_extensions()) + ")");
     }
     std::vector<std::string> known;
     for (FileFormat f : kFormats) known.emplace_back(file_format_extension(f));
-    throw ExportError(cannot_write(path) + "unknown format '" + path.extension().string() + "'" +
+    throw UserError(cannot_write(path) + "unknown format '" + path.extension().string() + "'" +
                       did_you_mean(ext, known) + " (supported: " + std::string(supported_extensions()) + ")");
 }
 
@@ -49,7 +49,7 @@ FileFormat parse_file_format(std::string_view name) {
         if (ext == file_format_extension(f)) return f;
         known.emplace_back(file_format_extension(f).substr(1));
     }
-    throw ExportError("unknown format '" + std::string(name) + "'" + did_you_mean(name, known) +
+    throw UserError("unknown format '" + std::string(name) + "'" + did_you_mean(name, known) +
                       " (expected one of glb, gltf, stl, obj, ply)");
 }
 
@@ -74,7 +74,7 @@ std::string encode_scene(const ExportScene& scene, FileFormat format) {
         case FileFormat::obj: return encode_obj(scene);
         case FileFormat::ply: return encode_ply(scene);
     }
-    throw ExportError("unknown file format");
+    throw UserError("unknown file format");
 }
 
 void write_scene(const std::filesystem::path& path, const ExportScene& scene, const AtomicWriteOptions& options) {
@@ -94,9 +94,9 @@ void write_scene(const std::filesystem::path& path, const ExportScene& scene, co
             };
             try {
                 encode_glb(scene, watched);
-            } catch (const ExportError& e) {
+            } catch (const UserError& e) {
                 if (writing_failed) throw;
-                throw ExportError(cannot_write(path) + e.what());
+                throw UserError(cannot_write(path) + e.what());
             }
         }, options);
         return;
@@ -104,8 +104,8 @@ void write_scene(const std::filesystem::path& path, const ExportScene& scene, co
     std::string bytes;
     try {
         bytes = encode_scene(scene, format);
-    } catch (const ExportError& e) {
-        throw ExportError(cannot_write(path) + e.what());
+    } catch (const UserError& e) {
+        throw UserError(cannot_write(path) + e.what());
     }
     write_file_atomically(path, bytes, options);
 }

@@ -14,10 +14,10 @@ namespace imp {
 
 enum class FileFormat { glb, gltf, stl, obj, ply };
 
-// Throws ExportError: "cannot write 'out.xyz': unknown format '.xyz' (supported: .glb,
+// Throws UserError: "cannot write 'out.xyz': unknown format '.xyz' (supported: .glb,
 // .gltf, .stl, .obj, .ply)".
 FileFormat file_format_for(const std::filesystem::path& path);
-// A format by its name, "glb" or ".glb" (any case). Throws ExportError naming the names.
+// A format by its name, "glb" or ".glb" (any case). Throws UserError naming the names.
 FileFormat parse_file_format(std::string_view name);
 std::string_view file_format_extension(FileFormat format);   // ".glb"
 std::string_view supported_extensions();                     // ".glb, .gltf, .stl, .obj, .ply"
@@ -25,7 +25,7 @@ std::string_view supported_extensions();                     // ".glb, .gltf, .s
 std::string encode_scene(const ExportScene& scene, FileFormat format);
 
 // Encodes in memory first, so bad input fails before the disk is touched. Throws
-// ExportError whose message starts "cannot write '<path>': ".
+// UserError whose message starts "cannot write '<path>': ".
 void write_scene(const std::filesystem::path& path, const ExportScene& scene,
                  const AtomicWriteOptions& options = {});
 

@@ -25,8 +25,8 @@
 
 #include "export/atomic_file.hpp"
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
-#include "export/linear_light.hpp"
+#include "base/user_error.hpp"
+#include "color/linear_light.hpp"
 #include "export/little_endian.hpp"
 #include "export/prepared.hpp"
 #include "export/value_stream.hpp"
@@ -269,11 +269,11 @@ std::string glb_json(tinygltf::Model model, std::size_t bin_size) {
     std::ostringstream out;
     tinygltf::TinyGLTF gltf;
     if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/false, /*writeBinary=*/false) || !out) {
-        throw ExportError("the glTF encoder failed");
+        throw UserError("the glTF encoder failed");
     }
     std::string text = std::move(out).str();
     if (text.ends_with('\n')) text.pop_back();
-    if (!text.starts_with('{') || !text.ends_with('}')) throw ExportError("the glTF encoder failed");
+    if (!text.starts_with('{') || !text.ends_with('}')) throw UserError("the glTF encoder failed");
     text.back() = ',';
     return text + "\"buffers\":[{\"byteLength\":" + std::to_string(bin_size) + "}]}";
 }
@@ -283,7 +283,7 @@ std::string glb_json(tinygltf::Model model, std::size_t bin_size) {
 std::string glb_head(std::string json, std::size_t bin_size) {
     json.resize((json.size() + 3) / 4 * 4, ' ');
     if (json.size() + bin_size + 28 > std::numeric_limits<std::uint32_t>::max()) {
-        throw ExportError("the mesh is too large for a .glb file (4 GiB at most)");
+        throw UserError("the mesh is too large for a .glb file (4 GiB at most)");
     }
     const std::size_t total = 12 + 8 + json.size() + (bin_size > 0 ? 8 + bin_size : 0);
     std::string head;
@@ -328,7 +328,7 @@ std::string encode_text(const ExportScene& scene) {
     std::ostringstream out;
     tinygltf::TinyGLTF gltf;
     if (!gltf.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/true, /*writeBinary=*/false) || !out) {
-        throw ExportError("the glTF encoder failed");
+        throw UserError("the glTF encoder failed");
     }
     return std::move(out).str();
 }

@@ -9,14 +9,14 @@
 #include <fmt/format.h>
 
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/prepared.hpp"
 
 namespace imp {
 
 std::string encode_obj(const ExportScene& scene) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
-    if (surfaces.empty()) throw ExportError("nothing to export: OBJ holds triangle surfaces only");
+    if (surfaces.empty()) throw UserError("nothing to export: OBJ holds triangle surfaces only");
 
     std::string out;
     auto sink = std::back_inserter(out);

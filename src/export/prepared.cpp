@@ -8,7 +8,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 
 #ifndef IMP_VERSION
 #define IMP_VERSION "unknown"
@@ -19,7 +19,7 @@ namespace imp {
 namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::string& name, const std::string& why) {
-    throw ExportError(what + " '" + name + "': " + why);
+    throw UserError(what + " '" + name + "': " + why);
 }
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -53,7 +53,7 @@ std::pair<float, float> PreparedSurface::curvature_bounds() const {
 
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
     if (scene.surfaces.empty() && scene.lines.empty()) {
-        throw ExportError("nothing to export: the scene has no parts");
+        throw UserError("nothing to export: the scene has no parts");
     }
     std::vector<PreparedSurface> out;
     for (const TrianglePart& part : scene.surfaces) {

@@ -34,7 +34,7 @@ struct PreparedSurface {
     std::pair<float, float> curvature_bounds() const;
 };
 
-// Throws ExportError ("surface 'surface': triangle 3 refers to vertex 12, but there
+// Throws UserError ("surface 'surface': triangle 3 refers to vertex 12, but there
 // are 10 vertices") for: no parts, an empty part, a non-finite position, an index out
 // of range, attribute arrays of the wrong length, colours from curvature without a
 // legend or beside stored colours.

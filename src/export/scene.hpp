@@ -14,8 +14,8 @@
 
 #include <glm/glm.hpp>
 
-#include "export/color_range.hpp"
-#include "export/colormap.hpp"
+#include "color/color_range.hpp"
+#include "color/colormap.hpp"
 #include "mesh/mesh.hpp"
 
 namespace imp {

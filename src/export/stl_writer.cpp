@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/little_endian.hpp"
 #include "export/prepared.hpp"
 
@@ -34,8 +34,8 @@ std::string encode_stl(const ExportScene& scene) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
     std::uint64_t triangles = 0;
     for (const PreparedSurface& s : surfaces) triangles += s.part->mesh.triangle_count();
-    if (triangles == 0) throw ExportError("nothing to export: STL holds triangle surfaces only");
-    if (triangles > 0xffffffffu) throw ExportError("too many triangles for STL");
+    if (triangles == 0) throw UserError("nothing to export: STL holds triangle surfaces only");
+    if (triangles > 0xffffffffu) throw UserError("too many triangles for STL");
 
     std::string out;
     out.reserve(84 + 50 * triangles);

@@ -6,8 +6,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "export/export_error.hpp"
-#include "export/percentiles.hpp"
+#include "base/user_error.hpp"
+#include "color/percentiles.hpp"
 
 namespace imp {
 
@@ -34,7 +34,7 @@ TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
         return part;
     }
     if (curvature.size() != part.mesh.positions.size()) {
-        throw ExportError("cannot colour '" + part.name + "': " + std::to_string(curvature.size()) +
+        throw UserError("cannot colour '" + part.name + "': " + std::to_string(curvature.size()) +
                           " curvature values for " + std::to_string(part.mesh.positions.size()) +
                           " vertices");
     }

@@ -11,9 +11,9 @@
 
 #include <glm/glm.hpp>
 
-#include "export/color_by.hpp"
-#include "export/color_range.hpp"
-#include "export/colormap.hpp"
+#include "color/color_by.hpp"
+#include "color/color_range.hpp"
+#include "color/colormap.hpp"
 #include "export/scene.hpp"
 #include "export/vertex_colors.hpp"
 #include "mesh/mesh.hpp"
@@ -36,7 +36,7 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
 // A surface part ready to export, coloured by `curvature` (colors_from_curvature: no
 // colours are stored), with the legend of the range resolved over it. `curvature` has
 // one value per vertex (NaN for undefined) unless how.by is none, when it is ignored.
-// Throws ExportError when the counts disagree.
+// Throws UserError when the counts disagree.
 TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
                              const SurfaceColoring& how, std::string name = "surface");
 

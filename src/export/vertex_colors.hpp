@@ -10,9 +10,9 @@
 
 #include <glm/glm.hpp>
 
-#include "export/color_range.hpp"
-#include "export/colormap.hpp"
-#include "export/linear_light.hpp"
+#include "color/color_range.hpp"
+#include "color/colormap.hpp"
+#include "color/linear_light.hpp"
 #include "export/scene.hpp"
 
 namespace imp {

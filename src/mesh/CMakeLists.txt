@@ -1,5 +1,4 @@
-# mesh stage: marching cubes over bricks, welding, mesh topology checks, and curvature at
-# vertices for colouring.
+# mesh stage: marching cubes over bricks, welding, snapping and mesh topology checks.
 add_library(imp_mesh
   area_normals.cpp
   huge_pages.cpp
@@ -12,7 +11,6 @@ add_library(imp_mesh
   mesher.cpp
   topology.cpp
   closest_pair.cpp
-  vertex_curvature.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb PRIVATE imp_query)
+target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb)

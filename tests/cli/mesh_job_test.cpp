@@ -14,7 +14,7 @@
 #include "app/mesh_job.hpp"
 #include "app/meshable.hpp"
 #include "eval/interpreter.hpp"
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
 

@@ -1,17 +1,13 @@
-# Tests for export: colormaps, ranges, atomic writes, every file format read back, and
+# Tests for export: coloured surfaces, atomic writes, every file format read back, and
 # the Khronos glTF-Validator run over sample outputs.
 add_library(imp_export_test_support STATIC sample_meshes.cpp)
 target_link_libraries(imp_export_test_support PUBLIC imp_export glm::glm)
 
 add_executable(export_tests
   atomic_file_test.cpp
-  color_range_test.cpp
-  colormap_test.cpp
   export_file_test.cpp
   gltf_test.cpp
-  linear_light_test.cpp
   mesh_formats_test.cpp
-  percentiles_test.cpp
   surface_colors_test.cpp
   unit_normals_test.cpp
   value_stream_test.cpp

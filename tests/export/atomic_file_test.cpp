@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "sample_meshes.hpp"
 
 namespace imp {
@@ -54,7 +54,7 @@ TEST(AtomicFile, ADirectoryInTheWayIsAnErrorAndStaysAsItWas) {
     TempDir dir;
     std::filesystem::create_directory(dir / "out.glb");
     test::write_text(dir / "out.glb" / "inside", "kept");
-    EXPECT_THROW(write_file_atomically(dir / "out.glb", "data"), ExportError);
+    EXPECT_THROW(write_file_atomically(dir / "out.glb", "data"), UserError);
     EXPECT_TRUE(std::filesystem::is_directory(dir / "out.glb"));
     EXPECT_EQ(test::read_file(dir / "out.glb" / "inside"), "kept");
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.glb"}));
@@ -66,7 +66,7 @@ TEST(AtomicFile, MissingDirectoryGivesAClearErrorAndNoFile) {
     try {
         write_file_atomically(target, "data");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_EQ(std::string(e.what()), "cannot write '" + target.string() + "': No such file or directory");
     }
     EXPECT_TRUE(dir.entries().empty());
@@ -112,7 +112,7 @@ TEST(AtomicFile, FailingRenameRemovesTheTemporary) {
     try {
         write_file_atomically(dir / "out.glb", "data");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_EQ(std::string(e.what()), "cannot write '" + (dir / "out.glb").string() + "': Is a directory");
     }
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.glb"}));
@@ -144,7 +144,7 @@ TEST(AtomicFile, AReadOnlyFileIsRefusedUnlessReplacingItIsAsked) {
     try {
         write_file_atomically(dir / "a.txt", "new");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_EQ(std::string(e.what()),
                   "cannot write '" + (dir / "a.txt").string() + "': the file is read-only (--force replaces it)");
     }
@@ -174,7 +174,7 @@ TEST(AtomicFile, TheFileSizeLimitIsAnErrorNamingEfbigAndKeepsTheOldFile) {
     std::string message;
     try {
         write_file_atomically(dir / "x.glb", std::string(10000, 'x'));
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         message = e.what();
     }
     ::setrlimit(RLIMIT_FSIZE, &old);
@@ -227,7 +227,7 @@ TEST(AtomicFile, SignalsAreHandledAsBeforeOnceTheFileIsWritten) {
 
 TEST(AtomicFile, RejectsAPathWithoutAFileName) {
     TempDir dir;
-    EXPECT_THROW(write_file_atomically(dir.path() / "", "data"), ExportError);
+    EXPECT_THROW(write_file_atomically(dir.path() / "", "data"), UserError);
     EXPECT_TRUE(dir.entries().empty());
 }
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/surface_colors.hpp"
 #include "sample_meshes.hpp"
 
@@ -28,7 +28,7 @@ TEST(ExportFile, TheExtensionPicksTheFormat) {
 std::string format_error(const std::string& path) {
     try {
         file_format_for(path);
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         return e.what();
     }
     return "no error";
@@ -61,7 +61,7 @@ TEST(ExportFile, BadSceneLeavesAnExistingFileUntouched) {
     try {
         write_scene(dir / "out.glb", bad);
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_EQ(std::string(e.what()), "cannot write '" + (dir / "out.glb").string() +
                                              "': surface 'surface': 241 indices is not a whole number of triangles");
     }
@@ -71,7 +71,7 @@ TEST(ExportFile, BadSceneLeavesAnExistingFileUntouched) {
 
 TEST(ExportFile, MissingDirectoryLeavesNothing) {
     test::TempDir dir;
-    EXPECT_THROW(write_scene(dir / "missing" / "out.stl", small_scene()), ExportError);
+    EXPECT_THROW(write_scene(dir / "missing" / "out.stl", small_scene()), UserError);
     EXPECT_TRUE(dir.entries().empty());
 }
 

@@ -15,8 +15,8 @@
 #include <tiny_gltf.h>
 
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
-#include "export/linear_light.hpp"
+#include "base/user_error.hpp"
+#include "color/linear_light.hpp"
 #include "export/surface_colors.hpp"
 #include "export/unit_normals.hpp"
 #include "sample_meshes.hpp"
@@ -489,7 +489,7 @@ TEST(Gltf, AShapeTallAlongZStandsTallAlongYInTheFile) {
 std::string encode_error(const ExportScene& scene) {
     try {
         encode_glb(scene);
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         return e.what();
     }
     return "no error";
@@ -553,7 +553,7 @@ TEST(Gltf, ColoringRefusesAMismatchedCurvatureArray) {
     try {
         colored_surface(test::icosphere(1.0f, 0), std::vector<double>(3, 1.0), SurfaceColoring{}, "ball");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_STREQ(e.what(), "cannot colour 'ball': 3 curvature values for 12 vertices");
     }
 }

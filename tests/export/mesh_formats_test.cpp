@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "export/encoders.hpp"
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/surface_colors.hpp"
 #include "sample_meshes.hpp"
 
@@ -79,7 +79,7 @@ TEST(Stl, BinaryStlHoldsEveryTriangleWithOutwardFaceNormals) {
 TEST(Stl, RefusesAScenewithoutSurfaces) {
     ExportScene scene;
     scene.lines.push_back(LinePart{"g", {{0, 0, 0}, {1, 0, 0}}, {}, {}, glm::vec3(1.0f)});
-    EXPECT_THROW(encode_stl(scene), ExportError);
+    EXPECT_THROW(encode_stl(scene), UserError);
 }
 
 TEST(Obj, ObjListsPositionsColoursNormalsAndFaces) {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "export/export_error.hpp"
-#include "export/linear_light.hpp"
+#include "base/user_error.hpp"
+#include "color/linear_light.hpp"
 #include "sample_meshes.hpp"
 
 namespace imp {
@@ -111,7 +111,7 @@ TEST(SurfaceColors, ParsesTheColourOption) {
     try {
         parse_color_by("H");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_STREQ(e.what(), "unknown curvature 'H' to colour by (expected one of mean, gauss, kmax, kmin, none)");
     }
 }

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <limits>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "sample_meshes.hpp"

@@ -7,7 +7,6 @@ add_executable(imp_mesh_tests
   area_normals_test.cpp
   weld_test.cpp
   huge_page_arena_test.cpp
-  vertex_curvature_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
 gtest_discover_tests(imp_mesh_tests)

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "export/color_range.hpp"
-#include "export/colormap.hpp"
+#include "color/color_range.hpp"
+#include "color/colormap.hpp"
 
 namespace {
 

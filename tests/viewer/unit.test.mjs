@@ -85,7 +85,7 @@ test('sRGB decodes to linear light', () => {
 });
 
 // The automatic range: the same data and the same numbers as the exporter's test
-// (tests/export/color_range_test.cpp).
+// (tests/color/color_range_test.cpp).
 const near = (actual, expected, tolerance, what) => assert.ok(Math.abs(actual - expected) <= tolerance, `${what}: ${actual} vs ${expected}`);
 const sequentialMaps = colormapNames.filter((name) => !isDiverging(name));
 const position = ([lo, hi], v) => normalizedValue(v, lo, hi);

@@ -1,4 +1,4 @@
-#include "export/color_range.hpp"
+#include "color/color_range.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "base/text.hpp"
-#include "export/export_error.hpp"
-#include "export/percentiles.hpp"
+#include "base/user_error.hpp"
+#include "color/percentiles.hpp"
 
 namespace imp {
 
@@ -40,8 +40,8 @@ ColorRange one_value_range(double v, Colormap map) {
 RangeSpec parse_range(std::string_view text) {
     const std::string_view body = trim(text, kBlanks);
     if (body == "auto") return RangeSpec::automatic();
-    const auto fail = [&](const std::string& why) -> ExportError {
-        return ExportError("invalid range '" + std::string(text) + "': " + why);
+    const auto fail = [&](const std::string& why) -> UserError {
+        return UserError("invalid range '" + std::string(text) + "': " + why);
     };
     const auto comma = body.find(',');
     if (comma == std::string_view::npos || body.find(',', comma + 1) != std::string_view::npos) {

@@ -1,4 +1,4 @@
-#include "export/percentiles.hpp"
+#include "color/percentiles.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The percentiles of the finite values and of their magnitudes, against sorted copies:
 // spread, clustered, duplicated and adversarially ordered values.
 
-#include "export/percentiles.hpp"
+#include "color/percentiles.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "color/color_by.hpp"
 #include "mesh/mesher.hpp"
 #include "query/curvature.hpp"
 #include "tape/tape.hpp"
@@ -28,5 +29,9 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
 std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
                                       std::span<const VertexTapeRun> runs, CurvatureKind kind,
                                       int threads = 0);
+
+// What --color asks for at each vertex of a mesh, on the tapes the mesher simplified
+// for each region; empty for ColorBy::none.
+std::vector<double> vertex_curvatures_for(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads = 0);
 
 }  // namespace imp

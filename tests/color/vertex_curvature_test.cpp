@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "mesh/mesher.hpp"
-#include "mesh/vertex_curvature.hpp"
+#include "color/vertex_curvature.hpp"
 #include "query/curvature.hpp"
 #include "tape/evaluators.hpp"
-#include "test_shapes.hpp"
+#include "../mesh/test_shapes.hpp"
 
 namespace imp {
 namespace {

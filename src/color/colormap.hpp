@@ -16,7 +16,7 @@ namespace imp {
 
 enum class Colormap { jet, hsv, viridis, coolwarm, gray };
 
-// "jet", "hsv", "viridis", "coolwarm", "gray" (also "grey"). Throws ExportError naming
+// "jet", "hsv", "viridis", "coolwarm", "gray" (also "grey"). Throws UserError naming
 // the accepted names otherwise.
 Colormap parse_colormap(std::string_view name);
 std::string_view colormap_name(Colormap map);

@@ -1,9 +1,9 @@
-#include "export/linear_light.hpp"
+#include "color/linear_light.hpp"
 
 #include <array>
 #include <cstddef>
 
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 
 namespace imp {
 

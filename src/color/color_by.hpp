@@ -8,7 +8,7 @@ namespace imp {
 
 enum class ColorBy { mean, gauss, kmax, kmin, none };
 
-// "mean", "gauss", "kmax", "kmin", "none". Throws ExportError naming them otherwise.
+// "mean", "gauss", "kmax", "kmin", "none". Throws UserError naming them otherwise.
 ColorBy parse_color_by(std::string_view name);
 std::string_view color_by_name(ColorBy by);
 std::string_view color_by_names();   // "mean, gauss, kmax, kmin, none"

@@ -1,4 +1,4 @@
-#include "export/color_range.hpp"
+#include "color/color_range.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 
 namespace imp {
 namespace {
@@ -156,7 +156,7 @@ TEST(ColorRange, ParsesAutoAndExplicitRanges) {
 std::string range_error(const std::string& text) {
     try {
         parse_range(text);
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         return e.what();
     }
     return "no error";

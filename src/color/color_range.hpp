@@ -20,7 +20,7 @@
 #include <span>
 #include <string_view>
 
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 
 namespace imp {
 
@@ -41,7 +41,7 @@ struct RangeSpec {
 };
 
 // "auto" or "LO,HI" (two finite numbers, LO < HI; spaces allowed around each).
-// Throws ExportError explaining what was wrong.
+// Throws UserError explaining what was wrong.
 RangeSpec parse_range(std::string_view text);
 
 // The percentile (0..100) of the finite values, interpolating linearly between order

@@ -1,4 +1,4 @@
-#include "mesh/vertex_curvature.hpp"
+#include "color/vertex_curvature.hpp"
 
 #include <algorithm>
 #include <array>
@@ -130,6 +130,25 @@ std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec
         });
     });
     return result;
+}
+
+namespace {
+
+CurvatureKind kind_of(ColorBy by) {
+    switch (by) {
+    case ColorBy::gauss: return CurvatureKind::gauss;
+    case ColorBy::kmax: return CurvatureKind::max;
+    case ColorBy::kmin: return CurvatureKind::min;
+    case ColorBy::mean: case ColorBy::none: break;
+    }
+    return CurvatureKind::mean;
+}
+
+}  // namespace
+
+std::vector<double> vertex_curvatures_for(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads) {
+    if (by == ColorBy::none) return {};
+    return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
 }
 
 }  // namespace imp

@@ -1,11 +1,11 @@
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "source/suggest.hpp"
 
 namespace imp {
@@ -95,7 +95,7 @@ Colormap parse_colormap(std::string_view name) {
     if (name == "viridis") return Colormap::viridis;
     if (name == "coolwarm") return Colormap::coolwarm;
     if (name == "gray" || name == "grey") return Colormap::gray;
-    throw ExportError("unknown colormap '" + std::string(name) + "'" +
+    throw UserError("unknown colormap '" + std::string(name) + "'" +
                       did_you_mean(name, {"jet", "hsv", "viridis", "coolwarm", "gray"}) + " (expected one of " +
                       std::string(colormap_names()) + ")");
 }

@@ -1,7 +1,7 @@
 // The table's sRGB -> linear conversion against srgb_to_linear in double: how far from
 // it any float goes, its order, its 8-bit colours, and the inputs it hands on.
 
-#include "export/linear_light.hpp"
+#include "color/linear_light.hpp"
 
 #include <bit>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 
 namespace imp {
 namespace {

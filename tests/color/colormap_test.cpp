@@ -1,8 +1,8 @@
-#include "export/colormap.hpp"
+#include "color/colormap.hpp"
 
 #include <gtest/gtest.h>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 
 namespace imp {
 namespace {
@@ -87,7 +87,7 @@ TEST(Colormap, ParsesNamesAndRejectsOthers) {
     try {
         parse_colormap("rainbow");
         FAIL() << "expected an error";
-    } catch (const ExportError& e) {
+    } catch (const UserError& e) {
         EXPECT_STREQ(e.what(), "unknown colormap 'rainbow' (expected one of jet, hsv, viridis, coolwarm, gray)");
     }
 }

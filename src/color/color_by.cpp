@@ -1,8 +1,8 @@
-#include "export/color_by.hpp"
+#include "color/color_by.hpp"
 
 #include <string>
 
-#include "export/export_error.hpp"
+#include "base/user_error.hpp"
 #include "source/suggest.hpp"
 
 namespace imp {
@@ -13,7 +13,7 @@ ColorBy parse_color_by(std::string_view name) {
     if (name == "kmax") return ColorBy::kmax;
     if (name == "kmin") return ColorBy::kmin;
     if (name == "none") return ColorBy::none;
-    throw ExportError("unknown curvature '" + std::string(name) + "' to colour by" +
+    throw UserError("unknown curvature '" + std::string(name) + "' to colour by" +
                       did_you_mean(name, {"mean", "gauss", "kmax", "kmin", "none"}) + " (expected one of " +
                       std::string(color_by_names()) + ")");
 }
