@@ -252,16 +252,7 @@ EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text
         result.incomplete = parsed.incomplete;
         return result;
     }
-    // Keep the expression alive: values made from it may refer to it later.
-    auto program = std::make_shared<Program>();
-    program->file = file;
-    program->memory = std::move(parsed.memory);
-    Stmt stmt;
-    stmt.span = parsed.expr->span;
-    stmt.node = ExprStmt{std::move(parsed.expr)};
-    program->statements.push_back(std::move(stmt));
-    programs_.push_back(program);
-    const Expr& expr = *std::get<ExprStmt>(program->statements.back().node).expr;
+    const Expr& expr = keep_expression(std::move(parsed), file);
     try {
         result.value = eval(expr, *modules_[id]->scope);
     } catch (ScriptError& e) {
@@ -271,6 +262,19 @@ EvalResult Interpreter::evaluate(ModuleId id, std::string name, std::string text
     }
     if (!result.errors.empty()) result.value.reset();
     return result;
+}
+
+const Expr& Interpreter::keep_expression(ExpressionParseResult parsed, FileId file) {
+    // Values made from the expression may refer to it later: it lives as a program.
+    auto program = std::make_shared<Program>();
+    program->file = file;
+    program->memory = std::move(parsed.memory);
+    Stmt stmt;
+    stmt.span = parsed.expr->span;
+    stmt.node = ExprStmt{std::move(parsed.expr)};
+    program->statements.push_back(std::move(stmt));
+    programs_.push_back(program);
+    return *std::get<ExprStmt>(program->statements.back().node).expr;
 }
 
 ParseResult Interpreter::parse(std::string name, std::string text) {
@@ -504,14 +508,7 @@ Value Interpreter::setting_value(const ParameterSetting& setting, const ScriptPa
     ExpressionParseResult parsed = parse_expression(sources_.file(file), file);
     Value value;
     if (parsed.ok()) {
-        auto program = std::make_shared<Program>();
-        program->memory = std::move(parsed.memory);
-        const Expr& expr = *parsed.expr;
-        Stmt stmt;
-        stmt.span = expr.span;
-        stmt.node = ExprStmt{std::move(parsed.expr)};
-        program->statements.push_back(std::move(stmt));
-        programs_.push_back(program);
+        const Expr& expr = keep_expression(std::move(parsed), file);
         try {
             value = eval(expr, *modules_[settings_module_]->scope);
         } catch (ScriptError& e) {

@@ -168,6 +168,8 @@ private:
     void import(Module& module, const ImportStmt& stmt);
     void check_not_bound(const Module& module, const std::string& name, Span span);
     void warn_if_hiding_builtin(const Module& module, const std::string& name, Span span);
+    // Keeps a parsed expression (from `file`) alive for the interpreter's lifetime.
+    const Expr& keep_expression(ExpressionParseResult parsed, FileId file);
     ScriptParameter declare_parameter(Module& module, const ParamStmt& stmt);
     Value setting_value(const ParameterSetting& setting, const ScriptParameter& p);
     void report(ScriptError& error);
