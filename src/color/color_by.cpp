@@ -2,33 +2,33 @@
 
 #include <string>
 
+#include "base/name_table.hpp"
 #include "base/user_error.hpp"
 #include "source/suggest.hpp"
 
 namespace imp {
 
+namespace {
+
+constexpr NamedValue<ColorBy> kColorBys[] = {
+    {"mean", ColorBy::mean}, {"gauss", ColorBy::gauss}, {"kmax", ColorBy::kmax},
+    {"kmin", ColorBy::kmin}, {"none", ColorBy::none},
+};
+
+}  // namespace
+
 ColorBy parse_color_by(std::string_view name) {
-    if (name == "mean") return ColorBy::mean;
-    if (name == "gauss") return ColorBy::gauss;
-    if (name == "kmax") return ColorBy::kmax;
-    if (name == "kmin") return ColorBy::kmin;
-    if (name == "none") return ColorBy::none;
+    if (auto by = value_named<ColorBy>(kColorBys, name)) return *by;
     throw UserError("unknown curvature '" + std::string(name) + "' to colour by" +
-                      did_you_mean(name, {"mean", "gauss", "kmax", "kmin", "none"}) + " (expected one of " +
-                      std::string(color_by_names()) + ")");
+                    did_you_mean(name, names_in<ColorBy>(kColorBys)) + " (expected one of " +
+                    std::string(color_by_names()) + ")");
 }
 
-std::string_view color_by_name(ColorBy by) {
-    switch (by) {
-        case ColorBy::mean: return "mean";
-        case ColorBy::gauss: return "gauss";
-        case ColorBy::kmax: return "kmax";
-        case ColorBy::kmin: return "kmin";
-        case ColorBy::none: return "none";
-    }
-    return "?";
-}
+std::string_view color_by_name(ColorBy by) { return name_of<ColorBy>(kColorBys, by); }
 
-std::string_view color_by_names() { return "mean, gauss, kmax, kmin, none"; }
+std::string_view color_by_names() {
+    static const std::string names = joined_names<ColorBy>(kColorBys);
+    return names;
+}
 
 }  // namespace imp

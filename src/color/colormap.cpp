@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "base/name_table.hpp"
 #include "base/user_error.hpp"
 #include "source/suggest.hpp"
 
@@ -89,29 +90,28 @@ glm::dvec3 hsv(double t) {
 
 }  // namespace
 
+namespace {
+
+constexpr NamedValue<Colormap> kColormaps[] = {
+    {"jet", Colormap::jet},           {"hsv", Colormap::hsv},   {"viridis", Colormap::viridis},
+    {"coolwarm", Colormap::coolwarm}, {"gray", Colormap::gray},
+};
+
+}  // namespace
+
 Colormap parse_colormap(std::string_view name) {
-    if (name == "jet") return Colormap::jet;
-    if (name == "hsv") return Colormap::hsv;
-    if (name == "viridis") return Colormap::viridis;
-    if (name == "coolwarm") return Colormap::coolwarm;
-    if (name == "gray" || name == "grey") return Colormap::gray;
-    throw UserError("unknown colormap '" + std::string(name) + "'" +
-                      did_you_mean(name, {"jet", "hsv", "viridis", "coolwarm", "gray"}) + " (expected one of " +
-                      std::string(colormap_names()) + ")");
+    if (auto map = value_named<Colormap>(kColormaps, name)) return *map;
+    if (name == "grey") return Colormap::gray;
+    throw UserError("unknown colormap '" + std::string(name) + "'" + did_you_mean(name, names_in<Colormap>(kColormaps)) +
+                    " (expected one of " + std::string(colormap_names()) + ")");
 }
 
-std::string_view colormap_name(Colormap map) {
-    switch (map) {
-        case Colormap::jet: return "jet";
-        case Colormap::hsv: return "hsv";
-        case Colormap::viridis: return "viridis";
-        case Colormap::coolwarm: return "coolwarm";
-        case Colormap::gray: return "gray";
-    }
-    return "?";
-}
+std::string_view colormap_name(Colormap map) { return name_of<Colormap>(kColormaps, map); }
 
-std::string_view colormap_names() { return "jet, hsv, viridis, coolwarm, gray"; }
+std::string_view colormap_names() {
+    static const std::string names = joined_names<Colormap>(kColormaps);
+    return names;
+}
 
 bool is_diverging(Colormap map) { return map == Colormap::coolwarm; }
 

@@ -1,4 +1,5 @@
 add_executable(base_tests
+  name_table_test.cpp
   stopwatch_test.cpp
   text_test.cpp
 )
