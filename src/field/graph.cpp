@@ -3,72 +3,17 @@
 #include <bit>
 #include <cmath>
 
+#include "field/op_dispatch.hpp"
+#include "field/real_arithmetic.hpp"
+#include "field/scalar_domain.hpp"
+
 namespace imp {
 
-std::string_view op_name(Op op) {
-    switch (op) {
-    case Op::Const: return "const";
-    case Op::X: return "x";
-    case Op::Y: return "y";
-    case Op::Z: return "z";
-    case Op::Neg: return "neg";
-    case Op::Abs: return "abs";
-    case Op::Square: return "square";
-    case Op::Sqrt: return "sqrt";
-    case Op::Sin: return "sin";
-    case Op::Cos: return "cos";
-    case Op::Tan: return "tan";
-    case Op::Asin: return "asin";
-    case Op::Acos: return "acos";
-    case Op::Atan: return "atan";
-    case Op::Exp: return "exp";
-    case Op::Log: return "log";
-    case Op::Floor: return "floor";
-    case Op::Ceil: return "ceil";
-    case Op::Round: return "round";
-    case Op::Add: return "add";
-    case Op::Sub: return "sub";
-    case Op::Mul: return "mul";
-    case Op::Div: return "div";
-    case Op::Min: return "min";
-    case Op::Max: return "max";
-    case Op::Atan2: return "atan2";
-    case Op::Pow: return "pow";
-    case Op::Mod: return "mod";
-    }
-    return "?";
-}
-
 double apply_op(Op op, double a, double b) {
-    switch (op) {
-    case Op::Neg: return -a;
-    case Op::Abs: return std::fabs(a);
-    case Op::Square: return a * a;
-    case Op::Sqrt: return std::sqrt(a);
-    case Op::Sin: return std::sin(a);
-    case Op::Cos: return std::cos(a);
-    case Op::Tan: return std::tan(a);
-    case Op::Asin: return std::asin(a);
-    case Op::Acos: return std::acos(a);
-    case Op::Atan: return std::atan(a);
-    case Op::Exp: return std::exp(a);
-    case Op::Log: return std::log(a);
-    case Op::Floor: return std::floor(a);
-    case Op::Ceil: return std::ceil(a);
-    case Op::Round: return std::round(a);
-    case Op::Add: return a + b;
-    case Op::Sub: return a - b;
-    case Op::Mul: return a * b;
-    case Op::Div: return a / b;
-    case Op::Min: return std::fmin(a, b);
-    case Op::Max: return std::fmax(a, b);
-    case Op::Atan2: return std::atan2(a, b);
-    case Op::Pow: return std::pow(a, b);
-    // Floored modulo, so that the result takes the sign of the divisor (as in Python).
-    case Op::Mod: return a - b * std::floor(a / b);
-    case Op::Const: case Op::X: case Op::Y: case Op::Z: break;
-    }
-    return 0.0;
+    ScalarDomain<RealArithmetic> real;
+    double result = 0.0;
+    dispatch(real, op, 0.0, result, a, b);
+    return result;
 }
 
 std::size_t Graph::KeyHash::operator()(const Key& k) const noexcept {

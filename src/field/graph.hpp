@@ -5,32 +5,12 @@
 // shapes, tapes and closures hold plain NodeIds into it.
 
 #include <cstdint>
-#include <string_view>
 #include <unordered_map>
 #include <vector>
 
+#include "field/ops.hpp"
+
 namespace imp {
-
-enum class Op : std::uint8_t {
-    // Leaves
-    Const, X, Y, Z,
-    // Unary
-    Neg, Abs, Square, Sqrt, Sin, Cos, Tan, Asin, Acos, Atan, Exp, Log, Floor, Ceil, Round,
-    // Binary
-    Add, Sub, Mul, Div, Min, Max, Atan2, Pow, Mod,
-};
-
-inline constexpr int op_arity(Op op) {
-    switch (op) {
-    case Op::Const: case Op::X: case Op::Y: case Op::Z: return 0;
-    case Op::Neg: case Op::Abs: case Op::Square: case Op::Sqrt: case Op::Sin: case Op::Cos:
-    case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Exp: case Op::Log:
-    case Op::Floor: case Op::Ceil: case Op::Round: return 1;
-    default: return 2;
-    }
-}
-
-std::string_view op_name(Op op);
 
 using NodeId = std::uint32_t;
 inline constexpr NodeId kNoNode = ~NodeId{0};
@@ -91,8 +71,8 @@ private:
     NodeId x_, y_, z_;
 };
 
-// Evaluates one op on doubles: the single definition of each op's meaning, shared by
-// constant folding here and by the point evaluator.
+// Evaluates one op on doubles (real_arithmetic.hpp), as constant folding does; b is
+// ignored by unary ops, and leaves give 0.
 double apply_op(Op op, double a, double b);
 
 }  // namespace imp

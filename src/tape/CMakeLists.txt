@@ -3,13 +3,10 @@ add_library(imp_tape
   tape.cpp
   simplify.cpp
   simplification_cache.cpp
-  point_evaluator.cpp
+  scalar_evaluators.cpp
   batch_evaluator.cpp
   batch_gradient_evaluator.cpp
   batch_jet_evaluator.cpp
-  gradient_evaluator.cpp
-  jet_evaluator.cpp
-  interval_evaluator.cpp
 )
 target_include_directories(imp_tape PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_tape PUBLIC imp_field glm::glm)

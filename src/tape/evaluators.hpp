@@ -1,5 +1,6 @@
 #pragma once
-// The evaluators of a Tape. Each owns its scratch memory, so use one per thread.
+// The evaluators of a Tape: each is the tape walk (walk.hpp) over one domain's
+// arithmetic. Each owns its scratch memory, so use one per thread.
 //   PointEvaluator     value at a point, in double (queries)
 //   GradientEvaluator  value and exact gradient by forward-mode AD, in double (normals,
 //                      root refinement): a Jet without the Hessian, about half the cost
@@ -22,6 +23,8 @@
 
 #include <glm/glm.hpp>
 
+#include "tape/domain_values.hpp"
+#include "tape/lane_inputs.hpp"
 #include "tape/tape.hpp"
 
 namespace imp {
@@ -38,12 +41,6 @@ private:
     std::vector<double> slots_;
 };
 
-// A first-order jet: f and grad f at a point.
-struct Gradient {
-    double value = 0.0;
-    glm::dvec3 grad{0.0};
-};
-
 class GradientEvaluator {
 public:
     explicit GradientEvaluator(const Tape& tape);
@@ -55,16 +52,6 @@ private:
     std::vector<Gradient> slots_;
 };
 
-// A second-order jet: f, grad f and the (symmetric) Hessian of f at a point.
-// Where an op is not differentiable the jet takes one side deterministically: abs at 0
-// takes the + side, min/max on a tie take the left operand, floor/ceil/round/mod's
-// floor have zero derivatives.
-struct Jet {
-    double value = 0.0;
-    glm::dvec3 grad{0.0};
-    glm::dmat3 hess{0.0};
-};
-
 class JetEvaluator {
 public:
     explicit JetEvaluator(const Tape& tape);
@@ -74,11 +61,6 @@ public:
 private:
     const Tape& tape_;
     std::vector<Jet> slots_;
-};
-
-struct Interval {
-    double lo = 0.0;
-    double hi = 0.0;
 };
 
 class IntervalEvaluator {
@@ -114,6 +96,7 @@ public:
 private:
     const Tape& tape_;
     std::vector<float> slots_;   // slot_count() * kBatch, slot-major
+    LaneInputs<float, kBatch> inputs_;
 };
 
 // The gradient evaluator's rules (including its choices where an op is not
@@ -131,6 +114,7 @@ public:
 private:
     const Tape& tape_;
     std::vector<float> slots_;   // per slot: value, d/dx, d/dy, d/dz rows of kBatch lanes
+    LaneInputs<float, kBatch> inputs_;
 };
 
 // The jet evaluator's rules in double over lanes, with the batch gradient evaluator's
@@ -147,6 +131,7 @@ public:
 private:
     const Tape& tape_;
     std::vector<double> slots_;   // per slot: value, 3 partials, 6 Hessian entries, of kBatch lanes
+    LaneInputs<double, kBatch> inputs_;
 };
 
 }  // namespace imp

@@ -29,6 +29,11 @@ inline float constant(double c) {
                : f;
 }
 
+// std::fmin/fmax semantics (a NaN operand yields the other one) written as selects, so
+// they compile to packed compares and blends; libm's fminf is not vectorised.
+inline float min(float a, float b) { return (a < b || b != b) ? a : b; }
+inline float max(float a, float b) { return (a > b || b != b) ? a : b; }
+
 // Floats at or above 2^23 in magnitude are integers already.
 inline constexpr float kIntegral = 8388608.0f;
 

@@ -1,8 +1,8 @@
 #pragma once
 // A shape's expression graph compiled to a flat instruction tape: the nodes reachable
 // from the root in topological order, each writing one slot. Every evaluator in
-// evaluators.hpp walks this same tape with a switch per instruction (no virtual
-// calls), so a new kind of evaluation is a new loop over the tape, not a rewrite.
+// evaluators.hpp walks this same tape with the one walk of walk.hpp (no virtual
+// calls), so a new kind of evaluation is a new domain, not a rewrite.
 //
 // Slots are registers: a slot whose value has no later reader is handed to the next
 // instruction that needs one, so a tape of a million instructions may need only a few

@@ -8,3 +8,7 @@
 #else
 #define IMP_AVX2_CLONES
 #endif
+
+// A lane loop called from a cloned evaluator: always inlined, since a clone re-targets
+// only the code inlined into it, and a loop left out of line would run as SSE2.
+#define IMP_LANE_LOOP [[gnu::always_inline]] inline

@@ -2,6 +2,7 @@
 # against closed forms, and per-box simplification.
 add_executable(imp_tape_tests
   compile_test.cpp
+  evaluator_suite_test.cpp
   point_test.cpp
   batch_test.cpp
   batch_gradient_test.cpp

@@ -9,15 +9,6 @@
 namespace imp {
 namespace {
 
-// Relative-or-absolute float tolerance; NaN must meet NaN, infinities must match.
-::testing::AssertionResult close_float(double expected, float got, double tol) {
-    if (std::isnan(expected) && std::isnan(got)) return ::testing::AssertionSuccess();
-    if (std::isinf(expected) && expected == got) return ::testing::AssertionSuccess();
-    if (std::fabs(expected - got) <= tol * std::fmax(1.0, std::fabs(expected)))
-        return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "expected " << expected << ", got " << got;
-}
-
 struct Points {
     std::vector<float> xs, ys, zs;
 };
@@ -32,58 +23,6 @@ Points samples(std::size_t n, float lo, float hi, unsigned seed) {
         p.zs.push_back(d(rng));
     }
     return p;
-}
-
-// The batch gradient evaluator against the double gradient evaluator at each point.
-void expect_matches_gradient(const Tape& t, const Points& p, double tol, const char* what) {
-    const std::size_t n = p.xs.size();
-    std::vector<float> v(n, -1.0f), gx(n, -1.0f), gy(n, -1.0f), gz(n, -1.0f);
-    BatchGradientEvaluator batch(t);
-    batch.eval(p.xs.data(), p.ys.data(), p.zs.data(), n, v.data(), gx.data(), gy.data(), gz.data());
-    GradientEvaluator exact(t);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Gradient want = exact.eval({p.xs[i], p.ys[i], p.zs[i]});
-        const auto where = ::testing::Message() << what << " at (" << p.xs[i] << ", " << p.ys[i]
-                                                << ", " << p.zs[i] << ")";
-        EXPECT_TRUE(close_float(want.value, v[i], tol)) << where << " value";
-        EXPECT_TRUE(close_float(want.grad.x, gx[i], tol)) << where << " d/dx";
-        EXPECT_TRUE(close_float(want.grad.y, gy[i], tol)) << where << " d/dy";
-        EXPECT_TRUE(close_float(want.grad.z, gz[i], tol)) << where << " d/dz";
-    }
-}
-
-TEST(BatchGradientEvaluator, EveryOpMatchesTheGradientEvaluator) {
-    for (Op op : test::kUnaryOps) {
-        Graph g;
-        // x + 2y - z, so every partial is non-trivial.
-        NodeId arg = g.sub(g.add(g.x(), g.mul(g.constant(2.0), g.y())), g.z());
-        if (op == Op::Asin || op == Op::Acos || op == Op::Tan) arg = g.mul(arg, g.constant(0.2));
-        if (op == Op::Sqrt || op == Op::Log) arg = g.add(g.abs(arg), g.constant(0.1));
-        Tape t = Tape::compile(g, g.unary(op, arg));
-        expect_matches_gradient(t, samples(500, -1.0f, 1.0f, 7), 1e-5, op_name(op).data());
-    }
-    for (Op op : test::kBinaryOps) {
-        Graph g;
-        NodeId a = g.add(g.x(), g.z());
-        NodeId b = g.sub(g.y(), g.mul(g.constant(0.5), g.z()));
-        if (op == Op::Pow) a = g.add(g.abs(a), g.constant(0.1));
-        Tape t = Tape::compile(g, g.binary(op, a, b));
-        Points p = samples(500, 0.1f, 2.0f, 11);
-        if (op == Op::Mod || op == Op::Min || op == Op::Max) {
-            // Keep away from the jumps and kinks, where float and double may take either side.
-            Points kept;
-            for (std::size_t i = 0; i < p.xs.size(); ++i) {
-                const double u = double(p.xs[i]) + p.zs[i], w = double(p.ys[i]) - 0.5 * p.zs[i];
-                const double q = u / w;
-                if (op == Op::Mod ? std::fabs(q - std::round(q)) < 1e-3 : std::fabs(u - w) < 1e-3) continue;
-                kept.xs.push_back(p.xs[i]);
-                kept.ys.push_back(p.ys[i]);
-                kept.zs.push_back(p.zs[i]);
-            }
-            p = kept;
-        }
-        expect_matches_gradient(t, p, op == Op::Mod ? 1e-4 : 1e-5, op_name(op).data());
-    }
 }
 
 TEST(BatchGradientEvaluator, SphereGradientIsTheUnitRadialDirection) {
@@ -102,31 +41,6 @@ TEST(BatchGradientEvaluator, SphereGradientIsTheUnitRadialDirection) {
         EXPECT_NEAR(gx[i], radial.x, 1e-6);
         EXPECT_NEAR(gy[i], radial.y, 1e-6);
         EXPECT_NEAR(gz[i], radial.z, 1e-6);
-    }
-}
-
-TEST(BatchGradientEvaluator, AnyCountOfPointsAcrossBatches) {
-    Graph g;
-    NodeId f = g.add(g.mul(g.unary(Op::Sin, g.x()), g.unary(Op::Cos, g.y())), g.mul(g.z(), g.z()));
-    Tape t = Tape::compile(g, f);
-    for (std::size_t n : {std::size_t{0}, std::size_t{1}, BatchGradientEvaluator::kBatch - 1,
-                          BatchGradientEvaluator::kBatch, BatchGradientEvaluator::kBatch + 1,
-                          std::size_t{1000}})
-        expect_matches_gradient(t, samples(n, -3.0f, 3.0f, 5), 1e-5, "sin x cos y + z^2");
-}
-
-TEST(BatchGradientEvaluator, HugeTrigArgumentsFallBackToLibm) {
-    Graph g;
-    Tape t = Tape::compile(g, g.unary(Op::Sin, g.mul(g.x(), g.constant(1e5))));
-    Points p = samples(200, -1.0f, 1.0f, 9);
-    std::vector<float> v(200), gx(200), gy(200), gz(200);
-    BatchGradientEvaluator(t).eval(p.xs.data(), p.ys.data(), p.zs.data(), 200, v.data(), gx.data(),
-                                   gy.data(), gz.data());
-    for (std::size_t i = 0; i < 200; ++i) {
-        const float u = p.xs[i] * 1e5f;
-        EXPECT_FLOAT_EQ(v[i], std::sin(u));
-        EXPECT_NEAR(gx[i], 1e5 * std::cos(double(u)), 1e5 * 1e-5);
-        EXPECT_EQ(gy[i], 0.0f);
     }
 }
 

@@ -45,58 +45,6 @@ void expect_batch_matches_point(const Graph&, const Tape& t, const std::vector<S
     }
 }
 
-TEST(BatchEvaluator, EveryOpMatchesPoint) {
-    for (Op op : test::kUnaryOps) {
-        Graph g;
-        NodeId arg = g.x();
-        // Keep the inverse trig ops inside their domain and tan away from its poles.
-        if (op == Op::Asin || op == Op::Acos || op == Op::Tan) arg = g.mul(g.x(), g.constant(0.3));
-        if (op == Op::Sqrt || op == Op::Log) arg = g.abs(g.x());
-        Tape t = Tape::compile(g, g.unary(op, arg));
-        expect_batch_matches_point(g, t, samples(1000, -3.0f, 3.0f, 7), 1e-5, op_name(op).data());
-    }
-    for (Op op : test::kBinaryOps) {
-        Graph g;
-        NodeId a = g.x();
-        if (op == Op::Pow) a = g.abs(g.x());
-        Tape t = Tape::compile(g, g.binary(op, a, g.y()));
-        // Mod jumps where x / y is an integer; float and double may land on either side.
-        const double tol = op == Op::Mod ? 1e-4 : 1e-5;
-        auto pts = samples(1000, 0.1f, 3.0f, 11);
-        if (op == Op::Mod) {
-            std::erase_if(pts, [](Sample s) {
-                double q = double(s.x) / s.y;
-                return std::fabs(q - std::round(q)) < 1e-4;
-            });
-        }
-        expect_batch_matches_point(g, t, pts, tol, op_name(op).data());
-    }
-}
-
-TEST(BatchEvaluator, MinMaxIgnoreNaNLikeFmin) {
-    Graph g;
-    NodeId nan_when_negative = g.sqrt(g.x());
-    Tape tmin = Tape::compile(g, g.min(nan_when_negative, g.y()));
-    Tape tmax = Tape::compile(g, g.max(g.y(), nan_when_negative));
-    float xs[] = {-1.0f, 4.0f}, ys[] = {5.0f, 5.0f}, zs[] = {0, 0}, out[2];
-    BatchEvaluator(tmin).eval(xs, ys, zs, out, 2);
-    EXPECT_EQ(out[0], 5.0f);
-    EXPECT_EQ(out[1], 2.0f);
-    BatchEvaluator(tmax).eval(xs, ys, zs, out, 2);
-    EXPECT_EQ(out[0], 5.0f);
-    EXPECT_EQ(out[1], 5.0f);
-}
-
-TEST(BatchEvaluator, AnyCountOfPointsAcrossBatches) {
-    Graph g;
-    NodeId f = g.sub(g.sqrt(g.add(g.add(g.square(g.x()), g.square(g.y())), g.square(g.z()))),
-                     g.constant(1.5));
-    Tape t = Tape::compile(g, f);
-    for (std::size_t n : {std::size_t{0}, std::size_t{1}, BatchEvaluator::kBatch - 1,
-                          BatchEvaluator::kBatch, BatchEvaluator::kBatch + 1, std::size_t{1000}})
-        expect_batch_matches_point(g, t, samples(n, -2.0f, 2.0f, 3), 1e-6, "sphere");
-}
-
 TEST(BatchEvaluator, LargeTapeWithSlotReuse) {
     Graph g;
     NodeId f = g.constant(0.0);

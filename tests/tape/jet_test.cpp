@@ -146,56 +146,5 @@ TEST(JetEvaluator, TorusMeanCurvature) {
     }
 }
 
-// Every op applied to a smooth inner function u(x, y, z), at points where the op is
-// smooth: the jet's gradient against central differences of the point evaluator, and
-// its Hessian against central differences of the jet's gradient.
-TEST(JetEvaluator, EveryOpAgreesWithCentralDifferences) {
-    Graph g;
-    // u ranges over about [0.2, 0.8] on the sample box, inside every op's domain.
-    NodeId wave = g.unary(Op::Sin, g.add(g.x(), g.mul(g.y(), g.z())));
-    NodeId u = g.add(g.constant(0.5), g.mul(g.constant(0.1), g.add(wave, g.mul(g.x(), g.z()))));
-    NodeId v = g.add(g.constant(1.5), g.mul(g.constant(0.2), g.add(g.mul(g.x(), g.y()), g.z())));
-    std::vector<std::pair<std::string, NodeId>> fields;
-    for (Op op : test::kUnaryOps) fields.push_back({std::string(op_name(op)), g.unary(op, u)});
-    for (Op op : test::kBinaryOps) fields.push_back({std::string(op_name(op)), g.binary(op, u, v)});
-
-    std::mt19937_64 rng(99);
-    std::uniform_real_distribution<double> d(-1.0, 1.0);
-    const double h = 1e-5;
-    const Tape u_tape = Tape::compile(g, u), v_tape = Tape::compile(g, v);
-    PointEvaluator u_at(u_tape), v_at(v_tape);
-    for (const auto& [name, f] : fields) {
-        Tape t = Tape::compile(g, f);
-        PointEvaluator pe(t);
-        JetEvaluator je(t);
-        GradientEvaluator ge(t);
-        for (int k = 0; k < 20; ++k) {
-            const glm::dvec3 p(d(rng), d(rng), d(rng));
-            const Jet j = je.eval(p);
-            // Skip points next to a jump of floor/ceil/round/mod.
-            const double uv = u_at.value(p);
-            const double ratio = uv / v_at.value(p);
-            if (std::fabs(uv * 2 - std::round(uv * 2)) < 1e-3 ||
-                std::fabs(ratio - std::round(ratio)) < 1e-3)
-                continue;
-            EXPECT_EQ(j.value, pe.value(p)) << name;
-            const Gradient gr = ge.eval(p);
-            EXPECT_EQ(gr.value, j.value) << name;
-            for (int i = 0; i < 3; ++i) {
-                glm::dvec3 e(0.0);
-                e[i] = h;
-                const double fd = (pe.value(p + e) - pe.value(p - e)) / (2 * h);
-                expect_near_rel(fd, j.grad[i], 1e-7, name + " grad");
-                expect_near_rel(j.grad[i], gr.grad[i], 1e-14, name + " gradient evaluator");
-                const glm::dvec3 hd = (je.eval(p + e).grad - je.eval(p - e).grad) / (2 * h);
-                for (int r = 0; r < 3; ++r)
-                    expect_near_rel(hd[r], j.hess[i][r], 1e-6, name + " hess");
-            }
-            for (int c = 0; c < 3; ++c)
-                for (int r = 0; r < 3; ++r) EXPECT_EQ(j.hess[c][r], j.hess[r][c]) << name;
-        }
-    }
-}
-
 }  // namespace
 }  // namespace imp

@@ -8,14 +8,11 @@
 
 namespace imp::test {
 
-inline constexpr std::array kUnaryOps{
-    Op::Neg, Op::Abs, Op::Square, Op::Sqrt, Op::Sin,   Op::Cos,  Op::Tan, Op::Asin,
-    Op::Acos, Op::Atan, Op::Exp, Op::Log, Op::Floor, Op::Ceil, Op::Round,
-};
-
-inline constexpr std::array kBinaryOps{
-    Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Min, Op::Max, Op::Atan2, Op::Pow, Op::Mod,
-};
+// From the op table, so that a new op is tested by every suite that walks these.
+#define IMP_TEST_OP(Enumerator, name) Op::Enumerator,
+inline constexpr std::array kUnaryOps{IMP_UNARY_OPS(IMP_TEST_OP)};
+inline constexpr std::array kBinaryOps{IMP_BINARY_OPS(IMP_TEST_OP)};
+#undef IMP_TEST_OP
 
 // op(x) or op(x, y): the graph's own builders would fold nothing here, since x and y
 // are not constants.

@@ -1,40 +1,45 @@
-// The interval evaluator: for each op, an interval that contains op(a, b) for every a
-// and b in the operand intervals, as the point evaluator computes it in double. Basic
-// arithmetic rounds to nearest, which is monotonic, so evaluating at the endpoints
-// already bounds the rounded results; libm functions are only faithful to about an
-// ulp, so their endpoint values are widened outward by a few ulps.
+#pragma once
+// Interval arithmetic: for each op, an interval that contains op(a, b) for every a and
+// b in the operand intervals, as RealArithmetic computes it in double. Basic arithmetic
+// rounds to nearest, which is monotonic, so evaluating at the endpoints already bounds
+// the rounded results; libm functions are only faithful to about an ulp, so their
+// endpoint values are widened outward by a few ulps.
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
+#include <vector>
 
-#include "tape/evaluators.hpp"
+#include <glm/glm.hpp>
+
+#include "tape/domain_values.hpp"
+#include "tape/tape.hpp"
 
 namespace imp {
 
-namespace {
+namespace interval {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-constexpr Interval kEverything{-kInf, kInf};
+inline constexpr Interval kEverything{-kInf, kInf};
 
-double down(double v) { return std::nextafter(std::nextafter(v, -kInf), -kInf); }
-double up(double v) { return std::nextafter(std::nextafter(v, kInf), kInf); }
+inline double down(double v) { return std::nextafter(std::nextafter(v, -kInf), -kInf); }
+inline double up(double v) { return std::nextafter(std::nextafter(v, kInf), kInf); }
 
 // [f(lo), f(hi)] widened, for an increasing libm function f.
 template <class F>
-Interval increasing(Interval a, F f) { return {down(f(a.lo)), up(f(a.hi))}; }
+inline Interval increasing(Interval a, F f) { return {down(f(a.lo)), up(f(a.hi))}; }
 
-bool contains_zero(Interval a) { return a.lo <= 0.0 && 0.0 <= a.hi; }
+inline bool contains_zero(Interval a) { return a.lo <= 0.0 && 0.0 <= a.hi; }
 
 // The hull of some values (NaN ones, from 0 * inf or inf / inf at an endpoint, are
 // skipped: they stand for limits the other values already bound).
-Interval hull(std::initializer_list<double> values) {
+inline Interval hull(std::initializer_list<double> values) {
     Interval r{kInf, -kInf};
     for (double v : values) {
         r.lo = std::fmin(r.lo, v);
@@ -43,20 +48,20 @@ Interval hull(std::initializer_list<double> values) {
     return r;
 }
 
-Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+inline Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 
-Interval abs(Interval a) {
+inline Interval abs(Interval a) {
     if (a.lo >= 0.0) return a;
     if (a.hi <= 0.0) return {-a.hi, -a.lo};
     return {0.0, std::max(-a.lo, a.hi)};
 }
 
-Interval square(Interval a) {
+inline Interval square(Interval a) {
     const Interval m = abs(a);
     return {m.lo * m.lo, m.hi * m.hi};
 }
 
-Interval sqrt(Interval a) {
+inline Interval sqrt(Interval a) {
     if (a.hi < 0.0) return kEverything;
     // sqrt is correctly rounded, so no widening; the negative part is undefined.
     return {std::sqrt(std::max(a.lo, 0.0)), std::sqrt(a.hi)};
@@ -64,14 +69,14 @@ Interval sqrt(Interval a) {
 
 // Whether some phase + 2 k pi lies in [lo, hi], give or take rounding (answering yes
 // when unsure only widens the result).
-bool hits(double lo, double hi, double phase) {
+inline bool hits(double lo, double hi, double phase) {
     const double k = std::ceil((lo - phase) / kTwoPi - 1e-9);
     return phase + k * kTwoPi <= hi + 1e-9 * std::max(1.0, std::fabs(hi));
 }
 
 // sin over [lo, hi] if phase = 0; cos is sin shifted by pi/2: maxima of sin at
 // pi/2 + 2k pi, of cos at 2k pi.
-Interval sin_or_cos(Interval a, bool cosine) {
+inline Interval sin_or_cos(Interval a, bool cosine) {
     if (!(a.hi - a.lo < kTwoPi) || std::fabs(a.lo) > 1e15 || std::fabs(a.hi) > 1e15)
         return {-1.0, 1.0};
     const double max_phase = cosine ? 0.0 : kPi / 2;
@@ -84,7 +89,7 @@ Interval sin_or_cos(Interval a, bool cosine) {
     return {std::max(r.lo, -1.0), std::min(r.hi, 1.0)};
 }
 
-Interval tan(Interval a) {
+inline Interval tan(Interval a) {
     // Increasing between the poles at pi/2 + k pi; a pole inside means anything.
     if (!(a.hi - a.lo < kPi) || std::fabs(a.lo) > 1e15 || std::fabs(a.hi) > 1e15)
         return kEverything;
@@ -94,30 +99,30 @@ Interval tan(Interval a) {
 }
 
 // asin/acos: defined on [-1, 1]; the rest of the range is dropped.
-Interval inverse_sine(Interval a, bool cosine) {
+inline Interval inverse_sine(Interval a, bool cosine) {
     if (a.hi < -1.0 || a.lo > 1.0) return kEverything;
     const Interval c{std::max(a.lo, -1.0), std::min(a.hi, 1.0)};
     if (cosine) return {down(std::acos(c.hi)), up(std::acos(c.lo))};
     return increasing(c, [](double v) { return std::asin(v); });
 }
 
-Interval log(Interval a) {
+inline Interval log(Interval a) {
     if (a.hi < 0.0) return kEverything;
     if (a.lo <= 0.0) return {-kInf, up(std::log(a.hi))};
     return increasing(a, [](double v) { return std::log(v); });
 }
 
-Interval mul(Interval a, Interval b) {
+inline Interval mul(Interval a, Interval b) {
     return hull({a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi});
 }
 
-Interval div(Interval a, Interval b) {
+inline Interval div(Interval a, Interval b) {
     if (contains_zero(b)) return kEverything;
     return hull({a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi});
 }
 
 // atan2(a, b), the angle of (b, a) in [-pi, pi].
-Interval atan2(Interval a, Interval b) {
+inline Interval atan2(Interval a, Interval b) {
     const Interval all{down(-kPi), up(kPi)};
     // Around the origin, or across the branch cut on the negative b axis, anything.
     if (contains_zero(a) && (b.lo < 0.0 || contains_zero(b))) return all;
@@ -129,7 +134,7 @@ Interval atan2(Interval a, Interval b) {
 }
 
 // a^n for an integer n, with a^0 = 1 everywhere (as std::pow has it).
-Interval integer_power(Interval a, double n) {
+inline Interval integer_power(Interval a, double n) {
     if (n == 0.0) return {1.0, 1.0};
     auto p = [n](double v) { return std::pow(v, n); };
     const bool even = std::fmod(n, 2.0) == 0.0;
@@ -143,7 +148,7 @@ Interval integer_power(Interval a, double n) {
     return {down(r.lo), up(r.hi)};
 }
 
-Interval pow(Interval a, Interval b) {
+inline Interval pow(Interval a, Interval b) {
     if (b.lo == b.hi && std::isfinite(b.lo) && std::floor(b.lo) == b.lo)
         return integer_power(a, b.lo);
     // Otherwise the base must be non-negative: drop the negative part, which only
@@ -164,7 +169,7 @@ Interval pow(Interval a, Interval b) {
 // a - b floor(a / b). Its composition of interval ops always holds; when b has one
 // sign, the result also lies between 0 and b, up to the rounding of the ops, which
 // is at most a few ulps of |a| + |b|.
-Interval mod(Interval a, Interval b) {
+inline Interval mod(Interval a, Interval b) {
     const Interval q = div(a, b);
     const Interval fq{std::floor(q.lo), std::floor(q.hi)};
     Interval composed{a.lo - mul(b, fq).hi, a.hi - mul(b, fq).lo};
@@ -179,67 +184,67 @@ Interval mod(Interval a, Interval b) {
     return r.lo <= r.hi ? r : range;
 }
 
-}  // namespace
+}  // namespace interval
 
-IntervalEvaluator::IntervalEvaluator(const Tape& tape)
-    : tape_(tape), slots_(tape.slot_count()), choices_(tape.choice_count(), Choice::Both) {
-    if (tape.empty()) throw std::invalid_argument("IntervalEvaluator: the tape is empty");
-}
+// The interval domain (field/scalar_domain.hpp): x, y and z range over the box
+// [lo, hi]. Each min/max also records, in tape order, which operand the box proved to
+// be the result everywhere in it.
+struct IntervalArithmetic {
+    using Value = Interval;
 
-Interval IntervalEvaluator::eval(glm::dvec3 lo, glm::dvec3 hi) {
-    Interval* s = slots_.data();
-    std::size_t choice = 0;
-    for (const Instruction& in : tape_.instructions()) {
-        const Interval a = s[in.a];
-        const Interval b = s[in.b];
-        Interval r;
-        switch (in.op) {
-        case Op::Const: r = {in.constant, in.constant}; break;
-        case Op::X: r = {lo.x, hi.x}; break;
-        case Op::Y: r = {lo.y, hi.y}; break;
-        case Op::Z: r = {lo.z, hi.z}; break;
-        case Op::Neg: r = {-a.hi, -a.lo}; break;
-        case Op::Abs: r = abs(a); break;
-        case Op::Square: r = square(a); break;
-        case Op::Sqrt: r = sqrt(a); break;
-        case Op::Sin: r = sin_or_cos(a, false); break;
-        case Op::Cos: r = sin_or_cos(a, true); break;
-        case Op::Tan: r = tan(a); break;
-        case Op::Asin: r = inverse_sine(a, false); break;
-        case Op::Acos: r = inverse_sine(a, true); break;
-        case Op::Atan: r = increasing(a, [](double v) { return std::atan(v); }); break;
-        case Op::Exp: r = increasing(a, [](double v) { return std::exp(v); }); break;
-        case Op::Log: r = log(a); break;
-        // Exact and monotonic.
-        case Op::Floor: r = {std::floor(a.lo), std::floor(a.hi)}; break;
-        case Op::Ceil: r = {std::ceil(a.lo), std::ceil(a.hi)}; break;
-        case Op::Round: r = {std::round(a.lo), std::round(a.hi)}; break;
-        case Op::Add: r = {a.lo + b.lo, a.hi + b.hi}; break;
-        case Op::Sub: r = {a.lo - b.hi, a.hi - b.lo}; break;
-        case Op::Mul: r = mul(a, b); break;
-        case Op::Div: r = div(a, b); break;
-        case Op::Min:
-            r = {std::min(a.lo, b.lo), std::min(a.hi, b.hi)};
-            choices_[choice++] = a.hi <= b.lo ? Choice::Left
-                               : b.hi < a.lo  ? Choice::Right
-                                              : Choice::Both;
-            break;
-        case Op::Max:
-            r = {std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
-            choices_[choice++] = a.lo >= b.hi ? Choice::Left
-                               : b.lo > a.hi  ? Choice::Right
-                                              : Choice::Both;
-            break;
-        case Op::Atan2: r = atan2(a, b); break;
-        case Op::Pow: r = pow(a, b); break;
-        case Op::Mod: r = mod(a, b); break;
-        }
-        // One guard for every op: inf - inf and the like give NaN bounds, which mean
-        // "unknown".
-        if (!(r.lo <= r.hi)) r = kEverything;
-        s[in.out] = r;
+    glm::dvec3 lo{0.0}, hi{0.0};
+    std::vector<Choice>* choices = nullptr;   // one entry per min/max instruction
+    std::size_t next_choice = 0;
+
+    static Interval constant(double c) { return {c, c}; }
+    Interval coordinate(int axis) const { return {lo[axis], hi[axis]}; }
+
+    static Interval neg(Interval a) { return {-a.hi, -a.lo}; }
+    static Interval abs(Interval a) { return interval::abs(a); }
+    static Interval square(Interval a) { return interval::square(a); }
+    static Interval sqrt(Interval a) { return interval::sqrt(a); }
+    static Interval sin(Interval a) { return interval::sin_or_cos(a, false); }
+    static Interval cos(Interval a) { return interval::sin_or_cos(a, true); }
+    static Interval tan(Interval a) { return interval::tan(a); }
+    static Interval asin(Interval a) { return interval::inverse_sine(a, false); }
+    static Interval acos(Interval a) { return interval::inverse_sine(a, true); }
+    static Interval atan(Interval a) {
+        return interval::increasing(a, [](double v) { return std::atan(v); });
     }
-    return s[tape_.result_slot()];
-}
+    static Interval exp(Interval a) {
+        return interval::increasing(a, [](double v) { return std::exp(v); });
+    }
+    static Interval log(Interval a) { return interval::log(a); }
+    // Exact and monotonic.
+    static Interval floor(Interval a) { return {std::floor(a.lo), std::floor(a.hi)}; }
+    static Interval ceil(Interval a) { return {std::ceil(a.lo), std::ceil(a.hi)}; }
+    static Interval round(Interval a) { return {std::round(a.lo), std::round(a.hi)}; }
+
+    static Interval add(Interval a, Interval b) { return {a.lo + b.lo, a.hi + b.hi}; }
+    static Interval sub(Interval a, Interval b) { return {a.lo - b.hi, a.hi - b.lo}; }
+    static Interval mul(Interval a, Interval b) { return interval::mul(a, b); }
+    static Interval div(Interval a, Interval b) { return interval::div(a, b); }
+    Interval min(Interval a, Interval b) {
+        record(a.hi <= b.lo ? Choice::Left : b.hi < a.lo ? Choice::Right : Choice::Both);
+        return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)};
+    }
+    Interval max(Interval a, Interval b) {
+        record(a.lo >= b.hi ? Choice::Left : b.lo > a.hi ? Choice::Right : Choice::Both);
+        return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
+    }
+    static Interval atan2(Interval a, Interval b) { return interval::atan2(a, b); }
+    static Interval pow(Interval a, Interval b) { return interval::pow(a, b); }
+    static Interval mod(Interval a, Interval b) { return interval::mod(a, b); }
+
+    // One guard for every op: inf - inf and the like give NaN bounds, which mean
+    // "unknown".
+    static Interval settle(Interval r) { return r.lo <= r.hi ? r : interval::kEverything; }
+
+private:
+    void record(Choice c) {
+        if (choices) (*choices)[next_choice] = c;
+        ++next_choice;
+    }
+};
 
 }  // namespace imp
