@@ -3,6 +3,7 @@
 // lines, slice planes) keep the colours they were written with.
 
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { colormapNames, isColormap } from './colormaps.js';
 import { findUndefinedVertices } from './recolour.js';
 import { autoRange, definedCurvature } from './range.js';
@@ -32,7 +33,8 @@ export async function fetchGlb(url) {
 
 // Parses a glTF binary (or JSON glTF) held in memory.
 export function parseGlb(buffer, name) {
-  const loader = new GLTFLoader();
+  // `imp mesh --compress` writes EXT_meshopt_compression.
+  const loader = new GLTFLoader().setMeshoptDecoder(MeshoptDecoder);
   const unreadable = (err) => new Error(`${name} is not a readable glTF file: ${err?.message ?? err}`);
   return new Promise((resolve, reject) => {
     const opened = (gltf) => {

@@ -9,7 +9,7 @@ const raycaster = new THREE.Raycaster();
 // pointer: normalised device coordinates (x, y in [-1, 1]). `meshes` are all the model's
 // meshes, so that one without curvature (a slice plane) in front hides what is behind.
 // Returns null unless the nearest hit is a surface, else { value, point (world), local
-// (the point in the hit mesh's own coordinates, which imp writes in the script's), surface }.
+// (the point in the hit part's coordinates, which imp writes in the script's), surface }.
 export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfaces.map((s) => s.mesh)) {
   if (surfaces.length === 0) return null;
   raycaster.setFromCamera(pointer, camera);
@@ -17,9 +17,18 @@ export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfac
   if (!hit) return null;
   const surface = surfaces.find((s) => s.mesh === hit.object);
   if (!surface) return null;
-  const local = hit.object.worldToLocal(hit.point.clone());
-  const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, local, surface.undefinedMask);
-  return { value, point: hit.point, local, surface };
+  const inGeometry = hit.object.worldToLocal(hit.point.clone());
+  const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, inGeometry, surface.undefinedMask);
+  return { value, point: hit.point, local: partPoint(hit.object, hit.point), surface };
+}
+
+// A point in the part's coordinates. Quantized positions (KHR_mesh_quantization, as
+// `imp mesh --compress` writes them) are integer steps that the mesh's own node scales
+// back into the part's frame, its parent's; float positions are in the mesh's frame.
+export function partPoint(mesh, worldPoint) {
+  const quantized = !(mesh.geometry.getAttribute('position').array instanceof Float32Array);
+  const frame = quantized && mesh.parent ? mesh.parent : mesh;
+  return frame.worldToLocal(worldPoint.clone());
 }
 
 const a = new THREE.Vector3();

@@ -126,6 +126,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         std::vector<double> curvature = vertex_curvatures_for(*tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
+        scene.compress = request.compress;
         if (request.gradients)
             scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();

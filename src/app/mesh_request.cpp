@@ -117,6 +117,8 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_option("--colormap", text.colormap, "jet, hsv, viridis, coolwarm or gray")->capture_default_str();
     app.add_option("--range", text.range, "Colour range: auto or LO,HI")->capture_default_str();
     app.add_flag("--unlit", request.unlit, "Add KHR_materials_unlit (colours shown as they are)");
+    app.add_flag("--compress", request.compress,
+                 "Quantize and compress the .glb (KHR_mesh_quantization, EXT_meshopt_compression)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
     app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores; more than the cores: all cores)")
         ->check(whole_number_in(0, kMaxThreadsOption));
@@ -145,6 +147,9 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
                 throw std::invalid_argument("--format is for -o - (standard output); a file's extension picks its format");
             file_format_for(request.output);   // an unknown extension is a usage error
         }
+        const FileFormat format = request.format ? *request.format : file_format_for(request.output);
+        if (request.compress && format != FileFormat::glb)
+            throw std::invalid_argument(fmt::format("--compress writes .glb only, not {}", file_format_extension(format)));
     } catch (const UserError& e) {
         throw std::invalid_argument(e.what());
     }

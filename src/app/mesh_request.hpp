@@ -29,6 +29,7 @@ struct MeshRequest {
     std::optional<Bounds> bounds;           // --bounds
     SurfaceColoring coloring;
     bool unlit = false;
+    bool compress = false;                  // --compress: quantized, meshopt-compressed .glb
     bool cap = false;
     int threads = 0;                        // 0: all cores; at most the cores
     std::size_t max_memory = kDefaultMaxMemory;   // bytes the grid and mesh may take (--max-memory)

@@ -60,6 +60,9 @@ struct ExportScene {
                                         // goes into the asset's extras
     std::vector<LinePart> lines;
     bool unlit = false;                 // KHR_materials_unlit on every material
+    // .glb only: quantized attributes (KHR_mesh_quantization) in meshoptimizer's
+    // codecs (EXT_meshopt_compression); curvature stays float.
+    bool compress = false;
 };
 
 }  // namespace imp

@@ -7,13 +7,14 @@ add_executable(export_tests
   atomic_file_test.cpp
   export_file_test.cpp
   gltf_test.cpp
+  gltf_compressed_test.cpp
   mesh_formats_test.cpp
   surface_colors_test.cpp
   unit_normals_test.cpp
   value_stream_test.cpp
 )
 target_link_libraries(export_tests PRIVATE imp_export_test_support imp_export TinyGLTF::TinyGLTF
-  TBB::tbb GTest::gtest_main)
+  TBB::tbb meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(export_tests TEST_PREFIX "export.")
 
 # The validator: one program writes the samples, the script checks them (0 errors and

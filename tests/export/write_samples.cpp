@@ -1,5 +1,6 @@
 // Writes sample glTF files for the validator test: every colormap, every curvature
-// kind, --unlit, --color none, undefined vertices, a lines part, both containers.
+// kind, --unlit, --color none, undefined vertices, a lines part, both containers, and
+// compressed files.
 // Usage: export_write_samples DIR; prints the paths it wrote, one a line.
 
 #include <cmath>
@@ -81,6 +82,16 @@ int main(int argc, char** argv) {
         std::vector<double> h(mesh.positions.size(), 1.0);
         big.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), {}, "big sphere"));
         write("big-sphere.glb", big);
+        // Compressed (KHR_mesh_quantization, EXT_meshopt_compression): 16- and 32-bit
+        // indices, colours, and a lines part.
+        ExportScene compressed = torus_scene(ColorBy::mean, Colormap::coolwarm, false);
+        compressed.compress = true;
+        write("torus-mean-compressed.glb", compressed);
+        ExportScene compressed_lines = sphere_with_gradients();
+        compressed_lines.compress = true;
+        write("sphere-gradients-compressed.glb", compressed_lines);
+        big.compress = true;
+        write("big-sphere-compressed.glb", big);
     } catch (const std::exception& e) {
         std::cerr << "export_write_samples: " << e.what() << "\n";
         return 1;

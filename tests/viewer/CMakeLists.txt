@@ -61,6 +61,25 @@ set(viewer_sample_range)
 if(imp_can_mesh)
   set(viewer_sample_range --auto-range)
 endif()
+# The same example compressed (--compress): the viewer's loader decodes it to the plain
+# file's mesh, and the browser shows it as it shows the plain one.
+if(imp_can_mesh)
+  set(viewer_compressed ${CMAKE_CURRENT_BINARY_DIR}/viewer-sample-compressed.glb)
+  add_test(NAME viewer.export_compressed
+    COMMAND $<TARGET_FILE:imp> mesh ${viewer_example} -o ${viewer_compressed} --compress --quiet)
+  set_tests_properties(viewer.export_compressed PROPERTIES FIXTURES_SETUP viewer_compressed)
+  add_test(NAME viewer.compressed_matches_plain
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/compressed.mjs ${viewer_sample} ${viewer_compressed})
+  set_tests_properties(viewer.compressed_matches_plain PROPERTIES FIXTURES_REQUIRED "viewer_sample;viewer_compressed")
+  add_test(NAME viewer.e2e_compressed
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e.mjs
+            --glb ${viewer_compressed} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/e2e-compressed ${viewer_reference})
+  set_tests_properties(viewer.e2e_compressed PROPERTIES
+    FIXTURES_REQUIRED viewer_compressed
+    SKIP_RETURN_CODE 77
+    TIMEOUT 300)
+endif()
+
 add_test(NAME viewer.colours_match_export
   COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs ${viewer_sample_range} --glb ${viewer_sample})
 set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)

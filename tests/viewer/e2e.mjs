@@ -251,22 +251,26 @@ async function readoutAt(page, { x, y }) {
   return shown;
 }
 
-// The box around the curvature surfaces' POSITION, as the file holds them: imp writes the
-// script's coordinates and turns them upright in a root node.
+// The box around the curvature surfaces' POSITION in the script's coordinates: imp
+// writes those (or, compressed, integer steps that the part's node scales and moves
+// back) and turns them upright in a root node.
 function surfaceBounds(glb) {
   const json = JSON.parse(glb.subarray(20, 20 + glb.readUInt32LE(12)).toString('utf8'));
   const min = [Infinity, Infinity, Infinity];
   const max = [-Infinity, -Infinity, -Infinity];
-  for (const mesh of json.meshes) {
+  json.meshes.forEach((mesh, index) => {
+    const node = json.nodes.find((n) => n.mesh === index) ?? {};
+    const scale = node.scale ?? [1, 1, 1];
+    const offset = node.translation ?? [0, 0, 0];
     for (const { attributes } of mesh.primitives) {
       if (attributes._CURVATURE === undefined) continue;
       const accessor = json.accessors[attributes.POSITION];
       for (let axis = 0; axis < 3; axis++) {
-        min[axis] = Math.min(min[axis], accessor.min[axis]);
-        max[axis] = Math.max(max[axis], accessor.max[axis]);
+        min[axis] = Math.min(min[axis], accessor.min[axis] * scale[axis] + offset[axis]);
+        max[axis] = Math.max(max[axis], accessor.max[axis] * scale[axis] + offset[axis]);
       }
     }
-  }
+  });
   return { min, max };
 }
 
