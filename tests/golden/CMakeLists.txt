@@ -11,6 +11,9 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
                 OUTPUT_VARIABLE golden_python OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 set(golden_runner ${CMAKE_CURRENT_SOURCE_DIR}/run_case.py)
+# The REPL's transcripts (tests/repl) run with them too.
+set(golden_python ${golden_python} PARENT_SCOPE)
+set(golden_runner ${golden_runner} PARENT_SCOPE)
 
 function(add_golden_case name case_file work_dir)
   add_test(NAME golden.${name}

@@ -113,6 +113,19 @@ class RunnerTest(unittest.TestCase):
         self.assertEqual(done.returncode, 1)
         self.assertIn("exit status 3, expected 0", done.stdout)
 
+    def test_a_session_runs_repl_in_a_scratch_copy_of_its_folder(self):
+        # /bin/sh runs the folder's file `repl`, which reads a line and writes a file.
+        with tempfile.TemporaryDirectory() as folder:
+            for name, data in (("repl", b"read line; echo \"got $line\"; echo x > written; cat note\n"),
+                               ("note", b"from the folder\n"),
+                               ("session.repl", b"# stdin: hello\n# expect: got hello\n# expect: from the folder\n")):
+                with open(os.path.join(folder, name), "wb") as f:
+                    f.write(data)
+            done = subprocess.run([sys.executable, os.path.join(HERE, "run_case.py"), "/bin/sh",
+                                   os.path.join(folder, "session.repl")], capture_output=True, text=True)
+            self.assertEqual((done.returncode, done.stdout, done.stderr), (0, "", ""))
+            self.assertEqual(sorted(os.listdir(folder)), ["note", "repl", "session.repl"])
+
     def test_the_sanitizer_warning_on_a_large_stack_is_dropped(self):
         stderr = (b"a.imp:1:1: error: too deep\n"
                   b"==123==WARNING: ASan is ignoring requested __asan_handle_no_return: stack type: default\n"

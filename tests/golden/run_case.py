@@ -44,14 +44,21 @@ few odd bytes (control characters, invalid UTF-8) carry their block. deep_nestin
 runs a script that the build generates, in the folder it is generated in. Scripts named
 lib_*.imp are imported by other cases and are not cases.
 
+NAME.repl is a REPL session, written as a .case is: its `# stdin:` lines are the lines
+typed (piped, so there is no prompt and no line editing), and its command line, unless
+`# args:` gives one, is `repl`. It runs in a scratch copy of WORK_DIR, so that files the
+session writes (`:mesh`'s) are not left behind.
+
 With IMP_GOLDEN_UPDATE=1 in the environment the block is rewritten from this run
 (exit status and output; the script, `# args:` and `# stdin:` lines are kept).
 """
 import difflib
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from case_file import Case, CaseError, block_lines  # noqa: E402
@@ -72,11 +79,19 @@ def without_asan_warning(stderr):
     return b"".join(line for line in lines if not ASAN_WARNING.fullmatch(line) and line not in ASAN_ADVICE)
 
 
-def run(imp, case, name, work_dir):
-    args = case.args if case.args is not None else [b"run", f"{name}.imp".encode()]
+def run(imp, case, args, work_dir):
     done = subprocess.run([imp.encode()] + args, cwd=work_dir, input=case.stdin, capture_output=True)
     code = done.returncode if done.returncode >= 0 else 128 - done.returncode
     return code, done.stdout, without_asan_warning(done.stderr)
+
+
+def run_session(imp, case, work_dir):
+    """Runs a REPL session in a scratch copy of work_dir, removed after."""
+    args = case.args if case.args is not None else [b"repl"]
+    with tempfile.TemporaryDirectory() as scratch:
+        copy = os.path.join(scratch, "run")
+        shutil.copytree(work_dir, copy, symlinks=True)
+        return run(imp, case, args, copy)
 
 
 def report_difference(name, what, key, expected, actual):
@@ -102,7 +117,11 @@ def main():
     except (CaseError, OSError) as error:
         sys.exit(f"golden case {name}: {error}")
 
-    code, stdout, stderr = run(imp, case, name, work_dir)
+    if path.endswith(".repl"):
+        code, stdout, stderr = run_session(imp, case, work_dir)
+    else:
+        args = case.args if case.args is not None else [b"run", f"{name}.imp".encode()]
+        code, stdout, stderr = run(imp, case, args, work_dir)
     if os.environ.get("IMP_GOLDEN_UPDATE") == "1":
         case.write(code, stdout, stderr)
         return 0

@@ -14,12 +14,12 @@ gtest_discover_tests(repl_tests)
 
 # The transcripts and the tmux session drive the real `imp` executable.
 if(TARGET imp)
-  file(GLOB repl_golden_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.in)
-  foreach(input IN LISTS repl_golden_inputs)
-    get_filename_component(name ${input} NAME_WE)
-    add_test(NAME repl.golden.${name}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.sh $<TARGET_FILE:imp>
-              ${CMAKE_CURRENT_SOURCE_DIR}/golden ${name})
+  # One file per transcript, golden/NAME.repl, run by the golden tests' runner
+  # (tests/golden/run_case.py, whose header describes the format).
+  file(GLOB repl_golden_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.repl)
+  foreach(case_file IN LISTS repl_golden_cases)
+    get_filename_component(name ${case_file} NAME_WE)
+    add_test(NAME repl.golden.${name} COMMAND ${golden_python} ${golden_runner} $<TARGET_FILE:imp> ${case_file})
   endforeach()
 
   add_test(NAME repl.tmux_session
