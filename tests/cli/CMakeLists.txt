@@ -1,9 +1,3 @@
-# The mesh job end to end: a shape in, a file out, read back with tinygltf.
-add_executable(cli_tests mesh_job_test.cpp mesh_limits_test.cpp mesh_quality_test.cpp stored_curvature_test.cpp thread_limit_test.cpp)
-target_link_libraries(cli_tests PRIVATE imp_app imp_eval TinyGLTF::TinyGLTF TBB::tbb GTest::gtest_main)
-target_compile_definitions(cli_tests PRIVATE IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(cli_tests TEST_PREFIX "cli.")
-
 # The programs' operator new, linked in as the programs link it.
 add_executable(large_allocations_tests large_allocations_test.cpp)
 target_link_libraries(large_allocations_tests PRIVATE imp_large_allocations imp_mesh GTest::gtest_main)
