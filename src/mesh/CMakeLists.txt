@@ -11,6 +11,7 @@ add_library(imp_mesh
   mesher.cpp
   topology.cpp
   closest_pair.cpp
+  qef.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb)
+target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb PRIVATE Eigen3::Eigen)

@@ -6,6 +6,7 @@ add_executable(imp_mesh_tests
   mesher_test.cpp
   area_normals_test.cpp
   weld_test.cpp
+  qef_test.cpp
   huge_page_arena_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)

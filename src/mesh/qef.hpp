@@ -1,0 +1,51 @@
+#pragma once
+// The quadric error function of dual contouring: where in a cell a vertex best fits the
+// surface's Hermite data, the points where the surface crosses the cell's edges and the
+// exact normals there. Each crossing (p_i, n_i) asks for n_i . (x - p_i) = 0; the vertex
+// minimises the sum of their squares.
+//
+// The solve is rank-revealing (Lindstrom; Schaefer, Ju and Warren): an eigendecomposition
+// of the normals' 3x3 matrix A^T A, with directions whose eigenvalue is below a tolerance
+// relative to the largest left out, and the solution taken nearest to the crossings'
+// mean in those. One plane (a flat face) then puts the vertex on the plane above the
+// mean, two (an edge) on the edge next to the mean, three (a corner) on the corner. A
+// solution outside the cell is solved again at lower rank, and failing that the vertex
+// is the mean, which lies in the cell.
+
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
+namespace imp {
+
+class Qef {
+public:
+    // One crossing: a point on the surface and the surface's normal there (any length;
+    // it is normalised).
+    void add(glm::dvec3 point, glm::dvec3 normal);
+    // Another cell's crossings, as when cells merge.
+    void add(const Qef& other);
+
+    std::size_t count() const { return count_; }
+    glm::dvec3 mean() const;
+    // The sum of squared plane distances at x.
+    double error_at(glm::dvec3 x) const;
+
+    struct Solution {
+        glm::dvec3 position{0.0};
+        int rank = 0;         // 0 (no crossings) to 3 (a corner)
+        double error = 0.0;   // error_at(position)
+    };
+    // The best position inside the box [lo, hi]. Eigenvalues below
+    // relative_tolerance times the largest count as zero.
+    Solution solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance = 1e-6) const;
+
+private:
+    glm::dmat3 ata_{0.0};    // sum of n n^T
+    glm::dvec3 atb_{0.0};    // sum of n (n . p)
+    double btb_ = 0.0;       // sum of (n . p)^2
+    glm::dvec3 point_sum_{0.0};
+    std::size_t count_ = 0;
+};
+
+}  // namespace imp

@@ -1,0 +1,106 @@
+#include <cmath>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "mesh/qef.hpp"
+
+namespace imp {
+namespace {
+
+const glm::dvec3 kLo(0.0), kHi(1.0);   // the cell
+
+void expect_near(glm::dvec3 want, glm::dvec3 got, double tol) {
+    EXPECT_NEAR(got.x, want.x, tol);
+    EXPECT_NEAR(got.y, want.y, tol);
+    EXPECT_NEAR(got.z, want.z, tol);
+}
+
+TEST(Qef, ThreeFacesMeetAtTheirCorner) {
+    // A box corner at (0.7, 0.6, 0.8), crossings on each face, normals of any length.
+    const glm::dvec3 corner(0.7, 0.6, 0.8);
+    Qef q;
+    q.add({0.7, 0.1, 0.2}, {2.0, 0.0, 0.0});
+    q.add({0.7, 0.3, 0.9}, {1.0, 0.0, 0.0});
+    q.add({0.2, 0.6, 0.1}, {0.0, 1.0, 0.0});
+    q.add({0.9, 0.6, 0.5}, {0.0, 3.0, 0.0});
+    q.add({0.1, 0.2, 0.8}, {0.0, 0.0, 1.0});
+    const Qef::Solution s = q.solve(kLo, kHi);
+    EXPECT_EQ(s.rank, 3);
+    expect_near(corner, s.position, 1e-12);
+    EXPECT_LT(s.error, 1e-24);
+}
+
+TEST(Qef, TwoFacesPutTheVertexOnTheirEdgeNextToTheMean) {
+    // Faces x = 0.5 and y = 0.25: the edge runs along z; the vertex takes the mean's z.
+    Qef q;
+    q.add({0.5, 0.1, 0.2}, {1.0, 0.0, 0.0});
+    q.add({0.5, 0.9, 0.6}, {1.0, 0.0, 0.0});
+    q.add({0.8, 0.25, 0.4}, {0.0, 1.0, 0.0});
+    q.add({0.3, 0.25, 0.8}, {0.0, 1.0, 0.0});
+    const Qef::Solution s = q.solve(kLo, kHi);
+    EXPECT_EQ(s.rank, 2);
+    expect_near({0.5, 0.25, q.mean().z}, s.position, 1e-12);
+}
+
+TEST(Qef, OneFacePutsTheVertexOnItAboveTheMean) {
+    Qef q;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(1.0, 2.0, 2.0));
+    const glm::dvec3 on(0.5, 0.5, 0.5);
+    // Points on the plane through `on` with normal n.
+    const glm::dvec3 u = glm::normalize(glm::cross(n, glm::dvec3(1.0, 0.0, 0.0)));
+    const glm::dvec3 v = glm::cross(n, u);
+    q.add(on + 0.2 * u, n);
+    q.add(on - 0.1 * u + 0.3 * v, n);
+    q.add(on + 0.05 * v, n);
+    const Qef::Solution s = q.solve(kLo, kHi);
+    EXPECT_EQ(s.rank, 1);
+    EXPECT_NEAR(glm::dot(n, s.position - on), 0.0, 1e-12);
+    expect_near(q.mean(), s.position, 1e-12);   // the mean lies on the plane already
+}
+
+TEST(Qef, NearlyParallelNormalsDoNotThrowTheVertexAway) {
+    // A gently curved surface: normals a millionth apart would put the corner of their
+    // planes far away; within the tolerance they count as one plane.
+    Qef q;
+    q.add({0.4, 0.5, 0.5}, {1.0, 1e-7, 0.0});
+    q.add({0.4, 0.2, 0.7}, {1.0, -1e-7, 1e-7});
+    q.add({0.4, 0.8, 0.3}, {1.0, 0.0, -1e-7});
+    const Qef::Solution s = q.solve(kLo, kHi);
+    EXPECT_EQ(s.rank, 1);
+    expect_near({0.4, q.mean().y, q.mean().z}, s.position, 1e-6);
+}
+
+TEST(Qef, ACornerOutsideTheCellFallsBackToALowerRankInside) {
+    // Two planes whose edge passes outside the cell next to the crossings' mean: the
+    // vertex goes onto one plane instead, inside the cell.
+    Qef q;
+    q.add({0.9, 0.1, 0.5}, glm::normalize(glm::dvec3(1.0, 0.05, 0.0)));
+    q.add({0.95, 0.3, 0.5}, glm::normalize(glm::dvec3(1.0, -0.05, 0.0)));
+    const Qef::Solution s = q.solve(kLo, kHi, 1e-9);
+    EXPECT_LT(s.rank, 2);
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(s.position, kLo)) && glm::all(glm::lessThanEqual(s.position, kHi)));
+}
+
+TEST(Qef, MergedQefsSolveAsOne) {
+    Qef a, b, both;
+    const glm::dvec3 points[] = {{0.7, 0.1, 0.2}, {0.2, 0.6, 0.1}, {0.1, 0.2, 0.8}};
+    const glm::dvec3 normals[] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+    for (int i = 0; i < 3; ++i) {
+        (i < 2 ? a : b).add(points[i], normals[i]);
+        both.add(points[i], normals[i]);
+    }
+    a.add(b);
+    EXPECT_EQ(a.count(), 3u);
+    expect_near(both.solve(kLo, kHi).position, a.solve(kLo, kHi).position, 1e-15);
+}
+
+TEST(Qef, WithoutCrossingsTheVertexIsTheCellsCentre) {
+    const Qef q;
+    const Qef::Solution s = q.solve(kLo, kHi);
+    EXPECT_EQ(s.rank, 0);
+    expect_near({0.5, 0.5, 0.5}, s.position, 0.0);
+}
+
+}  // namespace
+}  // namespace imp
