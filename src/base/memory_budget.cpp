@@ -45,6 +45,8 @@ void charge_memory(std::size_t bytes) {
 void release_memory(std::size_t bytes) { in_use.fetch_sub(bytes, std::memory_order_relaxed); }
 
 std::string format_bytes(double bytes) {
+    if (bytes >= 1e15) return fmt::format("{:.3g} PB", bytes / 1e15);
+    if (bytes >= 1e12) return fmt::format("{:.3g} TB", bytes / 1e12);
     if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
     if (bytes >= 1e6) return fmt::format("{:.3g} MB", bytes / 1e6);
     if (bytes >= 1e3) return fmt::format("{:.3g} kB", bytes / 1e3);

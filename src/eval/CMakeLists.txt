@@ -3,11 +3,13 @@
 add_library(imp_eval
   value.cpp
   environment.cpp
+  list_builder.cpp
   builtin_registry.cpp
   builtins.cpp
   builtins_math.cpp
   builtins_vectors.cpp
   builtins_output.cpp
+  builtins_lists.cpp
   builtins_shapes.cpp
   builtins_queries.cpp
   operators.cpp

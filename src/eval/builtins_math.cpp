@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "base/balanced_reduce.hpp"
 #include "eval/builtins.hpp"
 #include "eval/error.hpp"
 #include "eval/operators.hpp"
@@ -38,18 +39,18 @@ BuiltinFn extremum(Op op) {
     return [op](const Arguments& args, CallContext& ctx) -> Value {
         auto [values, spans, from_vector] = args.rest_spread();
         if (from_vector) {
-            if (values.empty()) ctx.error(fmt::format("`{}` of an empty vector", ctx.builtin().name));
+            if (values.empty())
+                ctx.error(fmt::format("`{}` needs at least one value, and the vector is empty", ctx.builtin().name));
         } else if (values.size() < 2) {
             ctx.error(fmt::format("`{}` needs two or more values, or one vector of them", ctx.builtin().name));
         }
-        Value best = values[0];
-        for (std::size_t i = 0; i < values.size(); ++i) {
+        for (std::size_t i = 0; i < values.size(); ++i)
             if (!is_scalar(values[i]))
-                throw ScriptError(spans[i], fmt::format("`{}` expects numbers or fields, got {}",
-                                                        ctx.builtin().name, values[i].type_name()));
-            if (i > 0) best = *apply_math(op, best, values[i]);
-        }
-        return best;
+                throw ScriptError(spans[i], fmt::format("`{}` expects numbers or fields, got {}{}",
+                                                        ctx.builtin().name, values[i].type_name(),
+                                                        from_vector ? fmt::format(" (item {} of the vector)", i) : ""));
+        return reduce_balanced(std::span<const Value>(values),
+                               [op](const Value& a, const Value& b) { return *apply_math(op, a, b); });
     };
 }
 

@@ -89,12 +89,15 @@ glm::dmat4 matrix4(const Arguments& args, std::size_t i, const Value& v) {
 // The shapes of a variadic call: the arguments themselves, or one vector of shapes.
 std::vector<Shape> shape_list(const Arguments& args, CallContext& ctx) {
     auto [values, spans, from_vector] = args.rest_spread();
-    if (values.empty()) ctx.error(fmt::format("`{}` needs at least one shape", ctx.builtin().name));
+    if (values.empty())
+        ctx.error(fmt::format("`{}` needs at least one shape{}", ctx.builtin().name,
+                              from_vector ? ", and the vector is empty" : ""));
     std::vector<Shape> shapes;
     for (std::size_t k = 0; k < values.size(); ++k) {
         if (!values[k].is_shape())
-            throw ScriptError(spans[k], fmt::format("`{}` expects shapes, got {}", ctx.builtin().name,
-                                                    values[k].type_name()));
+            throw ScriptError(spans[k], fmt::format("`{}` expects shapes, got {}{}", ctx.builtin().name,
+                                                    values[k].type_name(),
+                                                    from_vector ? fmt::format(" (item {} of the vector)", k) : ""));
         shapes.push_back(values[k].as_shape());
     }
     return shapes;

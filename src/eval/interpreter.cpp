@@ -60,6 +60,8 @@ public:
             in_.call_depth_ = 0;
             in_.steps_ = 0;
             in_.out_of_steps_ = false;
+            in_.comprehension_depth_ = 0;
+            in_.warned_shadows_.clear();
             in_.streamed_errors_ = in_.streamed_warnings_ = 0;
         }
         in_.errors_ = &errors;
@@ -626,10 +628,12 @@ Value Interpreter::eval(const Expr& expr, Environment& env) {
 
 void Interpreter::out_of_steps(Span span) {
     out_of_steps_ = true;
-    throw ScriptError(span, fmt::format("evaluation stopped after {} steps: the script may loop for ever "
-                                        "through recursion (raise the limit with --max-steps or "
-                                        "IMP_MAX_STEPS)",
-                                        options_.max_steps));
+    std::string_view why = comprehension_depth_ > 0 ? "a comprehension may have too many items, or the script may "
+                                                      "loop for ever through recursion"
+                                                    : "the script may loop for ever through recursion";
+    throw ScriptError(span, fmt::format("evaluation stopped after {} steps: {} (raise the limit with --max-steps "
+                                        "or IMP_MAX_STEPS)",
+                                        options_.max_steps, why));
 }
 
 Value Interpreter::eval_node(const NumberLiteral& n, const Expr&, Environment&) { return Value::number(n.value); }
@@ -745,11 +749,16 @@ Value Interpreter::eval_node(const IndexExpr& n, const Expr&, Environment& env) 
     const auto& items = target.as_vector();
     if (std::floor(i) != i)
         throw ScriptError(n.index->span, fmt::format("an index must be a whole number, got {}", format_number(i)));
-    if (i < 0 || i >= static_cast<double>(items.size()))
-        throw ScriptError(n.index->span, fmt::format("index {} is out of range for a vector of length {}{}",
-                                                     format_number(i), items.size(),
-                                                     i < 0 ? " (indices start at 0)" : ""));
-    return items[static_cast<std::size_t>(i)];
+    // Negative indices count from the end: -1 is the last item.
+    const auto length = static_cast<double>(items.size());
+    if (i < -length || i >= length)
+        throw ScriptError(n.index->span,
+                          fmt::format("index {} is out of range for a vector of length {}{}", format_number(i),
+                                      items.size(),
+                                      i < 0 && !items.empty()
+                                          ? fmt::format(" (-1 is the last item, -{} the first)", items.size())
+                                          : ""));
+    return items[static_cast<std::size_t>(i < 0 ? i + length : i)];
 }
 
 Value Interpreter::eval_node(const IfExpr& n, const Expr&, Environment& env) {
@@ -758,6 +767,74 @@ Value Interpreter::eval_node(const IfExpr& n, const Expr&, Environment& env) {
         throw ScriptError(n.condition->span, fmt::format("the condition of `if` must be a bool, got {}",
                                                          condition.type_name()));
     return eval(condition.as_bool() ? *n.then_branch : *n.else_branch, env);
+}
+
+namespace {
+
+// The scope of a `let` or of a comprehension's `for`, inside `outer`. It lives only
+// while its body is evaluated, and no value keeps a scope other than a file's (user
+// functions close over their file), so it need not own its parent.
+Environment local_scope(Environment& outer) {
+    return Environment(std::shared_ptr<Environment>(std::shared_ptr<Environment>(), &outer));
+}
+
+}  // namespace
+
+Value Interpreter::eval_node(const Comprehension& n, const Expr&, Environment& env) {
+    struct Inside {
+        std::size_t& depth;
+        explicit Inside(std::size_t& d) : depth(d) { ++depth; }
+        ~Inside() { --depth; }
+        Inside(const Inside&) = delete;
+        Inside& operator=(const Inside&) = delete;
+    } inside(comprehension_depth_);
+    ListBuilder items;
+    run_clauses(n, 0, env, items);
+    return items.finish();
+}
+
+void Interpreter::run_clauses(const Comprehension& n, std::size_t k, Environment& env, ListBuilder& items) {
+    if (k == n.clauses.size()) return items.push(eval(*n.item, env));
+    const ComprehensionClause& clause = n.clauses[k];
+    const Value value = eval(*clause.expr, env);
+    if (!clause.is_for()) {
+        if (!value.is_bool())
+            throw ScriptError(clause.expr->span, fmt::format("the condition of `if` in a comprehension must be a "
+                                                             "bool, got {}",
+                                                             value.type_name()));
+        if (value.as_bool()) run_clauses(n, k + 1, env, items);
+        return;
+    }
+    if (!value.is_vector())
+        throw ScriptError(clause.expr->span,
+                          fmt::format("`for` goes over the items of a vector, got {}{}", with_article(value.type_name()),
+                                      value.is_number() ? "; for the numbers 0 to n - 1 write range(n)" : ""));
+    warn_if_shadowing(clause.name, clause.name_span, env, "for");
+    Environment scope = local_scope(env);
+    for (const Value& item : value.as_vector()) {
+        scope.truncate(0);
+        scope.define({clause.name, item, clause.name_span, kNoModule, false});
+        run_clauses(n, k + 1, scope, items);
+    }
+}
+
+Value Interpreter::eval_node(const LetExpr& n, const Expr&, Environment& env) {
+    Environment scope = local_scope(env);
+    for (const LocalBinding& binding : n.bindings) {
+        Value value = eval(*binding.value, scope);
+        warn_if_shadowing(binding.name, binding.name_span, scope, "let");
+        scope.define({binding.name, std::move(value), binding.name_span, kNoModule, false});
+    }
+    return eval(*n.body, scope);
+}
+
+void Interpreter::warn_if_shadowing(const std::string& name, Span span, const Environment& outer,
+                                    std::string_view construct) {
+    if (!warnings_) return;
+    const Binding* hidden = outer.find(name);
+    if (!hidden || !warned_shadows_.insert({span.file, span.begin}).second) return;
+    const Builtin* builtin = hidden == prelude_->find_local(name) ? builtins_->find(name) : nullptr;
+    warnings_->push_back(shadowing_warning(name, span, *hidden, builtin, construct));
 }
 
 // ---- Calls

@@ -18,6 +18,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "eval/name_hints.hpp"
 #include "eval/error.hpp"
 #include "eval/import_policy.hpp"
+#include "eval/list_builder.hpp"
 #include "eval/stack.hpp"
 #include "eval/parameters.hpp"
 #include "eval/value.hpp"
@@ -187,6 +189,13 @@ private:
     Value eval_node(const CallExpr& n, const Expr& e, Environment& env);
     Value eval_node(const IndexExpr& n, const Expr& e, Environment& env);
     Value eval_node(const IfExpr& n, const Expr& e, Environment& env);
+    Value eval_node(const Comprehension& n, const Expr& e, Environment& env);
+    Value eval_node(const LetExpr& n, const Expr& e, Environment& env);
+    // The clauses of a comprehension from the k-th on, adding its items to `items`.
+    void run_clauses(const Comprehension& n, std::size_t k, Environment& env, ListBuilder& items);
+    // Warns, once per run for each place, where a local binding (`let`, `for`) hides
+    // a name visible from `outer`.
+    void warn_if_shadowing(const std::string& name, Span span, const Environment& outer, std::string_view construct);
 
     Value call_value(const Value& callee, CallArgs& args, Span call_span);
     Value call_user(const Function& fn, CallArgs& args, Span call_span);
@@ -216,6 +225,8 @@ private:
     std::size_t call_depth_ = 0;
     std::uint64_t steps_ = 0;
     bool out_of_steps_ = false;   // the run stops: every later statement would fail too
+    std::size_t comprehension_depth_ = 0;   // comprehensions being evaluated now
+    std::set<std::pair<FileId, std::uint32_t>> warned_shadows_;   // binders warned about this run
     int run_depth_ = 0;
     std::vector<ScriptParameter> parameters_;
     ModuleId settings_module_ = kNoModule;   // where -D settings are evaluated

@@ -60,9 +60,37 @@ std::string unknown_name_message(std::string_view name, const Environment& env, 
     return message;
 }
 
+namespace {
+
+bool is_coordinate(const Builtin& builtin) { return builtin.category == "fields" && builtin.is_constant; }
+
+// "coordinate field", "builtin constant", "builtin function".
+std::string_view builtin_kind(const Builtin& builtin) {
+    return is_coordinate(builtin) ? "coordinate field" : builtin.is_constant ? "builtin constant" : "builtin function";
+}
+
+}  // namespace
+
+Diagnostic shadowing_warning(std::string_view name, Span span, const Binding& outer, const Builtin* builtin,
+                             std::string_view construct) {
+    std::string_view meaning = construct == "for" ? "the loop variable" : "this binding";
+    if (builtin) {
+        std::string instead = is_coordinate(*builtin) ? fmt::format(", not the {} coordinate", name) : "";
+        return Diagnostic::warning(span, fmt::format("`{0}` hides the {1} `{0}` inside this `{2}`: there `{0}` means "
+                                                     "{3}{4}; choose another name to keep the {5}",
+                                                     name, builtin_kind(*builtin), construct, meaning, instead,
+                                                     is_coordinate(*builtin) ? "coordinate" : "builtin"));
+    }
+    Diagnostic d = Diagnostic::warning(span, fmt::format("`{0}` shadows the outer `{0}` inside this `{1}`: there `{0}` "
+                                                         "means {2}; choose another name to use both",
+                                                         name, construct, meaning));
+    if (outer.span.has_file()) d.notes.push_back(Diagnostic::note(outer.span, fmt::format("the outer `{}` is defined here", name)));
+    return d;
+}
+
 Diagnostic hidden_builtin_warning(const Builtin& builtin, Span span) {
-    bool coordinate = builtin.category == "fields" && builtin.is_constant;
-    std::string_view what = coordinate ? "coordinate field" : builtin.is_constant ? "builtin constant" : "builtin function";
+    bool coordinate = is_coordinate(builtin);
+    std::string_view what = builtin_kind(builtin);
     std::string instead = coordinate ? fmt::format(", not the {} coordinate", builtin.name) : "";
     return Diagnostic::warning(span, fmt::format("`{0}` hides the {1} `{0}`: from here on `{0}` means this "
                                                  "binding{2}; choose another name to keep the {3}",

@@ -38,4 +38,10 @@ std::string unknown_name_message(std::string_view name, const Environment& env, 
 // The warning for a binding of `builtin`'s name at `span`, which hides the builtin.
 Diagnostic hidden_builtin_warning(const Builtin& builtin, Span span);
 
+// The warning for a local binding of `name` at `span`, made by `construct` (`let`,
+// `for`), which hides `outer`: a builtin (then `builtin` is it) or a binding of an
+// enclosing scope.
+Diagnostic shadowing_warning(std::string_view name, Span span, const Binding& outer, const Builtin* builtin,
+                             std::string_view construct);
+
 }  // namespace imp

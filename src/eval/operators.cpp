@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "eval/error.hpp"
+#include "eval/list_builder.hpp"
 #include "base/memory_budget.hpp"
 #include "field/csg.hpp"
 
@@ -49,8 +50,10 @@ Value vector_op(BinaryOp op, const Value& a, const Value& b, Span span) {
         const auto& x = a.as_vector();
         const auto& y = b.as_vector();
         if (x.size() != y.size())
-            fail(span, fmt::format("`{}` needs vectors of the same length, got {} and {}",
-                                   binary_op_symbol(op), x.size(), y.size()));
+            fail(span, fmt::format("`{}` needs vectors of the same length, got {} and {}{}",
+                                   binary_op_symbol(op), x.size(), y.size(),
+                                   op == BinaryOp::Add ? " (it adds item by item; to join two vectors write `a ++ b`)"
+                                                       : ""));
         out.reserve(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) out.push_back(apply_binary(op, x[i], y[i], span));
     } else if (a.is_vector()) {
@@ -93,6 +96,24 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
     default:
         fail(span, fmt::format("`%` needs two numbers or fields, {}", got(a, b)));
     }
+}
+
+// `++` joins two vectors (any items) or two strings.
+Value concatenate(const Value& a, const Value& b, Span span) {
+    if (a.is_vector() && b.is_vector()) {
+        ListBuilder out(a.as_vector().size() + b.as_vector().size());
+        out.append(a.as_vector());
+        out.append(b.as_vector());
+        return out.finish();
+    }
+    if (a.is_string() && b.is_string()) {
+        check_memory_room(a.as_string().size() + b.as_string().size());
+        return Value::string(a.as_string() + b.as_string());
+    }
+    std::string hint = a.is_vector() || b.is_vector()
+                           ? fmt::format("; to add one item write `{}`", a.is_vector() ? "xs ++ [item]" : "[item] ++ xs")
+                           : "";
+    fail(span, fmt::format("`++` joins two vectors or two strings, {}{}", got(a, b), hint));
 }
 
 Value csg(BinaryOp op, const Value& a, const Value& b, Span span) {
@@ -157,6 +178,8 @@ Value apply_binary(BinaryOp op, const Value& a, const Value& b, Span span) {
     case BinaryOp::Subtract:
         if (a.is_shape() && b.is_shape()) return csg(op, a, b, span);
         return arithmetic(op, a, b, span);
+    case BinaryOp::Concat:
+        return concatenate(a, b, span);
     case BinaryOp::Union: case BinaryOp::Intersect:
         return csg(op, a, b, span);
     case BinaryOp::Equal: return Value::boolean(values_equal(a, b));

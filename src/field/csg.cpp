@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/balanced_reduce.hpp"
 #include "field/adopt.hpp"
 
 namespace imp {
@@ -18,14 +19,13 @@ Shape combined(const Shape& a, NodeId node, Bounds bounds, double growth, const 
     return s;
 }
 
-// Folds a binary operation over a list, left to right.
+// Combines a list with a binary operation as a balanced tree, so that the field of
+// a long list stays shallow.
 template <class Op>
 Shape fold(std::span<const Shape> shapes, Op op, const char* name) {
     if (shapes.empty())
         throw ShapeError(std::string(name) + " needs at least one shape");
-    Shape out = shapes.front();
-    for (const Shape& s : shapes.subspan(1)) out = op(out, s);
-    return out;
+    return reduce_balanced(shapes, op);
 }
 }  // namespace
 

@@ -15,6 +15,7 @@ std::string_view binary_op_symbol(BinaryOp op) {
     case BinaryOp::Multiply: return "*";
     case BinaryOp::Divide: return "/";
     case BinaryOp::Modulo: return "%";
+    case BinaryOp::Concat: return "++";
     case BinaryOp::Intersect: return "&";
     case BinaryOp::Union: return "|";
     case BinaryOp::Equal: return "==";

@@ -23,6 +23,7 @@ enum class UnaryOp { Negate, Not };
 
 enum class BinaryOp {
     Add, Subtract, Multiply, Divide, Modulo,
+    Concat,      // ++
     Intersect,   // &
     Union,       // |
     Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
@@ -50,11 +51,24 @@ struct CallExpr {
 };
 struct IndexExpr { ExprPtr target; ExprPtr index; };
 struct IfExpr { ExprPtr condition; ExprPtr then_branch; ExprPtr else_branch; };
+// `for NAME in SOURCE` or `if CONDITION`, one clause of a comprehension.
+struct ComprehensionClause {
+    ExprPtr expr;            // the source vector of a `for`, the condition of an `if`
+    std::string name;        // the loop variable; empty for an `if`
+    Span name_span;
+    bool is_for() const { return !name.empty(); }
+};
+// [ITEM for NAME in SOURCE if CONDITION ...]: the clauses in order, the first a `for`.
+// Each `for` runs the clauses after it once per item of its source.
+struct Comprehension { ExprPtr item; std::vector<ComprehensionClause> clauses; };
+// let NAME = VALUE, ... in BODY: each value sees the names bound before it.
+struct LocalBinding { std::string name; Span name_span; ExprPtr value; };
+struct LetExpr { std::vector<LocalBinding> bindings; ExprPtr body; };
 
 struct Expr {
     Span span;
     std::variant<NumberLiteral, StringLiteral, BoolLiteral, NameRef, VectorLiteral, QuadricLiteral,
-                 UnaryExpr, BinaryExpr, CallExpr, IndexExpr, IfExpr>
+                 UnaryExpr, BinaryExpr, CallExpr, IndexExpr, IfExpr, Comprehension, LetExpr>
         node;
     // Levels of nesting below this node (a literal is 1); the parser bounds it, so
     // that every recursive walk over the tree has bounded depth.

@@ -92,6 +92,30 @@ private:
         out += ')';
     }
 
+    void print(const Comprehension& c) {
+        out += "(for ";
+        expr(*c.item);
+        for (const ComprehensionClause& clause : c.clauses) {
+            out += clause.is_for() ? " (in " + clause.name + ' ' : std::string(" (if ");
+            expr(*clause.expr);
+            out += ')';
+        }
+        out += ')';
+    }
+
+    void print(const LetExpr& l) {
+        out += "(let-in (";
+        for (std::size_t i = 0; i < l.bindings.size(); ++i) {
+            out += i ? " (" : "(";
+            out += l.bindings[i].name + ' ';
+            expr(*l.bindings[i].value);
+            out += ')';
+        }
+        out += ") ";
+        expr(*l.body);
+        out += ')';
+    }
+
     void print(const LetStmt& s) {
         out += "(let " + s.name + ' ';
         expr(*s.value);

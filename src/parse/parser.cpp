@@ -30,7 +30,7 @@ struct BinaryInfo {
     int precedence;
 };
 
-// Precedence, loosest first: || && comparisons | & (+ -) (* / %). Unary operators
+// Precedence, loosest first: || && comparisons | & (+ ++ -) (* / %). Unary operators
 // and postfix forms bind tighter than all of these.
 std::optional<BinaryInfo> binary_info(TokenKind kind) {
     switch (kind) {
@@ -45,6 +45,7 @@ std::optional<BinaryInfo> binary_info(TokenKind kind) {
     case TokenKind::Pipe: return BinaryInfo{BinaryOp::Union, 4};
     case TokenKind::Amp: return BinaryInfo{BinaryOp::Intersect, 5};
     case TokenKind::Plus: return BinaryInfo{BinaryOp::Add, 6};
+    case TokenKind::PlusPlus: return BinaryInfo{BinaryOp::Concat, 6};
     case TokenKind::Minus: return BinaryInfo{BinaryOp::Subtract, 6};
     case TokenKind::Star: return BinaryInfo{BinaryOp::Multiply, 7};
     case TokenKind::Slash: return BinaryInfo{BinaryOp::Divide, 7};
@@ -197,7 +198,7 @@ private:
     static bool wants_operand(TokenKind kind) {
         switch (kind) {
         case TokenKind::Minus: case TokenKind::Bang: case TokenKind::Equal: case TokenKind::Colon:
-        case TokenKind::If: case TokenKind::Then: case TokenKind::Else:
+        case TokenKind::If: case TokenKind::Then: case TokenKind::Else: case TokenKind::In:
             return true;
         default: return binary_info(kind).has_value();
         }
@@ -219,6 +220,28 @@ private:
         return error_at(wrong.span, fmt::format("{} take {}, not {}: write `{}{}{}`", what,
                                                 token_kind_name(right), token_kind_name(wrong.kind),
                                                 name.text, sep, value));
+    }
+
+    static bool is_keyword(TokenKind kind) {
+        switch (kind) {
+        case TokenKind::Fn: case TokenKind::Import: case TokenKind::If: case TokenKind::Then:
+        case TokenKind::Else: case TokenKind::True: case TokenKind::False: case TokenKind::Let:
+        case TokenKind::In: case TokenKind::For:
+            return true;
+        default: return false;
+        }
+    }
+
+    // `in = 3`, `for i in ...` with a keyword where a name belongs.
+    SyntaxError keyword_as_name() const {
+        return error_at(peek().span, fmt::format("{} is a keyword, so it cannot be a name; choose another name",
+                                                 token_kind_name(peek().kind)));
+    }
+
+    // A name that the construct binds; `what` says which, for the error.
+    const Token& expect_name(std::string_view what) {
+        if (is_keyword(peek().kind)) throw keyword_as_name();
+        return expect(TokenKind::Identifier, what);
     }
 
     // Returns false once the error limit is reached.
@@ -298,12 +321,18 @@ private:
         std::size_t payload = 0;
         if constexpr (std::is_same_v<Node, NameRef>) payload = heap_bytes(node.name);
         if constexpr (std::is_same_v<Node, StringLiteral>) payload = heap_bytes(node.value);
-        auto e = new_expr(payload);
-        e->span = span;
-        e->node = std::move(node);
         std::uint32_t below = 0;
         for (const Expr* c : children)
             if (c) below = std::max(below, c->height);
+        return node_above(span, std::move(node), below, payload);
+    }
+
+    // A node whose children are `below` levels deep, `payload` its own heap bytes.
+    template <typename Node>
+    ExprPtr node_above(Span span, Node node, std::uint32_t below, std::size_t payload = 0) {
+        auto e = new_expr(payload);
+        e->span = span;
+        e->node = std::move(node);
         e->height = below + 1;
         check_height(*e);
         return e;
@@ -335,6 +364,8 @@ private:
             stmt.node = parameter();
         } else if (check(TokenKind::Identifier) && peek_next().kind == TokenKind::Equal) {
             stmt.node = binding();
+        } else if (is_keyword(peek().kind) && peek_next().kind == TokenKind::Equal) {
+            throw keyword_as_name();
         } else {
             stmt.node = ExprStmt{expression()};
         }
@@ -357,13 +388,13 @@ private:
 
     FnStmt function_definition() {
         advance();  // fn
-        const Token& name = expect(TokenKind::Identifier, "a function name after `fn`");
+        const Token& name = expect_name("a function name after `fn`");
         FnStmt fn{name.text, name.span, {}, nullptr};
         const Token& open = expect(TokenKind::LeftParen, "`(` to start the parameter list");
         bool seen_default = false;
         std::unordered_map<std::string, std::size_t> declared;   // name: position in fn.params
         while (!check(TokenKind::RightParen)) {
-            const Token& param = expect(TokenKind::Identifier, "a parameter name");
+            const Token& param = expect_name("a parameter name");
             if (auto [at, fresh] = declared.emplace(param.text, fn.params.size()); !fresh) {
                 SyntaxError e = error_at(param.span, fmt::format("parameter `{}` is declared twice", param.text));
                 e.diagnostic.notes.push_back(Diagnostic::note(fn.params[at->second].span, "first declared here"));
@@ -562,6 +593,7 @@ private:
         case TokenKind::LeftParen: return parenthesized();
         case TokenKind::LeftBracket: return vector();
         case TokenKind::If: return conditional();
+        case TokenKind::Let: return let_expression();
         default: throw missing_expression();
         }
     }
@@ -576,40 +608,106 @@ private:
         return inner;
     }
 
-    // Parses `[a, b, ...]` (a trailing comma is allowed); returns the items and span.
-    std::pair<std::vector<ExprPtr>, Span> bracket_list() {
-        const Token& open = advance();
+    struct BracketList {
         std::vector<ExprPtr> items;
+        Span span;
+        bool comprehension = false;   // `[item for`: stopped at the `for`, span not set
+    };
+
+    // Parses `[a, b, ...]` after its `[` (a trailing comma is allowed). With
+    // `comprehension`, `[item for ...` stops after the item, at the `for`.
+    BracketList bracket_list(const Token& open, bool comprehension = false) {
+        BracketList list;
         while (!check(TokenKind::RightBracket)) {
-            items.push_back(expression());
+            list.items.push_back(expression());
+            if (comprehension && list.items.size() == 1 && check(TokenKind::For)) {
+                list.comprehension = true;
+                return list;
+            }
             if (!match(TokenKind::Comma)) break;
         }
         if (!check(TokenKind::RightBracket)) throw unclosed(open, "]");
-        Span span = Span::cover(open.span, advance().span);
-        return {std::move(items), span};
+        list.span = Span::cover(open.span, advance().span);
+        return list;
     }
 
     ExprPtr vector() {
-        auto [items, span] = bracket_list();
+        const Token& open = advance();
+        auto [items, span, is_comprehension] = bracket_list(open, true);
+        if (is_comprehension) return comprehension(open, std::move(items.front()));
         std::uint32_t below = max_height(items);
-        auto e = new_expr();
-        e->span = span;
-        e->node = VectorLiteral{std::move(items)};
-        e->height = below + 1;
-        check_height(*e);
-        return e;
+        return node_above(span, VectorLiteral{std::move(items)}, below);
     }
 
     ExprPtr quadric() {
         Span keyword = advance().span;
-        auto [items, span] = bracket_list();
+        auto [items, span, is_comprehension] = bracket_list(advance());
         std::uint32_t below = max_height(items);
-        auto e = new_expr();
-        e->span = Span::cover(keyword, span);
-        e->node = QuadricLiteral{std::move(items)};
-        e->height = below + 1;
-        check_height(*e);
-        return e;
+        return node_above(Span::cover(keyword, span), QuadricLiteral{std::move(items)}, below);
+    }
+
+    // After `[item`: the clauses `for NAME in SOURCE` and `if CONDITION`, then `]`.
+    // Each clause counts as a level of nesting.
+    ExprPtr comprehension(const Token& open, ExprPtr item) {
+        Comprehension c{std::move(item), {}};
+        std::size_t names = 0;   // bytes of the loop variables' names
+        std::uint32_t below = c.item->height;
+        while (check(TokenKind::For) || check(TokenKind::If)) {
+            ComprehensionClause clause;
+            if (match(TokenKind::For)) {
+                const Token& name = expect_name("a name after `for`, as in `for i in range(8)`");
+                clause.name = name.text;
+                clause.name_span = name.span;
+                names += heap_bytes(clause.name);
+                expect(TokenKind::In, fmt::format("`in` after `for {}`, as in `for {} in range(8)`", name.text,
+                                                  name.text));
+                clause.expr = expression();
+            } else {
+                Span at = advance().span;   // if
+                clause.expr = expression();
+                if (check(TokenKind::Then))
+                    throw error_at(Span::cover(at, peek().span),
+                                   "an `if` after `for` keeps the items whose condition is true, and takes no "
+                                   "`then`; for an item chosen by a condition, write `(if c then a else b)` "
+                                   "before the first `for`");
+            }
+            below = std::max(below, clause.expr->height) + 1;
+            c.clauses.push_back(std::move(clause));
+        }
+        if (!check(TokenKind::RightBracket)) throw unclosed(open, "]");
+        Span span = Span::cover(open.span, advance().span);
+        std::size_t payload = names + c.clauses.capacity() * sizeof(ComprehensionClause);
+        return node_above(span, std::move(c), below, payload);
+    }
+
+    // let NAME = VALUE, ... in BODY. The body extends as far as possible, like `else`.
+    ExprPtr let_expression() {
+        Span start = advance().span;   // let
+        LetExpr let;
+        std::size_t names = 0;
+        std::uint32_t below = 0;
+        do {
+            if (!let.bindings.empty() && check(TokenKind::In)) break;   // a trailing comma
+            const Token& name = expect_name("a name to bind after `let`, as in `let r = 2 in sphere(r)`");
+            for (const LocalBinding& earlier : let.bindings)
+                if (earlier.name == name.text) {
+                    SyntaxError e = error_at(name.span, fmt::format("`{}` is bound twice in this `let`", name.text));
+                    e.diagnostic.notes.push_back(Diagnostic::note(earlier.name_span, "first bound here"));
+                    throw e;
+                }
+            if (check(TokenKind::Colon)) throw wrong_separator(name, "`let` bindings", TokenKind::Equal);
+            expect(TokenKind::Equal, fmt::format("`=` after `let {}`", name.text));
+            LocalBinding binding{name.text, name.span, expression()};
+            names += heap_bytes(binding.name);
+            below = std::max(below, binding.value->height);
+            let.bindings.push_back(std::move(binding));
+        } while (match(TokenKind::Comma));
+        expect(TokenKind::In, "`in` and the body of `let`, or `,` and another binding");
+        let.body = expression();
+        below = std::max(below, let.body->height);
+        Span span = Span::cover(start, let.body->span);
+        std::size_t payload = names + let.bindings.capacity() * sizeof(LocalBinding);
+        return node_above(span, std::move(let), below, payload);
     }
 
     ExprPtr conditional() {

@@ -22,7 +22,6 @@ namespace imp {
 namespace {
 
 constexpr const char* kSessionName = "<repl>";
-constexpr std::string_view kKeywords[] = {"fn", "import", "if", "then", "else", "true", "false"};
 
 std::string canonical(const std::string& path) {
     std::error_code ec;
@@ -198,7 +197,7 @@ Completion Repl::complete(std::string_view before_cursor) const {
     CompletionSources sources;
     for (const Builtin* b : interpreter().builtins().list()) sources.names.push_back(b->name);
     for (const std::string& name : interpreter().binding_names(module())) sources.names.push_back(name);
-    for (std::string_view k : kKeywords) sources.names.emplace_back(k);
+    for (std::string_view k : keyword_names()) sources.names.emplace_back(k);
     sources.help_topics = help_topics(interpreter().builtins());
     return complete_input(before_cursor, sources);
 }

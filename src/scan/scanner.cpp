@@ -1,5 +1,6 @@
 #include "scan/scanner.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <unordered_map>
@@ -24,7 +25,8 @@ const std::unordered_map<std::string_view, TokenKind>& keywords() {
     static const std::unordered_map<std::string_view, TokenKind> table{
         {"fn", TokenKind::Fn},     {"import", TokenKind::Import}, {"if", TokenKind::If},
         {"then", TokenKind::Then}, {"else", TokenKind::Else},     {"true", TokenKind::True},
-        {"false", TokenKind::False},
+        {"false", TokenKind::False}, {"let", TokenKind::Let},     {"in", TokenKind::In},
+        {"for", TokenKind::For},
     };
     return table;
 }
@@ -87,7 +89,7 @@ private:
         case ',': return push(TokenKind::Comma);
         case ':': return push(TokenKind::Colon);
         case ';': return push(TokenKind::Semicolon);
-        case '+': return push(TokenKind::Plus);
+        case '+': return push(match('+') ? TokenKind::PlusPlus : TokenKind::Plus);
         case '-': return push(TokenKind::Minus);
         case '*': return match('*') ? power_operator("**") : push(TokenKind::Star);
         case '/': return push(TokenKind::Slash);
@@ -123,7 +125,7 @@ private:
     }
 
     void newline() {
-        bool soft = depth_ > 0 || (last_ && continues_line(*last_));
+        bool soft = depth_ > 0 || (last_ && continues_line(*last_)) || next_line_continues();
         if (soft && starts_statement(pos_)) {
             soft = false;
             depth_ = 0;
@@ -143,6 +145,31 @@ private:
         if (word == "param" && end < text_.size() && is_name_start(text_[end])) return true;
         return end < text_.size() && text_[end] == '=' &&
                (end + 1 >= text_.size() || text_[end + 1] != '=');
+    }
+
+    // Whether the next line with a token on it begins with a keyword that cannot start
+    // a statement (`then`, `else`, `in`), so that it continues this one.
+    // The blank and comment lines before that line are read once, not once per line.
+    bool next_line_continues() {
+        if (!last_) return false;
+        if (pos_ <= next_token_at_ && next_token_at_ != kUnknown) return next_line_continues_;
+        std::size_t at = pos_;
+        while (at < text_.size()) {
+            char c = text_[at];
+            if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+                ++at;
+            } else if (c == '#') {
+                while (at < text_.size() && text_[at] != '\n') ++at;
+            } else {
+                break;
+            }
+        }
+        std::size_t end = at;
+        while (end < text_.size() && is_name_char(text_[end])) ++end;
+        auto it = keywords().find(text_.substr(at, end - at));
+        next_token_at_ = at;
+        next_line_continues_ = it != keywords().end() && continues_previous_line(it->second);
+        return next_line_continues_;
     }
 
     void number() {
@@ -345,6 +372,9 @@ private:
     std::size_t start_ = 0;
     std::size_t depth_ = 0;             // open brackets
     std::optional<TokenKind> last_;     // last significant token
+    static constexpr std::size_t kUnknown = ~std::size_t{0};
+    std::size_t next_token_at_ = kUnknown;   // what next_line_continues last found
+    bool next_line_continues_ = false;
     MemoryCharge& memory_;
     bool out_of_memory_ = false;
     std::vector<Token> tokens_;
@@ -354,6 +384,13 @@ private:
 
 std::vector<Token> scan(const SourceFile& file, FileId id, MemoryCharge& memory) {
     return Scanner(file, id, memory).run();
+}
+
+std::vector<std::string_view> keyword_names() {
+    std::vector<std::string_view> names;
+    for (const auto& [name, kind] : keywords()) names.push_back(name);
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 bool is_name(std::string_view text) {

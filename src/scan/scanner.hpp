@@ -4,6 +4,7 @@
 //
 // Line breaks become Newline tokens. A newline is soft (it does not end the
 // statement) while a bracket is open or when the line ends with a binary operator.
+// A line that begins with `then`, `else` or `in` continues the statement above it too.
 // One exception keeps a forgotten `)` from swallowing the rest of the file: a line
 // that starts in column 1 with `fn`, `import`, `param name` or `name =` always begins
 // a new statement, since none of those can continue an expression.
@@ -21,6 +22,9 @@ namespace imp {
 // memory budget, base/memory_budget.hpp); where the budget runs out, an Error token
 // says so and the rest of the file is not read.
 std::vector<Token> scan(const SourceFile& file, FileId id, MemoryCharge& memory);
+
+// The keywords (`fn`, `if`, `let`, ...), sorted: words that cannot be names.
+std::vector<std::string_view> keyword_names();
 
 // Whether `text` is one name as the scanner reads names: a letter or underscore, then
 // letters, digits and underscores.

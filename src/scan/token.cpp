@@ -16,6 +16,9 @@ std::string_view token_kind_name(TokenKind kind) {
     case TokenKind::Else: return "`else`";
     case TokenKind::True: return "`true`";
     case TokenKind::False: return "`false`";
+    case TokenKind::Let: return "`let`";
+    case TokenKind::In: return "`in`";
+    case TokenKind::For: return "`for`";
     case TokenKind::LeftParen: return "`(`";
     case TokenKind::RightParen: return "`)`";
     case TokenKind::LeftBracket: return "`[`";
@@ -26,6 +29,7 @@ std::string_view token_kind_name(TokenKind kind) {
     case TokenKind::Semicolon: return "`;`";
     case TokenKind::Equal: return "`=`";
     case TokenKind::Plus: return "`+`";
+    case TokenKind::PlusPlus: return "`++`";
     case TokenKind::Minus: return "`-`";
     case TokenKind::Star: return "`*`";
     case TokenKind::Slash: return "`/`";
@@ -59,16 +63,21 @@ std::string describe_token(const Token& token) {
 
 bool continues_line(TokenKind kind) {
     switch (kind) {
-    case TokenKind::Plus: case TokenKind::Minus: case TokenKind::Star: case TokenKind::Slash:
+    case TokenKind::Plus: case TokenKind::PlusPlus: case TokenKind::Minus: case TokenKind::Star: case TokenKind::Slash:
     case TokenKind::Percent: case TokenKind::Amp: case TokenKind::Pipe:
     case TokenKind::AmpAmp: case TokenKind::PipePipe: case TokenKind::EqualEqual:
     case TokenKind::BangEqual: case TokenKind::Less: case TokenKind::LessEqual:
     case TokenKind::Greater: case TokenKind::GreaterEqual:
     // Not binary operators, but a statement plainly cannot end after them either.
     case TokenKind::Equal: case TokenKind::Comma: case TokenKind::Then: case TokenKind::Else:
+    case TokenKind::Let: case TokenKind::In: case TokenKind::For:
         return true;
     default: return false;
     }
+}
+
+bool continues_previous_line(TokenKind kind) {
+    return kind == TokenKind::Then || kind == TokenKind::Else || kind == TokenKind::In;
 }
 
 }  // namespace imp

@@ -11,11 +11,11 @@ namespace imp {
 enum class TokenKind {
     Number, String, Identifier,
     // Keywords (true and false are literals but scanned as keywords)
-    Fn, Import, If, Then, Else, True, False,
+    Fn, Import, If, Then, Else, True, False, Let, In, For,
     // Brackets and punctuation
     LeftParen, RightParen, LeftBracket, RightBracket, Comma, Dot, Colon, Semicolon, Equal,
     // Operators
-    Plus, Minus, Star, Slash, Percent, Amp, Pipe, Bang, AmpAmp, PipePipe,
+    Plus, PlusPlus, Minus, Star, Slash, Percent, Amp, Pipe, Bang, AmpAmp, PipePipe,
     EqualEqual, BangEqual, Less, LessEqual, Greater, GreaterEqual,
     // Structure
     Newline, End, Error,
@@ -38,5 +38,8 @@ std::string_view token_kind_name(TokenKind kind);
 std::string describe_token(const Token& token);
 // Binary operators and other tokens after which a line break continues the statement.
 bool continues_line(TokenKind kind);
+// Keywords that never start a statement: a line that begins with one continues the
+// statement before it (`else` under `then`, `in` under the bindings of `let`).
+bool continues_previous_line(TokenKind kind);
 
 }  // namespace imp

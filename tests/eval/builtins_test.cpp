@@ -20,7 +20,7 @@ TEST(MathBuiltins, MinMaxClamp) {
     EXPECT_EQ(eval("[min(3, 1, 2), max(3, 1, 2), min([4, -1]), max([7])]"), "[1, 3, -1, 7]");
     EXPECT_EQ(eval("[clamp(7, 0, 5), clamp(-1, 0, 5), clamp(2, 0, 5)]"), "[5, 0, 2]");
     EXPECT_EQ(eval("min(1)"), "error: `min` needs two or more values, or one vector of them");
-    EXPECT_EQ(eval("max([])"), "error: `max` of an empty vector");
+    EXPECT_EQ(eval("max([])"), "error: `max` needs at least one value, and the vector is empty");
     EXPECT_EQ(eval("min(1, \"a\")"), "error: `min` expects numbers or fields, got string");
     EXPECT_EQ(eval("clamp(1, 5, 0)"), "error: `clamp` needs lo <= hi, got lo = 5 and hi = 0");
 }

@@ -46,7 +46,9 @@ TEST(Interpreter, VectorsAndIndexing) {
 
 TEST(Interpreter, IndexErrors) {
     EXPECT_EQ(eval("[1, 2][2]"), "error: index 2 is out of range for a vector of length 2");
-    EXPECT_EQ(eval("[1, 2][-1]"), "error: index -1 is out of range for a vector of length 2 (indices start at 0)");
+    EXPECT_EQ(eval("[1, 2][-3]"), "error: index -3 is out of range for a vector of length 2 (-1 is the last item, -2 "
+                                  "the first)");
+    EXPECT_EQ(eval("[][-1]"), "error: index -1 is out of range for a vector of length 0");
     EXPECT_EQ(eval("[1, 2][0.5]"), "error: an index must be a whole number, got 0.5");
     EXPECT_EQ(eval("5[0]"), "error: only vectors can be indexed, this is a number");
 }

@@ -33,7 +33,9 @@ TEST(Operators, TypeErrorsNameTheOperatorAndTypes) {
     EXPECT_EQ(eval("\"a\" - 1"), "error: `-` needs two numbers, fields or vectors, got string and number");
     EXPECT_EQ(eval("[1, 2] + 1"),
               "error: `+` cannot combine a vector with a number; both sides must be vectors of the same length");
-    EXPECT_EQ(eval("[1, 2] + [1]"), "error: `+` needs vectors of the same length, got 2 and 1");
+    EXPECT_EQ(eval("[1, 2] + [1]"), "error: `+` needs vectors of the same length, got 2 and 1 (it adds item by "
+                                    "item; to join two vectors write `a ++ b`)");
+    EXPECT_EQ(eval("[1, 2] - [1]"), "error: `-` needs vectors of the same length, got 2 and 1");
     EXPECT_EQ(eval("[1] * [2]"), "error: `*` cannot multiply two vectors; use dot(a, b) or cross(a, b)");
     EXPECT_EQ(eval("2 / [1]"), "error: `/` needs numbers or fields, or a vector divided by a number, got number and vector");
     EXPECT_EQ(eval("!1"), "error: `!` needs a bool, got number");

@@ -97,6 +97,8 @@ TEST(Completion, ReplOffersBuiltinsBoundNamesAndKeywords) {
     repl.handle("my_radius = 2");
     EXPECT_EQ(repl.complete("1 + my").candidates, Candidates{"my_radius"});
     EXPECT_EQ(repl.complete("imp").candidates, Candidates{"import"});
+    // The keywords are the scanner's, `let` and `for` among them.
+    EXPECT_EQ(repl.complete("le").candidates, (Candidates{"len", "length", "let"}));
     EXPECT_EQ(repl.complete(":help cla").candidates, Candidates{"clamp"});
     EXPECT_EQ(repl.complete(":help outp").candidates, Candidates{"output"});
 }

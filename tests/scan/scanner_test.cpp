@@ -64,6 +64,41 @@ TEST(Scanner, KeywordsIdentifiersAndBooleans) {
                               K::Identifier, K::End}));
 }
 
+TEST(Scanner, LetInAndForAreKeywords) {
+    EXPECT_EQ(kinds("let in for letter inside fork"),
+              (std::vector<K>{K::Let, K::In, K::For, K::Identifier, K::Identifier, K::Identifier, K::End}));
+    std::vector<std::string_view> words = keyword_names();
+    EXPECT_EQ(words, (std::vector<std::string_view>{"else", "false", "fn", "for", "if", "import", "in", "let", "then",
+                                                    "true"}));
+}
+
+TEST(Scanner, PlusPlusJoins) {
+    EXPECT_EQ(kinds("a ++ b + c +++ d"),
+              (std::vector<K>{K::Identifier, K::PlusPlus, K::Identifier, K::Plus, K::Identifier, K::PlusPlus, K::Plus,
+                              K::Identifier, K::End}));
+    auto tokens = lex("a = [1] ++\n[2]\n");
+    ASSERT_EQ(tokens[6].kind, K::Newline);
+    EXPECT_TRUE(tokens[6].soft);
+}
+
+TEST(Scanner, ALineThatStartsWithThenElseOrInContinuesTheStatement) {
+    // s = if c then NEWLINE(soft) 1 NEWLINE(soft) else 2 NEWLINE(hard)
+    auto tokens = lex("s = if c then\n  1\n  else 2\nt");
+    ASSERT_EQ(tokens[7].kind, K::Newline);
+    EXPECT_TRUE(tokens[7].soft);
+    ASSERT_EQ(tokens[10].kind, K::Newline);
+    EXPECT_FALSE(tokens[10].soft);
+    // Blank and comment lines in between do not matter.
+    auto let = lex("v = let a = 1\n\n  # the body\n  in a\n");
+    for (std::size_t i : {6u, 7u, 8u}) {
+        ASSERT_EQ(let[i].kind, K::Newline) << i;
+        EXPECT_TRUE(let[i].soft) << i;
+    }
+    // A name that only starts like a keyword is a new statement.
+    auto name = lex("a = 1\ninside = 2\n");
+    EXPECT_FALSE(name[3].soft);
+}
+
 TEST(Scanner, OperatorsLongestMatch) {
     EXPECT_EQ(kinds("&& & || | == = != ! <= < >= > + - * / % : ; , ."),
               (std::vector<K>{K::AmpAmp, K::Amp, K::PipePipe, K::Pipe, K::EqualEqual, K::Equal, K::BangEqual,
