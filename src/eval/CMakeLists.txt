@@ -10,6 +10,8 @@ add_library(imp_eval
   builtins_vectors.cpp
   builtins_output.cpp
   builtins_lists.cpp
+  builtins_strings.cpp
+  format_text.cpp
   builtins_shapes.cpp
   builtins_queries.cpp
   operators.cpp

@@ -9,6 +9,7 @@ const BuiltinRegistry& default_builtins() {
         register_vector_builtins(r);
         register_output_builtins(r);
         register_list_builtins(r);
+        register_string_builtins(r);
         register_shape_builtins(r);
         register_query_builtins(r);
         return r;

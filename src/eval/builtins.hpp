@@ -13,11 +13,12 @@ namespace imp {
 const BuiltinRegistry& default_builtins();
 
 // Core builtins (this folder): math on numbers and fields, the fields x, y, z,
-// vectors, lists, print and assert.
+// vectors, lists, strings, print and assert.
 void register_math_builtins(BuiltinRegistry& registry);
 void register_vector_builtins(BuiltinRegistry& registry);
 void register_output_builtins(BuiltinRegistry& registry);
 void register_list_builtins(BuiltinRegistry& registry);
+void register_string_builtins(BuiltinRegistry& registry);
 
 // Shapes and queries, defined in builtins_shapes.cpp and builtins_queries.cpp.
 void register_shape_builtins(BuiltinRegistry& registry);

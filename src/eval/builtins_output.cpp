@@ -23,10 +23,12 @@ void register_output_builtins(BuiltinRegistry& r) {
                return Value();
            }});
     r.add({"assert(condition, message = \"assertion failed\")", "output",
-           "Stops the script with an error (showing message) unless condition is true. Returns nil.",
-           "assert(len(v) == 3, \"v must be a point\")", [](const Arguments& args, CallContext& ctx) -> Value {
+           "Stops the script with an error (showing message) unless condition is true. Returns nil. The "
+           "message is usually a string, often made with format; any other value shows as str writes it.",
+           "assert(len(v) == 3, format(\"v must be a point, got {}\", v))",
+           [](const Arguments& args, CallContext& ctx) -> Value {
                if (!args.boolean(0))
-                   ctx.error(args.has(1) ? fmt::format("assertion failed: {}", args.string(1))
+                   ctx.error(args.has(1) ? fmt::format("assertion failed: {}", display_value(args.get(1)))
                                          : std::string("assertion failed"));
                return Value();
            }});

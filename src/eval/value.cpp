@@ -110,9 +110,18 @@ std::string format_number(double v) {
     if (std::isnan(v)) return "nan";
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
     if (v == 0.0) return "0";   // also -0, which would only confuse
+    // The shortest digits that read back exactly, written out in full (100000, 0.0001)
+    // unless the decimal exponent is below -4 or at least 16 (1e-05, 1e+16), as Python
+    // writes them: counts and sizes read as the numbers they are.
     char buffer[64];
-    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, end);
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
+    std::string_view scientific(buffer, static_cast<std::size_t>(end - buffer));
+    int exponent = 0;
+    std::string_view digits = scientific.substr(scientific.find('e') + 1);
+    std::from_chars(digits.data() + (digits[0] == '+' ? 1 : 0), digits.data() + digits.size(), exponent);
+    if (exponent < -4 || exponent >= 16) return std::string(scientific);
+    auto fixed = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed);
+    return std::string(buffer, fixed.ptr);
 }
 
 namespace {

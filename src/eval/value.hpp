@@ -127,7 +127,8 @@ inline std::uint32_t Value::vector_depth() const {
     return is_vector() ? std::get<VectorPtr>(data_)->depth : 0;
 }
 
-// Numbers in shortest round-trip form: 14, 0.5, -0.25, 1e+20, inf, nan.
+// Numbers in shortest round-trip form: 14, 0.5, -0.25, 100000, 0.0001, 1e-05, 1e+20,
+// inf, nan.
 std::string format_number(double v);
 
 // How a value prints on its own (print, imp eval): strings as their bare text, shapes

@@ -12,6 +12,7 @@ add_executable(eval_tests
   limits_test.cpp
   lists_test.cpp
   let_test.cpp
+  strings_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE imp_eval GTest::gtest_main)
 target_compile_definitions(eval_tests PRIVATE IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

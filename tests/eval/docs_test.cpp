@@ -16,7 +16,7 @@ TEST(LanguageDocs, ListEveryCoreBuiltinWithItsSignature) {
     std::stringstream text;
     text << in.rdbuf();
     const std::string docs = text.str();
-    for (const char* category : {"math", "fields", "vectors", "output", "lists"}) {
+    for (const char* category : {"math", "fields", "vectors", "output", "lists", "strings"}) {
         auto builtins = default_builtins().list(category);
         EXPECT_FALSE(builtins.empty()) << category;
         for (const Builtin* b : builtins)

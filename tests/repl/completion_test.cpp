@@ -99,6 +99,7 @@ TEST(Completion, ReplOffersBuiltinsBoundNamesAndKeywords) {
     EXPECT_EQ(repl.complete("imp").candidates, Candidates{"import"});
     // The keywords are the scanner's, `let` and `for` among them.
     EXPECT_EQ(repl.complete("le").candidates, (Candidates{"len", "length", "let"}));
+    EXPECT_EQ(repl.complete("[i fo").candidates, (Candidates{"for", "format"}));
     EXPECT_EQ(repl.complete(":help cla").candidates, Candidates{"clamp"});
     EXPECT_EQ(repl.complete(":help outp").candidates, Candidates{"output"});
 }
