@@ -12,6 +12,11 @@ add_library(imp_field
   offsets.cpp
   custom.cpp
   bounded.cpp
+  axis_frame.cpp
+  warps.cpp
+  repeats.cpp
+  profile_csg.cpp
+  profiles.cpp
 )
 target_include_directories(imp_field PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_field PUBLIC imp_base glm::glm)

@@ -65,15 +65,14 @@ Shape blended(const Shape& a, NodeId node, Bounds box, double growth, const char
     return build::make_shape(a.graph, node, box, growth, kind);
 }
 
-// The union of two blended shapes reaches `reach` field units beyond both boxes.
+}  // namespace
+
 Shape blended_union(const Shape& a, const Shape& b, NodeId node, double reach, const char* kind) {
     const double growth = std::min(a.growth, b.growth);
     Shape out = blended(a, node, grown_bounds(a.bounds.united(b.bounds), growth, reach), growth, kind);
     if (auto box = combined_meshing_box(a, b, Combine::Union)) out.meshing_box = box->padded(reach);
     return out;
 }
-
-}  // namespace
 
 Shape shape_smooth_union(const Shape& a, const Shape& other, double k) {
     require_blend_radius(k);

@@ -28,6 +28,10 @@ Shape shape_blend_union(const Shape& a, const Shape& b, double p);
 Shape shape_blend_intersection(const Shape& a, const Shape& b, double p);
 Shape shape_blend_difference(const Shape& a, const Shape& b, double p);
 
+// A union-like blend of a and b (on one graph) whose field `node` is at least
+// min(a, b) - reach: its box is the union's grown by `reach` field units.
+Shape blended_union(const Shape& a, const Shape& b, NodeId node, double reach, const char* kind);
+
 // The fields alone, on graph nodes.
 NodeId smooth_min(Graph& g, NodeId a, NodeId b, double k);
 NodeId blend_min(Graph& g, NodeId a, NodeId b, double p);

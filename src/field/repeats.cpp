@@ -1,0 +1,233 @@
+#include "field/repeats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "field/axis_frame.hpp"
+#include "field/csg.hpp"
+#include "field/field_builders.hpp"
+#include "field/transforms.hpp"
+#include "field/warps.hpp"
+
+namespace imp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const char* const kAxisNames[] = {"x", "y", "z"};
+
+// How many neighbours on each side of a cell of width `cell` reach into it, for a
+// shape `width` wide centred in the cell: copy j covers the cell's points within
+// width/2 of its centre, j cells away.
+int reaching_neighbours(double width, double cell) {
+    return std::max(0, static_cast<int>(std::ceil(0.5 + width / (2.0 * cell))) - 1);
+}
+
+// Along one axis: the folded coordinate for each neighbour j = -reach .. reach.
+struct AxisFold {
+    std::vector<NodeId> coordinates;
+};
+
+// min over every combination of the axes' folded coordinates.
+NodeId min_over_copies(Graph& g, NodeId root, const AxisFold (&folds)[3]) {
+    NodeId out = kNoNode;
+    for (NodeId qx : folds[0].coordinates)
+        for (NodeId qy : folds[1].coordinates)
+            for (NodeId qz : folds[2].coordinates) {
+                const NodeId copy = g.remap(root, qx, qy, qz);
+                out = out == kNoNode ? copy : g.min(out, copy);
+            }
+    return out;
+}
+
+void check_copies(const AxisFold (&folds)[3], const char* what) {
+    std::size_t copies = 1;
+    for (const AxisFold& f : folds) copies *= f.coordinates.size();
+    if (copies > static_cast<std::size_t>(kMaxOverlappingCopies))
+        throw ShapeError(std::string("the shape is so much wider than the ") + what + " that " +
+                         std::to_string(copies) + " copies overlap in each cell (at most " +
+                         std::to_string(kMaxOverlappingCopies) + "); widen the spacing");
+}
+
+// The box's centre and width along axis i; throws unless the box is bounded there.
+std::pair<double, double> centre_and_width(const Bounds& box, int i) {
+    if (!std::isfinite(box.lo[i]) || !std::isfinite(box.hi[i]))
+        throw ShapeError(std::string("the shape is unbounded along ") + kAxisNames[i] +
+                         ", so its copies along " + kAxisNames[i] + " would overlap everywhere");
+    return {(box.lo[i] + box.hi[i]) / 2.0, box.hi[i] - box.lo[i]};
+}
+
+void require_spacing(glm::dvec3 spacing) {
+    build::require_finite(spacing, "spacing");
+    if (spacing == glm::dvec3(0.0)) throw ShapeError("spacing must not be zero along every axis");
+}
+
+}  // namespace
+
+Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
+    require_spacing(spacing);
+    Graph& g = *s.graph;
+    if (s.bounds.is_empty()) return s;
+    const NodeId p[3] = {g.x(), g.y(), g.z()};
+    AxisFold folds[3];
+    Bounds box = s.bounds;
+    for (int i = 0; i < 3; ++i) {
+        if (spacing[i] == 0.0) {
+            folds[i].coordinates = {p[i]};
+            continue;
+        }
+        const double cell = std::fabs(spacing[i]);
+        const auto [centre, width] = centre_and_width(s.bounds, i);
+        // The point moved into the cell [centre - cell/2, centre + cell/2).
+        const NodeId shifted = g.sub(p[i], g.constant(centre - cell / 2.0));
+        const NodeId folded = g.add(g.binary(Op::Mod, shifted, g.constant(cell)), g.constant(centre - cell / 2.0));
+        const int reach = reaching_neighbours(width, cell);
+        for (int j = -reach; j <= reach; ++j) folds[i].coordinates.push_back(g.sub(folded, g.constant(j * cell)));
+        box.lo[i] = -kInf;
+        box.hi[i] = kInf;
+    }
+    check_copies(folds, "spacing");
+    // Each copy is s moved by a multiple of the spacing, and the box is open along the
+    // repeated axes, so the distance to it depends only on the other coordinates, which
+    // every copy shares with p: growth carries over.
+    return build::make_shape(s.graph, min_over_copies(g, s.node, folds), box, s.growth, "repeat");
+}
+
+Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
+    require_spacing(spacing);
+    for (int i = 0; i < 3; ++i)
+        if (counts[i] < 1)
+            throw ShapeError(std::string("the count along ") + kAxisNames[i] + " must be at least 1 (got " +
+                             std::to_string(counts[i]) + ")");
+    Graph& g = *s.graph;
+    if (s.bounds.is_empty()) return s;
+    const NodeId p[3] = {g.x(), g.y(), g.z()};
+    AxisFold folds[3];
+    auto spread = [&](Bounds b) {
+        for (int i = 0; i < 3; ++i) {
+            if (spacing[i] == 0.0 || counts[i] == 1 || b.is_empty()) continue;
+            const double run = (counts[i] - 1) * spacing[i];
+            b.lo[i] += std::min(0.0, run);
+            b.hi[i] += std::max(0.0, run);
+        }
+        return b;
+    };
+    for (int i = 0; i < 3; ++i) {
+        if (spacing[i] == 0.0 || counts[i] == 1) {
+            folds[i].coordinates = {p[i]};
+            continue;
+        }
+        const double cell = spacing[i];
+        const auto [centre, width] = centre_and_width(s.bounds, i);
+        // The index of the nearest copy, before clamping to the copies there are.
+        const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
+        const int reach = reaching_neighbours(width, std::fabs(cell));
+        for (int j = -reach; j <= reach; ++j) {
+            const NodeId index = g.min(g.max(g.add(nearest, g.constant(j)), g.constant(0.0)),
+                                       g.constant(counts[i] - 1.0));
+            folds[i].coordinates.push_back(g.sub(p[i], build::scaled(g, cell, index)));
+        }
+    }
+    check_copies(folds, "spacing");
+    // Each term is s at p minus one copy's offset, all within the spread box: growth
+    // carries over.
+    Shape out = build::make_shape(s.graph, min_over_copies(g, s.node, folds), spread(s.bounds), s.growth, "repeat");
+    if (s.meshing_box) out.meshing_box = spread(*s.meshing_box);
+    return out;
+}
+
+// ---- polar_array
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The box of all n turned copies of `box` about z.
+Bounds polar_bounds(const Bounds& box, int n) {
+    if (box.is_empty()) return box;
+    constexpr int kMostBoxes = 4096;
+    if (n > kMostBoxes) return twisted_bounds(box);
+    Bounds out = Bounds::nothing();
+    for (int k = 0; k < n; ++k) out = out.united(transformed_bounds(box, rotation_matrix({0, 0, 1}, 360.0 * k / n)));
+    return out;
+}
+
+Shape union_of_turned_copies(const Shape& s, int n) {
+    std::vector<Shape> copies;
+    for (int k = 0; k < n; ++k) copies.push_back(rotate_shape(s, {0, 0, 1}, 360.0 * k / n));
+    Shape out = shape_union(copies);
+    out.kind = "polar_array";
+    return out;
+}
+
+// Half the angle the box's xy extent spans seen from the z axis, measured from the
+// direction `mid` of its centre; pi when the box holds the axis.
+double angular_half_width(const Bounds& box, double mid) {
+    if (box.lo.x <= 0.0 && box.hi.x >= 0.0 && box.lo.y <= 0.0 && box.hi.y >= 0.0) return kPi;
+    double widest = 0.0;
+    for (double x : {box.lo.x, box.hi.x})
+        for (double y : {box.lo.y, box.hi.y}) {
+            const double d = std::remainder(std::atan2(y, x) - mid, 2.0 * kPi);
+            widest = std::max(widest, std::fabs(d));
+        }
+    return widest;
+}
+
+Shape polar_about_z(const Shape& s, int n) {
+    if (n == 1 || s.bounds.is_empty()) return s;
+    for (int i = 0; i < 2; ++i)
+        if (!std::isfinite(s.bounds.lo[i]) || !std::isfinite(s.bounds.hi[i]))
+            throw ShapeError(std::string("the shape is unbounded along ") + kAxisNames[i] +
+                             ", so its turned copies would overlap everywhere");
+    const double sector = 2.0 * kPi / n;
+    const glm::dvec3 centre = (s.bounds.lo + s.bounds.hi) / 2.0;
+    const double mid = std::atan2(centre.y, centre.x);
+    const int reach = reaching_neighbours(2.0 * angular_half_width(s.bounds, mid), sector);
+    if (2 * reach + 1 >= n) {
+        // Every copy reaches into every sector (the shape holds the axis, or spans
+        // more than a sector): fold nothing.
+        if (n > kMaxOverlappingCopies)
+            throw ShapeError("the shape spans " + std::to_string(2 * reach + 1) + " sectors of the " +
+                             std::to_string(n) + " (it reaches the axis, or is wider than 360/n degrees), so every "
+                             "copy would overlap every sector; at most " + std::to_string(kMaxOverlappingCopies) +
+                             " such copies");
+        return union_of_turned_copies(s, n);
+    }
+    Graph& g = *s.graph;
+    // The angle of p from the copy at `mid`, measured so that the branch cut of atan2
+    // (at mid + turn + pi) falls between two copies: for even n half a sector on.
+    const double turn = n % 2 == 0 ? sector / 2.0 : 0.0;
+    const double cs = std::cos(mid + turn), sn = std::sin(mid + turn);
+    const NodeId xr = g.add(build::scaled(g, cs, g.x()), build::scaled(g, sn, g.y()));
+    const NodeId yr = g.sub(build::scaled(g, cs, g.y()), build::scaled(g, sn, g.x()));
+    const NodeId angle = g.add(g.binary(Op::Atan2, yr, xr), g.constant(turn));
+    const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / sector, angle));
+    NodeId out = kNoNode;
+    for (int j = -reach; j <= reach; ++j) {
+        // p turned back by the copy's angle: an exact rotation, whose index has no
+        // derivative, so gradients and curvature are those of s at the turned point.
+        const NodeId copy_angle = build::scaled(g, sector, g.add(nearest, g.constant(j)));
+        const NodeId c = g.unary(Op::Cos, copy_angle), si = g.unary(Op::Sin, copy_angle);
+        const NodeId u = g.add(g.mul(g.x(), c), g.mul(g.y(), si));
+        const NodeId v = g.sub(g.mul(g.y(), c), g.mul(g.x(), si));
+        const NodeId copy = g.remap(s.node, u, v, g.z());
+        out = out == kNoNode ? copy : g.min(out, copy);
+    }
+    // Each term is s turned by a multiple of the sector, whose box lies in the union:
+    // growth carries over.
+    Shape result = build::make_shape(s.graph, out, polar_bounds(s.bounds, n), s.growth, "polar_array");
+    if (s.meshing_box) result.meshing_box = polar_bounds(*s.meshing_box, n);
+    return result;
+}
+
+}  // namespace
+
+Shape polar_array_shape(const Shape& s, int n, glm::dvec3 axis) {
+    if (n < 1) throw ShapeError("the number of copies must be at least 1 (got " + std::to_string(n) + ")");
+    return about_axis(s, axis, [n](const Shape& t) { return polar_about_z(t, n); });
+}
+
+}  // namespace imp
