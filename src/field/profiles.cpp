@@ -125,11 +125,80 @@ NodeId balanced(Graph& g, Op op, std::vector<NodeId> nodes) {
     return nodes.front();
 }
 
+// The polygon cut into trapezoids between the vertical lines through its vertices:
+// in each slab between two neighbouring vertex x coordinates the edges that span it
+// alternate between bottom and top sides, and a trapezoid runs on across slabs while
+// its two edges do. Their union is the polygon, so the min of their fields (each the
+// max of four linear functions) is negative inside it and positive outside, and its
+// intervals are tight: a box away from the trapezoids' sides gets a definite sign.
+// It is 0 on the polygon's edges and on the trapezoids' shared vertical sides, which
+// lie inside. Returns kNoNode if the slabs do not pair up (which a simple polygon
+// always does, but rounding might not).
+NodeId trapezoid_field(Graph& g, const std::vector<glm::dvec2>& v) {
+    struct Edge {
+        glm::dvec2 left, right;
+    };
+    std::vector<Edge> edges;
+    std::vector<double> xs;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        xs.push_back(v[i].x);
+        const glm::dvec2 a = v[i], b = v[(i + 1) % v.size()];
+        if (a.x != b.x) edges.push_back(a.x < b.x ? Edge{a, b} : Edge{b, a});
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+
+    struct Trapezoid {
+        std::size_t bottom, top;
+        double x0, x1;
+    };
+    std::vector<Trapezoid> done, open;
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+        const double mid = (xs[k] + xs[k + 1]) / 2.0;
+        std::vector<std::pair<double, std::size_t>> crossing;
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+            const Edge& ed = edges[e];
+            if (ed.left.x <= xs[k] && ed.right.x >= xs[k + 1])
+                crossing.push_back({ed.left.y + (mid - ed.left.x) * (ed.right.y - ed.left.y) / (ed.right.x - ed.left.x), e});
+        }
+        if (crossing.size() % 2) return kNoNode;
+        std::sort(crossing.begin(), crossing.end());
+        std::vector<Trapezoid> next;
+        for (std::size_t c = 0; c < crossing.size(); c += 2) {
+            Trapezoid t{crossing[c].second, crossing[c + 1].second, xs[k], xs[k + 1]};
+            for (const Trapezoid& o : open)
+                if (o.bottom == t.bottom && o.top == t.top) t.x0 = o.x0;
+            next.push_back(t);
+        }
+        for (const Trapezoid& o : open) {
+            const bool continues = std::any_of(next.begin(), next.end(), [&](const Trapezoid& t) {
+                return t.bottom == o.bottom && t.top == o.top;
+            });
+            if (!continues) done.push_back(o);
+        }
+        open = std::move(next);
+    }
+    done.insert(done.end(), open.begin(), open.end());
+
+    // Signed distance to an edge's line, positive below it (above it for `above`).
+    auto beyond = [&](const Edge& e, bool above) {
+        const glm::dvec2 d = e.right - e.left;
+        const glm::dvec2 n = glm::dvec2(d.y, -d.x) / glm::length(d);   // points below the edge
+        const double k = above ? -1.0 : 1.0;
+        return build::linear(g, {k * n.x, k * n.y, 0.0}, -k * glm::dot(n, e.left));
+    };
+    std::vector<NodeId> pieces;
+    for (const Trapezoid& t : done) {
+        const NodeId sides = g.max(g.sub(g.constant(t.x0), g.x()), g.sub(g.x(), g.constant(t.x1)));
+        pieces.push_back(g.max(sides, g.max(beyond(edges[t.bottom], false), beyond(edges[t.top], true))));
+    }
+    return balanced(g, Op::Min, pieces);
+}
+
 NodeId polygon_distance(Graph& g, const std::vector<glm::dvec2>& v) {
     const std::size_t n = v.size();
     const NodeId x = g.x(), y = g.y();
-    const NodeId radius2 = g.add(g.square(x), g.square(y));
-    std::vector<NodeId> squared, angles;
+    std::vector<NodeId> squared;
     for (std::size_t i = 0; i < n; ++i) {
         const glm::dvec2 a = v[i], b = v[(i + 1) % n], e = b - a;
         const double e2 = glm::dot(e, e);
@@ -139,16 +208,15 @@ NodeId polygon_distance(Graph& g, const std::vector<glm::dvec2>& v) {
         const NodeId dx = g.sub(g.sub(x, g.constant(a.x)), build::scaled(g, e.x, t));
         const NodeId dy = g.sub(g.sub(y, g.constant(a.y)), build::scaled(g, e.y, t));
         squared.push_back(g.add(g.square(dx), g.square(dy)));
-        // The angle the edge subtends at p: atan2((a - p) x (b - p), (a - p) . (b - p)),
-        // both written out in p (the cross product is linear in p).
-        const NodeId c = build::linear(g, {a.y - b.y, b.x - a.x, 0.0}, cross(a, b));
-        const NodeId d = g.add(build::linear(g, {-(a.x + b.x), -(a.y + b.y), 0.0}, glm::dot(a, b)), radius2);
-        angles.push_back(g.binary(Op::Atan2, c, d));
     }
-    // The angles add up to +-2 pi where the polygon winds around p and to 0 elsewhere;
-    // rounding makes that exact (and gives it no derivative).
-    const NodeId winding = g.unary(Op::Round, build::scaled(g, 0.5 / std::numbers::pi, balanced(g, Op::Add, angles)));
-    const NodeId sign = g.sub(g.constant(1.0), build::scaled(g, 2.0, g.abs(winding)));
+    const NodeId inside = trapezoid_field(g, v);
+    if (inside == kNoNode) throw ShapeError("the polygon's edges could not be sorted into an inside and an outside");
+    // The sign of the trapezoid field, as exactly -1, 0 or +1 with no derivative (the
+    // factor saturates the clamp for any |field| above 1e-300); where it is 0 off the
+    // edges the point lies inside, so 0 counts as -1.
+    const NodeId unit = g.unary(Op::Round, g.min(g.max(build::scaled(g, 1e300, inside), g.constant(-1.0)),
+                                                 g.constant(1.0)));
+    const NodeId sign = g.sub(g.add(unit, g.abs(unit)), g.constant(1.0));
     // The square root is kept off 0, as in slab_distance: exactly on an edge the value
     // is 1e-100 and the derivatives are 0 rather than 0/0.
     constexpr double kTiny = 1e-100;

@@ -37,7 +37,7 @@ Profile make_rounded_rect(std::shared_ptr<Graph> g, glm::dvec2 size, double radi
 // Any simple polygon (at least 3 points, either orientation, no edge crossing or
 // touching another, no zero-length edge); a last point equal to the first is dropped.
 // The field is the exact signed distance: the distance to the nearest edge, negative
-// where the polygon winds around the point.
+// inside (where the polygon's trapezoids, see profiles.cpp, hold the point).
 Profile make_polygon(std::shared_ptr<Graph> g, std::span<const glm::dvec2> points);
 
 // At most this many points (the check that no edges cross takes their square).

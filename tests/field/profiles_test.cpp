@@ -102,6 +102,12 @@ TEST_F(Profiles, PolygonIsTheExactSignedDistance) {
                                           {0.25, 1},  {-0.25, 1}, {-0.25, -0.5}, {-1, -0.5}, {-1, 1}, {-1.5, 1}};
     const Shape s = make_polygon(g, comb).region;
     expect_polygon_matches_brute_force(s, comb);
+    // On the vertical lines through the vertices, where the polygon's inside is cut
+    // into pieces: still the signed distance.
+    for (glm::dvec2 corner : comb)
+        for (double y = -1.25; y <= 1.25; y += 0.125)
+            EXPECT_NEAR(field_at(s, {corner.x, y, 0}), brute_polygon(comb, {corner.x, y}), 1e-12) << corner.x << ", " << y;
+    EXPECT_NEAR(field_at(s, {0.25, -0.75, 0}), -0.25, 1e-15);
     EXPECT_EQ(s.bounds.lo, glm::dvec3(-1.5, -1, -INFINITY));
     EXPECT_EQ(s.bounds.hi, glm::dvec3(1.5, 1, INFINITY));
     expect_box_and_growth_hold(s, "polygon");
