@@ -10,6 +10,9 @@ add_library(imp_eval
   builtins_output.cpp
   builtins_shapes.cpp
   builtins_queries.cpp
+  builtins_warps.cpp
+  builtins_profiles.cpp
+  shape_args.cpp
   operators.cpp
   parameters.cpp
   import_policy.cpp

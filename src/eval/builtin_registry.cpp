@@ -9,6 +9,7 @@
 
 #include "base/text.hpp"
 #include "eval/error.hpp"
+#include "eval/shape_args.hpp"
 
 namespace imp {
 
@@ -236,6 +237,9 @@ const std::vector<Value>& Arguments::vector(std::size_t i) const {
 
 const Shape& Arguments::shape(std::size_t i) const {
     const Value& v = get(i);
+    if (v.is_profile())
+        fail(i, fmt::format("`{}` expects a shape for `{}`, got profile; {}", builtin_.name, builtin_.params[i].name,
+                            kProfileIsNotASolid));
     if (!v.is_shape()) type_error(i, "shape");
     return v.as_shape();
 }

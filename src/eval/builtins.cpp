@@ -10,6 +10,8 @@ const BuiltinRegistry& default_builtins() {
         register_output_builtins(r);
         register_shape_builtins(r);
         register_query_builtins(r);
+        register_warp_builtins(r);
+        register_profile_builtins(r);
         return r;
     }();
     return registry;

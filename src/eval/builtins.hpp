@@ -22,4 +22,9 @@ void register_output_builtins(BuiltinRegistry& registry);
 void register_shape_builtins(BuiltinRegistry& registry);
 void register_query_builtins(BuiltinRegistry& registry);
 
+// Domain operations and profile CSG (builtins_warps.cpp); 2D profiles, extrude and
+// revolve (builtins_profiles.cpp).
+void register_warp_builtins(BuiltinRegistry& registry);
+void register_profile_builtins(BuiltinRegistry& registry);
+
 }  // namespace imp

@@ -18,14 +18,16 @@ namespace imp {
 
 namespace {
 
-// Argument 0: a shape, or a field (taken as the shape it defines).
+// Argument 0: a shape, a profile (as the prism it sweeps along z), or a field (taken
+// as the shape it defines).
 Shape queried_shape(const Arguments& args, CallContext& ctx) {
     const Value& v = args.get(0);
     if (v.is_shape()) return v.as_shape();
+    if (v.is_profile()) return v.as_profile().region;
     if (v.is_field())
         return make_field_shape(ctx.graph_ptr(),
                                 copy_subgraph(*v.as_field().graph, v.as_field().node, ctx.graph()));
-    args.type_error(0, "shape or field");
+    args.type_error(0, "shape, profile or field");
 }
 
 glm::dvec3 point(const Arguments& args) {
@@ -124,10 +126,17 @@ void register_query_builtins(BuiltinRegistry& r) {
            "for an empty one, \"empty\". Open sides are searched out to 1e6.",
            "bounds(sphere(1) - box(2).move(0, 0, 1))", [](const Arguments& args, CallContext& ctx) {
                const Shape s = queried_shape(args, ctx);
-               const Bounds b = tightened_bounds(s);
+               Bounds b = tightened_bounds(s);
                if (b.is_empty()) return Value::string("empty");
+               if (!args.get(0).is_profile()) {
+                   if (!b.is_bounded()) return Value::string("unbounded (" + b.open_axes() + ")");
+                   return Value::vector({Value::vec3(b.lo), Value::vec3(b.hi)});
+               }
+               // A profile's box is [[x0, y0], [x1, y1]]: it has no extent along z.
+               b.lo.z = b.hi.z = 0.0;
                if (!b.is_bounded()) return Value::string("unbounded (" + b.open_axes() + ")");
-               return Value::vector({Value::vec3(b.lo), Value::vec3(b.hi)});
+               return Value::vector({Value::vector({Value::number(b.lo.x), Value::number(b.lo.y)}),
+                                     Value::vector({Value::number(b.hi.x), Value::number(b.hi.y)})});
            }});
 }
 

@@ -11,6 +11,7 @@
 
 #include "eval/builtins.hpp"
 #include "eval/error.hpp"
+#include "eval/shape_args.hpp"
 #include "field/shapes.hpp"
 
 namespace imp {
@@ -20,30 +21,7 @@ namespace {
 // Runs a library call; a ShapeError becomes a script error at argument i.
 template <class F>
 Value build(const Arguments& args, std::size_t i, F&& make) {
-    try {
-        return Value::shape(make());
-    } catch (const ShapeError& e) {
-        const std::string& name = args.builtin().params.size() > i ? args.builtin().params[i].name : "";
-        args.fail(i, name.empty() ? fmt::format("`{}`: {}", args.builtin().name, e.what())
-                                  : fmt::format("`{}` cannot use this `{}`: {}", args.builtin().name, name,
-                                                e.what()));
-    }
-}
-
-double positive(const Arguments& args, std::size_t i) {
-    const double v = args.number(i);
-    if (!(v > 0.0) || !std::isfinite(v))
-        args.fail(i, fmt::format("`{}` needs a positive number for `{}`, got {}", args.builtin().name,
-                                 args.builtin().params[i].name, format_number(v)));
-    return v;
-}
-
-double finite(const Arguments& args, std::size_t i) {
-    const double v = args.number(i);
-    if (!std::isfinite(v))
-        args.fail(i, fmt::format("`{}` needs a finite number for `{}`, got {}", args.builtin().name,
-                                 args.builtin().params[i].name, format_number(v)));
-    return v;
+    return Value::shape(shape_call(args, i, make));
 }
 
 // A number k (meaning [k, k, k]) or a 3-vector.
@@ -86,25 +64,20 @@ glm::dmat4 matrix4(const Arguments& args, std::size_t i, const Value& v) {
     return m;
 }
 
-// The shapes of a variadic call: the arguments themselves, or one vector of shapes.
-std::vector<Shape> shape_list(const Arguments& args, CallContext& ctx) {
-    auto [values, spans, from_vector] = args.rest_spread();
-    if (values.empty()) ctx.error(fmt::format("`{}` needs at least one shape", ctx.builtin().name));
-    std::vector<Shape> shapes;
-    for (std::size_t k = 0; k < values.size(); ++k) {
-        if (!values[k].is_shape())
-            throw ScriptError(spans[k], fmt::format("`{}` expects shapes, got {}", ctx.builtin().name,
-                                                    values[k].type_name()));
-        shapes.push_back(values[k].as_shape());
-    }
-    return shapes;
+// A vector argument: 3 numbers, or for a profile also 2 (the third is then `third`).
+glm::dvec3 vector_for(const Arguments& args, std::size_t i, bool profile, double third) {
+    const Value& v = args.get(i);
+    if (profile && v.is_vector() && v.as_vector().size() == 2 && v.as_vector()[0].is_number() &&
+        v.as_vector()[1].is_number())
+        return {v.as_vector()[0].as_number(), v.as_vector()[1].as_number(), third};
+    return args.vec3(i);
 }
 
 void register_primitives(BuiltinRegistry& r) {
     r.add({"sphere(r, center = [0, 0, 0])", "shapes",
            "A ball of radius r; its field |p - center| - r is the exact signed distance.",
            "sphere(1.5, [0, 0, 1])", [](const Arguments& args, CallContext& ctx) {
-               const double radius = positive(args, 0);
+               const double radius = positive_arg(args, 0);
                const glm::dvec3 c = args.vec3_or(1, glm::dvec3(0.0));
                return build(args, 1, [&] { return make_sphere(ctx.graph_ptr(), radius, c); });
            }});
@@ -129,23 +102,23 @@ void register_primitives(BuiltinRegistry& r) {
            "A cylinder of radius r around the z axis: infinite along z without h, or capped with full "
            "height h, centred at the origin. Exact signed distance.",
            "cylinder(0.5, 2)", [](const Arguments& args, CallContext& ctx) {
-               const double radius = positive(args, 0);
+               const double radius = positive_arg(args, 0);
                if (!args.has(1)) return build(args, 0, [&] { return make_infinite_cylinder(ctx.graph_ptr(), radius); });
-               const double h = positive(args, 1);
+               const double h = positive_arg(args, 1);
                return build(args, 1, [&] { return make_capped_cylinder(ctx.graph_ptr(), radius, h); });
            }});
     r.add({"capsule(a, b, r)", "shapes",
            "All points within r of the segment from point a to point b. Exact signed distance.",
            "capsule([-1, 0, 0], [1, 0, 0], 0.5)", [](const Arguments& args, CallContext& ctx) {
                const glm::dvec3 a = args.vec3(0), b = args.vec3(1);
-               const double radius = positive(args, 2);
+               const double radius = positive_arg(args, 2);
                return build(args, 0, [&] { return make_capsule(ctx.graph_ptr(), a, b, radius); });
            }});
     r.add({"torus(R, r)", "shapes",
            "A ring around the z axis: a tube of radius r whose centre line is a circle of radius R. "
            "Exact signed distance.",
            "torus(1, 0.25)", [](const Arguments& args, CallContext& ctx) {
-               const double major = positive(args, 0), minor = positive(args, 1);
+               const double major = positive_arg(args, 0), minor = positive_arg(args, 1);
                return build(args, 0, [&] { return make_torus(ctx.graph_ptr(), major, minor); });
            }});
     r.add({"plane(normal, offset = 0)", "shapes",
@@ -153,7 +126,7 @@ void register_primitives(BuiltinRegistry& r) {
            "distance to the plane. Unbounded: intersect it with something, or use bounded().",
            "plane([0, 0, 1], 0.5)", [](const Arguments& args, CallContext& ctx) {
                const glm::dvec3 n = args.vec3(0);
-               const double offset = args.has(1) ? finite(args, 1) : 0.0;
+               const double offset = args.has(1) ? finite_arg(args, 1) : 0.0;
                return build(args, 0, [&] { return make_plane(ctx.graph_ptr(), n, offset); });
            }});
 }
@@ -162,14 +135,14 @@ void register_quadrics(BuiltinRegistry& r) {
     r.add({"ellipsoid(a, b, c)", "shapes",
            "The quadric x^2/a^2 + y^2/b^2 + z^2/c^2 - 1 with semi-axes a, b, c (not a distance).",
            "ellipsoid(0.9, 0.6, 0.4)", [](const Arguments& args, CallContext& ctx) {
-               const double a = positive(args, 0), b = positive(args, 1), c = positive(args, 2);
+               const double a = positive_arg(args, 0), b = positive_arg(args, 1), c = positive_arg(args, 2);
                return build(args, 0, [&] { return make_ellipsoid(ctx.graph_ptr(), a, b, c); });
            }});
     r.add({"cone(t = 1)", "shapes",
            "The double cone x^2 + y^2 - t^2 z^2 around the z axis (t = 1: the lab's x^2 + y^2 - z^2). "
            "Unbounded; its apex has no normal.",
            "cone(0.5)", [](const Arguments& args, CallContext& ctx) {
-               const double t = args.has(0) ? positive(args, 0) : 1.0;
+               const double t = args.has(0) ? positive_arg(args, 0) : 1.0;
                return build(args, 0, [&] { return make_cone(ctx.graph_ptr(), t); });
            }});
     r.add({"paraboloid()", "shapes", "The quadric x^2 + y^2 - z, open upwards. Unbounded.",
@@ -230,7 +203,7 @@ void register_custom(BuiltinRegistry& r) {
            "|sin(sx)cos(sy) + sin(sy)cos(sz) + sin(sz)cos(sx)| / s - thickness/2 with s = 2 pi / period. "
            "Unbounded: intersect it with a part.",
            "gyroid(0.8, 0.08) & sphere(2)", [](const Arguments& args, CallContext& ctx) {
-               const double period = positive(args, 0), thickness = positive(args, 1);
+               const double period = positive_arg(args, 0), thickness = positive_arg(args, 1);
                return build(args, 0, [&] { return make_gyroid(ctx.graph_ptr(), period, thickness); });
            }});
 }
@@ -240,23 +213,27 @@ void register_csg(BuiltinRegistry& r) {
            "The union of one or more shapes (or of one vector of them): the minimum of their fields. "
            "a | b is the same for two.",
            "union(sphere(1), box(1.5).move(1, 0, 0))", [](const Arguments& args, CallContext& ctx) {
-               const auto shapes = shape_list(args, ctx);
-               return Value::shape(shape_union(shapes));
+               bool profile = false;
+               const auto shapes = region_list(args, ctx, profile);
+               return region_value(args, 0, profile, shape_union(shapes));
            }});
     r.add({"intersection(shapes...)", "operators",
            "The intersection of one or more shapes (or of one vector of them): the maximum of their "
            "fields. a & b is the same for two.",
            "intersection(sphere(1.2), box(2))", [](const Arguments& args, CallContext& ctx) {
-               const auto shapes = shape_list(args, ctx);
-               return Value::shape(shape_intersection(shapes));
+               bool profile = false;
+               const auto shapes = region_list(args, ctx, profile);
+               return region_value(args, 0, profile, shape_intersection(shapes));
            }});
     r.add({"difference(a, b)", "operators", "a with b removed: max(a, -b). a - b is the same.",
            "difference(box(2), sphere(1.2))", [](const Arguments& args, CallContext&) {
-               return Value::shape(shape_difference(args.shape(0), args.shape(1)));
+               const auto [a, b] = region_pair(args, 0, 1);
+               return region_value(args, 0, a.profile, shape_difference(a.shape, b.shape));
            }});
     r.add({"complement(s)", "operators", "Everything outside s: the field -f. Unbounded.",
            "complement(sphere(1)) & box(3)", [](const Arguments& args, CallContext&) {
-               return Value::shape(shape_complement(args.shape(0)));
+               const Region s = region_arg(args, 0);
+               return region_value(args, 0, s.profile, shape_complement(s.shape));
            }});
 
     struct Blend {
@@ -290,14 +267,13 @@ void register_csg(BuiltinRegistry& r) {
     };
     for (const Blend& b : blends) {
         r.add({b.signature, "operators", b.doc, b.example, [b](const Arguments& args, CallContext&) {
-                   const Shape& s1 = args.shape(0);
-                   const Shape& s2 = args.shape(1);
+                   const auto [s1, s2] = region_pair(args, 0, 1);
                    const double amount = args.number(2);
                    if (b.radius ? !(amount >= 0.0) || !std::isfinite(amount) : !(amount > 0.0) || !std::isfinite(amount))
                        args.fail(2, fmt::format("`{}` needs a {} number for `{}`, got {}", args.builtin().name,
                                                 b.radius ? "non-negative" : "positive",
                                                 args.builtin().params[2].name, format_number(amount)));
-                   return build(args, 2, [&] { return b.op(s1, s2, amount); });
+                   return build_region(args, 2, s1.profile, [&] { return b.op(s1.shape, s2.shape, amount); });
                }});
     }
 
@@ -305,43 +281,48 @@ void register_csg(BuiltinRegistry& r) {
            "The field f - d: grows s by d (shrinks it for d < 0) where f is a distance. An offset "
            "quadric stays a quadric.",
            "offset(box(1), 0.1)", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
-               const double d = finite(args, 1);
-               return build(args, 1, [&] { return offset_shape(s, d); });
+               const Region s = region_arg(args, 0);
+               const double d = finite_arg(args, 1);
+               return build_region(args, 1, s.profile, [&] { return offset_shape(s.shape, d); });
            }});
     r.add({"shell(s, t)", "operators", "A wall of thickness t centred on the surface of s: |f| - t/2.",
            "shell(sphere(1), 0.1)", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
-               const double t = positive(args, 1);
-               return build(args, 1, [&] { return shell_shape(s, t); });
+               const Region s = region_arg(args, 0);
+               const double t = positive_arg(args, 1);
+               return build_region(args, 1, s.profile, [&] { return shell_shape(s.shape, t); });
            }});
 }
 
 void register_transforms(BuiltinRegistry& r) {
     r.add({"move(s, x, y = 0, z = 0)", "transforms",
-           "s translated by (x, y, z), or by a vector given as x: move(s, [1, 0, 0]).",
+           "s translated by (x, y, z), or by a vector given as x: move(s, [1, 0, 0]). A profile moves "
+           "in its plane: move(p, x, y) or move(p, [x, y]).",
            "sphere(1).move(2, 0, 0)", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
+               const Region s = region_arg(args, 0);
                glm::dvec3 v;
                if (args.get(1).is_vector()) {
-                   v = args.vec3(1);
+                   v = vector_for(args, 1, s.profile, 0.0);
                    if (args.has(2) || args.has(3))
                        args.fail(2, "`move` takes either a vector or three numbers, not both");
+               } else if (s.profile) {
+                   if (!args.has(2))
+                       args.fail(1, "`move` needs y too when x is a number: move(p, x, y) or move(p, [x, y])");
+                   v = {finite_arg(args, 1), finite_arg(args, 2), args.has(3) ? finite_arg(args, 3) : 0.0};
                } else {
                    if (!args.has(2) || !args.has(3))
                        args.fail(1, "`move` needs y and z too when x is a number: move(s, x, y, z) or move(s, [x, y, z])");
-                   v = {finite(args, 1), finite(args, 2), finite(args, 3)};
+                   v = {finite_arg(args, 1), finite_arg(args, 2), finite_arg(args, 3)};
                }
-               return build(args, 1, [&] { return move_shape(s, v); });
+               return build_region(args, 1, s.profile, [&] { return move_shape(s.shape, v); });
            }});
     r.add({"rotate(s, axis, degrees)", "transforms",
            "s turned counter-clockwise by `degrees` about `axis` (a vector through the origin), looking "
            "down the axis towards the origin.",
            "box(1).rotate([1, 1, 0], 45)", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
+               const Region s = region_arg(args, 0);
                const glm::dvec3 axis = args.vec3(1);
-               const double degrees = finite(args, 2);
-               return build(args, 1, [&] { return rotate_shape(s, axis, degrees); });
+               const double degrees = finite_arg(args, 2);
+               return build_region(args, 1, s.profile, [&] { return rotate_shape(s.shape, axis, degrees); });
            }});
     const std::pair<const char*, glm::dvec3> axes[] = {
         {"rotate_x(s, degrees)", {1, 0, 0}}, {"rotate_y(s, degrees)", {0, 1, 0}}, {"rotate_z(s, degrees)", {0, 0, 1}}};
@@ -351,9 +332,9 @@ void register_transforms(BuiltinRegistry& r) {
         r.add({axes[i].first, "transforms",
                fmt::format("s turned counter-clockwise by `degrees` about the {} axis.", "xyz"[i]), examples[i],
                [axis](const Arguments& args, CallContext&) {
-                   const Shape& s = args.shape(0);
-                   const double degrees = finite(args, 1);
-                   return build(args, 1, [&] { return rotate_shape(s, axis, degrees); });
+                   const Region s = region_arg(args, 0);
+                   const double degrees = finite_arg(args, 1);
+                   return build_region(args, 1, s.profile, [&] { return rotate_shape(s.shape, axis, degrees); });
                }});
     }
     r.add({"scale(s, k)", "transforms",
@@ -361,27 +342,27 @@ void register_transforms(BuiltinRegistry& r) {
            "mirrors). The field is f(p / k), so a scaled distance is no longer a distance, but gradients "
            "and curvature stay exact in world space.",
            "torus(0.5, 0.14).scale([1.4, 1, 1])", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
-               const glm::dvec3 k = number_or_vec3(args, 1);
-               return build(args, 1, [&] { return scale_shape(s, k); });
+               const Region s = region_arg(args, 0);
+               const glm::dvec3 k = args.get(1).is_vector() ? vector_for(args, 1, s.profile, 1.0) : number_or_vec3(args, 1);
+               return build_region(args, 1, s.profile, [&] { return scale_shape(s.shape, k); });
            }});
     r.add({"mirror(s, normal)", "transforms",
            "s reflected in the plane through the origin with this normal.",
            "sphere(1).move(2, 0, 0).mirror([1, 0, 0])", [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
-               const glm::dvec3 n = args.vec3(1);
-               return build(args, 1, [&] { return mirror_shape(s, n); });
+               const Region s = region_arg(args, 0);
+               const glm::dvec3 n = vector_for(args, 1, s.profile, 0.0);
+               return build_region(args, 1, s.profile, [&] { return mirror_shape(s.shape, n); });
            }});
     r.add({"transform(s, m)", "transforms",
            "s mapped by the 4x4 affine matrix m (four rows of four numbers, last row [0, 0, 0, 1]) from "
            "object to world space: the result evaluates f(m^-1 p). Quadrics stay exact quadrics.",
            "transform(sphere(1), [[2, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])",
            [](const Arguments& args, CallContext&) {
-               const Shape& s = args.shape(0);
+               const Region s = region_arg(args, 0);
                const Value& m = args.get(1);
                if (!m.is_vector()) args.type_error(1, "4x4 matrix (4 rows of 4 numbers)");
                const glm::dmat4 matrix = matrix4(args, 1, m);
-               return build(args, 1, [&] { return transform_shape(s, matrix); });
+               return build_region(args, 1, s.profile, [&] { return transform_shape(s.shape, matrix); });
            }});
     r.add({"bounded(s, lo, hi)", "transforms",
            "The same shape, with the box [lo, hi] as where to mesh it: needed for unbounded shapes "

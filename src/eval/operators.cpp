@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "eval/error.hpp"
+#include "eval/shape_args.hpp"
 #include "base/memory_budget.hpp"
 #include "field/csg.hpp"
 
@@ -21,6 +22,11 @@ Op arithmetic_op(BinaryOp op) {
 }
 
 [[noreturn]] void fail(Span span, std::string message) { throw ScriptError(span, std::move(message)); }
+
+// Two shapes or two profiles: operands that `|` and `&` would combine.
+bool same_regions(const Value& a, const Value& b) {
+    return (a.is_shape() && b.is_shape()) || (a.is_profile() && b.is_profile());
+}
 
 std::string got(const Value& a, const Value& b) {
     return fmt::format("got {} and {}", a.type_name(), b.type_name());
@@ -74,19 +80,21 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
         }
         if (op == BinaryOp::Subtract && (a.is_shape() || b.is_shape()))
             fail(span, fmt::format("`-` needs two shapes, {}", got(a, b)));
+        if (op == BinaryOp::Subtract && (a.is_profile() || b.is_profile()))
+            fail(span, fmt::format("`-` needs two profiles, {}", got(a, b)));
         if ((a.is_vector() && is_scalar(b)) || (is_scalar(a) && b.is_vector()))
             fail(span, fmt::format("`{}` cannot combine a vector with a {}; both sides must be "
                                    "vectors of the same length",
                                    sym, a.is_vector() ? b.type_name() : a.type_name()));
         fail(span, fmt::format("`{}` needs two numbers, fields or vectors{}, {}{}", sym,
                                op == BinaryOp::Add ? " (or two strings)" : "", got(a, b),
-                               a.is_shape() && b.is_shape() ? shape_operator_hint(op) : ""));
+                               same_regions(a, b) ? shape_operator_hint(op) : ""));
     case BinaryOp::Multiply:
         if ((a.is_vector() && is_scalar(b)) || (is_scalar(a) && b.is_vector())) return vector_op(op, a, b, span);
         if (a.is_vector() && b.is_vector())
             fail(span, "`*` cannot multiply two vectors; use dot(a, b) or cross(a, b)");
         fail(span, fmt::format("`*` needs numbers or fields, or a vector and a number, {}{}", got(a, b),
-                               a.is_shape() && b.is_shape() ? shape_operator_hint(op) : ""));
+                               same_regions(a, b) ? shape_operator_hint(op) : ""));
     case BinaryOp::Divide:
         if (a.is_vector() && is_scalar(b)) return vector_op(op, a, b, span);
         fail(span, fmt::format("`/` needs numbers or fields, or a vector divided by a number, {}", got(a, b)));
@@ -95,7 +103,26 @@ Value arithmetic(BinaryOp op, const Value& a, const Value& b, Span span) {
     }
 }
 
+// 2D CSG: profiles combine with profiles only.
+Value profile_csg(BinaryOp op, const Value& a, const Value& b, Span span) {
+    if (!a.is_profile() || !b.is_profile()) {
+        if (a.is_shape() || b.is_shape())
+            fail(span, fmt::format("`{}` cannot combine a shape with a profile; {}", binary_op_symbol(op),
+                                   kProfileIsNotASolid));
+        fail(span, fmt::format("`{}` needs two profiles, {}", binary_op_symbol(op), got(a, b)));
+    }
+    const Shape& x = a.as_profile().region;
+    const Shape& y = b.as_profile().region;
+    if (x.graph != y.graph)
+        fail(span, fmt::format("`{}` cannot combine profiles made by different interpreters", binary_op_symbol(op)));
+    const Shape out = op == BinaryOp::Union ? shape_union(x, y)
+                      : op == BinaryOp::Intersect ? shape_intersection(x, y)
+                                                  : shape_difference(x, y);
+    return Value::profile({out});
+}
+
 Value csg(BinaryOp op, const Value& a, const Value& b, Span span) {
+    if (a.is_profile() || b.is_profile()) return profile_csg(op, a, b, span);
     if (!a.is_shape() || !b.is_shape())
         fail(span, fmt::format("`{}` needs two shapes, {}", binary_op_symbol(op), got(a, b)));
     const Shape& x = a.as_shape();
@@ -142,6 +169,7 @@ Value apply_unary(UnaryOp op, const Value& v, Span span) {
     if (v.is_number()) return Value::number(-v.as_number());
     if (v.is_field()) return Value::field({v.as_field().graph, v.as_field().graph->neg(v.as_field().node)});
     if (v.is_shape()) return Value::shape(shape_complement(v.as_shape()));
+    if (v.is_profile()) return Value::profile({shape_complement(v.as_profile().region)});
     if (v.is_vector()) {
         std::vector<Value> out;
         for (const Value& item : v.as_vector()) out.push_back(apply_unary(op, item, span));
@@ -155,7 +183,7 @@ Value apply_binary(BinaryOp op, const Value& a, const Value& b, Span span) {
     case BinaryOp::Add: case BinaryOp::Multiply: case BinaryOp::Divide: case BinaryOp::Modulo:
         return arithmetic(op, a, b, span);
     case BinaryOp::Subtract:
-        if (a.is_shape() && b.is_shape()) return csg(op, a, b, span);
+        if ((a.is_shape() || a.is_profile()) && (b.is_shape() || b.is_profile())) return csg(op, a, b, span);
         return arithmetic(op, a, b, span);
     case BinaryOp::Union: case BinaryOp::Intersect:
         return csg(op, a, b, span);

@@ -20,6 +20,7 @@ std::string_view type_name(ValueType type) {
     case ValueType::Function: return "function";
     case ValueType::Field: return "field";
     case ValueType::Shape: return "shape";
+    case ValueType::Profile: return "profile";
     }
     return "value";
 }
@@ -97,6 +98,12 @@ Value Value::shape(Shape s) {
     return out;
 }
 
+Value Value::profile(Profile p) {
+    Value out;
+    out.data_ = std::make_shared<const Profile>(std::move(p));
+    return out;
+}
+
 std::optional<glm::dvec3> Value::to_vec3() const {
     if (!is_vector()) return std::nullopt;
     const auto& items = as_vector();
@@ -121,15 +128,33 @@ std::string point_text(glm::dvec3 p) {
     return "[" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z) + "]";
 }
 
+std::string point_text(glm::dvec2 p) { return "[" + format_number(p.x) + ", " + format_number(p.y) + "]"; }
+
+std::string kind_and_nodes(const Shape& s, const char* what) {
+    std::string out = (s.kind.empty() ? std::string("unnamed") : s.kind) + " " + what + ", ";
+    std::size_t nodes = s.graph && s.node != kNoNode ? s.graph->count_reachable(s.node) : 0;
+    return out + std::to_string(nodes) + (nodes == 1 ? " node, " : " nodes, ");
+}
+
 }  // namespace
 
 std::string shape_summary(const Shape& s) {
-    std::string out = (s.kind.empty() ? std::string("unnamed") : s.kind) + " shape, ";
-    std::size_t nodes = s.graph && s.node != kNoNode ? s.graph->count_reachable(s.node) : 0;
-    out += std::to_string(nodes) + (nodes == 1 ? " node, " : " nodes, ");
+    std::string out = kind_and_nodes(s, "shape");
     if (s.bounds.is_empty()) out += "empty";
     else if (s.bounds.is_bounded()) out += "bounds [" + point_text(s.bounds.lo) + ", " + point_text(s.bounds.hi) + "]";
     else out += "unbounded (" + s.bounds.open_axes() + ")";
+    return out;
+}
+
+std::string profile_summary(const Profile& p) {
+    const Shape& s = p.region;
+    std::string out = kind_and_nodes(s, "profile");
+    Bounds plane = s.bounds;
+    plane.lo.z = plane.hi.z = 0.0;
+    if (plane.is_empty()) out += "empty";
+    else if (plane.is_bounded())
+        out += "bounds [" + point_text(glm::dvec2(plane.lo)) + ", " + point_text(glm::dvec2(plane.hi)) + "]";
+    else out += "unbounded (" + plane.open_axes() + ")";
     return out;
 }
 
@@ -169,6 +194,7 @@ std::string format_item(const Value& v) {
         return "<field, " + std::to_string(nodes) + (nodes == 1 ? " node>" : " nodes>");
     }
     case ValueType::Shape: return "<" + shape_summary(v.as_shape()) + ">";
+    case ValueType::Profile: return "<" + profile_summary(v.as_profile()) + ">";
     }
     return "?";
 }
@@ -184,6 +210,7 @@ std::string format_value(const Value& v) {
 std::string display_value(const Value& v) {
     if (v.is_string()) return v.as_string();
     if (v.is_shape()) return shape_summary(v.as_shape());
+    if (v.is_profile()) return profile_summary(v.as_profile());
     return format_value(v);
 }
 
@@ -207,6 +234,9 @@ bool values_equal(const Value& a, const Value& b) {
         return a.as_field().graph == b.as_field().graph && a.as_field().node == b.as_field().node;
     case ValueType::Shape:
         return a.as_shape().graph == b.as_shape().graph && a.as_shape().node == b.as_shape().node;
+    case ValueType::Profile:
+        return a.as_profile().region.graph == b.as_profile().region.graph &&
+               a.as_profile().region.node == b.as_profile().region.node;
     }
     return false;
 }

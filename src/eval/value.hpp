@@ -10,6 +10,8 @@
 //   function  a user closure (fn) or a builtin
 //   field     a scalar field over x, y, z: a node of the run's expression graph
 //   shape     an imp::Shape (field plus bounds), combined with | & -
+//   profile   an imp::Profile: a 2D region of the xy plane (field/profiles.hpp);
+//             not a solid until extruded or revolved
 
 #include <cstdint>
 #include <memory>
@@ -22,6 +24,7 @@
 #include <glm/glm.hpp>
 
 #include "field/graph.hpp"
+#include "field/profiles.hpp"
 #include "field/shape.hpp"
 
 namespace imp {
@@ -47,7 +50,7 @@ struct Function {
     bool is_builtin() const { return builtin != nullptr; }
 };
 
-enum class ValueType { Nil, Number, Bool, String, Vector, Function, Field, Shape };
+enum class ValueType { Nil, Number, Bool, String, Vector, Function, Field, Shape, Profile };
 
 // "number", "vector", ... as used in error messages.
 std::string_view type_name(ValueType type);
@@ -63,6 +66,7 @@ public:
     static Value function(std::shared_ptr<const Function> f);
     static Value field(Field f);
     static Value shape(Shape s);
+    static Value profile(Profile p);
 
     ValueType type() const { return static_cast<ValueType>(data_.index()); }
     std::string_view type_name() const { return imp::type_name(type()); }
@@ -74,6 +78,7 @@ public:
     bool is_function() const { return type() == ValueType::Function; }
     bool is_field() const { return type() == ValueType::Field; }
     bool is_shape() const { return type() == ValueType::Shape; }
+    bool is_profile() const { return type() == ValueType::Profile; }
 
     // Accessors; each requires the matching type.
     double as_number() const { return std::get<double>(data_); }
@@ -87,6 +92,7 @@ public:
     const std::shared_ptr<const Function>& function_ptr() const { return std::get<FunctionPtr>(data_); }
     const Field& as_field() const { return std::get<Field>(data_); }
     const Shape& as_shape() const { return *std::get<ShapePtr>(data_); }
+    const Profile& as_profile() const { return *std::get<ProfilePtr>(data_); }
 
     // A 3-vector of numbers as a point, if this is one.
     std::optional<glm::dvec3> to_vec3() const;
@@ -96,8 +102,9 @@ private:
     using VectorPtr = std::shared_ptr<const VectorData>;
     using FunctionPtr = std::shared_ptr<const Function>;
     using ShapePtr = std::shared_ptr<const Shape>;
+    using ProfilePtr = std::shared_ptr<const Profile>;
     // The order matches ValueType.
-    std::variant<std::monostate, double, bool, StringPtr, VectorPtr, FunctionPtr, Field, ShapePtr> data_;
+    std::variant<std::monostate, double, bool, StringPtr, VectorPtr, FunctionPtr, Field, ShapePtr, ProfilePtr> data_;
 };
 
 // The payloads of strings and vectors. Each counts its bytes against the memory budget
@@ -138,6 +145,8 @@ std::string format_value(const Value& v);
 // One line: "sphere shape, 5 nodes, bounds [[-1, -1, -1], [1, 1, 1]]" or
 // "union shape, 9 nodes, unbounded (x, -z)".
 std::string shape_summary(const Shape& s);
+// "circle profile, 5 nodes, bounds [[-1, -1], [1, 1]]".
+std::string profile_summary(const Profile& p);
 
 // Structural equality for plain data; fields and shapes are equal when they are the
 // same graph node (hash-consing makes equal expressions the same node).

@@ -9,6 +9,7 @@ add_executable(eval_tests
   session_test.cpp
   docs_test.cpp
   shape_builtins_test.cpp
+  profile_builtins_test.cpp
   limits_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE imp_eval GTest::gtest_main)

@@ -196,7 +196,7 @@ TEST(QueryBuiltins, Bounds) {
 }
 
 TEST(QueryBuiltins, EveryShapeAndQueryBuiltinIsDocumented) {
-    for (const char* category : {"shapes", "operators", "transforms", "queries"}) {
+    for (const char* category : {"shapes", "profiles", "operators", "transforms", "queries"}) {
         const auto list = default_builtins().list(category);
         EXPECT_FALSE(list.empty()) << category;
         for (const Builtin* b : list) {
@@ -207,7 +207,7 @@ TEST(QueryBuiltins, EveryShapeAndQueryBuiltinIsDocumented) {
 }
 
 TEST(QueryBuiltins, EveryExampleRuns) {
-    for (const char* category : {"shapes", "operators", "transforms", "queries"})
+    for (const char* category : {"shapes", "profiles", "operators", "transforms", "queries"})
         for (const Builtin* b : default_builtins().list(category)) {
             const std::string result = eval(b->example);
             EXPECT_NE(result.rfind("error", 0), 0u) << b->name << ": " << b->example << " gives " << result;
@@ -220,7 +220,7 @@ TEST(QueryBuiltins, LanguageDocsShowEverySignature) {
     std::stringstream text;
     text << in.rdbuf();
     const std::string docs = text.str();
-    for (const char* category : {"shapes", "operators", "transforms", "queries"})
+    for (const char* category : {"shapes", "profiles", "operators", "transforms", "queries"})
         for (const Builtin* b : default_builtins().list(category))
             EXPECT_NE(docs.find("`" + b->signature + "`"), std::string::npos)
                 << "docs/language.md does not show `" << b->signature << "`";
