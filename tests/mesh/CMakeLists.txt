@@ -1,5 +1,6 @@
 # Tests for mesh: the case table, the topology checks, and the mesher on shapes built
-# straight on the expression graph.
+# straight on the expression graph, and on every domain operation, profile CSG
+# operator and profile solid of the shape library.
 add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
@@ -7,6 +8,7 @@ add_executable(imp_mesh_tests
   area_normals_test.cpp
   weld_test.cpp
   huge_page_arena_test.cpp
+  shape_ops_mesh_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
 gtest_discover_tests(imp_mesh_tests)
