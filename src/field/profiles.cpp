@@ -125,6 +125,17 @@ NodeId balanced(Graph& g, Op op, std::vector<NodeId> nodes) {
     return nodes.front();
 }
 
+// The signed distance to the line through an edge, positive on its right (below it,
+// for an edge from left to right). The polygon's distance and its trapezoids both use
+// this one node per edge, so that near an edge they agree on its sign to the last
+// bit, in float as in double: the distance is |line| there, and the sign the line's.
+NodeId edge_line(Graph& g, glm::dvec2 a, glm::dvec2 b) {
+    if (b.x < a.x || (b.x == a.x && b.y < a.y)) std::swap(a, b);
+    const glm::dvec2 d = b - a;
+    const glm::dvec2 n = glm::dvec2(d.y, -d.x) / glm::length(d);
+    return build::linear(g, {n.x, n.y, 0.0}, -glm::dot(n, a));
+}
+
 // The polygon cut into trapezoids between the vertical lines through its vertices:
 // in each slab between two neighbouring vertex x coordinates the edges that span it
 // alternate between bottom and top sides, and a trapezoid runs on across slabs while
@@ -181,33 +192,27 @@ NodeId trapezoid_field(Graph& g, const std::vector<glm::dvec2>& v) {
     done.insert(done.end(), open.begin(), open.end());
 
     // Signed distance to an edge's line, positive below it (above it for `above`).
-    auto beyond = [&](const Edge& e, bool above) {
-        const glm::dvec2 d = e.right - e.left;
-        const glm::dvec2 n = glm::dvec2(d.y, -d.x) / glm::length(d);   // points below the edge
-        const double k = above ? -1.0 : 1.0;
-        return build::linear(g, {k * n.x, k * n.y, 0.0}, -k * glm::dot(n, e.left));
-    };
     std::vector<NodeId> pieces;
     for (const Trapezoid& t : done) {
         const NodeId sides = g.max(g.sub(g.constant(t.x0), g.x()), g.sub(g.x(), g.constant(t.x1)));
-        pieces.push_back(g.max(sides, g.max(beyond(edges[t.bottom], false), beyond(edges[t.top], true))));
+        const NodeId below_bottom = edge_line(g, edges[t.bottom].left, edges[t.bottom].right);
+        const NodeId above_top = g.neg(edge_line(g, edges[t.top].left, edges[t.top].right));
+        pieces.push_back(g.max(sides, g.max(below_bottom, above_top)));
     }
     return balanced(g, Op::Min, pieces);
 }
 
 NodeId polygon_distance(Graph& g, const std::vector<glm::dvec2>& v) {
     const std::size_t n = v.size();
-    const NodeId x = g.x(), y = g.y();
     std::vector<NodeId> squared;
     for (std::size_t i = 0; i < n; ++i) {
         const glm::dvec2 a = v[i], b = v[(i + 1) % n], e = b - a;
-        const double e2 = glm::dot(e, e);
-        // The nearest point of the edge is a + t e, t = clamp((p - a) . e / |e|^2, 0, 1).
-        const NodeId along = build::linear(g, {e.x / e2, e.y / e2, 0.0}, -glm::dot(a, e) / e2);
-        const NodeId t = g.min(g.max(along, g.constant(0.0)), g.constant(1.0));
-        const NodeId dx = g.sub(g.sub(x, g.constant(a.x)), build::scaled(g, e.x, t));
-        const NodeId dy = g.sub(g.sub(y, g.constant(a.y)), build::scaled(g, e.y, t));
-        squared.push_back(g.add(g.square(dx), g.square(dy)));
+        const double length = glm::length(e);
+        // The squared distance to the edge: across its line, plus along it past its
+        // ends (0 between them, exactly).
+        const NodeId along = build::linear(g, {e.x / length, e.y / length, 0.0}, -glm::dot(a, e) / length);
+        const NodeId past = g.max(g.max(g.neg(along), g.sub(along, g.constant(length))), g.constant(0.0));
+        squared.push_back(g.add(g.square(edge_line(g, a, b)), g.square(past)));
     }
     const NodeId inside = trapezoid_field(g, v);
     if (inside == kNoNode) throw ShapeError("the polygon's edges could not be sorted into an inside and an outside");

@@ -12,8 +12,9 @@
 //                  distance from the axis and its y the height z
 //
 // circle, rect, rounded_rect and polygon are exact signed distances, and extrude
-// and revolve keep them so (revolve where p lies in x >= 0 or is symmetric about
-// x = 0); a twisted or scaled extrusion is not a distance.
+// and revolve keep them so (revolve where p lies in x > 0 or is symmetric about
+// x = 0: an edge on the axis would read as surface); a twisted or scaled extrusion is
+// not a distance.
 
 #include <memory>
 #include <span>

@@ -82,6 +82,24 @@ const std::vector<Case>& cases() {
 
 class ShapeOpsMesh : public ::testing::TestWithParam<Case> {};
 
+// Vertices whose normal (the field's gradient) points against the area-weighted
+// normal of their triangles: the field's sign and its gradient disagree there.
+std::size_t normals_against_their_triangles(const Mesh& mesh) {
+    std::vector<glm::dvec3> area(mesh.positions.size(), glm::dvec3(0.0));
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const std::uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
+        const glm::dvec3 pa(mesh.positions[a]), pb(mesh.positions[b]), pc(mesh.positions[c]);
+        const glm::dvec3 n = glm::cross(pb - pa, pc - pa);
+        area[a] += n;
+        area[b] += n;
+        area[c] += n;
+    }
+    std::size_t against = 0;
+    for (std::size_t v = 0; v < area.size(); ++v)
+        if (glm::dot(area[v], glm::dvec3(mesh.normals[v])) < 0.0) ++against;
+    return against;
+}
+
 // The shape's box with a margin, so that there is empty space for pruning to skip.
 Bounds mesh_box(const Shape& s, double margin) {
     const glm::dvec3 size = s.bounds.hi - s.bounds.lo;
@@ -101,6 +119,7 @@ TEST_P(ShapeOpsMesh, IsAClosedManifoldOfTheExpectedTopology) {
     EXPECT_EQ(t.euler_characteristic, GetParam().euler) << t.summary();
     EXPECT_GT(t.signed_volume, 0.0) << "triangles face inwards";
     EXPECT_EQ(r.stats.fallback_triangulations, 0u);
+    EXPECT_EQ(normals_against_their_triangles(r.mesh), 0u);
 }
 
 TEST_P(ShapeOpsMesh, PruningGivesTheBruteForceMesh) {
