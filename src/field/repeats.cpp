@@ -19,14 +19,16 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* const kAxisNames[] = {"x", "y", "z"};
 
-// How many neighbours on each side of a cell of width `cell` reach into it, for a
-// shape `width` wide centred in the cell: copy j covers the cell's points within
-// width/2 of its centre, j cells away.
-int reaching_neighbours(double width, double cell) {
-    return std::max(0, static_cast<int>(std::ceil(0.5 + width / (2.0 * cell))) - 1);
+// The point is folded to lie between two neighbouring copies, 0 and 1 (cells run
+// from copy centre to copy centre, so the cuts fall on the copies, where a box holds
+// surface anyway, and never in the gaps between them, which stay prunable). Copies j
+// with first <= j <= 1 - first reach into that cell: copy j covers the points within
+// width/2 of its centre, j cells on.
+int first_copy(double width, double cell) {
+    return -std::max(0, static_cast<int>(std::ceil(width / (2.0 * cell))) - 1);
 }
 
-// Along one axis: the folded coordinate for each neighbour j = -reach .. reach.
+// Along one axis: the folded coordinate for each copy that reaches into the cell.
 struct AxisFold {
     std::vector<NodeId> coordinates;
 };
@@ -65,6 +67,42 @@ void require_spacing(glm::dvec3 spacing) {
     if (spacing == glm::dvec3(0.0)) throw ShapeError("spacing must not be zero along every axis");
 }
 
+// A box that straddles the border between two cells folds onto both ends of the cell,
+// and its interval then covers the copy in the middle: such boxes, in the gaps
+// between copies, could never be pruned. So the folded field is also bounded below by
+// growth * (the signed distance to a region holding every copy, grown by 1% of the
+// shape's size so that the surface never touches it): max(f, that) is f wherever f
+// keeps its growth rate and inside is no deeper than the region (a distance field),
+// and its interval settles those boxes outside the region. Without a growth rate
+// nothing is added.
+NodeId bounded_below(Graph& g, NodeId folded, const Shape& s, const std::vector<NodeId>& region_sides) {
+    if (!(s.growth > 0.0) || region_sides.empty()) return folded;
+    NodeId region = kNoNode;
+    if (region_sides.size() == 1) region = region_sides.front();
+    else if (region_sides.size() == 2) region = build::slab_distance(g, {region_sides[0], region_sides[1]});
+    else region = build::slab_distance(g, {region_sides[0], region_sides[1], region_sides[2]});
+    return g.max(folded, build::scaled(g, s.growth, region));
+}
+
+double margin_of(const Bounds& box) {
+    double size = 0.0;
+    for (int i = 0; i < 3; ++i)
+        if (std::isfinite(box.lo[i]) && std::isfinite(box.hi[i])) size = std::max(size, box.hi[i] - box.lo[i]);
+    return std::max(0.01 * size, 1e-9);
+}
+
+// |p_i - centre| - half-width along each axis where the box is finite.
+std::vector<NodeId> box_sides(Graph& g, const Bounds& box) {
+    const double m = margin_of(box);
+    const NodeId p[3] = {g.x(), g.y(), g.z()};
+    std::vector<NodeId> sides;
+    for (int i = 0; i < 3; ++i)
+        if (std::isfinite(box.lo[i]) && std::isfinite(box.hi[i]))
+            sides.push_back(g.sub(g.abs(g.sub(p[i], g.constant((box.lo[i] + box.hi[i]) / 2))),
+                                  g.constant((box.hi[i] - box.lo[i]) / 2 + m)));
+    return sides;
+}
+
 }  // namespace
 
 Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
@@ -81,11 +119,11 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
         }
         const double cell = std::fabs(spacing[i]);
         const auto [centre, width] = centre_and_width(s.bounds, i);
-        // The point moved into the cell [centre - cell/2, centre + cell/2).
-        const NodeId shifted = g.sub(p[i], g.constant(centre - cell / 2.0));
-        const NodeId folded = g.add(g.binary(Op::Mod, shifted, g.constant(cell)), g.constant(centre - cell / 2.0));
-        const int reach = reaching_neighbours(width, cell);
-        for (int j = -reach; j <= reach; ++j) folds[i].coordinates.push_back(g.sub(folded, g.constant(j * cell)));
+        // How far past the copy below p lies, in [0, cell).
+        const NodeId past = g.binary(Op::Mod, g.sub(p[i], g.constant(centre)), g.constant(cell));
+        const int first = first_copy(width, cell);
+        for (int j = first; j <= 1 - first; ++j)
+            folds[i].coordinates.push_back(g.add(past, g.constant(centre - j * cell)));
         box.lo[i] = -kInf;
         box.hi[i] = kInf;
     }
@@ -93,7 +131,8 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
     // Each copy is s moved by a multiple of the spacing, and the box is open along the
     // repeated axes, so the distance to it depends only on the other coordinates, which
     // every copy shares with p: growth carries over.
-    return build::make_shape(s.graph, min_over_copies(g, s.node, folds), box, s.growth, "repeat");
+    const NodeId folded = bounded_below(g, min_over_copies(g, s.node, folds), s, box_sides(g, box));
+    return build::make_shape(s.graph, folded, box, s.growth, "repeat");
 }
 
 Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
@@ -122,11 +161,11 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
         }
         const double cell = spacing[i];
         const auto [centre, width] = centre_and_width(s.bounds, i);
-        // The index of the nearest copy, before clamping to the copies there are.
-        const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
-        const int reach = reaching_neighbours(width, std::fabs(cell));
-        for (int j = -reach; j <= reach; ++j) {
-            const NodeId index = g.min(g.max(g.add(nearest, g.constant(j)), g.constant(0.0)),
+        // The index of the copy below p, before clamping to the copies there are.
+        const NodeId below = g.unary(Op::Floor, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
+        const int first = first_copy(width, std::fabs(cell));
+        for (int j = first; j <= 1 - first; ++j) {
+            const NodeId index = g.min(g.max(g.add(below, g.constant(j)), g.constant(0.0)),
                                        g.constant(counts[i] - 1.0));
             folds[i].coordinates.push_back(g.sub(p[i], build::scaled(g, cell, index)));
         }
@@ -134,7 +173,9 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
     check_copies(folds, "spacing");
     // Each term is s at p minus one copy's offset, all within the spread box: growth
     // carries over.
-    Shape out = build::make_shape(s.graph, min_over_copies(g, s.node, folds), spread(s.bounds), s.growth, "repeat");
+    const Bounds box = spread(s.bounds);
+    const NodeId folded = bounded_below(g, min_over_copies(g, s.node, folds), s, box_sides(g, box));
+    Shape out = build::make_shape(s.graph, folded, box, s.growth, "repeat");
     if (s.meshing_box) out.meshing_box = spread(*s.meshing_box);
     return out;
 }
@@ -163,6 +204,10 @@ Shape union_of_turned_copies(const Shape& s, int n) {
     return out;
 }
 
+double largest_radius_of(const Bounds& box) {
+    return std::hypot(std::max(std::fabs(box.lo.x), std::fabs(box.hi.x)), std::max(std::fabs(box.lo.y), std::fabs(box.hi.y)));
+}
+
 // Half the angle the box's xy extent spans seen from the z axis, measured from the
 // direction `mid` of its centre; pi when the box holds the axis.
 double angular_half_width(const Bounds& box, double mid) {
@@ -185,31 +230,32 @@ Shape polar_about_z(const Shape& s, int n) {
     const double sector = 2.0 * kPi / n;
     const glm::dvec3 centre = (s.bounds.lo + s.bounds.hi) / 2.0;
     const double mid = std::atan2(centre.y, centre.x);
-    const int reach = reaching_neighbours(2.0 * angular_half_width(s.bounds, mid), sector);
-    if (2 * reach + 1 >= n) {
+    const int first = first_copy(2.0 * angular_half_width(s.bounds, mid), sector);
+    if (2 - 2 * first >= n) {
         // Every copy reaches into every sector (the shape holds the axis, or spans
         // more than a sector): fold nothing.
         if (n > kMaxOverlappingCopies)
-            throw ShapeError("the shape spans " + std::to_string(2 * reach + 1) + " sectors of the " +
+            throw ShapeError("the shape spans " + std::to_string(2 - 2 * first) + " sectors of the " +
                              std::to_string(n) + " (it reaches the axis, or is wider than 360/n degrees), so every "
                              "copy would overlap every sector; at most " + std::to_string(kMaxOverlappingCopies) +
                              " such copies");
         return union_of_turned_copies(s, n);
     }
     Graph& g = *s.graph;
-    // The angle of p from the copy at `mid`, measured so that the branch cut of atan2
-    // (at mid + turn + pi) falls between two copies: for even n half a sector on.
-    const double turn = n % 2 == 0 ? sector / 2.0 : 0.0;
+    // The angle of p past the copy at `mid`, measured so that the branch cut of atan2
+    // (at mid + turn + pi) falls on a copy, where the sectors are cut anyway: for odd n
+    // half a sector on.
+    const double turn = n % 2 == 1 ? sector / 2.0 : 0.0;
     const double cs = std::cos(mid + turn), sn = std::sin(mid + turn);
     const NodeId xr = g.add(build::scaled(g, cs, g.x()), build::scaled(g, sn, g.y()));
     const NodeId yr = g.sub(build::scaled(g, cs, g.y()), build::scaled(g, sn, g.x()));
     const NodeId angle = g.add(g.binary(Op::Atan2, yr, xr), g.constant(turn));
-    const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / sector, angle));
+    const NodeId below = g.unary(Op::Floor, build::scaled(g, 1.0 / sector, angle));
     NodeId out = kNoNode;
-    for (int j = -reach; j <= reach; ++j) {
+    for (int j = first; j <= 1 - first; ++j) {
         // p turned back by the copy's angle: an exact rotation, whose index has no
         // derivative, so gradients and curvature are those of s at the turned point.
-        const NodeId copy_angle = build::scaled(g, sector, g.add(nearest, g.constant(j)));
+        const NodeId copy_angle = build::scaled(g, sector, g.add(below, g.constant(j)));
         const NodeId c = g.unary(Op::Cos, copy_angle), si = g.unary(Op::Sin, copy_angle);
         const NodeId u = g.add(g.mul(g.x(), c), g.mul(g.y(), si));
         const NodeId v = g.sub(g.mul(g.y(), c), g.mul(g.x(), si));
@@ -218,6 +264,18 @@ Shape polar_about_z(const Shape& s, int n) {
     }
     // Each term is s turned by a multiple of the sector, whose box lies in the union:
     // growth carries over.
+    // The region every copy lies in: the ring between the box's nearest and furthest
+    // distance from the axis, over its z range.
+    const Bounds& b = s.bounds;
+    const double m = margin_of(b);
+    const double dx = std::max({b.lo.x, -b.hi.x, 0.0}), dy = std::max({b.lo.y, -b.hi.y, 0.0});
+    const double inner = std::hypot(dx, dy) - m, outer = largest_radius_of(b) + m;
+    const NodeId radius = g.sqrt(g.max(g.add(g.square(g.x()), g.square(g.y())), g.constant(1e-200)));
+    std::vector<NodeId> ring{g.sub(radius, g.constant(outer))};
+    if (inner > 0.0) ring.push_back(g.sub(g.constant(inner), radius));
+    if (std::isfinite(b.lo.z) && std::isfinite(b.hi.z))
+        ring.push_back(g.sub(g.abs(g.sub(g.z(), g.constant((b.lo.z + b.hi.z) / 2))), g.constant((b.hi.z - b.lo.z) / 2 + m)));
+    out = bounded_below(g, out, s, ring);
     Shape result = build::make_shape(s.graph, out, polar_bounds(s.bounds, n), s.growth, "polar_array");
     if (s.meshing_box) result.meshing_box = polar_bounds(*s.meshing_box, n);
     return result;

@@ -74,7 +74,7 @@ TEST_F(Repeats, FiniteRepeatStartsAtTheShape) {
 
 TEST_F(Repeats, TheFieldHoldsOneCopyHoweverManyThereAre) {
     const Shape s = make_sphere(g, 0.3);
-    const std::size_t one = g->count_reachable(repeat_shape(s, {1, 0, 0}, {2, 1, 1}).node);
+    const std::size_t one = g->count_reachable(repeat_shape(s, {1, 0, 0}, {3, 1, 1}).node);
     EXPECT_EQ(g->count_reachable(repeat_shape(s, {1, 0, 0}, {1000, 1, 1}).node), one);
     // Small enough to fit in a thousandth of a turn.
     const Shape away = make_sphere(g, 0.001, {3, 0, 0});
