@@ -25,8 +25,13 @@ std::optional<glm::dvec2> to_vec2(const Value& v) {
 // A point of the plane: a vector of 2 numbers.
 glm::dvec2 vec2_arg(const Arguments& args, std::size_t i, glm::dvec2 fallback) {
     if (!args.has(i)) return fallback;
-    const auto p = to_vec2(args.get(i));
-    if (!p) args.type_error(i, "vector of 2 numbers");
+    const Value& v = args.get(i);
+    const auto p = to_vec2(v);
+    if (!p && v.is_vector())
+        args.fail(i, fmt::format("`{}` expects a point [x, y] for `{}`, got a vector of {} {}", args.builtin().name,
+                                 args.builtin().params[i].name, v.as_vector().size(),
+                                 v.as_vector().size() == 1 ? "value" : "values"));
+    if (!p) args.type_error(i, "point [x, y]");
     return *p;
 }
 
@@ -122,8 +127,8 @@ void register_profile_builtins(BuiltinRegistry& r) {
     r.add({"revolve(profile)", "profiles",
            "The solid swept by the profile's part at x >= 0 turning about the z axis: the profile's x is the "
            "distance from the axis and its y the height z, so revolve(circle(0.25, [1, 0])) is torus(1, "
-           "0.25). Exact signed distance where the profile is, when the profile lies in x >= 0 (or is "
-           "symmetric about x = 0).",
+           "0.25). Exact signed distance when the profile lies in x > 0 or is symmetric about x = 0 (an edge "
+           "on the axis reads as surface inside).",
            "revolve(rect([0.5, 2], [1, 0]))", [](const Arguments& args, CallContext&) {
                const Profile& p = profile_arg(args, 0);
                return build_solid(args, 0, [&] { return revolve_profile(p); });

@@ -15,20 +15,40 @@ namespace imp {
 
 namespace {
 
-// An axis through the origin: a vector, or one of the coordinate fields x, y, z.
+// An axis through the origin: a vector, or one of the coordinate fields x, y, z
+// (or -x, -y, -z). Checked here, so that a zero vector is reported at the axis.
 glm::dvec3 axis_arg(const Arguments& args, std::size_t i, CallContext& ctx) {
     if (!args.has(i)) return {0, 0, 1};
     const Value& v = args.get(i);
+    glm::dvec3 axis;
     if (v.is_field() && v.as_field().graph == ctx.graph_ptr()) {
-        const NodeId n = v.as_field().node;
-        if (n == ctx.graph().x()) return {1, 0, 0};
-        if (n == ctx.graph().y()) return {0, 1, 0};
-        if (n == ctx.graph().z()) return {0, 0, 1};
-        args.fail(i, fmt::format("`{}` needs an axis for `{}`: x, y, z or a vector, got a field other than those",
-                                 args.builtin().name, args.builtin().params[i].name));
+        const Graph& g = ctx.graph();
+        NodeId n = v.as_field().node;
+        double sign = 1.0;
+        if (g.node(n).op == Op::Neg) {
+            n = g.node(n).a;
+            sign = -1.0;
+        }
+        if (n == g.x()) axis = {sign, 0, 0};
+        else if (n == g.y()) axis = {0, sign, 0};
+        else if (n == g.z()) axis = {0, 0, sign};
+        else
+            args.fail(i, fmt::format("`{}` needs an axis for `{}`: x, y, z or a vector, got a field other than those",
+                                     args.builtin().name, args.builtin().params[i].name));
+    } else {
+        if (!v.is_vector()) args.type_error(i, "axis (x, y, z or a vector)");
+        axis = args.vec3(i);
     }
-    if (!v.is_vector()) args.type_error(i, "axis (x, y, z or a vector)");
-    return args.vec3(i);
+    if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z) || axis == glm::dvec3(0.0))
+        args.fail(i, fmt::format("`{}` needs a finite, non-zero vector for `{}`", args.builtin().name,
+                                 args.builtin().params[i].name));
+    return axis;
+}
+
+// A profile turns only about z, in its own plane.
+void require_plane_axis(const Arguments& args, std::size_t i, bool profile, glm::dvec3 axis) {
+    if (profile && (axis.x != 0.0 || axis.y != 0.0))
+        args.fail(i, fmt::format("`{}` turns a profile only about z, in its plane", args.builtin().name));
 }
 
 // A whole number in [lo, hi].
@@ -103,24 +123,28 @@ void register_warps(BuiltinRegistry& r) {
     r.add({"repeat(s, spacing, count = infinite)", "transforms",
            "Copies of s every `spacing` along each axis (a number for all axes, or [sx, sy, sz] with 0 for "
            "an axis not repeated): without end, or `count` copies per axis (a number, or one per axis) "
-           "starting at s and going towards +axis (-axis for a negative spacing). Space is folded into one "
-           "cell, so the field costs one copy (or the few that overlap a cell) however many there are.",
+           "starting at s and going towards +axis (-axis for a negative spacing). Space is folded into the "
+           "cell between two copies, so the field costs two copies (or the few more that overlap a cell) "
+           "however many there are.",
            "repeat(sphere(0.3), [1, 1, 0], [5, 3, 1])", [](const Arguments& args, CallContext&) {
                const Region s = region_arg(args, 0);
                const glm::dvec3 spacing = per_axis(args, 1, s.profile);
+               if (s.profile && spacing.z != 0.0)
+                   args.fail(1, "`repeat` repeats a profile only in its plane: give the spacing as [sx, sy]");
                if (!args.has(2)) return build_region(args, 1, s.profile, [&] { return repeat_shape(s.shape, spacing); });
                const glm::ivec3 counts = counts_arg(args, 2, s.profile);
                return build_region(args, 1, s.profile, [&] { return repeat_shape(s.shape, spacing, counts); });
            }});
     r.add({"polar_array(s, n, axis = z)", "transforms",
            "n copies of s turned by multiples of 360/n degrees about `axis` (x, y, z or a vector through "
-           "the origin): a bolt circle is polar_array(bolt.move(R, 0, 0), n). The angle is folded into one "
-           "sector, so the field costs one copy however large n is.",
+           "the origin): a bolt circle is polar_array(bolt.move(R, 0, 0), n). The angle is folded into the "
+           "sector between two copies, so the field costs two copies however large n is.",
            "polar_array(cylinder(0.2, 1).move(2, 0, 0), 8)", [](const Arguments& args, CallContext& ctx) {
                const Region s = region_arg(args, 0);
                const int n = whole_in(args, 1, 1, 1000000);
                const glm::dvec3 axis = axis_arg(args, 2, ctx);
-               return build_region(args, 2, s.profile, [&] { return polar_array_shape(s.shape, n, axis); });
+               require_plane_axis(args, 2, s.profile, axis);
+               return build_region(args, 0, s.profile, [&] { return polar_array_shape(s.shape, n, axis); });
            }});
     r.add({"symmetric(s, normal)", "transforms",
            "The half of s on the side `normal` points to, and its mirror image in the plane through the "
