@@ -124,8 +124,8 @@ void register_warps(BuiltinRegistry& r) {
            "Copies of s every `spacing` along each axis (a number for all axes, or [sx, sy, sz] with 0 for "
            "an axis not repeated): without end, or `count` copies per axis (a number, or one per axis) "
            "starting at s and going towards +axis (-axis for a negative spacing). Space is folded into the "
-           "cell between two copies, so the field costs two copies (or the few more that overlap a cell) "
-           "however many there are.",
+           "cell of the nearest copy, so the field costs one copy (or the few that overlap a cell) however "
+           "many there are.",
            "repeat(sphere(0.3), [1, 1, 0], [5, 3, 1])", [](const Arguments& args, CallContext&) {
                const Region s = region_arg(args, 0);
                const glm::dvec3 spacing = per_axis(args, 1, s.profile);
@@ -138,7 +138,7 @@ void register_warps(BuiltinRegistry& r) {
     r.add({"polar_array(s, n, axis = z)", "transforms",
            "n copies of s turned by multiples of 360/n degrees about `axis` (x, y, z or a vector through "
            "the origin): a bolt circle is polar_array(bolt.move(R, 0, 0), n). The angle is folded into the "
-           "sector between two copies, so the field costs two copies however large n is.",
+           "sector of the nearest copy, so the field costs one copy however large n is.",
            "polar_array(cylinder(0.2, 1).move(2, 0, 0), 8)", [](const Arguments& args, CallContext& ctx) {
                const Region s = region_arg(args, 0);
                const int n = whole_in(args, 1, 1, 1000000);

@@ -19,13 +19,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* const kAxisNames[] = {"x", "y", "z"};
 
-// The point is folded to lie between two neighbouring copies, 0 and 1 (cells run
-// from copy centre to copy centre, so the cuts fall on the copies, where a box holds
-// surface anyway, and never in the gaps between them, which stay prunable). Copies j
-// with first <= j <= 1 - first reach into that cell: copy j covers the points within
-// width/2 of its centre, j cells on.
-int first_copy(double width, double cell) {
-    return -std::max(0, static_cast<int>(std::ceil(width / (2.0 * cell))) - 1);
+// The point is folded into the cell of its nearest copy (cells are centred on the
+// copies, so the cuts fall in the gaps between them and a box around one copy sees
+// that copy alone). Copies j with -reach <= j <= reach reach into the cell: copy j
+// covers the points within width/2 of its centre, j cells away.
+int reaching_neighbours(double width, double cell) {
+    return std::max(0, static_cast<int>(std::ceil(0.5 + width / (2.0 * cell))) - 1);
 }
 
 // Along one axis: the folded coordinate for each copy that reaches into the cell.
@@ -69,7 +68,9 @@ void require_spacing(glm::dvec3 spacing) {
 
 // A box that straddles the border between two cells folds onto both ends of the cell,
 // and its interval then covers the copy in the middle: such boxes, in the gaps
-// between copies, could never be pruned. So the folded field is also bounded below by
+// between copies, are not pruned. (Cutting the cells at the copies instead would
+// leave the gaps prunable, but every box around a copy would then keep two copies,
+// and those are the boxes the mesher samples.) So the folded field is bounded below by
 // growth * (the signed distance to a region holding every copy, grown by 1% of the
 // shape's size so that the surface never touches it): max(f, that) is f wherever f
 // keeps its growth rate and inside is no deeper than the region (a distance field),
@@ -119,11 +120,11 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
         }
         const double cell = std::fabs(spacing[i]);
         const auto [centre, width] = centre_and_width(s.bounds, i);
-        // How far past the copy below p lies, in [0, cell).
-        const NodeId past = g.binary(Op::Mod, g.sub(p[i], g.constant(centre)), g.constant(cell));
-        const int first = first_copy(width, cell);
-        for (int j = first; j <= 1 - first; ++j)
-            folds[i].coordinates.push_back(g.add(past, g.constant(centre - j * cell)));
+        // p moved into the cell [centre - cell/2, centre + cell/2).
+        const NodeId from = g.constant(centre - cell / 2.0);
+        const NodeId folded = g.add(g.binary(Op::Mod, g.sub(p[i], from), g.constant(cell)), from);
+        const int reach = reaching_neighbours(width, cell);
+        for (int j = -reach; j <= reach; ++j) folds[i].coordinates.push_back(g.sub(folded, g.constant(j * cell)));
         box.lo[i] = -kInf;
         box.hi[i] = kInf;
     }
@@ -161,11 +162,11 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
         }
         const double cell = spacing[i];
         const auto [centre, width] = centre_and_width(s.bounds, i);
-        // The index of the copy below p, before clamping to the copies there are.
-        const NodeId below = g.unary(Op::Floor, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
-        const int first = first_copy(width, std::fabs(cell));
-        for (int j = first; j <= 1 - first; ++j) {
-            const NodeId index = g.min(g.max(g.add(below, g.constant(j)), g.constant(0.0)),
+        // The index of the nearest copy, before clamping to the copies there are.
+        const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
+        const int reach = reaching_neighbours(width, std::fabs(cell));
+        for (int j = -reach; j <= reach; ++j) {
+            const NodeId index = g.min(g.max(g.add(nearest, g.constant(j)), g.constant(0.0)),
                                        g.constant(counts[i] - 1.0));
             folds[i].coordinates.push_back(g.sub(p[i], build::scaled(g, cell, index)));
         }
@@ -230,40 +231,36 @@ Shape polar_about_z(const Shape& s, int n) {
     const double sector = 2.0 * kPi / n;
     const glm::dvec3 centre = (s.bounds.lo + s.bounds.hi) / 2.0;
     const double mid = std::atan2(centre.y, centre.x);
-    const int first = first_copy(2.0 * angular_half_width(s.bounds, mid), sector);
-    if (2 - 2 * first >= n) {
+    const int reach = reaching_neighbours(2.0 * angular_half_width(s.bounds, mid), sector);
+    if (2 * reach + 1 >= n) {
         // Every copy reaches into every sector (the shape holds the axis, or spans
         // more than a sector): fold nothing.
         if (n > kMaxOverlappingCopies)
-            throw ShapeError("the shape spans " + std::to_string(2 - 2 * first) + " sectors of the " +
-                             std::to_string(n) + " (it reaches the axis, or is wider than 360/n degrees), so every "
-                             "copy would overlap every sector; at most " + std::to_string(kMaxOverlappingCopies) +
-                             " such copies");
+            throw ShapeError("the shape reaches the axis or is wider than 360/n degrees, so each of the " +
+                             std::to_string(n) + " copies would overlap every sector; at most " +
+                             std::to_string(kMaxOverlappingCopies) + " copies can overlap so");
         return union_of_turned_copies(s, n);
     }
     Graph& g = *s.graph;
-    // The angle of p past the copy at `mid`, measured so that the branch cut of atan2
-    // (at mid + turn + pi) falls on a copy, where the sectors are cut anyway: for odd n
-    // half a sector on.
-    const double turn = n % 2 == 1 ? sector / 2.0 : 0.0;
+    // The angle of p from the copy at `mid`, measured so that the branch cut of atan2
+    // (at mid + turn + pi) falls between two copies: for even n half a sector on.
+    const double turn = n % 2 == 0 ? sector / 2.0 : 0.0;
     const double cs = std::cos(mid + turn), sn = std::sin(mid + turn);
     const NodeId xr = g.add(build::scaled(g, cs, g.x()), build::scaled(g, sn, g.y()));
     const NodeId yr = g.sub(build::scaled(g, cs, g.y()), build::scaled(g, sn, g.x()));
     const NodeId angle = g.add(g.binary(Op::Atan2, yr, xr), g.constant(turn));
-    const NodeId below = g.unary(Op::Floor, build::scaled(g, 1.0 / sector, angle));
+    const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / sector, angle));
     NodeId out = kNoNode;
-    for (int j = first; j <= 1 - first; ++j) {
+    for (int j = -reach; j <= reach; ++j) {
         // p turned back by the copy's angle: an exact rotation, whose index has no
         // derivative, so gradients and curvature are those of s at the turned point.
-        const NodeId copy_angle = build::scaled(g, sector, g.add(below, g.constant(j)));
+        const NodeId copy_angle = build::scaled(g, sector, g.add(nearest, g.constant(j)));
         const NodeId c = g.unary(Op::Cos, copy_angle), si = g.unary(Op::Sin, copy_angle);
         const NodeId u = g.add(g.mul(g.x(), c), g.mul(g.y(), si));
         const NodeId v = g.sub(g.mul(g.y(), c), g.mul(g.x(), si));
         const NodeId copy = g.remap(s.node, u, v, g.z());
         out = out == kNoNode ? copy : g.min(out, copy);
     }
-    // Each term is s turned by a multiple of the sector, whose box lies in the union:
-    // growth carries over.
     // The region every copy lies in: the ring between the box's nearest and furthest
     // distance from the axis, over its z range.
     const Bounds& b = s.bounds;

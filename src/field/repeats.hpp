@@ -1,18 +1,16 @@
 #pragma once
 // Repetition by folding space: instead of a union of copies (a tape that grows with
-// their number), the point is moved into the cell or sector between the two copies
-// around it and both are evaluated, so the tape holds two copies (or the few more
-// that overlap a cell) however many there are. Cells run from copy to copy, so a box
-// in the gap between two copies settles which of them is nearer and simplifies to
-// it, like the shape itself.
+// their number), the point is moved into the cell or sector of its nearest copy, so
+// the tape holds one copy (or the few neighbours that overlap a cell) however many
+// there are, and a box around one copy is bounded and simplified like s itself.
 //
 //   repeat        copies of s every spacing[i] along each axis with spacing[i] != 0:
-//                 without end (mod), or count[i] of them, the first where s is (floor,
+//                 without end (mod), or count[i] of them, the first where s is (round,
 //                 clamped to the copies there are)
 //   polar_array   n copies of s turned by multiples of 360/n degrees about an axis
-//                 (atan2, floor, and the point turned back by each copy's angle)
+//                 (atan2, round, and the point turned back by the copy's angle)
 //
-// Cells are measured from s's box, so s need not sit at the origin. Where s is wider
+// Cells are centred on s's box, so s need not sit at the origin. Where s is wider
 // than the spacing (or than a sector) the neighbours that reach into the cell are
 // folded too, and all are combined with min, so overlapping copies still unite. The
 // folded field is bounded below by (a multiple of) the distance to a region that holds

@@ -112,7 +112,7 @@ TEST(DomainBuiltins, TakeTheirArguments) {
     EXPECT_EQ(eval("round_union(sphere(1), sphere(1), -1)"),
               "error: `round_union` needs a non-negative number for `r`, got -1");
     EXPECT_EQ(eval("repeat(sphere(1), [0.01, 0, 0])"),
-              "error: `repeat` cannot use this `spacing`: the shape is so much wider than the spacing that 200 "
+              "error: `repeat` cannot use this `spacing`: the shape is so much wider than the spacing that 201 "
               "copies overlap in each cell (at most 64); widen the spacing");
 }
 
