@@ -36,6 +36,7 @@ std::string vector_text(glm::dvec3 v) {
 // One line about a binding for :list.
 std::string describe_binding(const Value& v) {
     if (v.is_shape()) return shape_summary(v.as_shape());
+    if (v.is_profile()) return profile_summary(v.as_profile());
     if (v.is_function() && !v.as_function().is_builtin() && v.as_function().decl) {
         const FnStmt& decl = *v.as_function().decl;
         std::string out = "fn " + decl.name + "(";

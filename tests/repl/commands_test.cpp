@@ -40,6 +40,11 @@ TEST(ListCommand, BindingsWithTypes) {
               "  field  field     <field, 2 nodes>\n");
 }
 
+TEST(ListCommand, ProfilesShowTheirSummary) {
+    EXPECT_EQ(run_session("c = circle(1)\n:list\n").out,
+              "  c  profile  circle profile, 8 nodes, bounds [[-1, -1], [1, 1]]\n");
+}
+
 TEST(ListCommand, EmptySession) {
     EXPECT_EQ(run_session(":list\n").out, "no bindings yet\n");
 }
