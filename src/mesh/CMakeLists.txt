@@ -1,11 +1,16 @@
-# mesh stage: marching cubes over bricks, welding, snapping and mesh topology checks.
+# mesh stage: pruning the grid to bricks, their values and schedule, marching cubes over
+# them, welding, snapping and mesh topology checks.
 add_library(imp_mesh
   area_normals.cpp
   huge_pages.cpp
   case_table.cpp
   mesh_field.cpp
   refine.cpp
-  brick.cpp
+  prune.cpp
+  brick_values.cpp
+  schedule.cpp
+  marching_cubes.cpp
+  vertex_tapes.cpp
   weld.cpp
   snap.cpp
   mesher.cpp

@@ -8,13 +8,19 @@
 // nodes that cannot; nodes that survive get a tape simplified for their box. Each
 // surviving brick samples its grid points once, in float batches, extracts triangles
 // with the case table of case_table.hpp, and refines its vertices onto the surface
-// together, in float batches (double Newton for the few that float cannot settle). Vertices are named by their grid edge, so bricks weld
-// into one indexed mesh; the bricks are merged in index order, so the mesh is the same
-// for every thread count, and with or without pruning.
+// together, in float batches (double Newton for the few that float cannot settle).
+// Vertices are named by their grid edge, so bricks weld into one indexed mesh; the
+// bricks are merged in index order, so the mesh is the same for every thread count,
+// and with or without pruning.
 //
 // Vertices crowded within a thousandth of a cell of one grid point are then merged into
 // one (snap.hpp), so that no sliver triangles join them; where merging would break the
 // manifold they are spread apart instead.
+//
+// The parts, each in its file: prune.hpp finds the bricks that may hold surface,
+// brick_values.hpp samples and shares their grid points, schedule.hpp orders the work
+// layer by layer, extract.hpp (marching_cubes.hpp) makes each brick's piece, and
+// weld.hpp and snap.hpp join the pieces; mesher.cpp composes them.
 //
 // For a shape that closes inside the box (or with cap) the mesh is a closed,
 // consistently oriented 2-manifold: every edge in two triangles, used in opposite

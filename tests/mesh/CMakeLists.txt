@@ -1,4 +1,5 @@
-# Tests for mesh: the case table, the topology checks, and the mesher on shapes built
+# Tests for mesh: the case table, the topology checks, the mesher's parts (pruning,
+# brick values, the layer schedule, marching cubes), and the mesher on shapes built
 # straight on the expression graph.
 add_executable(imp_mesh_tests
   case_table_test.cpp
@@ -7,6 +8,10 @@ add_executable(imp_mesh_tests
   area_normals_test.cpp
   weld_test.cpp
   huge_page_arena_test.cpp
+  prune_test.cpp
+  brick_values_test.cpp
+  schedule_test.cpp
+  marching_cubes_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
 gtest_discover_tests(imp_mesh_tests)

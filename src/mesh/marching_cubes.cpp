@@ -1,8 +1,7 @@
-#include "mesh/brick.hpp"
+#include "mesh/marching_cubes.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "base/stopwatch.hpp"
 #include "mesh/case_table.hpp"
@@ -45,9 +44,9 @@ glm::vec3 unit_or_zero(glm::dvec3 g) {
 
 class BrickMesher {
 public:
-    BrickMesher(const Grid& grid, const BrickRange& range, MeshField& field,
-                const VertexPlacement& placement, BrickScratch& scratch)
-        : range_(range), field_(field), placement_(placement), scratch_(scratch),
+    BrickMesher(const Grid& grid, const BrickRange& range, std::span<const float> values, MeshField& field,
+                const VertexPlacement& placement, MarchingCubesScratch& scratch)
+        : range_(range), values_(values), field_(field), placement_(placement), scratch_(scratch),
           points_{range.cells[0] + 1, range.cells[1] + 1, range.cells[2] + 1},
           tables_(edge_tables()), piece_(&scratch.pieces) {
         // The grid planes through the brick, once per axis.
@@ -85,7 +84,7 @@ public:
 
 private:
     bool has_sign_change() const {
-        const auto& v = scratch_.values;
+        const auto& v = values_;
         const bool first = v[0] < 0.0f;
         for (float x : v)
             if ((x < 0.0f) != first) return true;
@@ -97,7 +96,7 @@ private:
         if (scratch_.edge_vertex.size() < points_.count() * 3) scratch_.edge_vertex.resize(points_.count() * 3, -1);
         scratch_.inside.resize(points_.count());
         for (std::size_t p = 0; p < points_.count(); ++p)
-            scratch_.inside[p] = scratch_.values[p] < 0.0f ? 1 : 0;
+            scratch_.inside[p] = values_[p] < 0.0f ? 1 : 0;
         const auto& cases = cube_cases();
         const std::uint8_t* in = scratch_.inside.data();
         for (std::int64_t k = 0; k < range_.cells[2]; ++k)
@@ -257,8 +256,8 @@ private:
         scratch_.roots.resize(n);
         for (std::size_t v = 0; v < n; ++v) {
             const Edge e = edge_of(scratch_.edges[v]);
-            const float va = scratch_.values[points_.index(e.a[0], e.a[1], e.a[2])];
-            const float vb = scratch_.values[points_.index(e.b[0], e.b[1], e.b[2])];
+            const float va = values_[points_.index(e.a[0], e.a[1], e.a[2])];
+            const float vb = values_[points_.index(e.b[0], e.b[1], e.b[2])];
             const glm::dvec3 pa = global_point(e.a[0], e.a[1], e.a[2]);
             const glm::dvec3 pb = global_point(e.b[0], e.b[1], e.b[2]);
             scratch_.crossings[v] = va < 0.0f ? EdgeCrossing{pa, pb, va, vb} : EdgeCrossing{pb, pa, vb, va};
@@ -291,7 +290,7 @@ private:
         const EdgeRoot& root = scratch_.roots[v];
         const glm::dvec3 pa = global_point(e.a[0], e.a[1], e.a[2]);
         const glm::dvec3 pb = global_point(e.b[0], e.b[1], e.b[2]);
-        const bool a_inside = scratch_.values[points_.index(e.a[0], e.a[1], e.a[2])] < 0.0f;
+        const bool a_inside = values_[points_.index(e.a[0], e.a[1], e.a[2])] < 0.0f;
         const double s = a_inside ? root.s : 1.0 - root.s;   // from a towards b
         piece_.refine_evaluations += root.evaluations;
         piece_.refined_in_double += root.in_double ? 1 : 0;
@@ -328,90 +327,22 @@ private:
     }
 
     const BrickRange& range_;
+    std::span<const float> values_;
     MeshField& field_;
     const VertexPlacement& placement_;
-    BrickScratch& scratch_;
+    MarchingCubesScratch& scratch_;
     LocalPoints points_;
     const EdgeTables& tables_;
     BrickPiece piece_;
 };
 
-// Where a float sample is within rounding of 0, the double field decides the sign. The
-// double value depends only on the point, so it does not matter which brick asks.
-float recheck_near_zero(MeshField& field, glm::dvec3 p) {
-    const double d = field.value(p);
-    const float f = static_cast<float>(d);
-    // Keep the double's sign even where the float rounds to (-)0.
-    return d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())
-         : d >= 0.0 ? std::max(f, 0.0f)
-                    : f;
-}
-
 }  // namespace
 
-void sample_points(const Grid& grid, const BrickRange& range, std::span<const PointBox> boxes,
-                   MeshField& field, const VertexPlacement& placement, BrickScratch& scratch,
-                   float* values, SampleCounts& counts) {
-    // All boxes in one batch: the evaluator works in full batches of lanes, so small
-    // boxes alone would each cost a whole one.
-    std::size_t n = 0;
-    for (const PointBox& box : boxes)
-        n += static_cast<std::size_t>(std::max<std::int64_t>(0, box.hi[0] - box.lo[0]) *
-                                      std::max<std::int64_t>(0, box.hi[1] - box.lo[1]) *
-                                      std::max<std::int64_t>(0, box.hi[2] - box.lo[2]));
-    if (n == 0) return;
-    scratch.xs.resize(n);
-    scratch.ys.resize(n);
-    scratch.zs.resize(n);
-    scratch.samples.resize(n);
-    auto coordinate = [&](int a, std::int64_t local) { return grid.coordinate(a, range.first[a] + local); };
-    std::size_t at = 0;
-    for (const PointBox& box : boxes) {
-        const std::int64_t width = box.hi[0] - box.lo[0];
-        if (width <= 0) continue;
-        float cx[kMaxBrickPoints];
-        for (std::int64_t i = 0; i < width; ++i) cx[i] = static_cast<float>(coordinate(0, box.lo[0] + i));
-        for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k) {
-            const float z = static_cast<float>(coordinate(2, k));
-            for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j, at += width) {
-                const float y = static_cast<float>(coordinate(1, j));
-                std::copy(cx, cx + width, &scratch.xs[at]);
-                std::fill_n(&scratch.ys[at], width, y);
-                std::fill_n(&scratch.zs[at], width, z);
-            }
-        }
-    }
-    field.values(scratch.xs.data(), scratch.ys.data(), scratch.zs.data(), scratch.samples.data(), n);
-    counts.evaluated += n;
+MarchingCubes::MarchingCubes(const Grid& grid, const VertexPlacement& placement)
+    : grid_(grid), placement_(placement) {}
 
-    const float limit = static_cast<float>(placement.recheck);
-    const std::int64_t nx = range.cells[0] + 1, ny = range.cells[1] + 1;
-    at = 0;
-    for (const PointBox& box : boxes) {
-        const std::int64_t width = box.hi[0] - box.lo[0];
-        if (width <= 0) continue;
-        for (std::int64_t k = box.lo[2]; k < box.hi[2]; ++k)
-            for (std::int64_t j = box.lo[1]; j < box.hi[1]; ++j, at += width) {
-                float* row = values + (box.lo[0] + nx * (j + ny * k));
-                const float* sampled = &scratch.samples[at];
-                std::copy(sampled, sampled + width, row);
-                // Most rows have no sample near 0: a loop that vectorises looks first.
-                int candidates = 0;
-                for (std::int64_t i = 0; i < width; ++i) candidates += std::fabs(row[i]) <= limit ? 1 : 0;
-                if (candidates == 0) continue;
-                for (std::int64_t i = 0; i < width; ++i) {
-                    if (!(std::fabs(row[i]) <= limit)) continue;
-                    row[i] = recheck_near_zero(field, {coordinate(0, box.lo[0] + i), coordinate(1, j),
-                                                       coordinate(2, k)});
-                    ++counts.rechecked;
-                }
-            }
-    }
-}
-
-BrickPiece mesh_brick(const Grid& grid, const BrickRange& range, MeshField& field,
-                      const VertexPlacement& placement, BrickScratch& scratch) {
-    return BrickMesher(grid, range, field, placement, scratch).run();
+BrickPiece MarchingCubes::extract(const BrickRange& range, std::span<const float> values, MeshField& field) {
+    return BrickMesher(grid_, range, values, field, placement_, scratch_.local()).run();
 }
 
 }  // namespace imp
