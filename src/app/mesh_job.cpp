@@ -19,7 +19,7 @@
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
-#include "query/tape_cache.hpp"
+#include "query/tape_memo.hpp"
 #include "query/tighten_bounds.hpp"
 #include "source/utf8.hpp"
 
@@ -65,14 +65,14 @@ void write_to_standard_output(const std::string& bytes) {
 
 }  // namespace
 
-MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
+MeshBox choose_mesh_box(const Shape& shape, const Tape& tape, const MeshRequest& request) {
     auto cell_for = [&](const Bounds& b) {
         return request.cell > 0.0 ? request.cell : longest_side(b) / request.resolution;
     };
     if (request.bounds) return {*request.bounds, cell_for(*request.bounds)};
     if (shape.meshing_box) return {*shape.meshing_box, cell_for(*shape.meshing_box)};
 
-    Bounds b = tightened_bounds(shape);
+    Bounds b = tightened_bounds(tape, shape.bounds);
     if (b.is_empty())
         throw std::invalid_argument("nothing to mesh: the shape is empty (its field is positive everywhere)");
     if (!b.is_bounded())
@@ -92,9 +92,10 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
     try {
         const ThreadLimit limit(request.threads);
         Stopwatch stopwatch;
-        MeshBox where = choose_mesh_box(shape, request);
+        // Its own tape: the mesh, its box, colours and extras are made from it.
+        const Tape tape = compile_tape(shape);
+        MeshBox where = choose_mesh_box(shape, tape, request);
         check_mesh_memory(where, request.max_memory);
-        auto tape = tape_for(shape);
         double compile_seconds = stopwatch.lap();
 
         ProgressBar bar("meshing", !request.quiet);
@@ -107,7 +108,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.vertex_tapes = request.coloring.by != ColorBy::none;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
-        MeshResult result = mesh_tape(*tape, options);
+        MeshResult result = mesh_tape(tape, options);
         bar.finish();
         // Checking the topology costs a pass over the mesh: only for --stats,
         // and outside the timed phases.
@@ -123,15 +124,15 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         stopwatch.lap();
-        std::vector<double> curvature = vertex_curvatures_for(*tape, result, request.coloring.by, request.threads);
+        std::vector<double> curvature = vertex_curvatures_for(tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         if (request.gradients)
-            scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
+            scene.lines.push_back(gradient_lines(tape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();
         const std::size_t triangles = result.mesh.triangle_count();
         scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
-        if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
+        if (request.slice) scene.surfaces.push_back(slice_plane(tape, where.box, *request.slice));
         double colour_seconds = stopwatch.lap();
 
         stopwatch.lap();

@@ -8,6 +8,7 @@
 
 #include "app/mesh_request.hpp"
 #include "field/shape.hpp"
+#include "tape/tape.hpp"
 
 namespace imp {
 
@@ -19,12 +20,12 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
                  std::ostream& err, double parse_seconds = 0.0, std::string* glb = nullptr);
 
 // The box to mesh and its cell size: --bounds, then the shape's bounded() box, then
-// its field bounds padded by two cells. Throws std::invalid_argument for an unbounded
-// or empty shape, naming the open axes.
+// its field bounds (from `tape`, the shape's compiled) padded by two cells. Throws
+// std::invalid_argument for an unbounded or empty shape, naming the open axes.
 struct MeshBox {
     Bounds box;
     double cell = 0.0;
 };
-MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request);
+MeshBox choose_mesh_box(const Shape& shape, const Tape& tape, const MeshRequest& request);
 
 }  // namespace imp

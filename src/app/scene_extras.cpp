@@ -8,7 +8,6 @@
 
 #include "color/color_range.hpp"
 #include "color/colormap.hpp"
-#include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 
 namespace imp {
@@ -22,13 +21,12 @@ constexpr double kBandsPerHalfRange = 5.0;
 
 }  // namespace
 
-LinePart gradient_lines(const Shape& shape, const Mesh& mesh, int count, double scale) {
+LinePart gradient_lines(const Tape& tape, const Mesh& mesh, int count, double scale) {
     LinePart part;
     part.name = "gradients";
     part.base_color = kGradientBlue;
     if (mesh.positions.empty() || count <= 0) return part;
-    auto tape = tape_for(shape);
-    GradientEvaluator eval(*tape);
+    GradientEvaluator eval(tape);
     std::size_t n = mesh.positions.size();
     std::size_t take = std::min<std::size_t>(n, static_cast<std::size_t>(count));
     for (std::size_t i = 0; i < take; ++i) {
@@ -43,7 +41,7 @@ LinePart gradient_lines(const Shape& shape, const Mesh& mesh, int count, double 
     return part;
 }
 
-TrianglePart slice_plane(const Shape& shape, const Bounds& box, const SliceRequest& slice,
+TrianglePart slice_plane(const Tape& tape, const Bounds& box, const SliceRequest& slice,
                          int cells) {
     const int a = slice.axis;
     const int u = (a + 1) % 3, v = (a + 2) % 3;   // the plane's two in-plane axes
@@ -56,8 +54,7 @@ TrianglePart slice_plane(const Shape& shape, const Bounds& box, const SliceReque
     const int nu = std::max(1, static_cast<int>(std::ceil(du / step)));
     const int nv = std::max(1, static_cast<int>(std::ceil(dv / step)));
 
-    auto tape = tape_for(shape);
-    GradientEvaluator eval(*tape);
+    GradientEvaluator eval(tape);
     TrianglePart part;
     part.name = "slice";
     part.double_sided = true;

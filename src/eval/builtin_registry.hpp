@@ -38,6 +38,7 @@
 namespace imp {
 
 class Interpreter;
+class TapeMemo;
 class Arguments;
 class CallContext;
 
@@ -164,6 +165,8 @@ public:
     // The expression graph shared by every field and shape of this interpreter.
     Graph& graph() const;
     const std::shared_ptr<Graph>& graph_ptr() const;
+    // The interpreter's compiled tapes of the shapes that queries ask about.
+    TapeMemo& tapes() const;
     // Where print() writes.
     std::ostream& out() const;
     // An error at the call.

@@ -915,6 +915,8 @@ Graph& CallContext::graph() const { return *interpreter_.graph(); }
 
 const std::shared_ptr<Graph>& CallContext::graph_ptr() const { return interpreter_.graph(); }
 
+TapeMemo& CallContext::tapes() const { return interpreter_.tapes(); }
+
 std::ostream& CallContext::out() const { return interpreter_.out(); }
 
 void CallContext::error(std::string message) const { throw ScriptError(span_, std::move(message)); }

@@ -33,6 +33,7 @@
 #include "base/memory_budget.hpp"
 #include "parse/ast.hpp"
 #include "parse/parser.hpp"
+#include "query/tape_memo.hpp"
 #include "source/diagnostic.hpp"
 #include "source/source.hpp"
 
@@ -146,6 +147,8 @@ public:
     const std::vector<ScriptParameter>& parameters() const { return parameters_; }
     const std::shared_ptr<Graph>& graph() const { return graph_; }
     const BuiltinRegistry& builtins() const { return *builtins_; }
+    // The tapes of the shapes its queries (value, grad, ...) ask about, each compiled once.
+    TapeMemo& tapes() { return tapes_; }
     std::ostream& out() const { return *out_; }
     void set_output(std::ostream& out) { out_ = &out; }
 
@@ -206,6 +209,7 @@ private:
     // Made on the first unknown name of a program, for the ones after it.
     std::unordered_map<const Program*, std::unique_ptr<Definitions>> definitions_;
     std::vector<std::filesystem::path> imported_paths_;
+    TapeMemo tapes_;
 
     // State of the current run (set up by RunScope).
     std::vector<Diagnostic>* errors_ = nullptr;

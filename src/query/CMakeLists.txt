@@ -1,6 +1,6 @@
 # query stage: point queries (value, gradients, normals, curvature) and field bounds.
 add_library(imp_query
-  tape_cache.cpp
+  tape_memo.cpp
   point_queries.cpp
   curvature.cpp
   tighten_bounds.cpp

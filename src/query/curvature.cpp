@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "query/point_queries.hpp"
-#include "query/tape_cache.hpp"
 
 namespace imp {
 
@@ -84,16 +83,14 @@ std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind) {
     return kind == CurvatureKind::max ? mean + spread : mean - spread;
 }
 
-QueryResult<Curvatures> curvatures(const Shape& s, glm::dvec3 p) {
-    const auto tape = tape_for(s);
-    JetEvaluator eval(*tape);
+QueryResult<Curvatures> curvatures(const Tape& tape, glm::dvec3 p) {
+    JetEvaluator eval(tape);
     return curvatures_from_jet(eval.eval(p), p);
 }
 
-QueryResult<double> mean_curvature_discrete(const Shape& s, glm::dvec3 p, double h) {
+QueryResult<double> mean_curvature_discrete(const Tape& tape, glm::dvec3 p, double h) {
     require_step(h);
-    const auto tape = tape_for(s);
-    PointEvaluator eval(*tape);
+    PointEvaluator eval(tape);
     auto central_gradient = [&](glm::dvec3 q) {
         glm::dvec3 g;
         for (int i = 0; i < 3; ++i) {

@@ -11,9 +11,9 @@
 
 #include <glm/glm.hpp>
 
-#include "field/shape.hpp"
 #include "query/query_result.hpp"
 #include "tape/evaluators.hpp"
+#include "tape/tape.hpp"
 
 namespace imp {
 
@@ -35,12 +35,12 @@ enum class CurvatureKind { mean, gauss, max, min };   // H, K, k1, k2
 // points at once, such as a mesh's vertices.
 std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind);
 
-QueryResult<Curvatures> curvatures(const Shape& s, glm::dvec3 p);
+QueryResult<Curvatures> curvatures(const Tape& tape, glm::dvec3 p);
 
 // The discrete mean curvature: 1/2 div(n) by central differences with step h, where
 // n is the normalised central-difference gradient (so only values of f are used).
 // Error O(h^2). Throws QueryError unless h > 0.
-QueryResult<double> mean_curvature_discrete(const Shape& s, glm::dvec3 p, double h);
+QueryResult<double> mean_curvature_discrete(const Tape& tape, glm::dvec3 p, double h);
 
 // The adjugate (transposed cofactor matrix) of a 3x3 matrix: adj(A) A = det(A) I.
 glm::dmat3 adjugate(const glm::dmat3& a);

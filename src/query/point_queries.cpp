@@ -3,7 +3,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 
 namespace imp {
@@ -36,22 +35,19 @@ void require_step(double h) {
     }
 }
 
-double value(const Shape& s, glm::dvec3 p) {
-    const auto tape = tape_for(s);
-    PointEvaluator eval(*tape);
+double value(const Tape& tape, glm::dvec3 p) {
+    PointEvaluator eval(tape);
     return eval.value(p);
 }
 
-QueryResult<glm::dvec3> gradient(const Shape& s, glm::dvec3 p) {
-    const auto tape = tape_for(s);
-    GradientEvaluator eval(*tape);
+QueryResult<glm::dvec3> gradient(const Tape& tape, glm::dvec3 p) {
+    GradientEvaluator eval(tape);
     return checked_gradient(eval.eval(p).grad, p);
 }
 
-QueryResult<glm::dvec3> gradient_central(const Shape& s, glm::dvec3 p, double h) {
+QueryResult<glm::dvec3> gradient_central(const Tape& tape, glm::dvec3 p, double h) {
     require_step(h);
-    const auto tape = tape_for(s);
-    PointEvaluator eval(*tape);
+    PointEvaluator eval(tape);
     glm::dvec3 g;
     for (int i = 0; i < 3; ++i) {
         glm::dvec3 step(0.0);
@@ -61,10 +57,9 @@ QueryResult<glm::dvec3> gradient_central(const Shape& s, glm::dvec3 p, double h)
     return checked_gradient(g, p);
 }
 
-QueryResult<glm::dvec3> gradient_forward(const Shape& s, glm::dvec3 p, double h) {
+QueryResult<glm::dvec3> gradient_forward(const Tape& tape, glm::dvec3 p, double h) {
     require_step(h);
-    const auto tape = tape_for(s);
-    PointEvaluator eval(*tape);
+    PointEvaluator eval(tape);
     const double f = eval.value(p);
     glm::dvec3 g;
     for (int i = 0; i < 3; ++i) {
@@ -75,8 +70,8 @@ QueryResult<glm::dvec3> gradient_forward(const Shape& s, glm::dvec3 p, double h)
     return checked_gradient(g, p);
 }
 
-QueryResult<glm::dvec3> normal(const Shape& s, glm::dvec3 p) {
-    const auto g = gradient(s, p);
+QueryResult<glm::dvec3> normal(const Tape& tape, glm::dvec3 p) {
+    const auto g = gradient(tape, p);
     if (!g) return g;
     const double len = glm::length(*g);
     if (len <= kVanishingGradient)

@@ -7,7 +7,6 @@
 #include <queue>
 #include <vector>
 
-#include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 
 namespace imp {
@@ -156,18 +155,16 @@ std::optional<Bounds> search_sides(const Tape& tape, const Bounds& rule, const B
 
 }  // namespace
 
-Bounds tightened_bounds(const Shape& s, const BoundsSearch& options) {
-    const Bounds& rule = s.bounds;
+Bounds tightened_bounds(const Tape& tape, const Bounds& rule, const BoundsSearch& options) {
     if (rule.is_empty()) return Bounds::nothing();
-    const auto tape = tape_for(s);
-    const auto found = search_sides(*tape, rule, options, options.domain);
+    const auto found = search_sides(tape, rule, options, options.domain);
     if (!found) return Bounds::nothing();
     Bounds out = *found;
     if (out.is_bounded()) return out;
     // Something reaches the end of the domain, so a side found closed may only be
     // closed inside it: x^2 + y^2 < z stays within |x| < 1000 while z < 1e6. Search
     // again a thousand times further out; a side that moves with the domain is open.
-    const auto wider = search_sides(*tape, rule, options, options.domain * 1e3);
+    const auto wider = search_sides(tape, rule, options, options.domain * 1e3);
     if (!wider) return out;
     const double inf = std::numeric_limits<double>::infinity();
     auto moved = [](double near, double far) {

@@ -15,6 +15,7 @@
 #include <cstddef>
 
 #include "field/shape.hpp"
+#include "tape/tape.hpp"
 
 namespace imp {
 
@@ -24,8 +25,9 @@ struct BoundsSearch {
     std::size_t max_splits = 4000;  // per side; when spent, the answer is what is known
 };
 
+// The box around the field of `tape` within `rule` (the shape's Shape::bounds).
 // Conservative: f >= 0 outside the result (within +-domain along open sides). Returns
 // Bounds::nothing() (is_empty) when intervals prove f > 0 everywhere: an empty shape.
-Bounds tightened_bounds(const Shape& s, const BoundsSearch& search = {});
+Bounds tightened_bounds(const Tape& tape, const Bounds& rule, const BoundsSearch& search = {});
 
 }  // namespace imp

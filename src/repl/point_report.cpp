@@ -6,7 +6,6 @@
 #include "eval/value.hpp"
 #include "query/curvature.hpp"
 #include "query/point_queries.hpp"
-#include "query/tape_cache.hpp"
 #include "tape/evaluators.hpp"
 
 namespace imp {
@@ -27,16 +26,15 @@ bool finite(const glm::dmat3& m) {
 
 }  // namespace
 
-PointReport point_report(const Shape& shape, glm::dvec3 p) {
-    const auto tape = tape_for(shape);
-    JetEvaluator jets(*tape);
+PointReport point_report(const Tape& tape, glm::dvec3 p) {
+    JetEvaluator jets(tape);
     const Jet jet = jets.eval(p);
 
     PointReport report;
     auto row = [&](std::string label, std::string text) {
         report.rows.push_back({std::move(label), std::move(text)});
     };
-    const double f = value(shape, p);
+    const double f = value(tape, p);
     row("value", std::isnan(f) ? "undefined (the field is not defined here)" : format_number(f));
 
     // The same tests, in the same order, as the query API makes; spelled shortly here
@@ -54,7 +52,7 @@ PointReport point_report(const Shape& shape, glm::dvec3 p) {
             why_no_curvature = "undefined (no second derivatives here)";
     }
 
-    QueryResult<glm::dvec3> n = normal(shape, p);
+    QueryResult<glm::dvec3> n = normal(tape, p);
     row("normal", n ? vector_text(*n) : why_no_normal.empty() ? "undefined" : why_no_normal);
 
     QueryResult<Curvatures> k = curvatures_from_jet(jet, p);

@@ -16,7 +16,7 @@
 
 #include <glm/glm.hpp>
 
-#include "field/shape.hpp"
+#include "tape/tape.hpp"
 
 namespace imp {
 
@@ -28,7 +28,8 @@ struct PointReport {
     std::vector<Row> rows;
 };
 
-PointReport point_report(const Shape& shape, glm::dvec3 p);
+// For the field of `tape` (a shape's, compiled) at p.
+PointReport point_report(const Tape& tape, glm::dvec3 p);
 
 // The rows with their labels aligned, one per line, each indented by `indent`.
 std::string format_point_report(const PointReport& report, std::string_view indent = "  ");

@@ -471,7 +471,8 @@ bool Repl::command_at(std::string_view arguments) {
     }
     std::optional<Shape> shape = shape_of(split.shape, "at");
     if (!shape) return true;
-    out_ << split.shape << " at " << vector_text(p) << '\n' << format_point_report(point_report(*shape, p));
+    const PointReport report = point_report(*interpreter().tapes().tape_for(*shape), p);
+    out_ << split.shape << " at " << vector_text(p) << '\n' << format_point_report(report);
     return true;
 }
 

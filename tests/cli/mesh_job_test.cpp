@@ -17,6 +17,7 @@
 #include "color/colormap.hpp"
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
+#include "query/tape_memo.hpp"
 
 namespace imp::cli {
 namespace {
@@ -155,7 +156,9 @@ TEST_F(MeshJobTest, BoundsComeFromTheFieldPaddedByTwoCells) {
     auto g = std::make_shared<Graph>();
     MeshRequest request;
     request.resolution = 100;
-    MeshBox where = choose_mesh_box(make_sphere(g, 1.0), request);
+    const Shape sphere = make_sphere(g, 1.0);
+    const Tape tape = compile_tape(sphere);
+    MeshBox where = choose_mesh_box(sphere, tape, request);
     EXPECT_NEAR(where.cell, 0.02, 2e-4);
     for (int i = 0; i < 3; ++i) {
         EXPECT_LE(where.box.lo[i], -1.0 - 2 * where.cell + 1e-12);
@@ -163,7 +166,7 @@ TEST_F(MeshJobTest, BoundsComeFromTheFieldPaddedByTwoCells) {
         EXPECT_LT(where.box.hi[i], 1.1);
     }
     request.bounds = Bounds::box({-3, -1, -1}, {3, 1, 1});
-    where = choose_mesh_box(make_sphere(g, 1.0), request);
+    where = choose_mesh_box(sphere, tape, request);
     EXPECT_DOUBLE_EQ(where.cell, 6.0 / 100);
     EXPECT_EQ(where.box.lo.x, -3.0);
 }

@@ -17,7 +17,7 @@
 #include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
-#include "query/tape_cache.hpp"
+#include "query/tape_memo.hpp"
 
 namespace imp::cli {
 namespace {
@@ -107,8 +107,8 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
     request.resolution = c.resolution;
     request.cell = c.cell;
     if (c.half_box > 0.0) request.bounds = Bounds::box(glm::dvec3(-c.half_box), glm::dvec3(c.half_box));
-    const MeshBox where = choose_mesh_box(shape, request);
-    const auto tape = tape_for(shape);
+    const Tape tape = compile_tape(shape);
+    const MeshBox where = choose_mesh_box(shape, tape, request);
 
     for (int threads : {1, 2}) {
         SCOPED_TRACE(fmt::format("{} thread(s)", threads));
@@ -116,7 +116,7 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
         options.box = where.box;
         options.cell_size = where.cell;
         options.threads = threads;
-        const MeshResult result = mesh_tape(*tape, options);
+        const MeshResult result = mesh_tape(tape, options);
         const Mesh& mesh = result.mesh;
         const double cell = result.stats.cell_size;
         const TopologyReport before = analyze_topology(mesh);

@@ -17,6 +17,7 @@
 #include "eval/interpreter.hpp"
 #include "export/vertex_colors.hpp"
 #include "query/curvature.hpp"
+#include "query/tape_memo.hpp"
 
 namespace imp::cli {
 namespace {
@@ -171,9 +172,10 @@ TEST_P(StoredCurvature, EveryVertexStoresTheQueryAtItsPosition) {
 
             std::size_t wrong = 0, wrong_colour = 0;
             std::string first;
+            const Tape field = compile_tape(shape);
             for (std::size_t i = 0; i < stored.size(); ++i) {
                 const glm::dvec3 p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
-                const auto query = curvatures(shape, p);
+                const auto query = curvatures(field, p);
                 // Where the query is undefined the file stores 0, coloured grey.
                 const double want = query ? query_value(*query, kind.by) : NAN;
                 const bool ok = query ? agrees(stored[i], want) : stored[i] == 0.0f;
@@ -198,8 +200,9 @@ TEST_P(StoredCurvature, PlyStoresTheQueryAtEveryVertex) {
         const PlyVertices ply = read_ply(mesh(shape, ColorBy::mean, threads, "ply"));
         ASSERT_GT(ply.positions.size(), 500u);
         std::size_t wrong = 0;
+        const Tape field = compile_tape(shape);
         for (std::size_t i = 0; i < ply.positions.size(); ++i) {
-            const auto query = curvatures(shape, glm::dvec3(ply.positions[i]));
+            const auto query = curvatures(field, glm::dvec3(ply.positions[i]));
             if (query ? !agrees(ply.curvature[i], query->mean) : ply.curvature[i] != 0.0f) ++wrong;
         }
         EXPECT_EQ(wrong, 0u) << "of " << ply.positions.size() << " vertices";

@@ -10,6 +10,7 @@ add_executable(eval_tests
   docs_test.cpp
   shape_builtins_test.cpp
   limits_test.cpp
+  query_memo_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE imp_eval GTest::gtest_main)
 target_compile_definitions(eval_tests PRIVATE IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// Interval-tightened bounds, batch curvature and the tape cache.
+// Interval-tightened bounds and the tape memo.
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 #include "field/shapes.hpp"
 #include "query/point_queries.hpp"
-#include "query/tape_cache.hpp"
+#include "query/tape_memo.hpp"
 #include "query/tighten_bounds.hpp"
 
 namespace imp {
@@ -19,6 +19,8 @@ protected:
     // A custom field, which has no box from the rules.
     Shape custom(NodeId n) { return make_field_shape(g, n); }
 };
+
+Bounds tightened(const Shape& s) { return tightened_bounds(compile_tape(s), s.bounds); }
 
 void expect_contains(const Bounds& outer, glm::dvec3 lo, glm::dvec3 hi, double slack) {
     for (int i = 0; i < 3; ++i) {
@@ -33,7 +35,7 @@ TEST_F(Query, TightensADifferenceToWhatIsLeft) {
     // A unit sphere minus everything above z = -0.5: the rule box is the sphere's.
     const Shape s = shape_difference(make_sphere(g, 1.0), make_box(g, {4, 4, 3}, {0, 0, 1}));
     EXPECT_EQ(s.bounds.hi.z, 1.0);
-    const Bounds b = tightened_bounds(s);
+    const Bounds b = tightened(s);
     const double r = std::sqrt(1 - 0.25);   // radius of the cut circle
     expect_contains(b, {-r, -r, -1}, {r, r, -0.5}, 0.05);
 }
@@ -45,26 +47,26 @@ TEST_F(Query, FindsTheBoxOfACustomField) {
     const NodeId f = gr.sub(gr.add(gr.add(gr.square(x), gr.div(gr.square(gr.y()), gr.constant(4))),
                                    gr.div(gr.square(gr.z()), gr.constant(9))),
                             gr.constant(1));
-    const Bounds b = tightened_bounds(custom(f));
+    const Bounds b = tightened(custom(f));
     ASSERT_TRUE(b.is_bounded()) << b.open_axes();
     expect_contains(b, {99, -2, -3}, {101, 2, 3}, 0.1);
 }
 
 TEST_F(Query, NamesTheOpenAxesOfUnboundedFields) {
     Graph& gr = *g;
-    const Bounds half = tightened_bounds(custom(gr.sub(gr.z(), gr.constant(1))));   // z <= 1
+    const Bounds half = tightened(custom(gr.sub(gr.z(), gr.constant(1))));   // z <= 1
     EXPECT_EQ(half.open_axes(), "x, y, -z");
     EXPECT_GE(half.hi.z, 1.0);
     EXPECT_LE(half.hi.z, 1.1);
-    EXPECT_EQ(tightened_bounds(make_gyroid(g, 1.0, 0.1)).open_axes(), "x, y, z");
+    EXPECT_EQ(tightened(make_gyroid(g, 1.0, 0.1)).open_axes(), "x, y, z");
     // x^2 + y^2 - z: inside the domain |x| stays below sqrt(1e6), but it grows with z.
     const NodeId bowl = gr.sub(gr.add(gr.square(gr.x()), gr.square(gr.y())), gr.z());
-    const Bounds p = tightened_bounds(custom(bowl));
+    const Bounds p = tightened(custom(bowl));
     EXPECT_EQ(p.open_axes(), "x, y, +z");
     EXPECT_LE(p.lo.z, 0.0);
     EXPECT_GE(p.lo.z, -0.01);
     // A cylinder from the rules stays open along z only, with its x and y sides.
-    const Bounds c = tightened_bounds(make_infinite_cylinder(g, 2.0));
+    const Bounds c = tightened(make_infinite_cylinder(g, 2.0));
     EXPECT_EQ(c.open_axes(), "z");
     EXPECT_LE(c.hi.x, 2.0);
     EXPECT_GE(c.hi.x, 1.9);
@@ -72,16 +74,17 @@ TEST_F(Query, NamesTheOpenAxesOfUnboundedFields) {
 
 TEST_F(Query, EmptyShapesHaveEmptyBounds) {
     const Shape apart = shape_intersection(make_sphere(g, 1.0), make_sphere(g, 1.0, {0, 0, 3}));
-    EXPECT_TRUE(tightened_bounds(apart).is_empty());
+    EXPECT_TRUE(tightened(apart).is_empty());
     Graph& gr = *g;
-    EXPECT_TRUE(tightened_bounds(custom(gr.add(gr.square(gr.x()), gr.constant(1)))).is_empty());
+    EXPECT_TRUE(tightened(custom(gr.add(gr.square(gr.x()), gr.constant(1)))).is_empty());
 }
 
 TEST_F(Query, TightenedBoundsAreConservative) {
     const Shape s = shape_smooth_union(rotate_shape(make_torus(g, 1.0, 0.3), {1, 0, 0}, 40),
                                        make_capsule(g, {0, 0, 0}, {1.5, 0.5, 0}, 0.2), 0.3);
-    const Bounds b = tightened_bounds(s);
+    const Bounds b = tightened(s);
     ASSERT_TRUE(b.is_bounded());
+    const Tape field = compile_tape(s);
     // Every sampled point outside the box is outside the shape.
     int outside = 0;
     for (int i = -30; i <= 30; ++i)
@@ -92,7 +95,7 @@ TEST_F(Query, TightenedBoundsAreConservative) {
                                 p.z >= b.lo.z && p.z <= b.hi.z;
                 if (in) continue;
                 ++outside;
-                ASSERT_GE(value(s, p), 0.0);
+                ASSERT_GE(value(field, p), 0.0);
             }
     EXPECT_GT(outside, 1000);
     // And it is no larger than the rule box.
@@ -103,22 +106,35 @@ TEST_F(Query, TightenedBoundsAreConservative) {
 }
 
 TEST_F(Query, RepeatedQueriesReuseTheCompiledTape) {
-    clear_tape_cache();
+    TapeMemo tapes;
     const Shape s = make_sphere(g, 1.0);
-    for (int i = 0; i < 10; ++i) value(s, {0.1 * i, 0, 0});
-    gradient(s, {1, 0, 0});
-    EXPECT_EQ(cached_tape_count(), 1u);
-    EXPECT_EQ(tape_for(s), tape_for(s));
-    value(make_sphere(g, 2.0), {0, 0, 0});
-    EXPECT_EQ(cached_tape_count(), 2u);
-    // A graph that is gone drops out of the cache.
+    for (int i = 0; i < 10; ++i) value(*tapes.tape_for(s), {0.1 * i, 0, 0});
+    gradient(*tapes.tape_for(s), {1, 0, 0});
+    EXPECT_EQ(tapes.size(), 1u);
+    EXPECT_EQ(tapes.tape_for(s), tapes.tape_for(s));
+    value(*tapes.tape_for(make_sphere(g, 2.0)), {0, 0, 0});
+    EXPECT_EQ(tapes.size(), 2u);
+    // A graph that is gone drops out of the memo.
     {
         auto other = std::make_shared<Graph>();
-        value(make_sphere(other, 1.0), {0, 0, 0});
-        EXPECT_EQ(cached_tape_count(), 3u);
+        value(*tapes.tape_for(make_sphere(other, 1.0)), {0, 0, 0});
+        EXPECT_EQ(tapes.size(), 3u);
     }
-    value(s, {0, 0, 0});
-    EXPECT_EQ(cached_tape_count(), 2u);
+    value(*tapes.tape_for(s), {0, 0, 0});
+    EXPECT_EQ(tapes.size(), 2u);
+    // Each memo keeps its own tapes.
+    TapeMemo another;
+    EXPECT_NE(another.tape_for(s), tapes.tape_for(s));
+    tapes.clear();
+    EXPECT_EQ(tapes.size(), 0u);
+    EXPECT_EQ(another.size(), 1u);
+}
+
+TEST_F(Query, AShapeWithoutAFieldIsAQueryError) {
+    TapeMemo tapes;
+    EXPECT_THROW(tapes.tape_for(Shape{}), QueryError);
+    EXPECT_THROW(compile_tape(Shape{}), QueryError);
+    EXPECT_EQ(tapes.size(), 0u);
 }
 
 }  // namespace

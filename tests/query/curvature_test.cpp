@@ -11,7 +11,7 @@
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
 #include "query/point_queries.hpp"
-#include "query/tape_cache.hpp"
+#include "query/tape_memo.hpp"
 #include "query_test_util.hpp"
 
 namespace imp {
@@ -24,7 +24,7 @@ struct Expected {
 };
 
 void expect_curvature(const Shape& s, glm::dvec3 p, Expected e) {
-    const auto c = curvatures(s, p);
+    const auto c = curvatures(compile_tape(s), p);
     ASSERT_TRUE(c) << c.why();
     EXPECT_NEAR(c->mean, e.mean, kTol);
     EXPECT_NEAR(c->gauss, e.gauss, kTol);
@@ -45,7 +45,7 @@ TEST_F(Curvature, SphereIsOneOverR) {
     expect_curvature(s, glm::normalize(glm::dvec3(1, -2, 3)) * 2.0, {0.5, 0.25});
     // Off the surface the level set through p is a sphere of radius |p|.
     expect_curvature(s, {0, 0, 4}, {0.25, 0.0625});
-    const auto c = curvatures(s, {0, 2, 0});
+    const auto c = curvatures(compile_tape(s), {0, 2, 0});
     EXPECT_NEAR(c->k1, 0.5, kTol);
     EXPECT_NEAR(c->k2, 0.5, kTol);
 }
@@ -55,7 +55,7 @@ TEST_F(Curvature, CylinderIsHalfOverR) {
     // The same cylinder as the lab's quadric x^2 + y^2 - 1.
     const Shape q = make_quadric(g, {1, 0, 0, 0, 1, 0, 0, 0, 0, -1});
     expect_curvature(q, {std::sqrt(0.5), std::sqrt(0.5), -3}, {0.5, 0.0});
-    const auto c = curvatures(q, {1, 0, 0});
+    const auto c = curvatures(compile_tape(q), {1, 0, 0});
     EXPECT_NEAR(c->k1, 1.0, kTol);
     EXPECT_NEAR(c->k2, 0.0, kTol);
 }
@@ -144,10 +144,10 @@ TEST_F(Curvature, TransformedCopies) {
     // A non-uniformly scaled paraboloid stays a quadric: x^2/4 + y^2 - z/3 (A = 1/4,
     // E = 1, I = -1/6), with the same curvature as that literal everywhere.
     const Shape squashed = scale_shape(make_paraboloid(g), {2, 1, 3});
-    const Shape literal = make_quadric(g, {0.25, 0, 0, 0, 1, 0, 0, 0, -1.0 / 6, 0});
+    const Tape literal = compile_tape(make_quadric(g, {0.25, 0, 0, 0, 1, 0, 0, 0, -1.0 / 6, 0}));
     ASSERT_TRUE(squashed.quadric.has_value());
     for (glm::dvec3 q : {glm::dvec3(1, 0.5, 0.6), glm::dvec3(-2, 1, 2), glm::dvec3(0.3, -0.2, 0.1)}) {
-        const auto a = curvatures(squashed, q), b = curvatures(literal, q);
+        const auto a = curvatures(compile_tape(squashed), q), b = curvatures(literal, q);
         ASSERT_TRUE(a && b);
         EXPECT_NEAR(a->mean, b->mean, kTol);
         EXPECT_NEAR(a->gauss, b->gauss, kTol);
@@ -196,7 +196,7 @@ TEST_F(Curvature, SmoothUnionNeckWhereTheFieldsAreEqual) {
     // On x = 0 both fields are sqrt(c^2 + y^2) - 1; the surface is where that is k/4.
     const double y = std::sqrt(std::pow(1 + k / 4, 2) - c * c);
     const glm::dvec3 p(0, y, 0);
-    EXPECT_NEAR(value(u, p), 0.0, 1e-12);
+    EXPECT_NEAR(value(compile_tape(u), p), 0.0, 1e-12);
     const Expected e = smooth_neck(c, k, p);
     EXPECT_LT(e.gauss, 0.0);   // a saddle
     expect_curvature(u, p, e);
@@ -206,7 +206,8 @@ TEST_F(Curvature, SmoothUnionNeckWhereTheFieldsAreEqual) {
 }
 
 TEST_F(Curvature, BlendUnionNeckIsFiniteAndMatchesTheDiscreteOperator) {
-    const Shape u = shape_blend_union(make_sphere(g, 1.0, {-0.9, 0, 0}), make_sphere(g, 1.0, {0.9, 0, 0}), 8);
+    const Tape u =
+        compile_tape(shape_blend_union(make_sphere(g, 1.0, {-0.9, 0, 0}), make_sphere(g, 1.0, {0.9, 0, 0}), 8));
     // Where the fields are equal the blend is a - ln(2)/p.
     const double y = std::sqrt(std::pow(1 + std::numbers::ln2 / 8, 2) - 0.81);
     const glm::dvec3 p(0, y, 0);
@@ -223,19 +224,19 @@ TEST_F(Curvature, BlendUnionNeckIsFiniteAndMatchesTheDiscreteOperator) {
 }
 
 TEST_F(Curvature, UndefinedWhereTheGradientVanishes) {
-    const auto apex = curvatures(make_cone(g), {0, 0, 0});
+    const auto apex = curvatures(compile_tape(make_cone(g)), {0, 0, 0});
     ASSERT_FALSE(apex);
     EXPECT_EQ(apex.why(), "curvature is undefined at (0, 0, 0): the gradient vanishes there");
     EXPECT_THROW(apex.value(), QueryError);
     // The centre of a sphere: |p| is not differentiable at 0.
-    const auto centre = curvatures(make_sphere(g, 1.0), {0, 0, 0});
+    const auto centre = curvatures(compile_tape(make_sphere(g, 1.0)), {0, 0, 0});
     ASSERT_FALSE(centre);
     EXPECT_NE(centre.why().find("not differentiable"), std::string::npos);
     // A saddle point of a custom field: x^2 - y^2 at the origin.
     Graph& gr = *g;
-    const Shape saddle = make_field_shape(g, gr.sub(gr.square(gr.x()), gr.square(gr.y())));
+    const Tape saddle = compile_tape(make_field_shape(g, gr.sub(gr.square(gr.x()), gr.square(gr.y()))));
     EXPECT_FALSE(curvatures(saddle, {0, 0, 0}));
-    EXPECT_FALSE(mean_curvature_discrete(make_cone(g), {0, 0, 0}, 1e-3));
+    EXPECT_FALSE(mean_curvature_discrete(compile_tape(make_cone(g)), {0, 0, 0}, 1e-3));
 }
 
 TEST(Adjugate, TimesTheMatrixIsTheDeterminant) {
@@ -259,9 +260,8 @@ namespace {
 TEST(CurvatureFromJet, EachKindIsTheFullQuerysValueBitForBit) {
     // Jets of a torus at points on and off it, and jets where curvature is undefined.
     auto g = std::make_shared<Graph>();
-    const Shape torus = make_torus(g, 1.0, 0.3);
-    const auto tape = tape_for(torus);
-    JetEvaluator eval(*tape);
+    const Tape torus = compile_tape(make_torus(g, 1.0, 0.3));
+    JetEvaluator eval(torus);
     std::vector<Jet> jets;
     for (int i = 0; i < 200; ++i) {
         const double a = 0.1 * i, b = 0.37 * i;

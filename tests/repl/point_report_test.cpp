@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "field/graph.hpp"
+#include "query/tape_memo.hpp"
 #include "repl/point_report.hpp"
 
 namespace imp {
@@ -29,7 +30,7 @@ std::string row(const PointReport& r, const std::string& label) {
 }
 
 TEST(PointReport, SphereOfRadiusTwo) {
-    PointReport r = point_report(quadric_field(1, 0, -4), {0, 0, 2});
+    PointReport r = point_report(compile_tape(quadric_field(1, 0, -4)), {0, 0, 2});
     EXPECT_EQ(row(r, "value"), "0");
     EXPECT_EQ(row(r, "gradient"), "[0, 0, 4]");
     EXPECT_EQ(row(r, "normal"), "[0, 0, 1]");
@@ -39,20 +40,20 @@ TEST(PointReport, SphereOfRadiusTwo) {
 }
 
 TEST(PointReport, Cylinder) {
-    PointReport r = point_report(quadric_field(0, 0, -1), {1, 0, 5});
+    PointReport r = point_report(compile_tape(quadric_field(0, 0, -1)), {1, 0, 5});
     EXPECT_EQ(row(r, "mean curvature H"), "0.5");
     EXPECT_EQ(row(r, "Gaussian curvature K"), "0");
     EXPECT_EQ(row(r, "principal k1, k2"), "1, 0");
 }
 
 TEST(PointReport, ParaboloidMatchesReference) {
-    PointReport r = point_report(quadric_field(0, -1, 0), {1, 0, 1});
+    PointReport r = point_report(compile_tape(quadric_field(0, -1, 0)), {1, 0, 1});
     EXPECT_NEAR(std::stod(row(r, "mean curvature H")), 0.536656314600, 1e-9);
     EXPECT_NEAR(std::stod(row(r, "Gaussian curvature K")), 0.16, 1e-9);
 }
 
 TEST(PointReport, ConeApexIsUndefinedNotNaN) {
-    PointReport r = point_report(quadric_field(-1, 0, 0), {0, 0, 0});
+    PointReport r = point_report(compile_tape(quadric_field(-1, 0, 0)), {0, 0, 0});
     EXPECT_EQ(row(r, "value"), "0");
     EXPECT_EQ(row(r, "gradient"), "[0, 0, 0]");
     EXPECT_EQ(row(r, "normal"), "undefined (gradient vanishes)");
@@ -67,7 +68,7 @@ TEST(PointReport, NotDifferentiable) {
     Shape s;
     s.graph = g;
     s.node = g->sub(len, g->constant(1));
-    PointReport r = point_report(s, {0, 0, 0});
+    PointReport r = point_report(compile_tape(s), {0, 0, 0});
     EXPECT_EQ(row(r, "value"), "-1");
     EXPECT_EQ(row(r, "gradient"), "undefined (not differentiable here)");
     EXPECT_EQ(row(r, "normal"), "undefined (not differentiable here)");
