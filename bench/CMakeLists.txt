@@ -6,4 +6,4 @@ add_executable(imp_bench
   check_bench.cpp
 )
 target_include_directories(imp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imp_bench PRIVATE imp_eval imp_mesh imp_field imp_tape imp_large_allocations benchmark::benchmark)
+target_link_libraries(imp_bench PRIVATE imp_eval imp_mesh imp_field imp_tape benchmark::benchmark)

@@ -58,7 +58,7 @@ void check_mesh_memory(const MeshBox& where, std::size_t max_memory) {
 // -o -: the whole file, once it is made, so that a failure to make it writes nothing.
 // A failed write is reported, with exit status 1, where imp checks standard output
 // before it ends (check_standard_output).
-void write_to_standard_output(const std::string& bytes) {
+void write_to_standard_output(std::string_view bytes) {
     std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     std::cout.flush();
 }
@@ -88,7 +88,7 @@ MeshBox choose_mesh_box(const Shape& shape, const Tape& tape, const MeshRequest&
 }
 
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
-                 std::ostream& err, double parse_seconds, std::string* glb) {
+                 std::ostream& err, double parse_seconds, EncodedBytes* glb) {
     try {
         const ThreadLimit limit(request.threads);
         Stopwatch stopwatch;
@@ -124,7 +124,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         stopwatch.lap();
-        std::vector<double> curvature = vertex_curvatures_for(tape, result, request.coloring.by, request.threads);
+        HugePageVector<double> curvature = vertex_curvatures_for(tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         if (request.gradients)

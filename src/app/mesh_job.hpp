@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/mesh_request.hpp"
+#include "export/encoders.hpp"
 #include "field/shape.hpp"
 #include "tape/tape.hpp"
 
@@ -17,7 +18,7 @@ namespace imp {
 // `parse_seconds` is the time the caller spent reading and running the script.
 // With `glb`, the scene is encoded into it as glTF binary instead (imp view).
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
-                 std::ostream& err, double parse_seconds = 0.0, std::string* glb = nullptr);
+                 std::ostream& err, double parse_seconds = 0.0, EncodedBytes* glb = nullptr);
 
 // The box to mesh and its cell size: --bounds, then the shape's bounded() box, then
 // its field bounds (from `tape`, the shape's compiled) padded by two cells. Throws

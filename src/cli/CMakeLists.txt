@@ -2,10 +2,6 @@
 add_library(imp_watch file_watcher.cpp stop_signal.cpp)
 target_include_directories(imp_watch PUBLIC ${PROJECT_SOURCE_DIR}/src)
 
-# The programs' operator new, which maps large blocks in huge pages.
-add_library(imp_large_allocations OBJECT large_allocations.cpp)
-target_include_directories(imp_large_allocations PRIVATE ${PROJECT_SOURCE_DIR}/src)
-
 # The `imp` command: main.cpp sets up the app, each subcommand has its own file.
 add_executable(imp
   main.cpp
@@ -29,10 +25,6 @@ add_executable(imp
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(imp PRIVATE imp_eval imp_repl imp_app imp_watch CLI11::CLI11 PkgConfig::HTTPLIB
                       nlohmann_json::nlohmann_json)
-# Under the sanitizers AddressSanitizer's own operator new must see every allocation.
-if(NOT IMP_SANITIZE)
-  target_link_libraries(imp PRIVATE imp_large_allocations)
-endif()
 target_compile_definitions(imp PRIVATE IMP_VERSION="${PROJECT_VERSION}"
                            IMP_SOURCE_VIEWER_DIR="${PROJECT_SOURCE_DIR}/docs/viewer")
 

@@ -79,7 +79,7 @@ LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(st
         });
     });
     server_->Get("/mesh.glb", [this](const httplib::Request&, httplib::Response& res) {
-        std::shared_ptr<const std::string> glb;
+        std::shared_ptr<const EncodedBytes> glb;
         {
             std::lock_guard lock(mutex_);
             glb = glb_;
@@ -90,7 +90,7 @@ LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(st
             res.set_content("no mesh yet", "text/plain; charset=utf-8");
             return;
         }
-        res.set_content(*glb, "model/gltf-binary");
+        res.set_content(glb->data(), glb->size(), "model/gltf-binary");
     });
     // New parameter settings from the page: a JSON object of NAME: imp source text.
     // Only JSON is taken, so that another site's page cannot post a form here (a JSON
@@ -165,8 +165,8 @@ void LiveServer::publish(const std::function<void(PreviewState&)>& change) {
     changed_.notify_all();
 }
 
-void LiveServer::publish_mesh(std::string glb, std::string stage, int resolution) {
-    auto shared = std::make_shared<const std::string>(std::move(glb));
+void LiveServer::publish_mesh(EncodedBytes glb, std::string stage, int resolution) {
+    auto shared = std::make_shared<const EncodedBytes>(std::move(glb));
     publish([&](PreviewState& s) {
         glb_ = shared;
         ++s.mesh_version;

@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "export/encoders.hpp"
+
 namespace httplib {
 class Server;
 }
@@ -57,7 +59,7 @@ public:
     void start();
     void stop();
 
-    void publish_mesh(std::string glb, std::string stage, int resolution);
+    void publish_mesh(EncodedBytes glb, std::string stage, int resolution);
     void publish_error(std::string error);
     void publish_busy(std::string busy);
     void publish_parameters(nlohmann::json parameters);
@@ -78,7 +80,7 @@ private:
     std::uint64_t sequence_ = 1;   // grows with every change of state_
     bool stopping_ = false;
     PreviewState state_;
-    std::shared_ptr<const std::string> glb_;
+    std::shared_ptr<const EncodedBytes> glb_;
 };
 
 }  // namespace imp::cli

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/mesh_request.hpp"
+#include "export/encoders.hpp"
 
 namespace imp::cli {
 
@@ -18,7 +19,7 @@ struct ScriptMeshRun {
     int exit_code = 0;
     std::string errors;                        // as printed on standard error, when it failed
     std::vector<std::filesystem::path> files;  // the script and every file it asked to import
-    std::string glb;                           // the mesh, when asked for in memory
+    EncodedBytes glb;                          // the mesh, when asked for in memory
     // The script's parameters as `imp params --json` lists them, once the script ran.
     std::optional<nlohmann::json> parameters;
 };

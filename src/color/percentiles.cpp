@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/huge_pages.hpp"
+
 namespace imp {
 
 std::size_t count_finite(std::span<const double> values) {
@@ -12,7 +14,8 @@ std::size_t count_finite(std::span<const double> values) {
 
 std::vector<double> finite_percentiles(std::span<const double> values, std::initializer_list<double> pcts,
                                        OrderBy by) {
-    std::vector<double> finite;   // a copy to select in; adding 0 makes -0 into 0
+    // A copy to select in (adding 0 makes -0 into 0), MBs for a fine mesh, written once.
+    HugePageVector<double> finite;
     finite.reserve(values.size());
     for (double v : values)
         if (std::isfinite(v)) finite.push_back(by == OrderBy::magnitude ? std::abs(v) : v + 0.0);

@@ -69,18 +69,18 @@ struct Stretch {
 
 }  // namespace
 
-std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
-                                      CurvatureKind kind, int threads) {
+HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                         CurvatureKind kind, int threads) {
     const VertexTapeRun whole{0, std::shared_ptr<const Tape>(std::shared_ptr<const Tape>(), &tape),
                               glm::dvec3(-INFINITY), glm::dvec3(INFINITY)};
     return vertex_curvatures(tape, points, std::span<const VertexTapeRun>(&whole, 1), kind, threads);
 }
 
-std::vector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
-                                      std::span<const VertexTapeRun> runs, CurvatureKind kind,
-                                      int threads) {
+HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                         std::span<const VertexTapeRun> runs, CurvatureKind kind,
+                                         int threads) {
     if (threads < 0) throw std::invalid_argument("vertex curvature: the thread count must not be negative");
-    std::vector<double> result(points.size());
+    HugePageVector<double> result(points.size());
     if (points.empty()) return result;
     if (runs.empty() || runs.front().first != 0)
         throw std::invalid_argument("vertex curvature: the runs of tapes must start at the first point");
@@ -146,7 +146,8 @@ CurvatureKind kind_of(ColorBy by) {
 
 }  // namespace
 
-std::vector<double> vertex_curvatures_for(const Tape& tape, const MeshResult& meshed, ColorBy by, int threads) {
+HugePageVector<double> vertex_curvatures_for(const Tape& tape, const MeshResult& meshed, ColorBy by,
+                                             int threads) {
     if (by == ColorBy::none) return {};
     return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
 }

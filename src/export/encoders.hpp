@@ -12,16 +12,21 @@
 
 #include "export/atomic_file.hpp"
 #include "export/scene.hpp"
+#include "mesh/huge_pages.hpp"
 
 namespace imp {
+
+// A whole file in memory: tens of MB for a fine mesh, written once, so in huge pages
+// once it passes kLargeBlock (mesh/huge_pages.hpp).
+using EncodedBytes = std::basic_string<char, std::char_traits<char>, HugePageAllocator<char>>;
 
 std::string encode_glb(const ExportScene& scene);
 // The same bytes, handed to `sink` piece by piece: the mesh's arrays go to it as they
 // are, without a copy.
 void encode_glb(const ExportScene& scene, const ByteSink& sink);
 std::string encode_gltf(const ExportScene& scene);
-std::string encode_stl(const ExportScene& scene);
-std::string encode_obj(const ExportScene& scene);
-std::string encode_ply(const ExportScene& scene);
+EncodedBytes encode_stl(const ExportScene& scene);
+EncodedBytes encode_obj(const ExportScene& scene);
+EncodedBytes encode_ply(const ExportScene& scene);
 
 }  // namespace imp

@@ -66,10 +66,14 @@ std::string_view file_format_extension(FileFormat format) {
 
 std::string_view supported_extensions() { return ".glb, .gltf, .stl, .obj, .ply"; }
 
-std::string encode_scene(const ExportScene& scene, FileFormat format) {
+EncodedBytes encode_scene(const ExportScene& scene, FileFormat format) {
     switch (format) {
-        case FileFormat::glb: return encode_glb(scene);
-        case FileFormat::gltf: return encode_gltf(scene);
+        case FileFormat::glb: {
+            EncodedBytes bytes;
+            encode_glb(scene, [&bytes](std::string_view piece) { bytes += piece; });
+            return bytes;
+        }
+        case FileFormat::gltf: return EncodedBytes(encode_gltf(scene));
         case FileFormat::stl: return encode_stl(scene);
         case FileFormat::obj: return encode_obj(scene);
         case FileFormat::ply: return encode_ply(scene);
@@ -101,7 +105,7 @@ void write_scene(const std::filesystem::path& path, const ExportScene& scene, co
         }, options);
         return;
     }
-    std::string bytes;
+    EncodedBytes bytes;
     try {
         bytes = encode_scene(scene, format);
     } catch (const UserError& e) {

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "export/atomic_file.hpp"
+#include "export/encoders.hpp"
 #include "export/scene.hpp"
 
 namespace imp {
@@ -22,7 +23,7 @@ FileFormat parse_file_format(std::string_view name);
 std::string_view file_format_extension(FileFormat format);   // ".glb"
 std::string_view supported_extensions();                     // ".glb, .gltf, .stl, .obj, .ply"
 
-std::string encode_scene(const ExportScene& scene, FileFormat format);
+EncodedBytes encode_scene(const ExportScene& scene, FileFormat format);
 
 // Encodes in memory first, so bad input fails before the disk is touched. Throws
 // UserError whose message starts "cannot write '<path>': ".

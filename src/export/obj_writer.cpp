@@ -14,11 +14,11 @@
 
 namespace imp {
 
-std::string encode_obj(const ExportScene& scene) {
+EncodedBytes encode_obj(const ExportScene& scene) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
     if (surfaces.empty()) throw UserError("nothing to export: OBJ holds triangle surfaces only");
 
-    std::string out;
+    EncodedBytes out;
     auto sink = std::back_inserter(out);
     fmt::format_to(sink, "# {}\n", generator_name());
     std::size_t first_vertex = 1;

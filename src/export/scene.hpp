@@ -16,6 +16,7 @@
 
 #include "color/color_range.hpp"
 #include "color/colormap.hpp"
+#include "mesh/huge_pages.hpp"
 #include "mesh/mesh.hpp"
 
 namespace imp {
@@ -35,7 +36,7 @@ struct TrianglePart {
     std::vector<glm::vec3> colors;      // sRGB per vertex; empty: none stored
     // The raw value per vertex, written as _CURVATURE; empty: none. NaN or infinite
     // means undefined and is written as 0 (the colour, grey, tells the two apart).
-    std::vector<double> curvature;
+    HugePageVector<double> curvature;
     std::optional<ColorLegend> legend;
     // Colour each vertex by its curvature through the legend's colormap and range
     // (grey where undefined) instead of by stored colours; needs the legend and a

@@ -15,14 +15,14 @@ namespace {
 
 // The triangle's own normal; for a degenerate triangle the mean of its vertex normals.
 glm::vec3 face_normal(const PreparedSurface& s, std::uint32_t i, std::uint32_t j, std::uint32_t k) {
-    const std::vector<glm::vec3>& p = s.part->mesh.positions;
+    const auto& p = s.part->mesh.positions;
     glm::dvec3 n = glm::cross(glm::dvec3(p[j]) - glm::dvec3(p[i]), glm::dvec3(p[k]) - glm::dvec3(p[i]));
     if (!(glm::length(n) > 0.0)) n = glm::dvec3(s.normals[i]) + glm::dvec3(s.normals[j]) + glm::dvec3(s.normals[k]);
     const double len = glm::length(n);
     return len > 0.0 ? glm::vec3(n / len) : glm::vec3(0.0f);
 }
 
-void put_vec3(std::string& out, glm::vec3 v) {
+void put_vec3(EncodedBytes& out, glm::vec3 v) {
     put_f32(out, v.x);
     put_f32(out, v.y);
     put_f32(out, v.z);
@@ -30,14 +30,14 @@ void put_vec3(std::string& out, glm::vec3 v) {
 
 }  // namespace
 
-std::string encode_stl(const ExportScene& scene) {
+EncodedBytes encode_stl(const ExportScene& scene) {
     const std::vector<PreparedSurface> surfaces = prepare_surfaces(scene);
     std::uint64_t triangles = 0;
     for (const PreparedSurface& s : surfaces) triangles += s.part->mesh.triangle_count();
     if (triangles == 0) throw UserError("nothing to export: STL holds triangle surfaces only");
     if (triangles > 0xffffffffu) throw UserError("too many triangles for STL");
 
-    std::string out;
+    EncodedBytes out;
     out.reserve(84 + 50 * triangles);
     // Binary STL headers must not begin with "solid", or readers take them for ASCII.
     std::string header = generator_name() + " binary STL";

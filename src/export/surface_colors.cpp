@@ -24,7 +24,7 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
     return out;
 }
 
-TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
+TrianglePart colored_surface(Mesh mesh, HugePageVector<double> curvature,
                              const SurfaceColoring& how, std::string name) {
     TrianglePart part;
     part.name = std::move(name);
@@ -50,15 +50,15 @@ TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
     return part;
 }
 
-std::vector<double> curvature_values(std::span<const std::optional<double>> values) {
-    std::vector<double> out;
+HugePageVector<double> curvature_values(std::span<const std::optional<double>> values) {
+    HugePageVector<double> out;
     out.reserve(values.size());
     for (const auto& v : values) out.push_back(v ? *v : std::numeric_limits<double>::quiet_NaN());
     return out;
 }
 
-std::vector<double> curvature_values(std::span<const float> values) {
-    return std::vector<double>(values.begin(), values.end());
+HugePageVector<double> curvature_values(std::span<const float> values) {
+    return HugePageVector<double>(values.begin(), values.end());
 }
 
 }  // namespace imp

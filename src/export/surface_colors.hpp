@@ -37,11 +37,11 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
 // colours are stored), with the legend of the range resolved over it. `curvature` has
 // one value per vertex (NaN for undefined) unless how.by is none, when it is ignored.
 // Throws UserError when the counts disagree.
-TrianglePart colored_surface(Mesh mesh, std::vector<double> curvature,
+TrianglePart colored_surface(Mesh mesh, HugePageVector<double> curvature,
                              const SurfaceColoring& how, std::string name = "surface");
 
 // Curvature as it may come from a query: optional (nullopt = undefined) or float.
-std::vector<double> curvature_values(std::span<const std::optional<double>> values);
-std::vector<double> curvature_values(std::span<const float> values);
+HugePageVector<double> curvature_values(std::span<const std::optional<double>> values);
+HugePageVector<double> curvature_values(std::span<const float> values);
 
 }  // namespace imp

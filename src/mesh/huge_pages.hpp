@@ -6,7 +6,10 @@
 // has no huge pages to give, the memory works the same in small pages.
 
 #include <cstddef>
+#include <limits>
+#include <memory>
 #include <memory_resource>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -49,5 +52,47 @@ private:
     char* next_ = nullptr;                                  // free space in the newest block
     char* end_ = nullptr;
 };
+
+// A standard allocator for the few arrays of many MB that are filled once (a mesh's
+// arrays, the curvature at its vertices, a file encoded in memory): blocks of
+// kLargeBlock bytes or more are mapped in huge pages, smaller ones come from operator
+// new. Under the sanitizers every block
+// comes from operator new, so that they see it.
+inline constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
+
+template <class T>
+struct HugePageAllocator {
+    using value_type = T;
+
+    HugePageAllocator() = default;
+    template <class U>
+    HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+    T* allocate(std::size_t n) {
+        if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
+        if (mapped(n)) return static_cast<T*>(map_huge_pages(n * sizeof(T)));
+        return std::allocator<T>().allocate(n);
+    }
+    void deallocate(T* at, std::size_t n) noexcept {
+        if (mapped(n)) unmap_huge_pages(at, n * sizeof(T));
+        else std::allocator<T>().deallocate(at, n);
+    }
+
+    friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) noexcept { return true; }
+
+private:
+    static bool mapped(std::size_t n) {
+#ifdef IMP_SANITIZED
+        (void)n;
+        return false;
+#else
+        return n * sizeof(T) >= kLargeBlock;
+#endif
+    }
+};
+
+// A vector whose storage is mapped in huge pages once it reaches kLargeBlock bytes.
+template <class T>
+using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace imp

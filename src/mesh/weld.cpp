@@ -31,8 +31,8 @@ struct Numbering {
 // Grid edge id -> vertex id, by open addressing in one allocation (a node-based map
 // would allocate per vertex). Many threads may add at once, and look up once the adding
 // is done. A slot keeps its key and id side by side, so that a probe costs one cache
-// line. For a small mesh the table is a few hundred KB, below the 1 MiB from which
-// operator new maps huge pages, so it comes from the numbering's huge pages too: from
+// line. For a small mesh the table is a few hundred KB, under the 1 MiB from which
+// HugePageAllocator maps huge pages, so it comes from the numbering's huge pages: from
 // the heap, its 4 KiB pages faulted in one by one were a third of the weld's time.
 class SharedEdgeIds {
 public:

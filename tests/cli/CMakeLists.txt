@@ -4,11 +4,6 @@ target_link_libraries(cli_tests PRIVATE imp_app imp_eval TinyGLTF::TinyGLTF TBB:
 target_compile_definitions(cli_tests PRIVATE IMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cli_tests TEST_PREFIX "cli.")
 
-# The programs' operator new, linked in as the programs link it.
-add_executable(large_allocations_tests large_allocations_test.cpp)
-target_link_libraries(large_allocations_tests PRIVATE imp_large_allocations imp_mesh GTest::gtest_main)
-gtest_discover_tests(large_allocations_tests TEST_PREFIX "cli.")
-
 # imp mesh against a full disk, read-only files, signals and concurrent runs, and
 # every command against a standard output that cannot be written.
 add_test(NAME cli.write_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/write_faults.sh $<TARGET_FILE:imp>)

@@ -11,7 +11,7 @@ namespace {
 
 ExportScene small_scene() {
     Mesh mesh = test::icosphere(1.0f, 1);
-    std::vector<double> h(mesh.positions.size(), 1.0);
+    HugePageVector<double> h(mesh.positions.size(), 1.0);
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), SurfaceColoring{}));
     return scene;
@@ -48,7 +48,7 @@ TEST(ExportFile, WritesEachFormatToDisk) {
     for (FileFormat format : {FileFormat::glb, FileFormat::gltf, FileFormat::stl, FileFormat::obj, FileFormat::ply}) {
         const auto path = dir / ("out" + std::string(file_format_extension(format)));
         write_scene(path, scene);
-        EXPECT_EQ(test::read_file(path), encode_scene(scene, format));
+        EXPECT_EQ(test::read_file(path), std::string(encode_scene(scene, format)));
     }
     EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.glb", "out.gltf", "out.obj", "out.ply", "out.stl"}));
 }

@@ -90,7 +90,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& m, int index) {
 
 ExportScene sphere_scene(float radius, int subdivisions, SurfaceColoring how = {}) {
     Mesh mesh = test::icosphere(radius, subdivisions);
-    std::vector<double> h(mesh.positions.size(), 1.0 / radius);
+    HugePageVector<double> h(mesh.positions.size(), 1.0 / radius);
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), how, "sphere"));
     return scene;
@@ -113,7 +113,7 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
     test::TorusSample torus = test::torus(2.0, 0.75, 24, 12);
     torus.mean[5] = kNaN;   // an undefined value: grey, and 0 in _CURVATURE
     const Mesh original = torus.mesh;
-    const std::vector<double> mean = torus.mean;
+    const HugePageVector<double> mean = torus.mean;
     ExportScene scene;
     scene.name = "torus scene";
     scene.surfaces.push_back(colored_surface(torus.mesh, torus.mean, {ColorBy::mean, Colormap::viridis,
@@ -189,7 +189,7 @@ TEST(Gltf, GlbRoundTripKeepsEveryAttribute) {
         }
     }
 
-    EXPECT_EQ(read_indices(model, p.indices), original.indices);
+    EXPECT_EQ(read_indices(model, p.indices), test::plain(original.indices));
     EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(p.indices)).componentType,
               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
 
@@ -236,8 +236,8 @@ TEST(Gltf, EmbeddedGltfRoundTrips) {
     EXPECT_EQ(text.find("null"), std::string::npos);
     const tinygltf::Model model = load_gltf(text);
     const tinygltf::Primitive& p = model.meshes.at(0).primitives.at(0);
-    EXPECT_EQ(read_vec3(model, p.attributes.at("POSITION")), scene.surfaces[0].mesh.positions);
-    EXPECT_EQ(read_indices(model, p.indices), scene.surfaces[0].mesh.indices);
+    EXPECT_EQ(read_vec3(model, p.attributes.at("POSITION")), test::plain(scene.surfaces[0].mesh.positions));
+    EXPECT_EQ(read_indices(model, p.indices), test::plain(scene.surfaces[0].mesh.indices));
     for (float v : read_floats(model, p.attributes.at("_CURVATURE"))) EXPECT_EQ(v, 1.0f / 3.0f);
     EXPECT_EQ(model.nodes.at(0).name, "sphere");
 }
@@ -249,7 +249,7 @@ TEST(Gltf, LargeMeshesUseThirtyTwoBitIndices) {
     const tinygltf::Primitive& p = model.meshes.at(0).primitives.at(0);
     EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(p.indices)).componentType,
               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-    EXPECT_EQ(read_indices(model, p.indices), scene.surfaces[0].mesh.indices);
+    EXPECT_EQ(read_indices(model, p.indices), test::plain(scene.surfaces[0].mesh.indices));
 }
 
 // Over many blocks of the stream: every vertex's normal, colour and curvature as the
@@ -286,7 +286,7 @@ void expect_streamed_attributes(const tinygltf::Model& model, const TrianglePart
 ExportScene big_coloured_sphere(float normal_scale = 1.0f) {
     Mesh mesh = test::icosphere(1.5f, 7);   // 163842 vertices: ten blocks of the stream
     for (glm::vec3& n : mesh.normals) n *= normal_scale;
-    std::vector<double> k(mesh.positions.size());
+    HugePageVector<double> k(mesh.positions.size());
     for (std::size_t i = 0; i < k.size(); ++i) k[i] = mesh.positions[i].z * mesh.positions[i].x + 1e-3 * (i % 101);
     for (std::size_t i = 5; i < k.size(); i += 1001) k[i] = kNaN;
     ExportScene scene;
@@ -440,7 +440,7 @@ void expect_standing_upright(const tinygltf::Model& model, const ExportScene& sc
             line_direction = glm::normalize(placed.at(1) - placed.at(0));
             continue;
         }
-        EXPECT_EQ(positions, scene.surfaces.at(0).mesh.positions);
+        EXPECT_EQ(positions, test::plain(scene.surfaces.at(0).mesh.positions));
         for (const glm::dvec3& w : placed) {
             box.lo = glm::min(box.lo, w);
             box.hi = glm::max(box.hi, w);
@@ -470,7 +470,7 @@ ExportScene tall_scene() {
         mesh.normals[i] = glm::normalize(p / (axes * axes));
         mesh.positions[i] = p + glm::vec3(0, 0, 3);
     }
-    std::vector<double> h(mesh.positions.size(), 1.0);
+    HugePageVector<double> h(mesh.positions.size(), 1.0);
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), {}, "ellipsoid"));
     LinePart up;
@@ -534,7 +534,7 @@ TEST(Gltf, BadInputIsRefusedWithAClearMessage) {
 // first bad vertex and triangle, wherever the others lie.
 TEST(Gltf, BadInputInALargeMeshNamesTheFirstFault) {
     ExportScene bad_index = big_coloured_sphere();
-    std::vector<std::uint32_t>& indices = bad_index.surfaces[0].mesh.indices;
+    auto& indices = bad_index.surfaces[0].mesh.indices;
     const std::size_t n = bad_index.surfaces[0].mesh.positions.size();
     indices[indices.size() - 2] = static_cast<std::uint32_t>(n);
     indices[300001] = static_cast<std::uint32_t>(n + 7);
@@ -551,7 +551,7 @@ TEST(Gltf, BadInputInALargeMeshNamesTheFirstFault) {
 
 TEST(Gltf, ColoringRefusesAMismatchedCurvatureArray) {
     try {
-        colored_surface(test::icosphere(1.0f, 0), std::vector<double>(3, 1.0), SurfaceColoring{}, "ball");
+        colored_surface(test::icosphere(1.0f, 0), HugePageVector<double>(3, 1.0), SurfaceColoring{}, "ball");
         FAIL() << "expected an error";
     } catch (const UserError& e) {
         EXPECT_STREQ(e.what(), "cannot colour 'ball': 3 curvature values for 12 vertices");

@@ -58,7 +58,7 @@ TEST(Stl, BinaryStlHoldsEveryTriangleWithOutwardFaceNormals) {
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(test::icosphere(2.0f, 2), {}, {ColorBy::none}, "sphere"));
     const Mesh& mesh = scene.surfaces[0].mesh;
-    const std::string bytes = encode_stl(scene);
+    const std::string bytes(encode_stl(scene));
     ASSERT_EQ(bytes.size(), 84 + 50 * mesh.triangle_count());
     EXPECT_NE(bytes.substr(0, 5), "solid");   // would read as ASCII STL
     EXPECT_EQ(bytes.substr(0, 4), "imp ");
@@ -85,7 +85,7 @@ TEST(Stl, RefusesAScenewithoutSurfaces) {
 TEST(Obj, ObjListsPositionsColoursNormalsAndFaces) {
     const ExportScene scene = colored_torus(3);
     const TrianglePart& part = scene.surfaces[0];
-    const std::string text = encode_obj(scene);
+    const std::string text(encode_obj(scene));
     std::istringstream in(text);
     std::string line;
     std::vector<glm::vec3> v, c, vn;
@@ -125,19 +125,19 @@ TEST(Obj, ObjListsPositionsColoursNormalsAndFaces) {
     EXPECT_EQ(objects, std::vector<std::string>{"torus"});
     ASSERT_EQ(comments.size(), 2u);
     EXPECT_EQ(comments[1], "# colour: gauss curvature, colormap jet, range [-2, 2], 1 undefined vertices in grey");
-    EXPECT_EQ(v, part.mesh.positions);   // shortest round-trip formatting: exact
+    EXPECT_EQ(v, test::plain(part.mesh.positions));   // shortest round-trip formatting: exact
     EXPECT_EQ(c, colors_for(part.curvature, Colormap::jet, ColorRange{-2.0, 2.0}));
     EXPECT_EQ(c[3], kUndefinedGray);
     ASSERT_EQ(vn.size(), v.size());
     for (std::size_t i = 0; i < vn.size(); ++i) EXPECT_NEAR(glm::distance(vn[i], part.mesh.normals[i]), 0.0f, 1e-6f);
-    EXPECT_EQ(faces, part.mesh.indices);
+    EXPECT_EQ(faces, test::plain(part.mesh.indices));
 }
 
 TEST(Obj, SecondPartIndicesContinueFromTheFirst) {
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(test::icosphere(1.0f, 0), {}, {ColorBy::none}, "a"));
     scene.surfaces.push_back(colored_surface(test::icosphere(1.0f, 0), {}, {ColorBy::none}, "b"));
-    const std::string text = encode_obj(scene);
+    const std::string text(encode_obj(scene));
     EXPECT_NE(text.find("\no a\n"), std::string::npos);
     EXPECT_NE(text.find("\no b\n"), std::string::npos);
     // icosphere(…, 0) starts with the triangle 0 11 5; in part b that is 13 24 18.
@@ -148,7 +148,7 @@ TEST(Obj, SecondPartIndicesContinueFromTheFirst) {
 TEST(Ply, BinaryPlyHoldsPositionsNormalsColoursCurvatureAndFaces) {
     const ExportScene scene = colored_torus(7);
     const TrianglePart& part = scene.surfaces[0];
-    const std::string bytes = encode_ply(scene);
+    const std::string bytes(encode_ply(scene));
     const std::string end = "end_header\n";
     const std::size_t header_end = bytes.find(end);
     ASSERT_NE(header_end, std::string::npos);
@@ -188,7 +188,7 @@ TEST(Ply, BinaryPlyHoldsPositionsNormalsColoursCurvatureAndFaces) {
 TEST(Ply, UncolouredSurfaceHasNoColourOrCurvatureProperties) {
     ExportScene scene;
     scene.surfaces.push_back(colored_surface(test::icosphere(1.0f, 1), {}, {ColorBy::none}, "plain"));
-    const std::string bytes = encode_ply(scene);
+    const std::string bytes(encode_ply(scene));
     EXPECT_EQ(bytes.find("property uchar red"), std::string::npos);
     EXPECT_EQ(bytes.find("property float curvature"), std::string::npos);
     const std::size_t body = bytes.find("end_header\n") + 11;

@@ -45,7 +45,7 @@ Mesh icosphere(float radius, int subdivisions) {
         mesh.positions.emplace_back(p * static_cast<double>(radius));
         mesh.normals.emplace_back(p);
     }
-    mesh.indices = std::move(tris);
+    mesh.indices.assign(tris.begin(), tris.end());
     return mesh;
 }
 

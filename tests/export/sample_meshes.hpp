@@ -15,8 +15,8 @@ Mesh icosphere(float radius, int subdivisions);
 
 struct TorusSample {
     Mesh mesh;
-    std::vector<double> mean;    // closed forms at each vertex (the reference table's)
-    std::vector<double> gauss;
+    HugePageVector<double> mean;    // closed forms at each vertex (the reference table's)
+    HugePageVector<double> gauss;
 };
 // The torus of radii R (to the tube's centre) and r (the tube) about the z axis.
 TorusSample torus(double R, double r, int around, int tube);
@@ -38,6 +38,12 @@ private:
 };
 
 std::string read_file(const std::filesystem::path& path);
+
+// A mesh's array (in huge pages) as a plain vector, to compare with what a file holds.
+template <class T>
+std::vector<T> plain(const HugePageVector<T>& values) {
+    return {values.begin(), values.end()};
+}
 void write_text(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace imp::test

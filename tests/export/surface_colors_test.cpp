@@ -29,7 +29,7 @@ TEST(SurfaceColors, ValuesMapThroughTheRangeAndUndefinedIsGrey) {
 
 TEST(SurfaceColors, ColoredSurfaceRecordsTheLegend) {
     Mesh mesh = test::icosphere(1.0f, 1);
-    std::vector<double> k(mesh.positions.size());
+    HugePageVector<double> k(mesh.positions.size());
     for (std::size_t i = 0; i < k.size(); ++i) k[i] = mesh.positions[i].z;   // -1 .. 1
     k[0] = kNaN;
     k[1] = kNaN;
@@ -64,7 +64,7 @@ TEST(SurfaceColors, ColorNoneIgnoresCurvature) {
 TEST(SurfaceColors, ColoursMadePerVertexEqualTheWholeArrayOnes) {
     // Values across and beyond the range, undefined ones among them, on every map.
     Mesh mesh = test::icosphere(1.0f, 4);
-    std::vector<double> k(mesh.positions.size());
+    HugePageVector<double> k(mesh.positions.size());
     for (std::size_t i = 0; i < k.size(); ++i) k[i] = 3.0 * mesh.positions[i].x + 0.5 * std::sin(7.0 * i);
     for (std::size_t i = 0; i < k.size(); i += 37) k[i] = kNaN;
     for (Colormap map : {Colormap::jet, Colormap::hsv, Colormap::viridis, Colormap::coolwarm, Colormap::gray}) {

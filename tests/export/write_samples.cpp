@@ -17,7 +17,7 @@ using namespace imp;
 
 ExportScene torus_scene(ColorBy by, Colormap map, bool unlit) {
     test::TorusSample torus = test::torus(2.0, 0.7, 48, 24);
-    std::vector<double> values = by == ColorBy::gauss ? torus.gauss : torus.mean;
+    HugePageVector<double> values = by == ColorBy::gauss ? torus.gauss : torus.mean;
     if (by == ColorBy::kmin) {
         for (std::size_t i = 0; i < values.size(); ++i) {
             const double h = torus.mean[i], k = torus.gauss[i];
@@ -34,7 +34,7 @@ ExportScene torus_scene(ColorBy by, Colormap map, bool unlit) {
 
 ExportScene sphere_with_gradients() {
     Mesh mesh = test::icosphere(1.5f, 3);
-    std::vector<double> h(mesh.positions.size(), 1.0 / 1.5);
+    HugePageVector<double> h(mesh.positions.size(), 1.0 / 1.5);
     ExportScene scene;
     scene.name = "sphere";
     LinePart gradients;
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         write("sphere-gradients.gltf", sphere_with_gradients());
         ExportScene big;
         Mesh mesh = test::icosphere(1.0f, 7);   // 32-bit indices
-        std::vector<double> h(mesh.positions.size(), 1.0);
+        HugePageVector<double> h(mesh.positions.size(), 1.0);
         big.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), {}, "big sphere"));
         write("big-sphere.glb", big);
     } catch (const std::exception& e) {
