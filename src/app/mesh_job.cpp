@@ -19,7 +19,7 @@
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
-#include "query/tape_cache.hpp"
+#include "query/tape_memo.hpp"
 #include "query/tighten_bounds.hpp"
 #include "source/utf8.hpp"
 
@@ -58,21 +58,21 @@ void check_mesh_memory(const MeshBox& where, std::size_t max_memory) {
 // -o -: the whole file, once it is made, so that a failure to make it writes nothing.
 // A failed write is reported, with exit status 1, where imp checks standard output
 // before it ends (check_standard_output).
-void write_to_standard_output(const std::string& bytes) {
+void write_to_standard_output(std::string_view bytes) {
     std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     std::cout.flush();
 }
 
 }  // namespace
 
-MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
+MeshBox choose_mesh_box(const Shape& shape, const Tape& tape, const MeshRequest& request) {
     auto cell_for = [&](const Bounds& b) {
         return request.cell > 0.0 ? request.cell : longest_side(b) / request.resolution;
     };
     if (request.bounds) return {*request.bounds, cell_for(*request.bounds)};
     if (shape.meshing_box) return {*shape.meshing_box, cell_for(*shape.meshing_box)};
 
-    Bounds b = tightened_bounds(shape);
+    Bounds b = tightened_bounds(tape, shape.bounds);
     if (b.is_empty())
         throw std::invalid_argument("nothing to mesh: the shape is empty (its field is positive everywhere)");
     if (!b.is_bounded())
@@ -88,13 +88,14 @@ MeshBox choose_mesh_box(const Shape& shape, const MeshRequest& request) {
 }
 
 int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& out,
-                 std::ostream& err, double parse_seconds, std::string* glb) {
+                 std::ostream& err, double parse_seconds, EncodedBytes* glb) {
     try {
         const ThreadLimit limit(request.threads);
         Stopwatch stopwatch;
-        MeshBox where = choose_mesh_box(shape, request);
+        // Its own tape: the mesh, its box, colours and extras are made from it.
+        const Tape tape = compile_tape(shape);
+        MeshBox where = choose_mesh_box(shape, tape, request);
         check_mesh_memory(where, request.max_memory);
-        auto tape = tape_for(shape);
         double compile_seconds = stopwatch.lap();
 
         ProgressBar bar("meshing", !request.quiet);
@@ -107,7 +108,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.vertex_tapes = request.coloring.by != ColorBy::none;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
-        MeshResult result = mesh_tape(*tape, options);
+        MeshResult result = mesh_tape(tape, options);
         bar.finish();
         // Checking the topology costs a pass over the mesh: only for --stats,
         // and outside the timed phases.
@@ -123,16 +124,16 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         stopwatch.lap();
-        std::vector<double> curvature = vertex_curvatures_for(*tape, result, request.coloring.by, request.threads);
+        HugePageVector<double> curvature = vertex_curvatures_for(tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         scene.compress = request.compress;
         if (request.gradients)
-            scene.lines.push_back(gradient_lines(shape, result.mesh, *request.gradients, request.gradient_scale));
+            scene.lines.push_back(gradient_lines(tape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();
         const std::size_t triangles = result.mesh.triangle_count();
         scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
-        if (request.slice) scene.surfaces.push_back(slice_plane(shape, where.box, *request.slice));
+        if (request.slice) scene.surfaces.push_back(slice_plane(tape, where.box, *request.slice));
         double colour_seconds = stopwatch.lap();
 
         stopwatch.lap();

@@ -1,7 +1,3 @@
-# The programs' operator new, linked in as the programs link it.
-add_executable(large_allocations_tests large_allocations_test.cpp)
-target_link_libraries(large_allocations_tests PRIVATE imp_large_allocations imp_mesh GTest::gtest_main)
-gtest_discover_tests(large_allocations_tests TEST_PREFIX "cli.")
 
 # imp mesh against a full disk, read-only files, signals and concurrent runs, and
 # every command against a standard output that cannot be written.

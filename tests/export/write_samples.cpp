@@ -18,7 +18,7 @@ using namespace imp;
 
 ExportScene torus_scene(ColorBy by, Colormap map, bool unlit) {
     test::TorusSample torus = test::torus(2.0, 0.7, 48, 24);
-    std::vector<double> values = by == ColorBy::gauss ? torus.gauss : torus.mean;
+    HugePageVector<double> values = by == ColorBy::gauss ? torus.gauss : torus.mean;
     if (by == ColorBy::kmin) {
         for (std::size_t i = 0; i < values.size(); ++i) {
             const double h = torus.mean[i], k = torus.gauss[i];
@@ -35,7 +35,7 @@ ExportScene torus_scene(ColorBy by, Colormap map, bool unlit) {
 
 ExportScene sphere_with_gradients() {
     Mesh mesh = test::icosphere(1.5f, 3);
-    std::vector<double> h(mesh.positions.size(), 1.0 / 1.5);
+    HugePageVector<double> h(mesh.positions.size(), 1.0 / 1.5);
     ExportScene scene;
     scene.name = "sphere";
     LinePart gradients;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
         write("sphere-gradients.gltf", sphere_with_gradients());
         ExportScene big;
         Mesh mesh = test::icosphere(1.0f, 7);   // 32-bit indices
-        std::vector<double> h(mesh.positions.size(), 1.0);
+        HugePageVector<double> h(mesh.positions.size(), 1.0);
         big.surfaces.push_back(colored_surface(std::move(mesh), std::move(h), {}, "big sphere"));
         write("big-sphere.glb", big);
         // Compressed (KHR_mesh_quantization, EXT_meshopt_compression): 16- and 32-bit

@@ -1,4 +1,5 @@
-# Tests for mesh: the case table, the topology checks, and the mesher on shapes built
+# Tests for mesh: the case table, the topology checks, the mesher's parts (pruning,
+# brick values, the layer schedule, marching cubes), the mesher on shapes built
 # straight on the expression graph, and on every domain operation, profile CSG
 # operator and profile solid of the shape library.
 add_executable(imp_mesh_tests
@@ -10,6 +11,11 @@ add_executable(imp_mesh_tests
   qef_test.cpp
   huge_page_arena_test.cpp
   shape_ops_mesh_test.cpp
+  huge_page_allocator_test.cpp
+  prune_test.cpp
+  brick_values_test.cpp
+  schedule_test.cpp
+  marching_cubes_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
 gtest_discover_tests(imp_mesh_tests)

@@ -13,6 +13,7 @@
 #include "field/shapes.hpp"
 #include "query/curvature.hpp"
 #include "query/point_queries.hpp"
+#include "query/tape_memo.hpp"
 #include "query_test_util.hpp"
 
 namespace imp {
@@ -33,8 +34,8 @@ std::vector<glm::dvec3> points(int n, glm::dvec3 lo, glm::dvec3 hi, unsigned see
 }
 
 void expect_value_and_gradient(const Shape& s, glm::dvec3 p, double f, glm::dvec3 grad) {
-    EXPECT_NEAR(value(s, p), f, kTol) << describe_point(p);
-    const auto g = gradient(s, p);
+    EXPECT_NEAR(value(compile_tape(s), p), f, kTol) << describe_point(p);
+    const auto g = gradient(compile_tape(s), p);
     ASSERT_TRUE(g) << g.why();
     EXPECT_VEC_NEAR(*g, grad, kTol);
 }
@@ -120,7 +121,7 @@ struct Expected {
 };
 
 void expect_curvature(const Shape& s, glm::dvec3 p, Expected e) {
-    const auto c = curvatures(s, p);
+    const auto c = curvatures(compile_tape(s), p);
     ASSERT_TRUE(c) << c.why();
     EXPECT_NEAR(c->mean, e.mean, kTol) << describe_point(p);
     EXPECT_NEAR(c->gauss, e.gauss, kTol) << describe_point(p);
@@ -144,7 +145,7 @@ TEST_F(WarpQueries, RevolvedDiscIsASphereAlsoOnTheAxis) {
     expect_curvature(s, {0, 0, 1.5}, {1 / 1.5, 1 / 2.25});
     expect_curvature(s, {0, 0, -1.5}, {1 / 1.5, 1 / 2.25});
     expect_curvature(s, {0.9, 0.0, 1.2}, {1 / 1.5, 1 / 2.25});
-    const auto n = normal(s, {0, 0, 1.5});
+    const auto n = normal(compile_tape(s), {0, 0, 1.5});
     ASSERT_TRUE(n) << n.why();
     EXPECT_VEC_NEAR(*n, glm::dvec3(0, 0, 1), kTol);
 }
@@ -155,7 +156,7 @@ TEST_F(WarpQueries, ExtrudedCircleCurvesLikeTheCylinder) {
     for (double phi : {0.0, 1.0, 2.0, 4.0}) {
         const glm::dvec3 p(r * std::cos(phi), r * std::sin(phi), 1.2);
         expect_curvature(s, p, {1 / (2 * r), 0.0});
-        EXPECT_VEC_NEAR(*gradient(s, p), glm::dvec3(std::cos(phi), std::sin(phi), 0), kTol);
+        EXPECT_VEC_NEAR(*gradient(compile_tape(s), p), glm::dvec3(std::cos(phi), std::sin(phi), 0), kTol);
     }
     expect_curvature(s, {0.2, 0.1, 3.0}, {0.0, 0.0});   // the flat top
 }
@@ -174,10 +175,10 @@ TEST_F(WarpQueries, PolygonGradientPointsAwayFromTheNearestEdge) {
             const glm::dvec2 c = a + std::clamp(glm::dot(q - a, e) / glm::dot(e, e), 0.0, 1.0) * e;
             if (glm::length(q - c) < best) best = glm::length(q - c), nearest = c;
         }
-        const double f = value(s, p);
+        const double f = value(compile_tape(s), p);
         EXPECT_NEAR(std::fabs(f), best, kTol);
         const glm::dvec2 outward = (q - nearest) / best * (f < 0 ? -1.0 : 1.0);
-        EXPECT_VEC_NEAR(*gradient(s, p), glm::dvec3(outward, 0.0), kTol);
+        EXPECT_VEC_NEAR(*gradient(compile_tape(s), p), glm::dvec3(outward, 0.0), kTol);
     }
 }
 
