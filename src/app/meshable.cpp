@@ -1,6 +1,7 @@
 #include "app/meshable.hpp"
 
 #include "eval/builtin_registry.hpp"
+#include "eval/shape_args.hpp"
 
 namespace imp {
 
@@ -13,6 +14,7 @@ Meshable meshable(const Value& value) {
         s.kind = "field";
         return {s, {}};
     }
+    if (value.is_profile()) return {std::nullopt, std::string("a profile, not a shape or a field; ") + kProfileIsNotASolid};
     return {std::nullopt, with_article(value.type_name()) + ", not a shape or a field"};
 }
 
