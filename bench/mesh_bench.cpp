@@ -68,7 +68,7 @@ void batch_throughput(benchmark::State& state, const Scene& scene) {
     std::vector<float> out(kPoints);
     BatchEvaluator eval(tape);
     for (auto _ : state) {
-        eval.eval(p.xs.data(), p.ys.data(), p.zs.data(), out.data(), kPoints);
+        eval.eval(p.xs.data(), p.ys.data(), p.zs.data(), kPoints, out.data());
         benchmark::DoNotOptimize(out.data());
         benchmark::ClobberMemory();
     }

@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     imp::Tape tape = imp::Tape::compile(*shape->graph, shape->node);
     if (tape.empty()) return 0;
     glm::dvec3 p{0.25, -0.5, 0.75};
-    (void)imp::PointEvaluator(tape).value(p);
+    (void)imp::PointEvaluator(tape).eval(p);
     (void)imp::GradientEvaluator(tape).eval(p);
     (void)imp::JetEvaluator(tape).eval(p);
     imp::IntervalEvaluator intervals(tape);

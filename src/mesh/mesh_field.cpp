@@ -30,7 +30,7 @@ MeshField::MeshField(const Tape& tape, std::optional<Bounds> cap)
 void MeshField::values(const float* xs, const float* ys, const float* zs, float* out,
                        std::size_t n) {
     if (!batch_) batch_.emplace(tape_);
-    batch_->eval(xs, ys, zs, out, n);
+    batch_->eval(xs, ys, zs, n, out);
     if (!cap_) return;
     for (std::size_t i = 0; i < n; ++i) {
         const float b = static_cast<float>(box_field(*cap_, {xs[i], ys[i], zs[i]}));
@@ -62,7 +62,7 @@ void MeshField::gradients(const float* xs, const float* ys, const float* zs, std
 
 double MeshField::value(glm::dvec3 p) {
     if (!point_) point_.emplace(tape_);
-    const double f = point_->value(p);
+    const double f = point_->eval(p);
     if (!cap_) return f;
     const double b = box_field(*cap_, p);
     return f < b ? b : f;   // NaN stays NaN

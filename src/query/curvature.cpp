@@ -96,7 +96,7 @@ QueryResult<double> mean_curvature_discrete(const Tape& tape, glm::dvec3 p, doub
         for (int i = 0; i < 3; ++i) {
             glm::dvec3 step(0.0);
             step[i] = h;
-            g[i] = (eval.value(q + step) - eval.value(q - step)) / (2.0 * h);
+            g[i] = (eval.eval(q + step) - eval.eval(q - step)) / (2.0 * h);
         }
         return g;
     };

@@ -37,7 +37,7 @@ void require_step(double h) {
 
 double value(const Tape& tape, glm::dvec3 p) {
     PointEvaluator eval(tape);
-    return eval.value(p);
+    return eval.eval(p);
 }
 
 QueryResult<glm::dvec3> gradient(const Tape& tape, glm::dvec3 p) {
@@ -52,7 +52,7 @@ QueryResult<glm::dvec3> gradient_central(const Tape& tape, glm::dvec3 p, double 
     for (int i = 0; i < 3; ++i) {
         glm::dvec3 step(0.0);
         step[i] = h;
-        g[i] = (eval.value(p + step) - eval.value(p - step)) / (2.0 * h);
+        g[i] = (eval.eval(p + step) - eval.eval(p - step)) / (2.0 * h);
     }
     return checked_gradient(g, p);
 }
@@ -60,12 +60,12 @@ QueryResult<glm::dvec3> gradient_central(const Tape& tape, glm::dvec3 p, double 
 QueryResult<glm::dvec3> gradient_forward(const Tape& tape, glm::dvec3 p, double h) {
     require_step(h);
     PointEvaluator eval(tape);
-    const double f = eval.value(p);
+    const double f = eval.eval(p);
     glm::dvec3 g;
     for (int i = 0; i < 3; ++i) {
         glm::dvec3 step(0.0);
         step[i] = h;
-        g[i] = (eval.value(p + step) - f) / h;
+        g[i] = (eval.eval(p + step) - f) / h;
     }
     return checked_gradient(g, p);
 }

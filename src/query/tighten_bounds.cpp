@@ -104,7 +104,7 @@ private:
         b.lower_bound = intervals_.eval(b.lo, b.hi).lo;
         if (b.lower_bound > 0.0) return false;
         const glm::dvec3 c = b.center();
-        if (points_.value(c) < 0.0) {
+        if (points_.eval(c) < 0.0) {
             hull_lo_ = glm::min(hull_lo_, c);
             hull_hi_ = glm::max(hull_hi_, c);
         }

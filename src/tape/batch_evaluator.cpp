@@ -99,8 +99,8 @@ BatchEvaluator::BatchEvaluator(const Tape& tape)
 
 // Cloned for AVX2 (8 lanes per instruction instead of SSE2's 4), picked at load time.
 IMP_AVX2_CLONES
-void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, float* out,
-                          std::size_t n) {
+void BatchEvaluator::eval(const float* xs, const float* ys, const float* zs, std::size_t n,
+                          float* out) {
     float* const base = slots_.data();
     auto slot = [base](std::uint32_t s) { return base + std::size_t{s} * kBatch; };
     for (std::size_t start = 0; start < n; start += kBatch) {

@@ -34,7 +34,7 @@ public:
     explicit PointEvaluator(const Tape& tape);
     explicit PointEvaluator(const Tape&&) = delete;
     // Agrees exactly with imp::apply_op, op by op (NaN where the field is undefined).
-    double value(glm::dvec3 p);
+    double eval(glm::dvec3 p);
 
 private:
     const Tape& tape_;
@@ -91,7 +91,7 @@ public:
     explicit BatchEvaluator(const Tape& tape);
     explicit BatchEvaluator(const Tape&&) = delete;
     // out[i] = f(xs[i], ys[i], zs[i]) for i < n; any n (processed kBatch at a time).
-    void eval(const float* xs, const float* ys, const float* zs, float* out, std::size_t n);
+    void eval(const float* xs, const float* ys, const float* zs, std::size_t n, float* out);
 
 private:
     const Tape& tape_;

@@ -35,7 +35,7 @@ PointEvaluator::PointEvaluator(const Tape& tape) : tape_(tape), slots_(tape.slot
     require_instructions(tape, "PointEvaluator");
 }
 
-double PointEvaluator::value(glm::dvec3 p) { return run(tape_, slots_, RealArithmetic{p}); }
+double PointEvaluator::eval(glm::dvec3 p) { return run(tape_, slots_, RealArithmetic{p}); }
 
 GradientEvaluator::GradientEvaluator(const Tape& tape) : tape_(tape), slots_(tape.slot_count()) {
     require_instructions(tape, "GradientEvaluator");

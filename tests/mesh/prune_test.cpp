@@ -41,7 +41,7 @@ bool surface_crosses(const Tape& tape, const Grid& grid, const BrickRange& r) {
     for (std::int64_t k = 0; k <= r.cells[2]; ++k)
         for (std::int64_t j = 0; j <= r.cells[1]; ++j)
             for (std::int64_t i = 0; i <= r.cells[0]; ++i) {
-                const double v = eval.value(grid.point(r.first[0] + i, r.first[1] + j, r.first[2] + k));
+                const double v = eval.eval(grid.point(r.first[0] + i, r.first[1] + j, r.first[2] + k));
                 (v < 0.0 ? inside : outside) = true;
             }
     return inside && outside;
@@ -117,7 +117,7 @@ TEST(Prune, SimplifiedTapesEqualTheWholeTapeInTheirBricks) {
             for (std::int64_t j = 0; j <= r.cells[1]; j += 2)
                 for (std::int64_t i = 0; i <= r.cells[0]; i += 2) {
                     const glm::dvec3 p = bricks.grid.point(r.first[0] + i, r.first[1] + j, r.first[2] + k);
-                    ASSERT_EQ(local.value(p), exact.value(p));
+                    ASSERT_EQ(local.eval(p), exact.eval(p));
                 }
     }
     EXPECT_GT(simplified, kept.bricks.size() / 2) << "most kept bricks lie near one sphere only";

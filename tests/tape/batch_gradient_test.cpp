@@ -87,7 +87,7 @@ TEST(BatchGradientEvaluator, TinyConstantsKeepTheirSideOfZero) {
     EXPECT_EQ(gx[0], 1.0f);
     EXPECT_EQ(gy[0], 0.0f);
     float out[1];
-    BatchEvaluator(t).eval(xs, ys, zs, out, 1);
+    BatchEvaluator(t).eval(xs, ys, zs, 1, out);
     EXPECT_LT(out[0], 0.0f);
     EXPECT_GT(out[0], -1e-37f);
 }

@@ -36,10 +36,10 @@ void expect_batch_matches_point(const Graph&, const Tape& t, const std::vector<S
     for (auto p : pts) { xs.push_back(p.x); ys.push_back(p.y); zs.push_back(p.z); }
     std::vector<float> out(pts.size(), -12345.0f);
     BatchEvaluator be(t);
-    be.eval(xs.data(), ys.data(), zs.data(), out.data(), pts.size());
+    be.eval(xs.data(), ys.data(), zs.data(), pts.size(), out.data());
     PointEvaluator pe(t);
     for (std::size_t i = 0; i < pts.size(); ++i) {
-        const double want = pe.value({xs[i], ys[i], zs[i]});
+        const double want = pe.eval({xs[i], ys[i], zs[i]});
         EXPECT_TRUE(close_float(want, out[i], tol))
             << what << " at (" << xs[i] << ", " << ys[i] << ", " << zs[i] << ")";
     }

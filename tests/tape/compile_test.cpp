@@ -19,7 +19,7 @@ TEST(TapeCompile, EmitsOperandsBeforeUsersAndResultLast) {
     EXPECT_EQ(t.instructions().back().op, Op::Mul);
     EXPECT_EQ(t.result_slot(), t.instructions().back().out);
     PointEvaluator pe(t);
-    EXPECT_DOUBLE_EQ(pe.value({3.0, 4.0, 0.0}), (3.0 + 4.0) * (3.0 - 2.0));
+    EXPECT_DOUBLE_EQ(pe.eval({3.0, 4.0, 0.0}), (3.0 + 4.0) * (3.0 - 2.0));
 }
 
 TEST(TapeCompile, SharedSubexpressionsAreEmittedOnce) {
@@ -43,9 +43,9 @@ TEST(TapeCompile, LeafRoots) {
     Graph g;
     Tape c = Tape::compile(g, g.constant(-2.5));
     EXPECT_EQ(c.size(), 1u);
-    EXPECT_EQ(PointEvaluator(c).value({1, 2, 3}), -2.5);
+    EXPECT_EQ(PointEvaluator(c).eval({1, 2, 3}), -2.5);
     Tape z = Tape::compile(g, g.z());
-    EXPECT_EQ(PointEvaluator(z).value({1, 2, 3}), 3.0);
+    EXPECT_EQ(PointEvaluator(z).eval({1, 2, 3}), 3.0);
 }
 
 TEST(TapeCompile, RejectsNodesOutsideTheGraph) {
@@ -93,7 +93,7 @@ TEST(TapeCompile, DeadSlotsAreReused) {
     EXPECT_GT(t.size(), 2000u);
     EXPECT_LE(t.slot_count(), 16u);
     // sum_{i=1}^{1024} i * x at x = 0.5
-    EXPECT_DOUBLE_EQ(PointEvaluator(t).value({0.5, 0, 0}), 0.5 * 1024.0 * 1025.0 / 2.0);
+    EXPECT_DOUBLE_EQ(PointEvaluator(t).eval({0.5, 0, 0}), 0.5 * 1024.0 * 1025.0 / 2.0);
 }
 
 TEST(TapeCompile, DeepChainCompilesWithoutRecursion) {
@@ -104,7 +104,7 @@ TEST(TapeCompile, DeepChainCompilesWithoutRecursion) {
     Tape t = Tape::compile(g, f);
     EXPECT_EQ(t.size(), static_cast<std::size_t>(depth) + 2);
     EXPECT_LE(t.slot_count(), 4u);
-    EXPECT_DOUBLE_EQ(PointEvaluator(t).value({1.0, 0.5, 0.0}), 1.0 + 0.5 * depth);
+    EXPECT_DOUBLE_EQ(PointEvaluator(t).eval({1.0, 0.5, 0.0}), 1.0 + 0.5 * depth);
 }
 
 }  // namespace

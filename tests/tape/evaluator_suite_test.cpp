@@ -54,7 +54,7 @@ struct PointAdapter {
     static constexpr double kTolerance = 0.0;   // the same functions as the reference
     static std::vector<Sampled> eval(const Tape& t, const Points& points) {
         return one_at_a_time<PointEvaluator>(t, points, [](PointEvaluator& e, glm::dvec3 p) {
-            const double v = e.value(p);
+            const double v = e.eval(p);
             return Sampled{v, v};
         });
     }
@@ -100,7 +100,7 @@ struct BatchAdapter {
         const FloatRows in(points);
         std::vector<float> v(points.size(), -1.0f);
         BatchEvaluator e(t);
-        e.eval(in.xs.data(), in.ys.data(), in.zs.data(), v.data(), points.size());
+        e.eval(in.xs.data(), in.ys.data(), in.zs.data(), points.size(), v.data());
         std::vector<Sampled> out;
         for (float f : v) out.push_back({f, f});
         return out;

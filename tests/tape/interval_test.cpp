@@ -64,7 +64,7 @@ void expect_encloses(const Tape& t, const std::vector<Box>& bs, const std::strin
         ASSERT_FALSE(std::isnan(r.lo) || std::isnan(r.hi)) << name;
         ASSERT_LE(r.lo, r.hi) << name;
         for (glm::dvec3 p : points_in(b, rng)) {
-            const double v = pe.value(p);
+            const double v = pe.eval(p);
             if (std::isnan(v)) continue;
             ++checked;
             EXPECT_TRUE(r.lo <= v && v <= r.hi)

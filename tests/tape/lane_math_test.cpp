@@ -125,7 +125,7 @@ TEST(LaneMath, BatchTranscendentalsMatchDouble) {
         Tape t = Tape::compile(g, g.unary(op, g.x()));
         BatchEvaluator be(t);
         std::vector<float> out(xs.size());
-        be.eval(xs.data(), zero.data(), zero.data(), out.data(), xs.size());
+        be.eval(xs.data(), zero.data(), zero.data(), xs.size(), out.data());
         for (std::size_t i = 0; i < xs.size(); ++i) {
             const double want = apply_op(op, xs[i], 0.0);
             const double fwant = static_cast<float>(want);   // may be inf or 0 in float

@@ -34,8 +34,8 @@ TEST(PointEvaluator, UnaryOpsAgreeWithApplyOp) {
         Tape t = Tape::compile(g, test::apply_to_xy(g, op));
         PointEvaluator pe(t);
         for (double a : interesting_values())
-            EXPECT_TRUE(same(pe.value({a, 0, 0}), apply_op(op, a, 0.0)))
-                << op_name(op) << "(" << a << ") = " << pe.value({a, 0, 0});
+            EXPECT_TRUE(same(pe.eval({a, 0, 0}), apply_op(op, a, 0.0)))
+                << op_name(op) << "(" << a << ") = " << pe.eval({a, 0, 0});
     }
 }
 
@@ -47,7 +47,7 @@ TEST(PointEvaluator, BinaryOpsAgreeWithApplyOp) {
         PointEvaluator pe(t);
         for (double a : values)
             for (double b : values)
-                EXPECT_TRUE(same(pe.value({a, b, 0}), apply_op(op, a, b)))
+                EXPECT_TRUE(same(pe.eval({a, b, 0}), apply_op(op, a, b)))
                     << op_name(op) << "(" << a << ", " << b << ")";
     }
 }
@@ -56,7 +56,7 @@ TEST(PointEvaluator, SameOperandTwice) {
     Graph g;
     NodeId r = g.binary(Op::Pow, g.x(), g.x());   // x^x
     Tape t = Tape::compile(g, r);
-    EXPECT_DOUBLE_EQ(PointEvaluator(t).value({3, 0, 0}), 27.0);
+    EXPECT_DOUBLE_EQ(PointEvaluator(t).eval({3, 0, 0}), 27.0);
 }
 
 TEST(PointEvaluator, CompositeField) {
@@ -68,9 +68,9 @@ TEST(PointEvaluator, CompositeField) {
     NodeId plane = g.add(g.z(), g.constant(2.0));
     Tape t = Tape::compile(g, g.min(sphere, plane));
     PointEvaluator pe(t);
-    EXPECT_DOUBLE_EQ(pe.value({1, 0, 0}), -1.0);
-    EXPECT_DOUBLE_EQ(pe.value({4, 0, 0}), 2.0);
-    EXPECT_DOUBLE_EQ(pe.value({1, 0, -5}), -3.0);
+    EXPECT_DOUBLE_EQ(pe.eval({1, 0, 0}), -1.0);
+    EXPECT_DOUBLE_EQ(pe.eval({4, 0, 0}), 2.0);
+    EXPECT_DOUBLE_EQ(pe.eval({1, 0, -5}), -3.0);
 }
 
 }  // namespace

@@ -65,8 +65,8 @@ TEST(SimplificationCache, OtherChoicesOrOtherParentsGiveOtherTapes) {
     EXPECT_NE(y.get(), y_of_other.get());
     EXPECT_EQ(cache.made(), 3u);
     EXPECT_EQ(cache.reused(), 0u);
-    EXPECT_EQ(PointEvaluator(*x).value({-2.5, 5.5, 5.5}), -2.5);
-    EXPECT_EQ(PointEvaluator(*y).value({5.5, -2.5, 5.5}), -2.5);
+    EXPECT_EQ(PointEvaluator(*x).eval({-2.5, 5.5, 5.5}), -2.5);
+    EXPECT_EQ(PointEvaluator(*y).eval({5.5, -2.5, 5.5}), -2.5);
 }
 
 // A key holds a parent's address: were the parent freed, a new tape could take that

@@ -23,7 +23,7 @@ void expect_same_inside(const Tape& full, const Tape& simple, glm::dvec3 lo, glm
     std::uniform_real_distribution<double> t(0.0, 1.0);
     for (int i = 0; i < 500; ++i) {
         const glm::dvec3 p = lo + glm::dvec3(t(rng), t(rng), t(rng)) * (hi - lo);
-        EXPECT_EQ(a.value(p), b.value(p)) << p.x << ", " << p.y << ", " << p.z;
+        EXPECT_EQ(a.eval(p), b.eval(p)) << p.x << ", " << p.y << ", " << p.z;
     }
 }
 
@@ -95,7 +95,7 @@ TEST(TapeSimplified, ResultCanCollapseToALeaf) {
     Tape s = t.simplified(ie.choices());
     ASSERT_EQ(s.size(), 1u);
     EXPECT_EQ(s.instructions()[0].op, Op::X);
-    EXPECT_EQ(PointEvaluator(s).value({0.25, 0, 0}), 0.25);
+    EXPECT_EQ(PointEvaluator(s).eval({0.25, 0, 0}), 0.25);
 }
 
 TEST(TapeSimplified, ForwardsThroughChainsOfDecidedChoices) {
@@ -156,7 +156,7 @@ TEST(TapeSimplified, AgreesWithTheBranchesEachPointTakes) {
         }
         Tape s = t.simplified(at_p);
         EXPECT_EQ(s.choice_count(), 0u);
-        EXPECT_EQ(PointEvaluator(s).value(p), full.value(p));
+        EXPECT_EQ(PointEvaluator(s).eval(p), full.eval(p));
     }
 }
 
