@@ -267,7 +267,10 @@ void register_csg(BuiltinRegistry& r) {
     };
     for (const Blend& b : blends) {
         r.add({b.signature, "operators", b.doc, b.example, [b](const Arguments& args, CallContext&) {
-                   const auto [s1, s2] = region_pair(args, 0, 1);
+                   // A pair, not a structured binding: Clang 14 cannot capture bindings.
+                   const auto regions = region_pair(args, 0, 1);
+                   const Region& s1 = regions.first;
+                   const Region& s2 = regions.second;
                    const double amount = args.number(2);
                    if (b.radius ? !(amount >= 0.0) || !std::isfinite(amount) : !(amount > 0.0) || !std::isfinite(amount))
                        args.fail(2, fmt::format("`{}` needs a {} number for `{}`, got {}", args.builtin().name,

@@ -168,7 +168,9 @@ void register_warps(BuiltinRegistry& r) {
            "The linear blend (1 - t) a + t b of two fields: a at t = 0, b at t = 1, in between a shape "
            "between the two. Not a distance even where both are.",
            "morph(sphere(1), box(1.6), 0.5)", [](const Arguments& args, CallContext&) {
-               const auto [a, b] = region_pair(args, 0, 1);
+               const auto regions = region_pair(args, 0, 1);   // Clang 14 cannot capture bindings
+               const Region& a = regions.first;
+               const Region& b = regions.second;
                const double t = finite_arg(args, 2);
                return build_region(args, 2, a.profile, [&] { return morph_shapes(a.shape, b.shape, t); });
            }});
@@ -206,7 +208,9 @@ void register_profile_csg(BuiltinRegistry& r) {
     };
     for (const ProfileOp& o : ops) {
         r.add({o.signature, "operators", o.doc, o.example, [o](const Arguments& args, CallContext&) {
-                   const auto [a, b] = region_pair(args, 0, 1);
+                   const auto regions = region_pair(args, 0, 1);   // Clang 14 cannot capture bindings
+                   const Region& a = regions.first;
+                   const Region& b = regions.second;
                    const double radius = args.number(2);
                    if (!(radius >= 0.0) || !std::isfinite(radius))
                        args.fail(2, fmt::format("`{}` needs a non-negative number for `r`, got {}", args.builtin().name,

@@ -242,7 +242,7 @@ TYPED_TEST(EveryDerivativeEvaluator, EveryOpHasTheDerivativesOfCentralDifference
     for (const auto& [name, field] : ops.fields) {
         const Tape t = Tape::compile(ops.g, field);
         const std::vector<Sampled> got = TypeParam::eval(t, points);
-        auto f = [&](glm::dvec3 p) { return test::field_at(ops.g, field, p); };
+        auto f = [&ops, root = field](glm::dvec3 p) { return test::field_at(ops.g, root, p); };
         for (std::size_t k = 0; k < points.size(); ++k) {
             const glm::dvec3 p = points[k];
             for (int i = 0; i < 3; ++i) {
