@@ -1,5 +1,6 @@
 # The ground floor: what every stage may use and that knows no stage.
 add_library(imp_base
+  huge_pages.cpp
   memory_budget.cpp
   text.cpp
 )

@@ -11,7 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "color/color_by.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 #include "mesh/mesher.hpp"
 #include "query/curvature.hpp"
 #include "tape/tape.hpp"

@@ -12,12 +12,12 @@
 
 #include "export/atomic_file.hpp"
 #include "export/scene.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 
 // A whole file in memory: tens of MB for a fine mesh, written once, so in huge pages
-// once it passes kLargeBlock (mesh/huge_pages.hpp).
+// once it passes kLargeBlock (base/huge_pages.hpp).
 using EncodedBytes = std::basic_string<char, std::char_traits<char>, HugePageAllocator<char>>;
 
 std::string encode_glb(const ExportScene& scene);

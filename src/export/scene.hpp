@@ -16,7 +16,7 @@
 
 #include "color/color_range.hpp"
 #include "color/colormap.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 #include "mesh/mesh.hpp"
 
 namespace imp {

@@ -2,7 +2,6 @@
 # them, welding, snapping and mesh topology checks.
 add_library(imp_mesh
   area_normals.cpp
-  huge_pages.cpp
   case_table.cpp
   mesh_field.cpp
   refine.cpp

@@ -23,7 +23,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "mesh/brick.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 #include "mesh/mesh_field.hpp"
 #include "mesh/prune.hpp"
 

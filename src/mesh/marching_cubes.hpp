@@ -13,7 +13,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "mesh/extract.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 #include "mesh/refine.hpp"
 
 namespace imp {

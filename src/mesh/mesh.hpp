@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 

@@ -12,7 +12,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 

@@ -10,7 +10,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include "mesh/area_normals.hpp"
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 

@@ -9,9 +9,7 @@ add_executable(imp_mesh_tests
   area_normals_test.cpp
   weld_test.cpp
   qef_test.cpp
-  huge_page_arena_test.cpp
   shape_ops_mesh_test.cpp
-  huge_page_allocator_test.cpp
   prune_test.cpp
   brick_values_test.cpp
   schedule_test.cpp

@@ -1,4 +1,4 @@
-// The mesher's per-thread arena (mesh/huge_pages.hpp): bump allocation over huge-page
+// The mesher's per-thread arena (base/huge_pages.hpp): bump allocation over huge-page
 // blocks that start at one huge page and double, honouring alignment, never moving what
 // it handed out.
 
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 namespace {

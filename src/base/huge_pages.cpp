@@ -1,4 +1,4 @@
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// HugePageAllocator (mesh/huge_pages.hpp): arrays of kLargeBlock bytes or more are
+// HugePageAllocator (base/huge_pages.hpp): arrays of kLargeBlock bytes or more are
 // mapped in huge pages, smaller ones come from operator new, and both free correctly
 // as vectors grow and go.
 
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/huge_pages.hpp"
+#include "base/huge_pages.hpp"
 
 namespace imp {
 namespace {
