@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Case {
     std::function<Shape(std::shared_ptr<Graph>)> make;
     long long euler;   // 2 per sphere-like component, 0 per ring, -2 per extra hole
 };
+
+// So that test listings (and ctest's names) show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 std::vector<glm::dvec2> vase_outline() {
     return {{0, 0}, {0.8, 0}, {1.0, 0.4}, {0.7, 1.4}, {0.9, 2.0}, {0.8, 2.0}, {0.6, 1.4}, {0.85, 0.45}, {0.7, 0.1}, {0, 0.1}};
