@@ -1,5 +1,7 @@
 #include "base/text.hpp"
 
+#include <algorithm>
+
 namespace imp {
 
 std::string_view trim(std::string_view text, std::string_view spaces) {
@@ -17,6 +19,11 @@ std::string quoted_literal(std::string_view text) {
         else out += c;
     }
     return out + "\"";
+}
+
+bool is_name(std::string_view text) {
+    return !text.empty() && is_name_start(text.front()) &&
+           std::all_of(text.begin(), text.end(), [](char c) { return is_name_char(c); });
 }
 
 }  // namespace imp

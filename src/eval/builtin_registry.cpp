@@ -15,13 +15,6 @@ namespace imp {
 
 namespace {
 
-bool is_identifier(std::string_view s) {
-    if (s.empty()) return false;
-    auto start = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
-    if (!start(s[0])) return false;
-    return std::all_of(s.begin(), s.end(), [&](char c) { return start(c) || (c >= '0' && c <= '9'); });
-}
-
 // Splits "a, b = [1, 2], c..." at the commas that are not inside brackets or quotes.
 std::vector<std::string> split_parameters(std::string_view list) {
     std::vector<std::string> out;
@@ -55,11 +48,11 @@ void parse_signature(Builtin& b) {
     if (open == std::string_view::npos) {
         b.name = trim(sig, kBlanks);
         b.is_constant = true;
-        if (!is_identifier(b.name)) bad("not a name");
+        if (!is_name(b.name)) bad("not a name");
         return;
     }
     b.name = trim(sig.substr(0, open), kBlanks);
-    if (!is_identifier(b.name)) bad("the function name is not a name");
+    if (!is_name(b.name)) bad("the function name is not a name");
     if (sig.back() != ')') bad("must end with `)`");
     for (const std::string& p : split_parameters(sig.substr(open + 1, sig.size() - open - 2))) {
         BuiltinParam param;
@@ -76,7 +69,7 @@ void parse_signature(Builtin& b) {
         } else if (!param.variadic && !b.params.empty() && b.params.back().optional) {
             bad("a required parameter follows an optional one");
         }
-        if (!is_identifier(text)) bad(fmt::format("`{}` is not a parameter name", p));
+        if (!is_name(text)) bad(fmt::format("`{}` is not a parameter name", p));
         param.name = text;
         b.params.push_back(std::move(param));
     }

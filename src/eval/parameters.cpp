@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "base/text.hpp"
 #include "scan/scanner.hpp"
 
 namespace imp {

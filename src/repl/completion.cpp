@@ -3,15 +3,12 @@
 #include <algorithm>
 #include <system_error>
 
+#include "base/text.hpp"
 #include "repl/commands.hpp"
 
 namespace imp {
 
 namespace {
-
-bool is_identifier_char(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-}
 
 std::vector<std::string> matching(std::string_view prefix, const std::vector<std::string>& pool) {
     std::vector<std::string> out;
@@ -25,7 +22,7 @@ std::vector<std::string> matching(std::string_view prefix, const std::vector<std
 // The identifier that ends at the cursor.
 Completion complete_identifier(std::string_view text, const std::vector<std::string>& pool) {
     std::size_t start = text.size();
-    while (start > 0 && is_identifier_char(text[start - 1])) --start;
+    while (start > 0 && is_name_char(text[start - 1])) --start;
     Completion c{start, {}};
     std::string_view word = text.substr(start);
     // A number such as 12 is not the start of a name.

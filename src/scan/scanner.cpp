@@ -8,15 +8,12 @@
 #include <fmt/format.h>
 
 #include "base/memory_budget.hpp"
+#include "base/text.hpp"
 #include "source/utf8.hpp"
 
 namespace imp {
 
 namespace {
-
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
 
 // How much of a curly-quoted string an error message repeats in straight quotes.
 constexpr std::size_t kQuotedShown = 40;
@@ -391,13 +388,6 @@ std::vector<std::string_view> keyword_names() {
     for (const auto& [name, kind] : keywords()) names.push_back(name);
     std::sort(names.begin(), names.end());
     return names;
-}
-
-bool is_name(std::string_view text) {
-    if (text.empty() || !is_name_start(text.front())) return false;
-    for (char c : text)
-        if (!is_name_char(c)) return false;
-    return true;
 }
 
 }  // namespace imp

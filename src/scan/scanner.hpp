@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "base/memory_budget.hpp"
+#include "base/text.hpp"
 #include "scan/token.hpp"
 #include "source/source.hpp"
 
@@ -26,8 +27,6 @@ std::vector<Token> scan(const SourceFile& file, FileId id, MemoryCharge& memory)
 // The keywords (`fn`, `if`, `let`, ...), sorted: words that cannot be names.
 std::vector<std::string_view> keyword_names();
 
-// Whether `text` is one name as the scanner reads names: a letter or underscore, then
-// letters, digits and underscores.
-bool is_name(std::string_view text);
+// Names follow base/text.hpp's is_name_start, is_name_char and is_name.
 
 }  // namespace imp

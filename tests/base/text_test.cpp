@@ -30,5 +30,17 @@ TEST(Text, QuotedLiteralEscapesQuotesBackslashesAndLineBreaks) {
     EXPECT_EQ(quoted_literal(""), "\"\"");
 }
 
+TEST(Names, FollowTheScannersRule) {
+    EXPECT_TRUE(is_name("radius"));
+    EXPECT_TRUE(is_name("_r2"));
+    EXPECT_TRUE(is_name("R"));
+    EXPECT_FALSE(is_name(""));
+    EXPECT_FALSE(is_name("2r"));
+    EXPECT_FALSE(is_name("plate-length"));
+    EXPECT_FALSE(is_name("é"));
+    EXPECT_TRUE(is_name_char('7'));
+    EXPECT_FALSE(is_name_start('7'));
+}
+
 }  // namespace
 }  // namespace imp
