@@ -8,6 +8,7 @@ add_library(imp_mesh
   prune.cpp
   brick_values.cpp
   schedule.cpp
+  brick_polygons.cpp
   marching_cubes.cpp
   vertex_tapes.cpp
   weld.cpp
