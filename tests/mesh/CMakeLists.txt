@@ -1,7 +1,9 @@
 # Tests for mesh: the case table, the topology checks, the mesher's parts (pruning,
 # brick values, the layer schedule, marching cubes), the mesher on shapes built
 # straight on the expression graph, and on every domain operation, profile CSG
-# operator and profile solid of the shape library.
+# operator and profile solid of the shape library, and the exact self-intersection
+# check for meshes (exact arithmetic from GMP).
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
@@ -14,6 +16,8 @@ add_executable(imp_mesh_tests
   brick_values_test.cpp
   schedule_test.cpp
   marching_cubes_test.cpp
+  self_intersection.cpp
+  self_intersection_test.cpp
 )
-target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main)
+target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main PkgConfig::GMPXX)
 gtest_discover_tests(imp_mesh_tests)
