@@ -105,6 +105,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.threads = request.threads;
         options.max_memory = request.max_memory;
         options.cap = request.cap;
+        options.method = request.method;
         options.vertex_tapes = request.coloring.by != ColorBy::none;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
@@ -156,7 +157,10 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "topology       {}\n", topology);
             fmt::print(out, "closest pair   {}\n", closest);
             fmt::print(out, "smallest area  {}\n", smallest);
-            fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
+            if (request.method == MeshMethod::cubes)
+                fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
+            else
+                fmt::print(out, "seams          {} triangles between bricks\n", s.seam_triangles);
             // Evaluate and extract overlap across bricks, so they are CPU seconds summed
             // over the threads; the meshing wall time is what they took together.
             fmt::print(out, "time parse     {:.3f} s\n", parse_seconds);

@@ -10,7 +10,9 @@
 
 #include "color/color_by.hpp"
 #include "color/colormap.hpp"
+#include "base/name_table.hpp"
 #include "base/user_error.hpp"
+#include "source/suggest.hpp"
 #include "export/export_file.hpp"
 
 namespace imp {
@@ -101,6 +103,15 @@ SliceRequest parse_slice(const std::string& text) {
     return {axis[0] - 'x', *v};
 }
 
+constexpr NamedValue<MeshMethod> kMeshMethods[] = {{"dual", MeshMethod::dual}, {"cubes", MeshMethod::cubes}};
+
+MeshMethod parse_mesh_method(std::string_view name) {
+    if (auto method = value_named<MeshMethod>(kMeshMethods, name)) return *method;
+    throw UserError("--mesher: unknown mesher '" + std::string(name) + "'" +
+                    did_you_mean(name, names_in<MeshMethod>(kMeshMethods)) + " (expected " +
+                    joined_names<MeshMethod>(kMeshMethods) + ")");
+}
+
 }  // namespace
 
 void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text) {
@@ -120,6 +131,8 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_flag("--compress", request.compress,
                  "Quantize and compress the .glb (KHR_mesh_quantization, EXT_meshopt_compression)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
+    app.add_option("--mesher", text.mesher,
+                   "dual (vertices on sharp edges and corners) or cubes (marching cubes)")->capture_default_str();
     app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores; more than the cores: all cores)")
         ->check(whole_number_in(0, kMaxThreadsOption));
     app.add_flag("--stats", request.stats, "Print counts and time per phase");
@@ -136,6 +149,7 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
 void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
     try {
         request.coloring.by = parse_color_by(text.color);
+        request.method = parse_mesh_method(text.mesher);
         request.coloring.colormap = parse_colormap(text.colormap);
         request.coloring.range = parse_range(text.range);
         if (request.output == "-") {

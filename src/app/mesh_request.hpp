@@ -13,6 +13,7 @@
 #include "export/export_file.hpp"
 #include "export/surface_colors.hpp"
 #include "field/shape.hpp"
+#include "mesh/mesher.hpp"
 
 namespace imp {
 
@@ -31,6 +32,7 @@ struct MeshRequest {
     bool unlit = false;
     bool compress = false;                  // --compress: quantized, meshopt-compressed .glb
     bool cap = false;
+    MeshMethod method = MeshMethod::dual;   // --mesher
     int threads = 0;                        // 0: all cores; at most the cores
     std::size_t max_memory = kDefaultMaxMemory;   // bytes the grid and mesh may take (--max-memory)
     bool stats = false;
@@ -47,7 +49,7 @@ struct MeshRequest {
 // The text options, kept as given so they can be checked after parsing with messages
 // of imp's own.
 struct MeshOptionText {
-    std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice, format;
+    std::string bounds, color = "mean", colormap = "coolwarm", range = "auto", slice, format, mesher = "dual";
     std::string gradients;   // "" when absent
 };
 

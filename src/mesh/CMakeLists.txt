@@ -1,5 +1,5 @@
-# mesh stage: pruning the grid to bricks, their values and schedule, marching cubes over
-# them, welding, snapping and mesh topology checks.
+# mesh stage: pruning the grid to bricks, their values and schedule, marching cubes and
+# dual contouring over them, welding, seams, snapping and mesh topology checks.
 add_library(imp_mesh
   area_normals.cpp
   case_table.cpp
@@ -10,6 +10,9 @@ add_library(imp_mesh
   schedule.cpp
   brick_polygons.cpp
   marching_cubes.cpp
+  dual_cases.cpp
+  dual_contouring.cpp
+  dual_seams.cpp
   vertex_tapes.cpp
   weld.cpp
   snap.cpp

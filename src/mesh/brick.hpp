@@ -65,10 +65,18 @@ struct SharedVertex {
     std::uint64_t key;           // the same in every brick that has the vertex (edge_key() for marching cubes)
 };
 
+// A cell of the dual mesher's on a brick's outer layers, where the triangles that
+// join it to other bricks' cells are made after the weld (dual_seams.hpp).
+struct SeamCell {
+    std::uint64_t key;     // cell_key
+    std::uint32_t first;   // the piece's vertex of its first polygon; the others follow
+    std::uint8_t bits;     // its case
+};
+
 // Its arrays live in `memory`, which the extractor keeps until the pieces are welded.
 struct BrickPiece {
     explicit BrickPiece(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
-        : vertices(memory), shared(memory), small_triangles(memory), triangles(memory) {}
+        : vertices(memory), shared(memory), small_triangles(memory), triangles(memory), seam_cells(memory) {}
 
     std::uint64_t order = 0;                     // bricks merge in this order
     std::pmr::vector<BrickVertex> vertices;
@@ -79,6 +87,7 @@ struct BrickPiece {
     std::pmr::vector<std::uint16_t> small_triangles;
     std::pmr::vector<std::uint32_t> triangles;
     std::size_t index_count() const { return small_triangles.size() + triangles.size(); }
+    std::pmr::vector<SeamCell> seam_cells;       // dual mesher only
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule

@@ -77,6 +77,7 @@ public:
     // The vertex on a local edge slot (point index * 3 + axis), or -1.
     std::int32_t vertex_on_edge(std::size_t slot) const { return scratch_.edge_vertex[slot]; }
     LocalEdge edge_of(std::uint32_t slot) const;
+    float value_at(std::int64_t i, std::int64_t j, std::int64_t k) const { return values_[point_index(i, j, k)]; }
     glm::dvec3 global_point(std::int64_t i, std::int64_t j, std::int64_t k) const {
         const auto& c = scratch_.coordinates;
         return {c[0][i], c[1][j], c[2][k]};

@@ -1,7 +1,8 @@
 #pragma once
 // The surface inside one brick, from the brick's grid values: the seam between the
 // bricks' bookkeeping (prune.hpp, schedule.hpp, brick_values.hpp) and the method that
-// makes triangles. Marching cubes (marching_cubes.hpp) is the one method so far.
+// makes triangles: marching cubes (marching_cubes.hpp) or dual contouring
+// (dual_contouring.hpp).
 //
 // A piece names each vertex that other bricks may also make by a key they all agree
 // on, and says whether this brick owns it (is the first in merge order to have it), so

@@ -37,4 +37,7 @@ inline std::uint64_t edge_key(std::int64_t i, std::int64_t j, std::int64_t k, in
            std::uint64_t(axis);
 }
 
+// A cell, named by its lowest grid point.
+inline std::uint64_t cell_key(std::int64_t i, std::int64_t j, std::int64_t k) { return edge_key(i, j, k, 0); }
+
 }  // namespace imp

@@ -21,6 +21,8 @@
 
 #include "base/stopwatch.hpp"
 #include "mesh/brick_values.hpp"
+#include "mesh/dual_contouring.hpp"
+#include "mesh/dual_seams.hpp"
 #include "mesh/marching_cubes.hpp"
 #include "mesh/prune.hpp"
 #include "mesh/schedule.hpp"
@@ -123,7 +125,10 @@ public:
         placement.tolerance.exact = 1e-6 * grid.cell;
         placement.margin = vertex_margin(grid);
         recheck_ = 1e-4 * grid.cell;
-        extractor_ = std::make_unique<MarchingCubes>(bricks_.grid, placement);
+        if (options.method == MeshMethod::dual)
+            extractor_ = std::make_unique<DualContouring>(bricks_.grid, placement);
+        else
+            extractor_ = std::make_unique<MarchingCubes>(bricks_.grid, placement);
         if (options.cap) cap_ = options.box;
         total_cells_ = double(grid.cells[0]) * double(grid.cells[1]) * double(grid.cells[2]);
     }
@@ -158,16 +163,29 @@ public:
         const Grid& grid = bricks_.grid;
         const Stopwatch weld_time;
         const WeldNumbering numbering = options_.weld_serially ? WeldNumbering::serial : WeldNumbering::by_owners;
-        WeldResult welded = arena.execute([&] { return weld_pieces(in_order, numbering); });
-        s.seconds_weld = weld_time.seconds();
+        const bool dual = options_.method == MeshMethod::dual;
+        WeldResult welded = arena.execute([&] {
+            return weld_pieces(in_order, numbering, dual ? WeldFinish::more_triangles_follow : WeldFinish::complete);
+        });
         s.welded_serially = welded.numbered_serially;
         result.mesh = std::move(welded.mesh);
-        const Stopwatch snap_time;
-        const SnapReport snapped = arena.execute(
-            [&] { return snap_to_grid_points(result.mesh, grid, kSnapReach * grid.cell, kSpreadTo * grid.cell); });
-        s.seconds_snap = snap_time.seconds();
-        s.crowds_merged = snapped.crowds_merged;
-        s.crowds_spread = snapped.crowds_spread;
+        if (dual) {
+            arena.execute([&] {
+                s.seam_triangles = add_seam_triangles(in_order, welded, bricks_, result.mesh);
+                drop_unused_vertices(result.mesh, welded.first_new);
+            });
+            welded.normal_fallbacks = fill_missing_normals(result.mesh);
+            s.seconds_weld = weld_time.seconds();
+        } else {
+            s.seconds_weld = weld_time.seconds();
+            // Dual vertices lie inside cells, away from grid points: only marching cubes crowds them.
+            const Stopwatch snap_time;
+            const SnapReport snapped = arena.execute(
+                [&] { return snap_to_grid_points(result.mesh, grid, kSnapReach * grid.cell, kSpreadTo * grid.cell); });
+            s.seconds_snap = snap_time.seconds();
+            s.crowds_merged = snapped.crowds_merged;
+            s.crowds_spread = snapped.crowds_spread;
+        }
         if (options_.vertex_tapes)
             result.vertex_tapes = vertex_tape_runs(in_order, welded.first_new, result.mesh.positions.size(),
                                                    surface_.bricks, grid, tape_);
@@ -230,7 +248,7 @@ private:
         BrickPiece piece = extractor_->extract(brick.range, values, field);
         piece.order = brick.order;
         check_memory(piece.index_count() / 3);
-        if (piece.index_count() > 0) {
+        if (piece.index_count() > 0 || !piece.seam_cells.empty()) {
             std::lock_guard lock(pieces_mutex_);
             pieces_.push_back(std::move(piece));
         }

@@ -1,26 +1,33 @@
 #pragma once
-// Marching cubes over a box, in bricks, on all cores.
+// Meshing a box, in bricks, on all cores: dual contouring (the default) or marching
+// cubes.
 //
 //   MeshResult r = mesh_tape(tape, MeshOptions{.box = b, .resolution = 128});
 //
 // The box is split into bricks of brick_cells^3 cells. An octree over the bricks asks
 // interval arithmetic whether the surface can pass through each node and skips the
 // nodes that cannot; nodes that survive get a tape simplified for their box. Each
-// surviving brick samples its grid points once, in float batches, extracts triangles
-// with the case table of case_table.hpp, and refines its vertices onto the surface
-// together, in float batches (double Newton for the few that float cannot settle).
-// Vertices are named by their grid edge, so bricks weld into one indexed mesh; the
-// bricks are merged in index order, so the mesh is the same for every thread count,
-// and with or without pruning.
+// surviving brick samples its grid points once, in float batches, finds its cells'
+// polygons with the case table of case_table.hpp, and refines the crossings on the
+// cell edges onto the surface together, in float batches (double Newton for the few
+// that float cannot settle).
 //
-// Vertices crowded within a thousandth of a cell of one grid point are then merged into
-// one (snap.hpp), so that no sliver triangles join them; where merging would break the
-// manifold they are spread apart instead.
+// Marching cubes triangulates the polygons. Its vertices are named by their grid edge,
+// so bricks weld into one indexed mesh; vertices crowded within a thousandth of a cell
+// of one grid point are then merged into one (snap.hpp), so that no sliver triangles
+// join them, or spread apart where merging would break the manifold.
 //
-// The parts, each in its file: prune.hpp finds the bricks that may hold surface,
-// brick_values.hpp samples and shares their grid points, schedule.hpp orders the work
-// layer by layer, extract.hpp (marching_cubes.hpp) makes each brick's piece, and
-// weld.hpp and snap.hpp join the pieces; mesher.cpp composes them.
+// Dual contouring (dual_contouring.hpp) gives each polygon a vertex inside its cell,
+// where the planes of its crossings' exact normals meet, so that sharp edges and
+// corners are kept; its quads sit around the crossed grid edges, those between bricks
+// made after the weld (dual_seams.hpp).
+//
+// The bricks are merged in index order, so the mesh is the same for every thread
+// count, and with or without pruning. The parts, each in its file: prune.hpp finds
+// the bricks that may hold surface, brick_values.hpp samples and shares their grid
+// points, schedule.hpp orders the work layer by layer, extract.hpp (marching_cubes.hpp,
+// dual_contouring.hpp) makes each brick's piece, and weld.hpp, snap.hpp and
+// dual_seams.hpp join the pieces; mesher.cpp composes them.
 //
 // For a shape that closes inside the box (or with cap) the mesh is a closed,
 // consistently oriented 2-manifold: every edge in two triangles, used in opposite
@@ -47,8 +54,15 @@ namespace imp {
 // and export that follow.
 inline constexpr double kMeshBytesPerTriangle = 105.0;
 
+// How a brick's surface becomes triangles.
+enum class MeshMethod {
+    dual,    // a vertex per cell polygon, on sharp edges and corners (dual_contouring.hpp)
+    cubes,   // marching cubes: vertices on the cell edges (marching_cubes.hpp)
+};
+
 struct MeshOptions {
     Bounds box;                   // must be finite and non-empty
+    MeshMethod method = MeshMethod::dual;
     double cell_size = 0.0;       // edge of a grid cell; if 0, resolution decides
     int resolution = 0;           // cells along the box's longest side
     int threads = 0;              // 0: all cores
@@ -96,6 +110,7 @@ struct MeshStats {
     std::size_t fallback_triangulations = 0;   // polygons with no face-safe triangulation (expected 0)
     std::size_t crowds_merged = 0;       // grid points whose crowded vertices were merged into one
     std::size_t crowds_spread = 0;       // crowds spread apart instead, as merging would break the manifold
+    std::size_t seam_triangles = 0;      // dual: triangles joining cells of different bricks
     // Seconds, summed over threads (the phases overlap across bricks).
     double seconds_prune = 0.0;      // interval evaluation and tape simplification
     double seconds_evaluate = 0.0;   // sampling grid points

@@ -9,14 +9,17 @@ namespace imp {
 
 void Qef::add(glm::dvec3 point, glm::dvec3 normal) {
     const double length = glm::length(normal);
+    point_sum_ += point;
+    ++count_;
+    // Without a normal the crossing still counts towards the mean, which is where the
+    // vertex goes when no plane is known.
     if (!(length > 0.0) || !std::isfinite(length)) return;
     const glm::dvec3 n = normal / length;
     const double d = glm::dot(n, point);
     ata_ += glm::outerProduct(n, n);
+    normal_sum_ += n;
     atb_ += n * d;
     btb_ += d * d;
-    point_sum_ += point;
-    ++count_;
 }
 
 void Qef::add(const Qef& other) {
@@ -24,6 +27,7 @@ void Qef::add(const Qef& other) {
     atb_ += other.atb_;
     btb_ += other.btb_;
     point_sum_ += other.point_sum_;
+    normal_sum_ += other.normal_sum_;
     count_ += other.count_;
 }
 
@@ -37,10 +41,27 @@ double Qef::error_at(glm::dvec3 x) const {
 Qef::Solution Qef::solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance) const {
     if (count_ == 0) return {(lo + hi) * 0.5, 0, 0.0};
     const glm::dvec3 c = mean();
+    auto inside = [&lo, &hi](glm::dvec3 x) {
+        return glm::all(glm::greaterThanEqual(x, lo)) && glm::all(glm::lessThanEqual(x, hi));
+    };
+    // Most cells hold one smooth sheet, whose normals all but agree: the normals' mean
+    // direction u, refined by a power step, then carries almost all of A^T A. Where the
+    // rest, trace - u.Au, is within the tolerance of u.Au, the other two eigenvalues
+    // surely are, and the fit is the plane along u, without the eigensolver.
+    const double trace = ata_[0][0] + ata_[1][1] + ata_[2][2];
+    if (glm::length(normal_sum_) > 0.0) {
+        glm::dvec3 u = glm::normalize(ata_ * glm::normalize(normal_sum_));
+        const double along = glm::dot(u, ata_ * u);
+        if (along > 0.0 && trace - along <= relative_tolerance * along) {
+            const glm::dvec3 fit = c + u * (glm::dot(u, atb_ - ata_ * c) / along);
+            if (inside(fit)) return {fit, 1, error_at(fit)};
+        }
+    }
     Eigen::Matrix3d m;
     for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) m(r, k) = ata_[k][r];
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(m);
     const Eigen::Vector3d values = eigen.eigenvalues();   // ascending
     const Eigen::Matrix3d vectors = eigen.eigenvectors();
     // The residual at the mean, r = A^T b - A^T A c; the step from c is the
@@ -50,18 +71,64 @@ Qef::Solution Qef::solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance
     const double largest = std::max(values(2), 0.0);
     int rank = 0;
     for (int i = 0; i < 3; ++i) rank += values(i) > relative_tolerance * largest ? 1 : 0;
-    auto inside = [&lo, &hi](glm::dvec3 x) {
-        return glm::all(glm::greaterThanEqual(x, lo)) && glm::all(glm::lessThanEqual(x, hi));
-    };
-    // The largest eigenvalues first: rank k keeps the k largest.
-    for (int keep = rank; keep > 0; --keep) {
-        Eigen::Vector3d step = Eigen::Vector3d::Zero();
-        for (int i = 3 - keep; i < 3; ++i) step += vectors.col(i) * (vectors.col(i).dot(r) / values(i));
-        const glm::dvec3 x = c + glm::dvec3(step(0), step(1), step(2));
-        if (inside(x)) return {x, keep, error_at(x)};
+    if (rank == 0) {
+        const glm::dvec3 x = glm::clamp(c, lo, hi);
+        return {x, 0, error_at(x)};
     }
-    const glm::dvec3 x = glm::clamp(c, lo, hi);
-    return {x, 0, error_at(x)};
+    // Rank k keeps the k largest eigenvalues (the last k).
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    for (int i = 3 - rank; i < 3; ++i) step += vectors.col(i) * (vectors.col(i).dot(r) / values(i));
+    const glm::dvec3 fit = c + glm::dvec3(step(0), step(1), step(2));
+    if (inside(fit)) return {fit, rank, error_at(fit)};
+
+    // Outside the box, the best point inside it: the minimum of the kept directions'
+    // error about the fit, with a whisper of distance to the mean so that the other
+    // directions have one, over the box's faces, edges and corners.
+    glm::dmat3 kept(0.0);
+    for (int i = 3 - rank; i < 3; ++i) {
+        const glm::dvec3 v(vectors(0, i), vectors(1, i), vectors(2, i));
+        kept += values(i) * glm::outerProduct(v, v);
+    }
+    const double whisper = 1e-6 * largest;
+    const glm::dvec3 b = kept * fit + whisper * c;
+    kept += glm::dmat3(whisper);
+    auto energy = [&](glm::dvec3 x) { return glm::dot(x, kept * x) - 2.0 * glm::dot(b, x); };
+    glm::dvec3 best = glm::clamp(c, lo, hi);
+    double best_energy = energy(best);
+    // Each axis free, or held at the box's low or high side.
+    for (int pattern = 1; pattern < 27; ++pattern) {
+        int held[3];
+        for (int a = 0, p = pattern; a < 3; ++a, p /= 3) held[a] = p % 3;   // 0 free, 1 low, 2 high
+        glm::dvec3 x(0.0);
+        int free_axes[3];
+        int n = 0;
+        for (int a = 0; a < 3; ++a) {
+            if (held[a] == 0) free_axes[n++] = a;
+            else x[a] = held[a] == 1 ? lo[a] : hi[a];
+        }
+        // The free coordinates solve m_FF x_F = b_F - m_FH x_H.
+        double rhs[2] = {0.0, 0.0};
+        for (int i = 0; i < n; ++i) {
+            rhs[i] = b[free_axes[i]];
+            for (int a = 0; a < 3; ++a)
+                if (held[a] != 0) rhs[i] -= kept[a][free_axes[i]] * x[a];
+        }
+        if (n == 1) {
+            x[free_axes[0]] = rhs[0] / kept[free_axes[0]][free_axes[0]];
+        } else if (n == 2) {
+            const int p = free_axes[0], q = free_axes[1];
+            const double det = kept[p][p] * kept[q][q] - kept[q][p] * kept[p][q];
+            x[p] = (rhs[0] * kept[q][q] - rhs[1] * kept[q][p]) / det;
+            x[q] = (rhs[1] * kept[p][p] - rhs[0] * kept[p][q]) / det;
+        }
+        if (!inside(x)) continue;
+        const double e = energy(x);
+        if (e < best_energy) {
+            best_energy = e;
+            best = x;
+        }
+    }
+    return {best, rank, error_at(best), true};
 }
 
 }  // namespace imp

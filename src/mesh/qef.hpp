@@ -9,8 +9,8 @@
 // relative to the largest left out, and the solution taken nearest to the crossings'
 // mean in those. One plane (a flat face) then puts the vertex on the plane above the
 // mean, two (an edge) on the edge next to the mean, three (a corner) on the corner. A
-// solution outside the cell is solved again at lower rank, and failing that the vertex
-// is the mean, which lies in the cell.
+// solution outside the cell gives way to the best point inside it, by the same error
+// (an edge that leaves the cell puts the vertex where it leaves).
 
 #include <cstddef>
 
@@ -21,7 +21,7 @@ namespace imp {
 class Qef {
 public:
     // One crossing: a point on the surface and the surface's normal there (any length;
-    // it is normalised).
+    // it is normalised; a zero or non-finite one adds the point to the mean only).
     void add(glm::dvec3 point, glm::dvec3 normal);
     // Another cell's crossings, as when cells merge.
     void add(const Qef& other);
@@ -33,8 +33,9 @@ public:
 
     struct Solution {
         glm::dvec3 position{0.0};
-        int rank = 0;         // 0 (no crossings) to 3 (a corner)
+        int rank = 0;         // 0 (no normals) to 3 (a corner): the planes the fit kept
         double error = 0.0;   // error_at(position)
+        bool held = false;    // the fit fell outside the box, and this is the best point inside
     };
     // The best position inside the box [lo, hi]. Eigenvalues below
     // relative_tolerance times the largest count as zero.
@@ -45,6 +46,7 @@ private:
     glm::dvec3 atb_{0.0};    // sum of n (n . p)
     double btb_ = 0.0;       // sum of (n . p)^2
     glm::dvec3 point_sum_{0.0};
+    glm::dvec3 normal_sum_{0.0};   // of the unit normals
     std::size_t count_ = 0;
 };
 

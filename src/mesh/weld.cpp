@@ -10,6 +10,7 @@
 #include <tbb/parallel_invoke.h>
 
 #include "mesh/area_normals.hpp"
+#include "mesh/key_table.hpp"
 #include "base/huge_pages.hpp"
 
 namespace imp {
@@ -28,63 +29,11 @@ struct Numbering {
     std::uint32_t count = 0;
 };
 
-// Grid edge id -> vertex id, by open addressing in one allocation (a node-based map
-// would allocate per vertex). Many threads may add at once, and look up once the adding
-// is done. A slot keeps its key and id side by side, so that a probe costs one cache
-// line. For a small mesh the table is a few hundred KB, under the 1 MiB from which
-// HugePageAllocator maps huge pages, so it comes from the numbering's huge pages: from
-// the heap, its 4 KiB pages faulted in one by one were a third of the weld's time.
-class SharedEdgeIds {
-public:
-    SharedEdgeIds(std::size_t expected, std::pmr::memory_resource& memory)
-        : slots_(capacity_for(expected), &memory), mask_(slots_.size() - 1) {}
-
-    // False, keeping the id it has, if the key is there already.
-    bool add(std::uint64_t key, std::uint32_t id) {
-        const std::uint64_t stored = key + 1;
-        for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
-            std::uint64_t seen = kEmpty;
-            if (slots_[at].key.compare_exchange_strong(seen, stored, std::memory_order_relaxed)) {
-                slots_[at].id = id;
-                return true;
-            }
-            if (seen == stored) return false;
-        }
-    }
-
-    std::optional<std::uint32_t> find(std::uint64_t key) const {
-        const std::uint64_t stored = key + 1;
-        for (std::size_t at = slot(key);; at = (at + 1) & mask_) {
-            const std::uint64_t seen = slots_[at].key.load(std::memory_order_relaxed);
-            if (seen == stored) return slots_[at].id;
-            if (seen == kEmpty) return std::nullopt;
-        }
-    }
-
-private:
-    // Keys are stored plus one, so that a zeroed slot is empty (edge ids take 62 bits).
-    static constexpr std::uint64_t kEmpty = 0;
-    struct Slot {
-        std::atomic<std::uint64_t> key{kEmpty};
-        std::uint32_t id = 0;
-    };
-    static std::size_t capacity_for(std::size_t expected) {
-        std::size_t capacity = 16;
-        while (capacity < 2 * expected) capacity *= 2;
-        return capacity;
-    }
-    std::size_t slot(std::uint64_t key) const {
-        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
-    }
-    std::pmr::vector<Slot> slots_;   // every slot empty
-    std::size_t mask_;
-};
-
 // In merge order, one piece after another: a shared vertex takes its id in the first
 // piece that has it.
 void number_serially(std::span<const BrickPiece* const> pieces, std::span<const std::size_t> vertex_start,
                      std::size_t shared_count, Numbering& out) {
-    SharedEdgeIds shared(shared_count, out.memory);
+    KeyTable<std::uint32_t> shared(shared_count, out.memory);
     std::uint32_t next = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         const BrickPiece& piece = *pieces[p];
@@ -125,7 +74,7 @@ bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const
     }
     out.count = next;
 
-    SharedEdgeIds shared(owned_shared, out.memory);
+    KeyTable<std::uint32_t> shared(owned_shared, out.memory);
     std::atomic<bool> sound{true};
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const BrickPiece& piece = *pieces[p];
@@ -161,7 +110,24 @@ bool number_by_owners(std::span<const BrickPiece* const> pieces, std::span<const
 
 }  // namespace
 
-WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering how) {
+std::size_t fill_missing_normals(Mesh& mesh) {
+    const glm::vec3 none(0.0f);
+    std::size_t filled = 0;
+    std::vector<glm::dvec3> faces;
+    for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
+        if (mesh.normals[v] != none) continue;
+        if (faces.empty()) faces = area_normal_sums(mesh);
+        // A vertex whose triangles have no area has no direction at all; any unit
+        // vector keeps the normals valid.
+        const double length = glm::length(faces[v]);
+        mesh.normals[v] = length > 0.0 && std::isfinite(length) ? glm::vec3(faces[v] / length)
+                                                                : glm::vec3(0.0f, 0.0f, 1.0f);
+        ++filled;
+    }
+    return filled;
+}
+
+WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering how, WeldFinish finish) {
     std::vector<std::size_t> vertex_start(pieces.size() + 1, 0);
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
     std::size_t shared_count = 0;
@@ -215,20 +181,14 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
 
     // Pass 3: where the exact gradient vanished (a zero normal), fall back to the
     // faces around.
-    if (missing > 0) {
-        const glm::vec3 none(0.0f);
-        const std::vector<glm::dvec3> faces = area_normal_sums(mesh);
-        for (std::size_t v = 0; v < mesh.normals.size(); ++v) {
-            if (mesh.normals[v] != none) continue;
-            // A vertex whose triangles have no area has no direction at all; any unit
-            // vector keeps the normals valid.
-            const double length = glm::length(faces[v]);
-            mesh.normals[v] = length > 0.0 && std::isfinite(length) ? glm::vec3(faces[v] / length)
-                                                                    : glm::vec3(0.0f, 0.0f, 1.0f);
-        }
-    }
+    const bool complete = finish == WeldFinish::complete;
+    if (missing > 0 && complete) fill_missing_normals(mesh);
     result.normal_fallbacks = missing;
     result.first_new = std::move(numbering.first_new);
+    if (!complete) {
+        result.vertex_ids.assign(ids.begin(), ids.end());
+        result.vertex_start = std::move(vertex_start);
+    }
     return result;
 }
 

@@ -1,14 +1,15 @@
 // Meshes as slicers and mesh tools see them: welded by position, not by index. Where
 // the surface passes next to grid points (creases, faces on grid planes), marching
-// cubes crowds vertices together; snapping must leave no two vertices closer than
-// 1e-4 of a cell and no triangle smaller than 1e-8 of a cell's face, so that a weld by
-// position changes nothing.
+// cubes crowds vertices together, and the dual mesher's cells meet at sharp edges;
+// neither may leave two vertices closer than 1e-4 of a cell or a triangle smaller
+// than 1e-8 of a cell's face, so that a weld by position changes nothing.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -110,9 +111,11 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
     const Tape tape = compile_tape(shape);
     const MeshBox where = choose_mesh_box(shape, tape, request);
 
-    for (int threads : {1, 2}) {
-        SCOPED_TRACE(fmt::format("{} thread(s)", threads));
+    for (const auto& [method, threads] : {std::pair{MeshMethod::dual, 1}, std::pair{MeshMethod::dual, 2},
+                                          std::pair{MeshMethod::cubes, 1}, std::pair{MeshMethod::cubes, 2}}) {
+        SCOPED_TRACE(fmt::format("{}, {} thread(s)", method == MeshMethod::dual ? "dual" : "cubes", threads));
         MeshOptions options;
+        options.method = method;
         options.box = where.box;
         options.cell_size = where.cell;
         options.threads = threads;

@@ -8,6 +8,7 @@ add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
   mesher_test.cpp
+  dual_mesher_test.cpp
   area_normals_test.cpp
   weld_test.cpp
   qef_test.cpp

@@ -13,6 +13,7 @@
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "tape/evaluators.hpp"
+#include "describe_topology.hpp"
 #include "test_shapes.hpp"
 
 namespace imp {
@@ -23,18 +24,39 @@ using test::Field;
 
 Bounds cube_box(double h) { return Bounds::box(glm::dvec3(-h), glm::dvec3(h)); }
 
-MeshResult mesh_of(const Field& f, Bounds box, int resolution, MeshOptions o = {}) {
+// The method the running test meshes with: each suite's tests run for both.
+MeshMethod method_under_test = MeshMethod::dual;
+
+MeshOptions options() {
+    MeshOptions o;
+    o.method = method_under_test;
+    return o;
+}
+
+class Mesher : public ::testing::TestWithParam<MeshMethod> {
+protected:
+    void SetUp() override { method_under_test = GetParam(); }
+};
+class MesherStress : public Mesher {};
+// What only marching cubes does: vertices on the cell edges, edges bevelled.
+class CubesMesher : public ::testing::Test {
+protected:
+    void SetUp() override { method_under_test = MeshMethod::cubes; }
+};
+
+std::string method_name(const ::testing::TestParamInfo<MeshMethod>& info) {
+    return info.param == MeshMethod::dual ? "dual" : "cubes";
+}
+INSTANTIATE_TEST_SUITE_P(Methods, Mesher, ::testing::Values(MeshMethod::dual, MeshMethod::cubes), method_name);
+INSTANTIATE_TEST_SUITE_P(Methods, MesherStress, ::testing::Values(MeshMethod::dual, MeshMethod::cubes), method_name);
+
+MeshResult mesh_of(const Field& f, Bounds box, int resolution, MeshOptions o = options()) {
     o.box = box;
     o.resolution = resolution;
     return mesh_tape(f.tape, o);
 }
 
-std::string describe(const TopologyReport& r) {
-    return r.summary() + " (boundary " + std::to_string(r.boundary_edges) + ", non-manifold edges " +
-           std::to_string(r.nonmanifold_edges) + ", misoriented " + std::to_string(r.misoriented_edges) +
-           ", non-manifold vertices " + std::to_string(r.nonmanifold_vertices) + ", degenerate " +
-           std::to_string(r.degenerate_triangles) + ")";
-}
+using test::describe;
 
 void expect_closed(const Mesh& mesh, long long euler) {
     const TopologyReport r = analyze_topology(mesh);
@@ -56,17 +78,17 @@ double worst_refinement(const Field& f, const MeshResult& r) {
     return worst;
 }
 
-TEST(Mesher, SphereIsAClosedSphere) {
+TEST_P(Mesher, SphereIsAClosedSphere) {
     const Field f = test::sphere(1.0);
     const MeshResult r = mesh_of(f, cube_box(1.3), 40);
     expect_closed(r.mesh, 2);
     EXPECT_NEAR(analyze_topology(r.mesh).signed_volume, 4.0 / 3.0 * std::numbers::pi, 0.02);
 }
 
-TEST(Mesher, StopsOnceCancelled) {
+TEST_P(Mesher, StopsOnceCancelled) {
     const Field f = test::sphere(1.0);
     std::atomic<bool> cancel{true};
-    MeshOptions o;
+    MeshOptions o = options();
     o.cancel = &cancel;
     EXPECT_THROW(mesh_of(f, cube_box(1.3), 40, o), MeshCancelled);
     // Turned on while the layers run (from the progress callback, as a signal would).
@@ -81,9 +103,9 @@ TEST(Mesher, StopsOnceCancelled) {
     expect_closed(mesh_of(f, cube_box(1.3), 40, o).mesh, 2);
 }
 
-TEST(Mesher, StopsOnceTheTrianglesPassTheMemoryLimit) {
+TEST_P(Mesher, StopsOnceTheTrianglesPassTheMemoryLimit) {
     const Field f = test::sphere(1.0);
-    MeshOptions o;
+    MeshOptions o = options();
     // A sphere at resolution 40 has several thousand triangles; room for a hundred.
     o.max_memory = static_cast<std::size_t>(100 * kMeshBytesPerTriangle);
     try {
@@ -97,7 +119,7 @@ TEST(Mesher, StopsOnceTheTrianglesPassTheMemoryLimit) {
     EXPECT_GT(mesh_of(f, cube_box(1.3), 40, o).mesh.triangle_count(), 100u);
 }
 
-TEST(Mesher, SphereVerticesLieOnTheSphereAtResolution64) {
+TEST_F(CubesMesher, SphereVerticesLieOnTheSphereAtResolution64) {
     const Field f = test::sphere(0.8, {0.1, -0.05, 0.02});
     const MeshResult r = mesh_of(f, cube_box(1.0), 64);
     expect_closed(r.mesh, 2);
@@ -108,7 +130,7 @@ TEST(Mesher, SphereVerticesLieOnTheSphereAtResolution64) {
     EXPECT_GT(r.mesh.positions.size(), 10000u);
 }
 
-TEST(Mesher, NormalsAreUnitAndPointOutwards) {
+TEST_P(Mesher, NormalsAreUnitAndPointOutwards) {
     const Field f = test::sphere(1.0);
     const MeshResult r = mesh_of(f, cube_box(1.25), 32);
     ASSERT_EQ(r.mesh.normals.size(), r.mesh.positions.size());
@@ -120,7 +142,7 @@ TEST(Mesher, NormalsAreUnitAndPointOutwards) {
     EXPECT_EQ(r.stats.normal_fallbacks, 0u);
 }
 
-TEST(Mesher, TorusHasEulerCharacteristicZero) {
+TEST_P(Mesher, TorusHasEulerCharacteristicZero) {
     const Field f = test::torus(1.0, 0.35);
     const MeshResult r = mesh_of(f, Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 60);
     expect_closed(r.mesh, 0);
@@ -128,13 +150,13 @@ TEST(Mesher, TorusHasEulerCharacteristicZero) {
                 2.0 * std::numbers::pi * std::numbers::pi * 1.0 * 0.35 * 0.35, 0.03);
 }
 
-TEST(Mesher, PiercedCubeHasEulerCharacteristicMinusEight) {
+TEST_P(Mesher, PiercedCubeHasEulerCharacteristicMinusEight) {
     const Field f = test::pierced_cube(0.6, 0.3);
     const MeshResult r = mesh_of(f, cube_box(0.8), 48);
     expect_closed(r.mesh, -8);
 }
 
-TEST(Mesher, TwoSphereCsgGivesSpheres) {
+TEST_P(Mesher, TwoSphereCsgGivesSpheres) {
     for (Csg op : {Csg::Union, Csg::Intersection, Csg::Difference}) {
         SCOPED_TRACE(static_cast<int>(op));
         const Field f = test::two_spheres(op);
@@ -143,7 +165,7 @@ TEST(Mesher, TwoSphereCsgGivesSpheres) {
     }
 }
 
-TEST(Mesher, RefinementPutsVerticesOnTheSurface) {
+TEST_P(Mesher, RefinementPutsVerticesOnTheSurface) {
     // Not a distance field: linear interpolation alone is off by a good part of a cell.
     const Field f = test::ellipsoid(1.0, 0.6, 0.4);
     const MeshResult r = mesh_of(f, cube_box(1.1), 24);
@@ -151,7 +173,7 @@ TEST(Mesher, RefinementPutsVerticesOnTheSurface) {
     EXPECT_LT(worst_refinement(f, r), 1e-4);
 }
 
-TEST(Mesher, EveryTriangleFacesAlongTheGradient) {
+TEST_P(Mesher, EveryTriangleFacesAlongTheGradient) {
     // Counter-clockwise from outside: each triangle's normal points where f grows.
     for (const Field& f : {test::ellipsoid(1.0, 0.6, 0.4), test::torus(0.7, 0.25)}) {
         const MeshResult r = mesh_of(f, cube_box(1.1), 48);
@@ -169,11 +191,11 @@ TEST(Mesher, EveryTriangleFacesAlongTheGradient) {
     }
 }
 
-TEST(Mesher, BoxFacesOnGridPlanesStayManifold) {
+TEST_F(CubesMesher, BoxFacesOnGridPlanesStayManifold) {
     // Half-side 0.75 with cells of 0.05 from -1: every face lies on a grid plane, so the
     // field is 0 (up to float rounding) at whole sheets of grid points.
     const Field f = test::cube(0.75);
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = cube_box(1.0);
     o.cell_size = 0.05;
     const MeshResult r = mesh_tape(f.tape, o);
@@ -189,7 +211,7 @@ TEST(Mesher, BoxFacesOnGridPlanesStayManifold) {
     }
 }
 
-TEST(Mesher, VerticesSettleInFloatBatches) {
+TEST_F(CubesMesher, VerticesSettleInFloatBatches) {
     // A sphere, and a cube whose faces lie on grid planes (roots exactly at the outside
     // end of an edge): the float steps place every vertex within 1e-4 cells of the
     // surface, and none is left to double Newton. On the sphere that takes under three
@@ -198,7 +220,7 @@ TEST(Mesher, VerticesSettleInFloatBatches) {
     const Field sphere = test::sphere(0.8, {0.1, -0.05, 0.02});
     const Field cube = test::cube(0.75);
     for (const Field* f : {&sphere, &cube}) {
-        MeshOptions o;
+        MeshOptions o = options();
         o.box = cube_box(1.0);
         o.cell_size = 0.05;
         const MeshResult r = mesh_tape(f->tape, o);
@@ -211,7 +233,7 @@ TEST(Mesher, VerticesSettleInFloatBatches) {
     }
 }
 
-TEST(Mesher, PlanesThroughGridPointsStayManifold) {
+TEST_P(Mesher, PlanesThroughGridPointsStayManifold) {
     // Two spheres touching the grid in many points, and a slab whose faces lie on grid
     // planes, at several brick sizes so some sheets of zeros fall on brick faces.
     Field f;
@@ -221,7 +243,7 @@ TEST(Mesher, PlanesThroughGridPointsStayManifold) {
     f.compile();
     for (int brick : {4, 5, 16}) {
         SCOPED_TRACE(brick);
-        MeshOptions o;
+        MeshOptions o = options();
         o.box = cube_box(1.25);
         o.cell_size = 0.125;
         o.brick_cells = brick;
@@ -229,12 +251,12 @@ TEST(Mesher, PlanesThroughGridPointsStayManifold) {
     }
 }
 
-TEST(Mesher, ShapeCutByTheBoxIsOpenAndCapClosesIt) {
+TEST_P(Mesher, ShapeCutByTheBoxIsOpenAndCapClosesIt) {
     // The lower half of the box cuts a unit sphere through its equator: an open
     // hemisphere, which the cap closes with a disc on z = 0.
     const Field f = test::sphere(1.0);
     const Bounds box = Bounds::box({-1.25, -1.25, 0.0}, {1.25, 1.25, 1.25});
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = box;
     o.resolution = 40;
     const MeshResult open = mesh_tape(f.tape, o);
@@ -254,11 +276,11 @@ TEST(Mesher, ShapeCutByTheBoxIsOpenAndCapClosesIt) {
     }
 }
 
-TEST(Mesher, OpenMeshEndsExactlyOnTheBox) {
+TEST_P(Mesher, OpenMeshEndsExactlyOnTheBox) {
     // 0.95 high is 15.2 cells of 0.0625: the last cell stretches to end on the box, so
     // the band cut from the sphere ends exactly on both faces.
     const Field f = test::sphere(1.0);
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = Bounds::box({-1.25, -1.25, -0.37}, {1.25, 1.25, 0.58});
     o.resolution = 40;
     const MeshResult open = mesh_tape(f.tape, o);
@@ -283,10 +305,10 @@ TEST(Mesher, OpenMeshEndsExactlyOnTheBox) {
                 std::numbers::pi * (primitive(0.58) - primitive(-0.37)), 0.02);
 }
 
-TEST(Mesher, CapClosesAShapeLargerThanTheBox) {
+TEST_P(Mesher, CapClosesAShapeLargerThanTheBox) {
     // A sphere bigger than the whole box: the cap alone makes the box's surface.
     const Field f = test::sphere(5.0);
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = Bounds::box({-1.0, -0.5, -0.25}, {1.0, 0.5, 0.25});
     o.resolution = 16;
     o.cap = true;
@@ -302,9 +324,9 @@ bool same_mesh(const Mesh& a, const Mesh& b) {
     return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
 }
 
-TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
+TEST_P(Mesher, OutputIsTheSameForAnyThreadCount) {
     const Field f = test::pierced_cube(0.6, 0.3);
-    MeshOptions o;
+    MeshOptions o = options();
     o.brick_cells = 4;
     o.threads = 1;
     const MeshResult one = mesh_of(f, cube_box(0.8), 40, o);
@@ -317,11 +339,11 @@ TEST(Mesher, OutputIsTheSameForAnyThreadCount) {
 // Spheres stacked along z, with whole layers of bricks between them pruned away:
 // layers are meshed as tasks that start one another, and neither the gaps nor the
 // thread count may change the mesh.
-TEST(Mesher, LayersWithGapsBetweenThemMeshAsOne) {
+TEST_P(Mesher, LayersWithGapsBetweenThemMeshAsOne) {
     std::vector<test::Ball> balls;
     for (double z : {-0.75, -0.3, 0.05, 0.7}) balls.push_back({{0.1 * z, -0.05, z}, 0.17});
     const Field f = test::union_of(balls);
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = cube_box(1.0);
     o.cell_size = 0.03125;
     o.brick_cells = 3;
@@ -338,14 +360,14 @@ TEST(Mesher, LayersWithGapsBetweenThemMeshAsOne) {
     }
 }
 
-TEST(Mesher, PruningNeverChangesTheMesh) {
+TEST_P(Mesher, PruningNeverChangesTheMesh) {
     const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
                                        test::pierced_cube(0.5, 0.25), test::two_spheres(Csg::Difference),
                                        test::cube(0.5), test::sphere_cloud(30, 99)};
     for (std::size_t i = 0; i < fields.size(); ++i) {
         SCOPED_TRACE(i);
         for (int brick : {2, 4, 7}) {
-            MeshOptions o;
+            MeshOptions o = options();
             o.box = cube_box(1.0 + 0.6 * (i == 3));
             o.cell_size = 0.0625;
             o.brick_cells = brick;
@@ -365,7 +387,7 @@ TEST(Mesher, PruningNeverChangesTheMesh) {
     }
 }
 
-TEST(Mesher, WeldingByOwnersGivesTheMergeOrderNumbering) {
+TEST_P(Mesher, WeldingByOwnersGivesTheMergeOrderNumbering) {
     // Vertices numbered on all cores by the brick that owns them get exactly the ids
     // that numbering brick after brick gives; the fast way is taken for all of these.
     const std::vector<Field> fields = {test::sphere(0.7, {0.1, 0.0, -0.1}), test::torus(0.6, 0.2),
@@ -374,7 +396,7 @@ TEST(Mesher, WeldingByOwnersGivesTheMergeOrderNumbering) {
     for (std::size_t i = 0; i < fields.size(); ++i) {
         for (int brick : {2, 5, 16}) {
             SCOPED_TRACE(std::to_string(i) + ", brick " + std::to_string(brick));
-            MeshOptions o;
+            MeshOptions o = options();
             o.box = cube_box(1.0 + 0.6 * (i == 3));
             o.cell_size = 0.05;
             o.brick_cells = brick;
@@ -389,11 +411,11 @@ TEST(Mesher, WeldingByOwnersGivesTheMergeOrderNumbering) {
     }
 }
 
-TEST(Mesher, BrickSizeDoesNotChangeTheSurface) {
+TEST_P(Mesher, BrickSizeDoesNotChangeTheSurface) {
     // Bricks change the order vertices are found in, not which vertices exist.
     const Field f = test::torus(0.6, 0.25);
     auto sorted_positions = [&](int brick) {
-        MeshOptions o;
+        MeshOptions o = options();
         o.brick_cells = brick;
         auto p = mesh_of(f, cube_box(1.0), 30, o).mesh.positions;
         std::sort(p.begin(), p.end(), [](glm::vec3 a, glm::vec3 b) {
@@ -406,7 +428,7 @@ TEST(Mesher, BrickSizeDoesNotChangeTheSurface) {
     EXPECT_EQ(whole, sorted_positions(16));
 }
 
-TEST(Mesher, BricksOfMoreThan65536VerticesKeepTheirTriangles) {
+TEST_P(Mesher, BricksOfMoreThan65536VerticesKeepTheirTriangles) {
     // A dense gyroid in one brick of 128^3 cells: its piece needs 32-bit indices, where
     // bricks of 16 use 16-bit ones. The triangles, as triples of positions, must agree.
     test::Field f;
@@ -418,7 +440,7 @@ TEST(Mesher, BricksOfMoreThan65536VerticesKeepTheirTriangles) {
     f.root = g.add(g.add(sc(g.x(), g.y()), sc(g.y(), g.z())), sc(g.z(), g.x()));
     f.compile();
     auto triangles = [&](int brick) {
-        MeshOptions o;
+        MeshOptions o = options();
         o.brick_cells = brick;
         const Mesh mesh = mesh_of(f, cube_box(1.0), 128, o).mesh;
         std::vector<std::array<glm::vec3, 3>> out;
@@ -441,9 +463,9 @@ TEST(Mesher, BricksOfMoreThan65536VerticesKeepTheirTriangles) {
     EXPECT_EQ(whole, triangles(16).second);
 }
 
-TEST(Mesher, EachGridPointIsEvaluatedOnceInABrick) {
+TEST_P(Mesher, EachGridPointIsEvaluatedOnceInABrick) {
     const Field f = test::sphere(0.9);
-    MeshOptions o;
+    MeshOptions o = options();
     o.prune = false;
     o.brick_cells = 32;
     const MeshResult r = mesh_of(f, cube_box(1.0), 32, o);
@@ -454,9 +476,9 @@ TEST(Mesher, EachGridPointIsEvaluatedOnceInABrick) {
 }
 
 // Points on faces, edges and corners shared by bricks are evaluated by one of them.
-TEST(Mesher, EachGridPointIsEvaluatedOnceAcrossBricks) {
+TEST_P(Mesher, EachGridPointIsEvaluatedOnceAcrossBricks) {
     const Field f = test::sphere(0.9);
-    MeshOptions o;
+    MeshOptions o = options();
     o.prune = false;
     o.brick_cells = 8;
     const MeshResult r = mesh_of(f, cube_box(1.0), 32, o);
@@ -488,8 +510,8 @@ Field plane_at(double height) {
 
 // With pruning, the sampled bricks are one or two layers of z, and their points are
 // counted once: a layer of b cells has b + 1 planes of points, two have 2b + 1.
-TEST(Mesher, PrunedBricksShareTheirPointsToo) {
-    MeshOptions o;
+TEST_P(Mesher, PrunedBricksShareTheirPointsToo) {
+    MeshOptions o = options();
     o.brick_cells = 8;   // 4 bricks along each axis of 32 cells, 0.5 thick
     const MeshResult one = mesh_of(plane_at(0.1), cube_box(1.0), 32, o);
     EXPECT_EQ(one.stats.bricks_sampled, 16u);
@@ -509,11 +531,11 @@ TEST(Mesher, PrunedBricksShareTheirPointsToo) {
 // A row of spheres well apart: the boxes around one sphere all drop the others, and
 // share one tape between them rather than each making its own copy. The mesh is the
 // one the whole tape gives.
-TEST(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
+TEST_P(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
     std::vector<test::Ball> balls;
     for (int i = 0; i < 6; ++i) balls.push_back({{-1.5 + 0.6 * i, 0.0, 0.0}, 0.2});
     const Field f = test::union_of(balls);
-    MeshOptions o;
+    MeshOptions o = options();
     o.box = Bounds::box(glm::dvec3(-1.9, -0.4, -0.4), glm::dvec3(1.9, 0.4, 0.4));
     o.cell_size = 1.0 / 64.0;
     o.brick_cells = 4;
@@ -534,9 +556,9 @@ TEST(Mesher, BoxesThatProveTheSameChoicesShareOneTape) {
     expect_closed(shared.mesh, 12);
 }
 
-TEST(Mesher, VertexTapesOnlyWhenAskedFor) {
+TEST_P(Mesher, VertexTapesOnlyWhenAskedFor) {
     const Field f = test::sphere_cloud(20, 3);
-    MeshOptions o;
+    MeshOptions o = options();
     o.brick_cells = 8;
     const MeshResult with = mesh_of(f, cube_box(1.1), 48, o);
     ASSERT_FALSE(with.vertex_tapes.empty());
@@ -547,9 +569,9 @@ TEST(Mesher, VertexTapesOnlyWhenAskedFor) {
     EXPECT_TRUE(same_mesh(with.mesh, without.mesh));
 }
 
-TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
+TEST_P(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
     const Field f = test::sphere(1.0);
-    MeshOptions o;
+    MeshOptions o = options();
     o.brick_cells = 8;
     const MeshResult r = mesh_of(f, cube_box(1.5), 128, o);
     EXPECT_EQ(r.stats.bricks, 16u * 16u * 16u);
@@ -559,10 +581,10 @@ TEST(Mesher, PruningSamplesOnlyBricksNearTheSurface) {
     expect_closed(r.mesh, 2);
 }
 
-TEST(Mesher, ProgressRisesToOne) {
+TEST_P(Mesher, ProgressRisesToOne) {
     const Field f = test::sphere(1.0);
     std::vector<double> seen;
-    MeshOptions o;
+    MeshOptions o = options();
     o.brick_cells = 4;
     o.threads = 2;
     o.progress = [&](double x) { seen.push_back(x); };
@@ -576,10 +598,10 @@ TEST(Mesher, ProgressRisesToOne) {
 // A progress callback that throws (a caller giving up) stops the meshing: the error
 // comes out of mesh_tape, from whichever layer's task met it, and nothing waits on the
 // layers it stopped. Unpruned, all progress is reported as bricks are meshed.
-TEST(Mesher, AnErrorInProgressStopsTheMeshing) {
+TEST_P(Mesher, AnErrorInProgressStopsTheMeshing) {
     const Field f = test::sphere(1.0);
     for (int threads : {1, 2}) {
-        MeshOptions o;
+        MeshOptions o = options();
         o.brick_cells = 4;
         o.prune = false;
         o.threads = threads;
@@ -593,7 +615,7 @@ TEST(Mesher, AnErrorInProgressStopsTheMeshing) {
     }
 }
 
-TEST(Mesher, VanishingGradientFallsBackToFaceNormals) {
+TEST_P(Mesher, VanishingGradientFallsBackToFaceNormals) {
     // floor() is flat: its gradient is 0 everywhere, and the surface is the plane where
     // it steps from -1 to 0, at x = -0.37; the outside is towards +x.
     Field f;
@@ -609,7 +631,7 @@ TEST(Mesher, VanishingGradientFallsBackToFaceNormals) {
     }
 }
 
-TEST(Mesher, UndefinedFieldCountsAsOutside) {
+TEST_P(Mesher, UndefinedFieldCountsAsOutside) {
     // sqrt(x) - 0.5 is NaN for x < 0: treated as outside, never as a crash or a NaN vertex.
     Field f;
     Graph& g = *f.graph;
@@ -626,15 +648,15 @@ TEST(Mesher, UndefinedFieldCountsAsOutside) {
     EXPECT_TRUE(t.manifold_with_boundary()) << describe(t);
 }
 
-TEST(Mesher, EmptyAndFullBoxesGiveNoTriangles) {
+TEST_P(Mesher, EmptyAndFullBoxesGiveNoTriangles) {
     const Field f = test::sphere(1.0);
     EXPECT_EQ(mesh_of(f, Bounds::box(glm::dvec3(2.0), glm::dvec3(3.0)), 16).mesh.triangle_count(), 0u);
     EXPECT_EQ(mesh_of(f, cube_box(0.3), 16).mesh.triangle_count(), 0u);
 }
 
-TEST(Mesher, BadOptionsAreClearErrors) {
+TEST_P(Mesher, BadOptionsAreClearErrors) {
     const Field f = test::sphere(1.0);
-    MeshOptions o;
+    MeshOptions o = options();
     o.resolution = 16;
     o.box = Bounds::everything();
     EXPECT_THROW(mesh_tape(f.tape, o), std::invalid_argument);
@@ -669,7 +691,7 @@ TEST(Mesher, BadOptionsAreClearErrors) {
 namespace imp {
 namespace {
 
-TEST(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
+TEST_P(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
     // round() of a wavy field is -1, 0 or 1 nearly everywhere: sheets, lines and isolated
     // grid points of exact zeros, and signs that flip between neighbouring points. Capped,
     // every such field must still mesh to a closed, consistently oriented manifold.
@@ -685,7 +707,7 @@ TEST(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
                                  wave(g.z(), k + 2.0, 0.7 + seed));
         f.root = g.unary(Op::Round, g.mul(sum, g.constant(0.9)));
         f.compile();
-        MeshOptions o;
+        MeshOptions o = options();
         o.box = Bounds::box(glm::dvec3(-1.0), glm::dvec3(1.0));
         o.cell_size = 0.125;   // grid points on round coordinates
         o.brick_cells = 5;
@@ -702,13 +724,13 @@ TEST(MesherStress, ExactZerosEverywhereStillGiveAClosedManifold) {
     }
 }
 
-TEST(MesherStress, CloudsOfSpheresAreClosedManifolds) {
+TEST_P(MesherStress, CloudsOfSpheresAreClosedManifolds) {
     // Cells whose polygon crosses an ambiguous face twice must not triangulate across
     // that face: the neighbour could draw the same diagonal.
     for (unsigned seed : {12345u, 777u, 4242u}) {
         SCOPED_TRACE(seed);
         const test::Field f = test::sphere_cloud(200, seed);
-        MeshOptions o;
+        MeshOptions o = options();
         o.box = Bounds::box(glm::dvec3(-1.2), glm::dvec3(1.2));
         o.resolution = 64;
         o.brick_cells = 8;   // a deeper octree, so bricks get short tapes
@@ -720,7 +742,7 @@ TEST(MesherStress, CloudsOfSpheresAreClosedManifolds) {
     }
 }
 
-TEST(MesherStress, SurfaceThroughManyGridPointsStaysClosed) {
+TEST_P(MesherStress, SurfaceThroughManyGridPointsStaysClosed) {
     // |x| + |y| + |z| - 0.5 (an octahedron) passes exactly through grid points and along
     // grid diagonals when the cell is 1/16.
     test::Field f;
@@ -729,7 +751,7 @@ TEST(MesherStress, SurfaceThroughManyGridPointsStaysClosed) {
     f.compile();
     for (double cell : {1.0 / 16, 1.0 / 20, 0.1}) {
         SCOPED_TRACE(cell);
-        MeshOptions o;
+        MeshOptions o = options();
         o.box = Bounds::box(glm::dvec3(-1.0), glm::dvec3(1.0));
         o.cell_size = cell;
         o.brick_cells = 6;

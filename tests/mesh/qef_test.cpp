@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <glm/glm.hpp>
@@ -71,15 +72,23 @@ TEST(Qef, NearlyParallelNormalsDoNotThrowTheVertexAway) {
     expect_near({0.4, q.mean().y, q.mean().z}, s.position, 1e-6);
 }
 
-TEST(Qef, ACornerOutsideTheCellFallsBackToALowerRankInside) {
+TEST(Qef, AnEdgeOutsideTheCellGivesTheBestPointInside) {
     // Two planes whose edge passes outside the cell next to the crossings' mean: the
-    // vertex goes onto one plane instead, inside the cell.
+    // vertex is where the error is least inside the cell, on its side y = 0.
     Qef q;
     q.add({0.9, 0.1, 0.5}, glm::normalize(glm::dvec3(1.0, 0.05, 0.0)));
     q.add({0.95, 0.3, 0.5}, glm::normalize(glm::dvec3(1.0, -0.05, 0.0)));
     const Qef::Solution s = q.solve(kLo, kHi, 1e-9);
-    EXPECT_LT(s.rank, 2);
+    EXPECT_EQ(s.rank, 2);
     EXPECT_TRUE(glm::all(glm::greaterThanEqual(s.position, kLo)) && glm::all(glm::lessThanEqual(s.position, kHi)));
+    EXPECT_DOUBLE_EQ(s.position.y, 0.0);
+    double least = INFINITY;
+    for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 40; ++j)
+            for (int k = 0; k <= 40; k += 10) least = std::min(least, q.error_at(glm::dvec3(i, j, k) / 40.0));
+    EXPECT_LE(s.error, least * (1.0 + 1e-6));
+    // The lower-rank answer, a point on one plane, is worse.
+    EXPECT_LT(s.error, q.error_at({0.925, 0.2, 0.5}));
 }
 
 TEST(Qef, MergedQefsSolveAsOne) {

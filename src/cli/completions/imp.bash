@@ -11,6 +11,7 @@ _imp() {
     case $previous in
         --colormap) mapfile -t COMPREPLY < <(compgen -W "jet hsv viridis coolwarm gray" -- "$cur"); return ;;
         --color) mapfile -t COMPREPLY < <(compgen -W "mean gauss kmax kmin none" -- "$cur"); return ;;
+        --mesher) mapfile -t COMPREPLY < <(compgen -W "dual cubes" -- "$cur"); return ;;
         -o|--output) mapfile -t COMPREPLY < <(compgen -f -- "$cur"); return ;;
     esac
     if [[ $cur == -* ]]; then

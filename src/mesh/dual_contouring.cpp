@@ -1,0 +1,420 @@
+#include "mesh/dual_contouring.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <utility>
+
+#include "base/stopwatch.hpp"
+#include "mesh/qef.hpp"
+
+namespace imp {
+
+namespace {
+
+// The brick's cells for dual_faces.hpp, by global index.
+struct BrickCells {
+    const BrickRange& range;
+    const DualScratch& scratch;
+    const BrickPolygons& polygons;
+    const BrickPiece& piece;
+
+    const DualCell* cell(const CellIndex& c) const {
+        std::int64_t l[3];
+        for (int a = 0; a < 3; ++a) {
+            l[a] = c[a] - range.first[a];
+            if (l[a] < 0 || l[a] >= range.cells[a]) return nullptr;
+        }
+        const DualCell& d = scratch.cells[static_cast<std::size_t>(l[0] + range.cells[0] * (l[1] + range.cells[1] * l[2]))];
+        return d.bits != 0 ? &d : nullptr;
+    }
+    std::uint32_t crossing(const CellIndex& c, int edge) const {
+        const int corner = cube_faces().low_corner[edge];
+        const std::size_t point = polygons.point_index(c[0] - range.first[0] + (corner & 1),
+                                                       c[1] - range.first[1] + (corner >> 1 & 1),
+                                                       c[2] - range.first[2] + (corner >> 2 & 1));
+        return static_cast<std::uint32_t>(polygons.vertex_on_edge(point * 3 + static_cast<std::size_t>(edge / 4)));
+    }
+    // As stored, in float: the faces across bricks decide from the welded mesh's floats,
+    // and the same quad must split the same way wherever it is made.
+    glm::dvec3 position(std::uint32_t v) const { return glm::dvec3(piece.vertices[v].position); }
+    glm::dvec3 normal(std::uint32_t v) const { return glm::dvec3(piece.vertices[v].normal); }
+};
+
+struct TriangleList {
+    std::vector<std::uint32_t>& out;
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { out.insert(out.end(), {a, b, c}); }
+};
+
+// Float batches of Newton steps onto the surface, and double steps after.
+constexpr int kFloatRounds = 3;
+constexpr int kDoubleSteps = 4;
+
+// How far, in cells, dual vertices keep inside their cell's faces.
+constexpr double kVertexInset = 2e-4;
+// Crossings whose normals are this close (the cosine of 20 degrees) lie on one face.
+constexpr double kSameFace = 0.94;
+// Newton steps that stall this near the surface (in cells) have done what they can.
+constexpr double kNearEnough = 1e-2;
+
+glm::vec3 unit_or_zero(glm::vec3 g) {
+    const float len = glm::length(g);
+    return std::isfinite(len) && len > 0.0f ? g / len : glm::vec3(0.0f);
+}
+
+class BrickDual {
+public:
+    BrickDual(const Grid& grid, const BrickRange& range, std::span<const float> values, MeshField& field,
+              const VertexPlacement& placement, DualScratch& scratch)
+        : range_(range), field_(field), scratch_(scratch), piece_(&scratch.polygons.pieces),
+          polygons_(grid, range, values, field, placement, scratch.polygons, piece_), placement_(placement) {}
+
+    BrickPiece run() {
+        scratch_.triangles.clear();
+        scratch_.touched.clear();
+        if (!polygons_.has_sign_change()) return std::move(piece_);
+        Stopwatch watch;
+        polygons_.extract();
+        piece_.seconds_extract = watch.lap();
+        polygons_.place_vertices();
+        crossings_ = static_cast<std::uint32_t>(piece_.vertices.size());
+        place_dual_vertices();
+        piece_.seconds_refine = watch.lap();
+        const BrickCells cells{range_, scratch_, polygons_, piece_};
+        TriangleList out{scratch_.triangles};
+        emit_interior_rings(cells, out);
+        emit_interior_segments(cells, out);
+        polygons_.forget_edges();
+        keep_used_vertices();
+        record_seam_cells();
+        for (std::uint32_t c : scratch_.touched) scratch_.cells[c] = DualCell{};
+        if (piece_.vertices.size() <= 65536)
+            piece_.small_triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        else
+            piece_.triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
+        piece_.seconds_extract += watch.seconds();
+        return std::move(piece_);
+    }
+
+private:
+    std::int64_t cell_count() const { return range_.cells[0] * range_.cells[1] * range_.cells[2]; }
+    CellIndex local_cell(std::uint32_t c) const {
+        const std::int64_t nx = range_.cells[0], ny = range_.cells[1];
+        return {c % nx, c / nx % ny, c / (nx * ny)};
+    }
+    CellIndex global_cell(std::uint32_t c) const {
+        CellIndex l = local_cell(c);
+        for (int a = 0; a < 3; ++a) l[a] += range_.first[a];
+        return l;
+    }
+    std::uint8_t case_of(const CellIndex& l) const {
+        const std::uint8_t* in = scratch_.polygons.inside.data();
+        std::uint8_t bits = 0;
+        for (int c = 0; c < 8; ++c)
+            bits = static_cast<std::uint8_t>(
+                bits | in[polygons_.point_index(l[0] + (c & 1), l[1] + (c >> 1 & 1), l[2] + (c >> 2 & 1))] << c);
+        return bits;
+    }
+
+    // One vertex per polygon, where its crossings' planes best meet inside its cell.
+    void place_dual_vertices() {
+        if (scratch_.cells.size() < static_cast<std::size_t>(cell_count())) scratch_.cells.resize(cell_count());
+        const auto& sizes = scratch_.polygons.polygon_sizes;
+        const std::uint32_t* ids = scratch_.polygons.polygon_vertices.data();
+        const std::size_t n = sizes.size();
+        scratch_.dual_positions.resize(n);
+        scratch_.feature_normals.resize(n);
+        for (std::size_t q = 0; q < n; ++q) {
+            const std::uint32_t c = scratch_.polygons.polygon_cells[q];
+            DualCell& cell = scratch_.cells[c];
+            if (cell.bits == 0) {
+                cell = {case_of(local_cell(c)), crossings_ + static_cast<std::uint32_t>(q)};
+                scratch_.touched.push_back(c);
+            }
+            Qef qef;
+            for (std::uint8_t v = 0; v < sizes[q]; ++v)
+                qef.add(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
+            // Fitted in the whole cell, as an edge may lie in one of its faces, then kept
+            // off the faces.
+            const auto [cell_lo, cell_hi] = cell_box(q);
+            const auto [lo, hi] = vertex_box(q);
+            Qef::Solution fit = qef.solve(cell_lo, cell_hi, kQefRankTolerance);
+            if (fit.held && fit.rank == 3) fit = edge_through_cell(qef, fit, ids, sizes[q], cell_lo, cell_hi);
+            glm::dvec3 x = glm::clamp(fit.position, lo, hi);
+            glm::dvec3 facing(0.0);
+            for (std::uint8_t v = 0; v < sizes[q]; ++v) facing += glm::dvec3(piece_.vertices[ids[v]].normal);
+            // A fit that leaves the polygon's fan folded is no feature: the mean is safer.
+            const bool feature = fit.rank >= 2 && fan_faces_out(x, ids, sizes[q]);
+            if (fit.rank >= 2 && !feature) x = glm::clamp(qef.mean(), lo, hi);
+            scratch_.dual_positions[q] = x;
+            // On an edge or corner the gradient is one side's; the crossings' mean normal
+            // faces every side the vertex's triangles lie on.
+            scratch_.feature_normals[q] = feature ? glm::vec3(glm::normalize(facing)) : glm::vec3(0.0f);
+            ids += sizes[q];
+        }
+        settle_dual_vertices();
+    }
+
+    // Newton steps along the gradient, in float batches, take each vertex onto the
+    // surface (a plane's or an edge's vertex is there already) while it stays in its
+    // cell; the few float cannot settle take double steps. The last batch's gradients
+    // are the normals.
+    void settle_dual_vertices() {
+        const std::size_t n = scratch_.dual_positions.size();
+        std::vector<std::uint8_t>& settled = scratch_.settled;
+        settled.assign(n, 0);
+        scratch_.values_at.resize(n);
+        scratch_.gradients_at.resize(n);
+        // Each round evaluates the vertices the last one moved.
+        std::vector<std::uint32_t>& active = scratch_.active;
+        active.resize(n);
+        for (std::size_t q = 0; q < n; ++q) active[q] = static_cast<std::uint32_t>(q);
+        for (int round = 0; round < kFloatRounds && !active.empty(); ++round) {
+            const std::size_t m = active.size();
+            for (auto* v : {&scratch_.xs, &scratch_.ys, &scratch_.zs, &scratch_.value, &scratch_.gx, &scratch_.gy, &scratch_.gz})
+                v->resize(m);
+            for (std::size_t i = 0; i < m; ++i) {
+                const glm::dvec3 p = scratch_.dual_positions[active[i]];
+                scratch_.xs[i] = static_cast<float>(p.x);
+                scratch_.ys[i] = static_cast<float>(p.y);
+                scratch_.zs[i] = static_cast<float>(p.z);
+            }
+            field_.gradients(scratch_.xs.data(), scratch_.ys.data(), scratch_.zs.data(), m, scratch_.value.data(),
+                             scratch_.gx.data(), scratch_.gy.data(), scratch_.gz.data());
+            piece_.refine_evaluations += m;
+            std::size_t moved = 0;
+            for (std::size_t i = 0; i < m; ++i) {
+                const std::uint32_t q = active[i];
+                const glm::dvec3 g(scratch_.gx[i], scratch_.gy[i], scratch_.gz[i]);
+                const double value = scratch_.value[i];
+                scratch_.values_at[q] = value;
+                scratch_.gradients_at[q] = g;
+                if (std::fabs(value) <= batch_tolerance(q) * glm::length(g)) {
+                    settled[q] = 1;
+                } else if (round + 1 < kFloatRounds && step_within_cell(q, value, g)) {
+                    active[moved++] = q;
+                }
+            }
+            active.resize(moved);
+        }
+        for (std::size_t q = 0; q < n; ++q) {
+            glm::dvec3 normal = scratch_.gradients_at[q];
+            const double value = scratch_.values_at[q];
+            if (!settled[q]) {
+                bool on_surface = false;
+                double at_value = value;
+                for (int step = 0; step < kDoubleSteps && !on_surface; ++step) {
+                    const Gradient at = field_.gradient(scratch_.dual_positions[q]);
+                    ++piece_.refine_evaluations;
+                    normal = at.grad;
+                    at_value = at.value;
+                    on_surface = std::fabs(at.value) <= placement_.tolerance.exact * glm::length(at.grad);
+                    if (!on_surface && !step_within_cell(q, at.value, at.grad)) break;
+                }
+                // A vertex held off a face that is the surface is as near as it may be.
+                const double off = std::fabs(at_value) / glm::length(normal);
+                if (!on_surface && !(off <= kNearEnough * cell_size(q))) normal = root_towards_corner(q, at_value);
+            }
+            const glm::vec3 feature = scratch_.feature_normals[q];
+            piece_.vertices.push_back({glm::vec3(scratch_.dual_positions[q]),
+                                       feature != glm::vec3(0.0f) ? feature : unit_or_zero(glm::vec3(normal))});
+        }
+    }
+
+    // Where Newton steps cannot reach the surface inside the cell (a sliver of surface
+    // along a cell edge, the step pointing out of the cell), the surface lies between
+    // the vertex and the nearest corner of the other sign: it goes there, or as near as
+    // its box allows. Returns the gradient there.
+    glm::dvec3 root_towards_corner(std::size_t q, double value) {
+        const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
+        const glm::dvec3 x = scratch_.dual_positions[q];
+        if (!std::isfinite(value)) return glm::dvec3(0.0);
+        const bool x_inside = value < 0.0;
+        double nearest = INFINITY;
+        glm::dvec3 corner_point(0.0);
+        float corner_value = 0.0f;
+        for (int c = 0; c < 8; ++c) {
+            const std::int64_t i = l[0] + (c & 1), j = l[1] + (c >> 1 & 1), k = l[2] + (c >> 2 & 1);
+            const float v = polygons_.value_at(i, j, k);
+            if ((v < 0.0f) == x_inside) continue;
+            const glm::dvec3 p = polygons_.global_point(i, j, k);
+            if (glm::distance(p, x) < nearest) {
+                nearest = glm::distance(p, x);
+                corner_point = p;
+                corner_value = v;
+            }
+        }
+        if (!std::isfinite(nearest)) return glm::dvec3(0.0);
+        const float here = static_cast<float>(value);
+        const EdgeRoot root = x_inside ? refine_edge_root(field_, x, corner_point, here, corner_value, placement_.tolerance.exact)
+                                       : refine_edge_root(field_, corner_point, x, corner_value, here, placement_.tolerance.exact);
+        piece_.refine_evaluations += static_cast<std::size_t>(root.evaluations);
+        const glm::dvec3 found = x_inside ? x + root.s * (corner_point - x) : corner_point + root.s * (x - corner_point);
+        const auto [lo, hi] = vertex_box(q);
+        scratch_.dual_positions[q] = glm::clamp(found, lo, hi);
+        if (scratch_.dual_positions[q] == found) return root.field.grad;
+        ++piece_.refine_evaluations;
+        return field_.gradient(scratch_.dual_positions[q]).grad;
+    }
+
+    // Float steps stop within this distance of the surface, or within two float ulps of
+    // the vertex's largest coordinate where that is coarser.
+    double batch_tolerance(std::size_t q) const {
+        const glm::dvec3 p = glm::abs(scratch_.dual_positions[q]);
+        return std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({p.x, p.y, p.z}));
+    }
+
+    // A Newton step for vertex q, taken only if it stays in the polygon's cell.
+    bool step_within_cell(std::size_t q, double value, glm::dvec3 g) {
+        const double g2 = glm::dot(g, g);
+        if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(value)) return false;
+        const auto [lo, hi] = vertex_box(q);
+        const glm::dvec3 next = glm::clamp(scratch_.dual_positions[q] - g * (value / g2), lo, hi);
+        if (next == scratch_.dual_positions[q]) return false;
+        scratch_.dual_positions[q] = next;
+        return true;
+    }
+
+    double cell_size(std::size_t q) const {
+        const auto [lo, hi] = cell_box(q);
+        return std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    }
+
+    std::pair<glm::dvec3, glm::dvec3> cell_box(std::size_t q) const {
+        const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
+        return {polygons_.global_point(l[0], l[1], l[2]), polygons_.global_point(l[0] + 1, l[1] + 1, l[2] + 1)};
+    }
+
+    // Where polygon q's vertex may go: its cell, less a sliver on every side, so that
+    // vertices of different cells never meet (as two cells' fits of one sharp edge in
+    // the face between them would) and keep off the crossings on the cell's edges.
+    std::pair<glm::dvec3, glm::dvec3> vertex_box(std::size_t q) const {
+        const auto [lo, hi] = cell_box(q);
+        const glm::dvec3 margin = kVertexInset * (hi - lo);
+        return {lo + margin, hi - margin};
+    }
+
+    // A corner outside the cell whose faces the cell sees: the vertex belongs on one of
+    // the corner's edges that passes through the cell. The crossings are grouped by
+    // their faces (normals within kSameFace of each other); each pair of faces meets
+    // along an edge, and of those edges' points in the cell the one the whole fit likes
+    // best wins. None in the cell: the best point in the cell stays.
+    Qef::Solution edge_through_cell(const Qef& qef, const Qef::Solution& held, const std::uint32_t* ids,
+                                    std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi) const {
+        std::array<glm::dvec3, 12> face_normal{};
+        std::array<std::uint8_t, 12> face_of{};
+        int faces = 0;
+        for (std::uint8_t v = 0; v < size; ++v) {
+            const glm::dvec3 n(piece_.vertices[ids[v]].normal);
+            int f = 0;
+            while (f < faces && glm::dot(face_normal[f], n) < kSameFace) ++f;
+            if (f == faces) face_normal[faces++] = n;
+            face_of[v] = static_cast<std::uint8_t>(f);
+        }
+        Qef::Solution best = held;
+        bool found = false;
+        for (int a = 0; a < faces; ++a)
+            for (int b = a + 1; b < faces; ++b) {
+                Qef pair;
+                for (std::uint8_t v = 0; v < size; ++v)
+                    if (face_of[v] == a || face_of[v] == b)
+                        pair.add(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
+                const Qef::Solution on_edge = pair.solve(lo, hi, kQefRankTolerance);
+                if (on_edge.held || on_edge.rank != 2) continue;
+                const double error = qef.error_at(on_edge.position);
+                if (!found || error < best.error) best = {on_edge.position, 2, error, false};
+                found = true;
+            }
+        return best;
+    }
+
+    // Whether the fan of the polygon around x faces the way its crossings' normals do.
+    bool fan_faces_out(glm::dvec3 x, const std::uint32_t* ids, std::uint8_t size) const {
+        for (std::uint8_t i = 0; i < size; ++i) {
+            const std::uint32_t a = ids[i], b = ids[(i + 1) % size];
+            const glm::dvec3 pa = scratch_.polygons.positions[a], pb = scratch_.polygons.positions[b];
+            const glm::dvec3 facing = glm::dvec3(piece_.vertices[a].normal) + glm::dvec3(piece_.vertices[b].normal);
+            if (glm::dot(glm::cross(pa - x, pb - x), facing) <= 0.0) return false;
+        }
+        return true;
+    }
+
+    // The crossings whose four cells are all this brick's.
+    void emit_interior_rings(const BrickCells& cells, TriangleList& out) {
+        for (std::uint32_t v = 0; v < crossings_; ++v) {
+            const LocalEdge e = polygons_.edge_of(scratch_.polygons.edges[v]);
+            bool interior = true;
+            for (int b = 0; b < 3; ++b)
+                if (b != e.axis) interior = interior && e.a[b] >= 1 && e.a[b] < range_.cells[b];
+            if (!interior) continue;
+            emit_ring(cells, {range_.first[0] + e.a[0], range_.first[1] + e.a[1], range_.first[2] + e.a[2]}, e.axis, v,
+                      out);
+        }
+    }
+
+    // The segments on faces between two of this brick's cells.
+    void emit_interior_segments(const BrickCells& cells, TriangleList& out) {
+        for (std::uint32_t c : scratch_.touched) {
+            const CellIndex l = local_cell(c);
+            auto inside_brick = [&](int face) {
+                const std::int64_t across = l[face / 2] + (face % 2 ? 1 : -1);
+                return across >= 0 && across < range_.cells[face / 2];
+            };
+            emit_segments(cells, global_cell(c), scratch_.cells[c], inside_brick, out);
+        }
+    }
+
+    // Crossings on the brick's faces stay, shared, for the faces across bricks; of the
+    // others only those a face kept.
+    void keep_used_vertices() {
+        auto& renumber = scratch_.renumber;
+        renumber.assign(piece_.vertices.size(), -1);
+        for (const SharedVertex& s : scratch_.polygons.shared) renumber[s.index] = 0;
+        for (std::uint32_t v : scratch_.triangles)
+            if (v < crossings_) renumber[v] = 0;
+        std::int32_t next = 0;
+        for (std::size_t v = 0; v < piece_.vertices.size(); ++v) {
+            if (v < crossings_ && renumber[v] < 0) continue;
+            piece_.vertices[static_cast<std::size_t>(next)] = piece_.vertices[v];
+            renumber[v] = next++;
+        }
+        piece_.vertices.resize(static_cast<std::size_t>(next));
+        for (std::uint32_t& v : scratch_.triangles) v = static_cast<std::uint32_t>(renumber[v]);
+        piece_.shared.assign(scratch_.polygons.shared.begin(), scratch_.polygons.shared.end());
+        for (SharedVertex& s : piece_.shared) s.index = static_cast<std::uint32_t>(renumber[s.index]);
+    }
+
+    // The cells next to the brick's faces, whose polygons meet other bricks' there.
+    void record_seam_cells() {
+        for (std::uint32_t c : scratch_.touched) {
+            const CellIndex l = local_cell(c);
+            bool outer = false;
+            for (int a = 0; a < 3; ++a) outer = outer || l[a] == 0 || l[a] == range_.cells[a] - 1;
+            if (!outer) continue;
+            const DualCell& cell = scratch_.cells[c];
+            const CellIndex g = global_cell(c);
+            piece_.seam_cells.push_back({cell_key(g[0], g[1], g[2]),
+                                         static_cast<std::uint32_t>(scratch_.renumber[cell.first]), cell.bits});
+        }
+    }
+
+    const BrickRange& range_;
+    MeshField& field_;
+    DualScratch& scratch_;
+    BrickPiece piece_;
+    BrickPolygons polygons_;
+    std::uint32_t crossings_ = 0;
+    const VertexPlacement& placement_;
+};
+
+}  // namespace
+
+DualContouring::DualContouring(const Grid& grid, const VertexPlacement& placement)
+    : grid_(grid), placement_(placement) {}
+
+BrickPiece DualContouring::extract(const BrickRange& range, std::span<const float> values, MeshField& field) {
+    return BrickDual(grid_, range, values, field, placement_, scratch_.local()).run();
+}
+
+}  // namespace imp

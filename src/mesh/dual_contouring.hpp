@@ -1,0 +1,58 @@
+#pragma once
+// Dual contouring over a brick's cells, made manifold after Dual Marching Cubes
+// (Nielson 2004): each marching-cubes polygon of a cell (brick_polygons.hpp) gets one
+// vertex, placed by the quadric error function of its crossings and their exact
+// normals (qef.hpp), inside the cell. So a cell the surface passes through twice gets
+// two vertices, and the mesh has marching cubes' topology, while vertices sit on the
+// sharp edges and corners the cells hold. The faces are quads around the crossed grid
+// edges (dual_faces.hpp says how, and where a crossing stays instead).
+//
+// The brick makes the faces whose cells are all its own. Those that join cells of
+// different bricks are made once the pieces are welded (dual_seams.hpp), from the
+// cells on the pieces' outer layers (BrickPiece::seam_cells) and the crossings on
+// their faces, which the pieces keep as shared vertices.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "mesh/brick_polygons.hpp"
+#include "mesh/dual_faces.hpp"
+#include "mesh/extract.hpp"
+
+namespace imp {
+
+// Reusable per-thread memory, so bricks do not allocate.
+struct DualScratch {
+    BrickPolygonScratch polygons;
+    std::vector<DualCell> cells;             // per local cell; case 0 where it has no polygon
+    std::vector<std::uint32_t> touched;      // the cells with polygons, in order
+    std::vector<glm::dvec3> dual_positions;  // per polygon
+    std::vector<glm::vec3> feature_normals;  // per polygon: its crossings' mean normal where its vertex is on an edge or corner, else 0
+    std::vector<float> xs, ys, zs, value, gx, gy, gz;
+    std::vector<std::uint8_t> settled;       // per polygon: on the surface within float's reach
+    std::vector<double> values_at;           // per polygon: the field at its vertex...
+    std::vector<glm::dvec3> gradients_at;    // ...and its gradient, from the last batch that took it
+    std::vector<std::uint32_t> active;       // the polygons still settling
+    std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
+    std::vector<std::int32_t> renumber;      // old vertex index -> kept index, or -1
+};
+
+class DualContouring final : public Extractor {
+public:
+    DualContouring(const Grid& grid, const VertexPlacement& placement);
+    BrickPiece extract(const BrickRange& range, std::span<const float> values, MeshField& field) override;
+
+private:
+    const Grid& grid_;
+    VertexPlacement placement_;
+    tbb::enumerable_thread_specific<DualScratch> scratch_;
+};
+
+// Eigenvalues of a cell's normal matrix below this fraction of the largest count as
+// zero: smooth surfaces stay one plane, edges down to a few degrees stay edges.
+inline constexpr double kQefRankTolerance = 1e-2;
+
+}  // namespace imp

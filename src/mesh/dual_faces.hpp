@@ -1,0 +1,201 @@
+#pragma once
+// The dual mesh's triangles around crossings and along segments, for any way of
+// finding cells: a brick's own (dual_contouring.cpp) or those across bricks
+// (dual_seams.cpp).
+//
+// The mesh is what the marching-cubes polygons become when each polygon is fanned
+// around its dual vertex and then every segment between two polygons is flipped into
+// an edge between their dual vertices; a crossing left with four such edges, one to
+// each cell around it, is dropped, and its quad remains. Flips and that removal keep a
+// closed manifold a closed manifold, but for one case, which is avoided: two polygons
+// that share both segments of a face (an ambiguous face whose two inside corners both
+// cells join) would be joined twice. There only the segment holding the face's lowest
+// edge flips; the other keeps its two fan triangles, and its crossings stay.
+//
+// Cells provide, by global cell index:
+//   const DualCell* cell(const CellIndex&) const;            null where it has no polygon
+//   std::uint32_t crossing(const CellIndex&, int edge) const;   the vertex on a cell's edge
+//   glm::dvec3 position(std::uint32_t vertex) const;
+//   glm::dvec3 normal(std::uint32_t vertex) const;
+// and Out: void triangle(std::uint32_t, std::uint32_t, std::uint32_t), counter-clockwise
+// seen from outside.
+
+#include <array>
+#include <cstdint>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/glm.hpp>
+
+#include "mesh/case_table.hpp"
+#include "mesh/dual_cases.hpp"
+#include "mesh/grid.hpp"
+
+namespace imp {
+
+struct DualCell {
+    std::uint8_t bits = 0;     // the cell's case
+    std::uint32_t first = 0;   // the dual vertex of its first polygon; the others follow
+};
+
+using CellIndex = std::array<std::int64_t, 3>;
+
+inline std::uint64_t cell_edge_key(const CellIndex& cell, int edge) {
+    const int c = cube_faces().low_corner[edge];
+    return edge_key(cell[0] + (c & 1), cell[1] + (c >> 1 & 1), cell[2] + (c >> 2 & 1), edge / 4);
+}
+
+// Whether the segment on face `face` of cell `at` (case a), from the crossing on
+// `edge` to the one on `other`, flips into an edge between the dual vertices of a and
+// of b, the cell across that face.
+inline bool segment_flips(const CellIndex& at, const DualCell& a, const DualCell& b, int face, int edge, int other) {
+    const CubeFaces& faces = cube_faces();
+    const DualCase& da = dual_cases()[a.bits];
+    const DualCase& db = dual_cases()[b.bits];
+    const int pa = da.polygon_of[edge];
+    const int pb = db.polygon_of[faces.across[face / 2][edge]];
+    if (pa < 0 || pb < 0) return false;   // the cells disagree on the face's signs
+    const std::uint16_t fa = faces.edges[face], fb = faces.edges[face ^ 1];
+    const bool joined_twice = (da.edges[pa] & fa) == fa && (db.edges[pb] & fb) == fb;
+    if (!joined_twice) return true;
+    int lowest = -1;
+    std::uint64_t lowest_key = std::numeric_limits<std::uint64_t>::max();
+    for (int e = 0; e < 12; ++e) {
+        if (!(fa >> e & 1)) continue;
+        const std::uint64_t key = cell_edge_key(at, e);
+        if (key < lowest_key) {
+            lowest_key = key;
+            lowest = e;
+        }
+    }
+    return edge == lowest || other == lowest;
+}
+
+// The distance from p to the triangle abc.
+inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0.0 && d2 <= 0.0) return glm::length(ap);
+    const glm::dvec3 bp = p - b;
+    const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0.0 && d4 <= d3) return glm::length(bp);
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return glm::length(ap - ab * (d1 / (d1 - d3)));
+    const glm::dvec3 cp = p - c;
+    const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0.0 && d5 <= d6) return glm::length(cp);
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return glm::length(ap - ac * (d2 / (d2 - d6)));
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+        return glm::length(bp - (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+    const double denominator = 1.0 / (va + vb + vc);
+    return glm::length(ap - ab * (vb * denominator) - ac * (vc * denominator));
+}
+
+// Which diagonal splits the quad a, b, c, d (counter-clockwise) around the crossing
+// v: true for a-c. The surface passes through v, so the split whose triangles pass
+// nearer it fits better; along a sharp edge that is the diagonal on the edge. Where
+// both pass as near (a flat quad), each triangle should face the way the surface does
+// at its third corner, the one off the diagonal.
+template <class Cells>
+bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t, 4>& q, std::uint32_t v) {
+    const glm::dvec3 p[4] = {cells.position(q[0]), cells.position(q[1]), cells.position(q[2]), cells.position(q[3])};
+    const glm::dvec3 at = cells.position(v);
+    const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
+    const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));
+    if (std::fabs(ac - bd) > 1e-9 * glm::distance(p[0], p[2])) return ac < bd;
+    auto facing = [&](int a, int apex, int b, bool apex_second) {
+        const glm::dvec3 n = apex_second ? glm::cross(p[apex] - p[a], p[b] - p[a]) : glm::cross(p[a] - p[apex], p[b] - p[apex]);
+        const double length = glm::length(n);
+        return length > 0.0 ? glm::dot(n / length, cells.normal(q[apex])) : -2.0;
+    };
+    // a-c: (a, b, c) and (a, c, d); b-d: (a, b, d) and (b, c, d).
+    const double face_ac = facing(0, 1, 2, true) + facing(0, 3, 2, false);
+    const double face_bd = facing(1, 0, 3, false) + facing(1, 2, 3, true);
+    return face_ac >= face_bd;
+}
+
+// The triangles around the crossing on the grid edge along `axis` from grid point
+// `point`: its quad, or the spokes to the cells whose segments flipped.
+template <class Cells, class Out>
+void emit_ring(const Cells& cells, const CellIndex& point, int axis, std::uint32_t crossing, Out& out) {
+    const EdgeRing& ring = edge_rings()[axis];
+    const CubeFaces& faces = cube_faces();
+    std::array<const DualCell*, 4> cell{};
+    std::array<CellIndex, 4> at{};
+    std::array<std::uint32_t, 4> dual{};
+    bool inside_low = false;
+    bool known = false;
+    for (int r = 0; r < 4; ++r) {
+        for (int a = 0; a < 3; ++a) at[r][a] = point[a] + ring.offset[r][a];
+        cell[r] = cells.cell(at[r]);
+        if (!cell[r]) continue;
+        const int q = dual_cases()[cell[r]->bits].polygon_of[ring.edge[r]];
+        if (q < 0) {
+            cell[r] = nullptr;
+            continue;
+        }
+        dual[r] = cell[r]->first + static_cast<std::uint32_t>(q);
+        if (!known) inside_low = (cell[r]->bits >> faces.low_corner[ring.edge[r]] & 1) != 0;
+        known = true;
+    }
+    std::array<bool, 4> flips{};
+    bool all = true;
+    for (int r = 0; r < 4; ++r) {
+        const int n = (r + 1) % 4;
+        if (cell[r] && cell[n]) {
+            const int edge = ring.edge[r];
+            const int face = ring.face_to_next[r];
+            const DualCase& d = dual_cases()[cell[r]->bits];
+            const int other = faces.between[edge][d.next[edge]] == face ? d.next[edge] : d.previous[edge];
+            flips[r] = segment_flips(at[r], *cell[r], *cell[n], face, edge, other);
+        }
+        all = all && flips[r];
+    }
+    // Counter-clockwise seen from outside: the edge's outside end.
+    auto ordered = [&](int r) { return dual[inside_low ? r : 3 - r]; };
+    if (all) {
+        const std::array<std::uint32_t, 4> q{ordered(0), ordered(1), ordered(2), ordered(3)};
+        if (split_on_first_diagonal(cells, q, crossing)) {
+            out.triangle(q[0], q[1], q[2]);
+            out.triangle(q[0], q[2], q[3]);
+        } else {
+            out.triangle(q[0], q[1], q[3]);
+            out.triangle(q[1], q[2], q[3]);
+        }
+        return;
+    }
+    for (int r = 0; r < 4; ++r) {
+        if (!flips[r]) continue;
+        const int n = (r + 1) % 4;
+        if (inside_low)
+            out.triangle(crossing, dual[r], dual[n]);
+        else
+            out.triangle(crossing, dual[n], dual[r]);
+    }
+}
+
+// The fan triangles of a cell's segments that do not flip, on the faces `consider`
+// accepts (a face number, 0..5).
+template <class Cells, class Consider, class Out>
+void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell, Consider consider, Out& out) {
+    const CubeFaces& faces = cube_faces();
+    const auto& polygons = cube_cases()[cell.bits].polygons;
+    for (std::size_t q = 0; q < polygons.size(); ++q) {
+        const auto& cycle = polygons[q];
+        for (std::size_t i = 0; i < cycle.size(); ++i) {
+            const int from = cycle[i], to = cycle[(i + 1) % cycle.size()];
+            const int face = faces.between[from][to];
+            if (!consider(face)) continue;
+            CellIndex across = at;
+            across[face / 2] += face % 2 ? 1 : -1;
+            const DualCell* other = cells.cell(across);
+            if (other && segment_flips(at, cell, *other, face, from, to)) continue;
+            out.triangle(cell.first + static_cast<std::uint32_t>(q), cells.crossing(at, from), cells.crossing(at, to));
+        }
+    }
+}
+
+}  // namespace imp

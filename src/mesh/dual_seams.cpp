@@ -1,0 +1,129 @@
+#include "mesh/dual_seams.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+
+#include "base/huge_pages.hpp"
+#include "mesh/dual_faces.hpp"
+#include "mesh/key_table.hpp"
+
+namespace imp {
+
+namespace {
+
+CellIndex point_of_key(std::uint64_t key) {
+    constexpr std::uint64_t mask = (std::uint64_t{1} << 20) - 1;
+    return {static_cast<std::int64_t>(key >> 42 & mask), static_cast<std::int64_t>(key >> 22 & mask),
+            static_cast<std::int64_t>(key >> 2 & mask)};
+}
+
+// All pieces' outer cells and shared crossings, by grid key, for dual_faces.hpp.
+struct SeamCells {
+    const KeyTable<DualCell>& cells;
+    const KeyTable<std::uint32_t>& crossings;
+    const Mesh& mesh;
+    const Grid& grid;
+
+    const DualCell* cell(const CellIndex& c) const {
+        for (int a = 0; a < 3; ++a)
+            if (c[a] < 0 || c[a] >= grid.cells[a]) return nullptr;
+        return cells.get(cell_key(c[0], c[1], c[2]));
+    }
+    std::uint32_t crossing(const CellIndex& c, int edge) const {
+        const std::optional<std::uint32_t> id = crossings.find(cell_edge_key(c, edge));
+        // Every crossing on a brick's face is a shared vertex of the bricks beside it.
+        if (!id) throw std::logic_error("mesh: a crossing between bricks is missing");
+        return *id;
+    }
+    glm::dvec3 position(std::uint32_t v) const { return glm::dvec3(mesh.positions[v]); }
+    glm::dvec3 normal(std::uint32_t v) const { return glm::dvec3(mesh.normals[v]); }
+};
+
+struct TriangleList {
+    std::vector<std::uint32_t>& out;
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { out.insert(out.end(), {a, b, c}); }
+};
+
+}  // namespace
+
+std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
+                               const BrickGrid& bricks, Mesh& mesh) {
+    std::size_t shared = 0, outer = 0;
+    for (const BrickPiece* p : pieces) {
+        shared += p->shared.size();
+        outer += p->seam_cells.size();
+    }
+    HugePageArena memory;
+    KeyTable<std::uint32_t> crossings(shared, memory);
+    KeyTable<DualCell> cells(outer, memory);
+    const std::uint32_t* ids = welded.vertex_ids.data();
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const std::uint32_t* id = ids + welded.vertex_start[p];
+        for (const SharedVertex& s : pieces[p]->shared) crossings.add(s.key, id[s.index]);
+        for (const SeamCell& c : pieces[p]->seam_cells) cells.add(c.key, DualCell{c.bits, id[c.first]});
+    });
+
+    const SeamCells seams{cells, crossings, mesh, bricks.grid};
+    std::vector<std::vector<std::uint32_t>> made(pieces.size());
+    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
+        const BrickPiece& piece = *pieces[p];
+        const std::uint32_t* id = ids + welded.vertex_start[p];
+        const std::uint32_t own_begin = welded.first_new[p];
+        const std::uint32_t own_end = p + 1 < pieces.size() ? welded.first_new[p + 1] : ~std::uint32_t{0};
+        const std::uint64_t order = piece.order;
+        const std::array<std::int64_t, 3> b{
+            static_cast<std::int64_t>(order % static_cast<std::uint64_t>(bricks.bricks[0])),
+            static_cast<std::int64_t>(order / static_cast<std::uint64_t>(bricks.bricks[0]) %
+                                      static_cast<std::uint64_t>(bricks.bricks[1])),
+            static_cast<std::int64_t>(order / static_cast<std::uint64_t>(bricks.bricks[0] * bricks.bricks[1]))};
+        const BrickRange range = bricks.range_of(b);
+        TriangleList out{made[p]};
+        for (const SharedVertex& s : piece.shared) {
+            const std::uint32_t v = id[s.index];
+            if (v < own_begin || v >= own_end) continue;   // another piece's to make
+            emit_ring(seams, point_of_key(s.key), static_cast<int>(s.key & 3), v, out);
+        }
+        for (const SeamCell& c : piece.seam_cells) {
+            const CellIndex at = point_of_key(c.key);
+            auto across_bricks = [&](int face) {
+                const int a = face / 2;
+                const std::int64_t across = at[a] + (face % 2 ? 1 : -1);
+                return across < range.first[a] || across >= range.first[a] + range.cells[a];
+            };
+            emit_segments(seams, at, *cells.get(c.key), across_bricks, out);
+        }
+    });
+    std::size_t added = 0;
+    for (const auto& m : made) added += m.size();
+    const std::size_t start = mesh.indices.size();
+    mesh.indices.resize(start + added);
+    std::size_t at = start;
+    for (const auto& m : made) {
+        std::copy(m.begin(), m.end(), mesh.indices.begin() + static_cast<std::ptrdiff_t>(at));
+        at += m.size();
+    }
+    return added / 3;
+}
+
+void drop_unused_vertices(Mesh& mesh, std::span<std::uint32_t> first) {
+    const std::size_t n = mesh.positions.size();
+    std::vector<std::uint32_t> renumber(n, 0);
+    for (std::uint32_t v : mesh.indices) renumber[v] = 1;
+    std::uint32_t kept = 0;
+    std::size_t next_first = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+        while (next_first < first.size() && first[next_first] <= v) first[next_first++] = kept;
+        if (!renumber[v]) continue;
+        mesh.positions[kept] = mesh.positions[v];
+        mesh.normals[kept] = mesh.normals[v];
+        renumber[v] = kept++;
+    }
+    for (; next_first < first.size(); ++next_first) first[next_first] = kept;
+    mesh.positions.resize(kept);
+    mesh.normals.resize(kept);
+    for (std::uint32_t& v : mesh.indices) v = renumber[v];
+}
+
+}  // namespace imp

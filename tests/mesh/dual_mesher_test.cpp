@@ -1,0 +1,268 @@
+// The dual mesher on shapes with sharp edges and corners, thin walls and close sheets:
+// its vertices on the features, and its mesh a closed manifold without slivers or
+// self-intersections, the same on any thread count.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "mesh/closest_pair.hpp"
+#include "mesh/mesher.hpp"
+#include "mesh/topology.hpp"
+#include "self_intersection.hpp"
+#include "tape/evaluators.hpp"
+#include "describe_topology.hpp"
+#include "test_shapes.hpp"
+
+namespace imp {
+namespace {
+
+using test::Field;
+
+Bounds cube_box(double h) { return Bounds::box(glm::dvec3(-h), glm::dvec3(h)); }
+
+MeshResult dual_mesh(const Field& f, Bounds box, int resolution, int threads = 0) {
+    MeshOptions o;
+    o.box = box;
+    o.resolution = resolution;
+    o.threads = threads;
+    o.method = MeshMethod::dual;
+    return mesh_tape(f.tape, o);
+}
+
+// The box [-h, h]^3 turned by `degrees` about `axis`: the field at p is the box's at
+// R^T p.
+Field rotated_cube(double h, glm::dvec3 axis, double degrees) {
+    Field f;
+    Graph& g = *f.graph;
+    const glm::dmat3 r(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis)));
+    NodeId coordinate[3];
+    for (int a = 0; a < 3; ++a) {
+        // Row a of R^T is column a of R.
+        NodeId sum = g.mul(g.x(), g.constant(r[a][0]));
+        sum = g.add(sum, g.mul(g.y(), g.constant(r[a][1])));
+        coordinate[a] = g.add(sum, g.mul(g.z(), g.constant(r[a][2])));
+    }
+    const NodeId k = g.constant(h);
+    f.root = g.max(g.max(g.sub(g.abs(coordinate[0]), k), g.sub(g.abs(coordinate[1]), k)),
+                   g.sub(g.abs(coordinate[2]), k));
+    f.compile();
+    return f;
+}
+
+// (sphere(1) & box(1.5)) minus three cylinders of radius 0.5 along the axes.
+Field pierced_ball() {
+    Field f;
+    Graph& g = *f.graph;
+    NodeId part = g.max(test::sphere_node(g, glm::dvec3(0.0), 1.0), test::cube_node(g, 0.75));
+    for (int axis = 0; axis < 3; ++axis) part = g.max(part, g.neg(test::cylinder_node(g, axis, 0.5)));
+    f.root = part;
+    f.compile();
+    return f;
+}
+
+// A slab |z - c| < t / 2.
+NodeId slab_node(Graph& g, double c, double t) {
+    return g.sub(g.abs(g.sub(g.z(), g.constant(c))), g.constant(t / 2));
+}
+
+NodeId inside_cube(Graph& g, NodeId a, double half) { return g.max(a, test::cube_node(g, half)); }
+
+// The largest |f| / |grad f| over each triangle's corners, edge midpoints and centroid,
+// in cells: for these fields (distances, or their min and max) how far the mesh
+// strays from the surface.
+double worst_deviation(const Field& f, const MeshResult& r) {
+    GradientEvaluator eval(f.tape);
+    const auto& ix = r.mesh.indices;
+    double worst = 0.0;
+    for (std::size_t t = 0; t < ix.size(); t += 3) {
+        const glm::dvec3 a(r.mesh.positions[ix[t]]), b(r.mesh.positions[ix[t + 1]]), c(r.mesh.positions[ix[t + 2]]);
+        for (const glm::dvec3& p : {a, b, c, (a + b) / 2.0, (b + c) / 2.0, (c + a) / 2.0, (a + b + c) / 3.0}) {
+            const Gradient g = eval.eval(p);
+            worst = std::max(worst, std::fabs(g.value) / glm::length(g.grad));
+        }
+    }
+    return worst / r.stats.cell_size;
+}
+
+double nearest_vertex(const Mesh& mesh, glm::dvec3 p) {
+    double nearest = INFINITY;
+    for (const glm::vec3& v : mesh.positions) nearest = std::min(nearest, glm::distance(glm::dvec3(v), p));
+    return nearest;
+}
+
+using test::describe;
+
+// What every dual mesh must be: a closed oriented manifold of the given Euler
+// characteristic, whose vertices keep 1e-4 of a cell apart (so that a weld by position
+// changes nothing), with no triangle thinner than 1e-8 of a cell's face and none
+// passing through another.
+void expect_sound(const MeshResult& r, long long euler) {
+    const TopologyReport t = analyze_topology(r.mesh);
+    EXPECT_TRUE(t.closed_manifold()) << describe(t);
+    EXPECT_EQ(t.euler_characteristic, euler) << describe(t);
+    EXPECT_GT(t.signed_volume, 0.0) << "triangles face inwards";
+    EXPECT_EQ(t.unreferenced_vertices, 0u);
+    const double cell = r.stats.cell_size;
+    const ClosestPair pair = closest_vertex_pair(r.mesh);
+    EXPECT_GE(pair.distance, 1e-4 * cell) << "vertices " << pair.a << " and " << pair.b;
+    EXPECT_GE(t.smallest_triangle_area, 1e-8 * cell * cell);
+    const auto crossings = test::self_intersections(r.mesh);
+    EXPECT_TRUE(crossings.empty()) << crossings.size() << " pairs, the first triangles " << crossings[0].first
+                                   << " and " << crossings[0].second;
+}
+
+TEST(DualMesher, BoxEdgesAndCornersAreExact) {
+    // Faces off the grid planes, and on them.
+    for (double half_box : {1.3, 1.25}) {
+        SCOPED_TRACE(half_box);
+        const Field f = test::cube(1.0);
+        const MeshResult r = dual_mesh(f, cube_box(half_box), 40);
+        expect_sound(r, 2);
+        EXPECT_LT(worst_deviation(f, r), 1e-3);
+        // Off the grid planes the corners are where the fits put them; on them, the
+        // vertices keep their sliver off the cells' faces.
+        const double corner_tolerance = half_box == 1.3 ? 1e-6 : 4e-4 * r.stats.cell_size;
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0);
+            EXPECT_LT(nearest_vertex(r.mesh, corner), corner_tolerance) << c;
+        }
+    }
+}
+
+TEST(DualMesher, FlatFacesTakeFewTrianglesPerCellAndNoMore) {
+    // Uniform cells: a face of n x n cells is 2 n^2 triangles, as marching cubes' is.
+    const Field f = test::cube(1.0);
+    const MeshResult r = dual_mesh(f, cube_box(1.3), 26);
+    EXPECT_LT(r.mesh.triangle_count(), 6u * 2u * 21u * 21u);
+}
+
+// The fraction of triangles whose centroid lies within `cells` of the surface.
+double share_within(const Field& f, const MeshResult& r, double cells) {
+    PointEvaluator eval(f.tape);
+    const auto& ix = r.mesh.indices;
+    std::size_t near = 0;
+    for (std::size_t t = 0; t < ix.size(); t += 3) {
+        const glm::dvec3 a(r.mesh.positions[ix[t]]), b(r.mesh.positions[ix[t + 1]]), c(r.mesh.positions[ix[t + 2]]);
+        near += std::fabs(eval.eval((a + b + c) / 3.0)) <= cells * r.stats.cell_size ? 1 : 0;
+    }
+    return double(near) / double(ix.size() / 3);
+}
+
+TEST(DualMesher, RotatedBoxEdgesAreExactButWhereTheyGrazeACell) {
+    // Where an edge passes just outside a cell whose polygon sees both its faces, the
+    // cell's vertex is held on the cell's side next to the edge, and its triangles cut
+    // the edge by up to a quarter of a cell: uniform cells cannot do better there.
+    const Field f = rotated_cube(0.5, {1.0, 1.0, 0.0}, 30.0);
+    const MeshResult r = dual_mesh(f, cube_box(1.0), 48);
+    expect_sound(r, 2);
+    EXPECT_GT(share_within(f, r, 1e-3), 0.985);
+    EXPECT_LT(worst_deviation(f, r), 0.25);
+    MeshOptions o;
+    o.box = cube_box(1.0);
+    o.resolution = 48;
+    o.method = MeshMethod::cubes;
+    const MeshResult cubes = mesh_tape(f.tape, o);
+    // Marching cubes bevels every edge by half a cell.
+    EXPECT_LT(share_within(f, cubes, 1e-3), 0.95);
+    EXPECT_GT(worst_deviation(f, cubes), 0.45);
+}
+
+TEST(DualMesher, PiercedBallKeepsItsRims) {
+    // Genus 5. Curved faces stray by their chords (about c^2 / 8R, a hundredth of a
+    // cell here); the rims, where marching cubes cuts half a cell, stay close.
+    const Field f = pierced_ball();
+    const MeshResult r = dual_mesh(f, cube_box(1.05), 48);
+    expect_sound(r, -8);
+    MeshOptions o;
+    o.box = cube_box(1.05);
+    o.resolution = 48;
+    o.method = MeshMethod::cubes;
+    const double cubes = worst_deviation(f, mesh_tape(f.tape, o));
+    const double dual = worst_deviation(f, r);
+    EXPECT_GT(cubes, 0.3);
+    EXPECT_LT(dual, 0.5 * cubes);
+}
+
+TEST(DualMesher, TorusAndSphereAreClosed) {
+    expect_sound(dual_mesh(test::torus(1.0, 0.35), Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 40), 0);
+    expect_sound(dual_mesh(test::sphere(0.8, {0.1, -0.05, 0.02}), cube_box(1.0), 33), 2);
+}
+
+TEST(DualMesher, ThinWallsAndCloseSheetsStayApart) {
+    // A wall a third of a cell thick, and two slabs a third of a cell apart: cells that
+    // hold two sheets get a vertex for each.
+    const double cell = 2.0 / 32;
+    // Grid planes lie at multiples of the cell: each wall and gap holds one.
+    for (double shift : {0.0, 0.1 * cell, -0.15 * cell}) {
+        SCOPED_TRACE(shift);
+        Field wall;
+        wall.root = inside_cube(*wall.graph, slab_node(*wall.graph, shift, cell / 3), 0.8);
+        wall.compile();
+        expect_sound(dual_mesh(wall, cube_box(1.0), 32), 2);
+
+        Field pair;
+        Graph& g = *pair.graph;
+        const NodeId a = slab_node(g, shift - 0.25, 0.5 - cell / 3);
+        const NodeId b = slab_node(g, shift + 0.25, 0.5 - cell / 3);
+        pair.root = inside_cube(g, g.min(a, b), 0.8);
+        pair.compile();
+        expect_sound(dual_mesh(pair, cube_box(1.0), 32), 4);
+    }
+}
+
+TEST(DualMesher, GyroidLatticeIsClosed) {
+    Field f;
+    Graph& g = *f.graph;
+    auto wave = [&](NodeId p, double phase) { return g.unary(Op::Sin, g.add(g.mul(p, g.constant(6.0)), g.constant(phase))); };
+    auto cosine = [&](NodeId p) { return wave(p, std::acos(0.0)); };
+    const NodeId gyroid = g.add(g.add(g.mul(wave(g.x(), 0.0), cosine(g.y())), g.mul(wave(g.y(), 0.0), cosine(g.z()))),
+                                g.mul(wave(g.z(), 0.0), cosine(g.x())));
+    const NodeId shell = g.sub(g.abs(gyroid), g.constant(0.4));
+    f.root = g.max(g.mul(shell, g.constant(1.0 / 6.0)), test::sphere_node(g, glm::dvec3(0.0), 1.0));
+    f.compile();
+    const MeshResult r = dual_mesh(f, cube_box(1.1), 44);
+    const TopologyReport t = analyze_topology(r.mesh);
+    EXPECT_GT(r.mesh.triangle_count(), 10000u);
+    expect_sound(r, t.euler_characteristic);
+    EXPECT_LT(t.euler_characteristic, -10) << "a lattice has many handles";
+}
+
+TEST(DualMesher, SameMeshOnOneTwoAndFourThreads) {
+    const Field f = pierced_ball();
+    const MeshResult one = dual_mesh(f, cube_box(1.05), 40, 1);
+    for (int threads : {2, 4}) {
+        const MeshResult other = dual_mesh(f, cube_box(1.05), 40, threads);
+        EXPECT_TRUE(std::equal(one.mesh.positions.begin(), one.mesh.positions.end(), other.mesh.positions.begin(),
+                               other.mesh.positions.end()))
+            << threads;
+        EXPECT_TRUE(std::equal(one.mesh.indices.begin(), one.mesh.indices.end(), other.mesh.indices.begin(),
+                               other.mesh.indices.end()))
+            << threads;
+    }
+}
+
+TEST(DualMesher, BrickSizeDoesNotChangeTheSurface) {
+    // Faces inside bricks and across them are made alike: the same triangles, in
+    // another order.
+    const Field f = pierced_ball();
+    std::vector<std::size_t> triangles;
+    for (int brick : {3, 7, 16, 64}) {
+        MeshOptions o;
+        o.box = cube_box(1.05);
+        o.resolution = 30;
+        o.brick_cells = brick;
+        const MeshResult r = mesh_tape(f.tape, o);
+        expect_sound(r, -8);
+        triangles.push_back(r.mesh.triangle_count());
+    }
+    for (std::size_t n : triangles) EXPECT_EQ(n, triangles[0]);
+}
+
+}  // namespace
+}  // namespace imp
