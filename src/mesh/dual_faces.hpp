@@ -94,6 +94,8 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
     return glm::length(ap - ab * (vb * denominator) - ac * (vc * denominator));
 }
 
+inline constexpr double kSmoothQuad = 0.99;
+
 // Which diagonal splits the quad a, b, c, d (counter-clockwise) around the crossing
 // v: true for a-c. The surface passes through v, so the split whose triangles pass
 // nearer it fits better; along a sharp edge that is the diagonal on the edge. Where
@@ -102,14 +104,21 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
 template <class Cells>
 bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t, 4>& q, std::uint32_t v) {
     const glm::dvec3 p[4] = {cells.position(q[0]), cells.position(q[1]), cells.position(q[2]), cells.position(q[3])};
+    // A smooth quad (its normals within 8 degrees of each other) splits along its
+    // shorter diagonal, for the rounder triangles.
+    const glm::dvec3 n[4] = {cells.normal(q[0]), cells.normal(q[1]), cells.normal(q[2]), cells.normal(q[3])};
+    bool smooth = true;
+    for (int i = 0; i < 4 && smooth; ++i)
+        for (int j = i + 1; j < 4 && smooth; ++j) smooth = glm::dot(n[i], n[j]) > kSmoothQuad;
+    if (smooth) return glm::distance(p[0], p[2]) <= glm::distance(p[1], p[3]);
     const glm::dvec3 at = cells.position(v);
     const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
     const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));
     if (std::fabs(ac - bd) > 1e-9 * glm::distance(p[0], p[2])) return ac < bd;
     auto facing = [&](int a, int apex, int b, bool apex_second) {
-        const glm::dvec3 n = apex_second ? glm::cross(p[apex] - p[a], p[b] - p[a]) : glm::cross(p[a] - p[apex], p[b] - p[apex]);
-        const double length = glm::length(n);
-        return length > 0.0 ? glm::dot(n / length, cells.normal(q[apex])) : -2.0;
+        const glm::dvec3 m = apex_second ? glm::cross(p[apex] - p[a], p[b] - p[a]) : glm::cross(p[a] - p[apex], p[b] - p[apex]);
+        const double length = glm::length(m);
+        return length > 0.0 ? glm::dot(m / length, n[apex]) : -2.0;
     };
     // a-c: (a, b, c) and (a, c, d); b-d: (a, b, d) and (b, c, d).
     const double face_ac = facing(0, 1, 2, true) + facing(0, 3, 2, false);

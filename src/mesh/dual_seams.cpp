@@ -1,6 +1,9 @@
 #include "mesh/dual_seams.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <tbb/parallel_for.h>
@@ -19,10 +22,32 @@ CellIndex point_of_key(std::uint64_t key) {
             static_cast<std::int64_t>(key >> 2 & mask)};
 }
 
-// All pieces' outer cells and shared crossings, by grid key, for dual_faces.hpp.
+// A piece's shared crossings by grid key, sorted on first use: only the segments
+// that do not flip ask, and the crossings they ask for are on the piece's faces.
+class PieceCrossings {
+public:
+    PieceCrossings(const BrickPiece& piece, const std::uint32_t* ids) : piece_(piece), ids_(ids) {}
+    std::optional<std::uint32_t> find(std::uint64_t key) {
+        if (sorted_.empty()) {
+            sorted_.reserve(piece_.shared.size());
+            for (const SharedVertex& s : piece_.shared) sorted_.push_back({s.key, ids_[s.index]});
+            std::sort(sorted_.begin(), sorted_.end());
+        }
+        const auto at = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{key, std::uint32_t{0}});
+        if (at == sorted_.end() || at->first != key) return std::nullopt;
+        return at->second;
+    }
+
+private:
+    const BrickPiece& piece_;
+    const std::uint32_t* ids_;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_;
+};
+
+// All pieces' outer cells by grid key, and one piece's crossings, for dual_faces.hpp.
 struct SeamCells {
     const KeyTable<DualCell>& cells;
-    const KeyTable<std::uint32_t>& crossings;
+    PieceCrossings& crossings;
     const Mesh& mesh;
     const Grid& grid;
 
@@ -33,8 +58,8 @@ struct SeamCells {
     }
     std::uint32_t crossing(const CellIndex& c, int edge) const {
         const std::optional<std::uint32_t> id = crossings.find(cell_edge_key(c, edge));
-        // Every crossing on a brick's face is a shared vertex of the bricks beside it.
-        if (!id) throw std::logic_error("mesh: a crossing between bricks is missing");
+        // Every crossing on a brick's face is a shared vertex of the brick.
+        if (!id) throw std::logic_error("mesh: a crossing on a brick's face is missing");
         return *id;
     }
     glm::dvec3 position(std::uint32_t v) const { return glm::dvec3(mesh.positions[v]); }
@@ -50,22 +75,16 @@ struct TriangleList {
 
 std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
                                const BrickGrid& bricks, Mesh& mesh) {
-    std::size_t shared = 0, outer = 0;
-    for (const BrickPiece* p : pieces) {
-        shared += p->shared.size();
-        outer += p->seam_cells.size();
-    }
+    std::size_t outer = 0;
+    for (const BrickPiece* p : pieces) outer += p->seam_cells.size();
     HugePageArena memory;
-    KeyTable<std::uint32_t> crossings(shared, memory);
     KeyTable<DualCell> cells(outer, memory);
     const std::uint32_t* ids = welded.vertex_ids.data();
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const std::uint32_t* id = ids + welded.vertex_start[p];
-        for (const SharedVertex& s : pieces[p]->shared) crossings.add(s.key, id[s.index]);
         for (const SeamCell& c : pieces[p]->seam_cells) cells.add(c.key, DualCell{c.bits, id[c.first]});
     });
 
-    const SeamCells seams{cells, crossings, mesh, bricks.grid};
     std::vector<std::vector<std::uint32_t>> made(pieces.size());
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const BrickPiece& piece = *pieces[p];
@@ -79,6 +98,8 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
                                       static_cast<std::uint64_t>(bricks.bricks[1])),
             static_cast<std::int64_t>(order / static_cast<std::uint64_t>(bricks.bricks[0] * bricks.bricks[1]))};
         const BrickRange range = bricks.range_of(b);
+        PieceCrossings crossings(piece, id);
+        const SeamCells seams{cells, crossings, mesh, bricks.grid};
         TriangleList out{made[p]};
         for (const SharedVertex& s : piece.shared) {
             const std::uint32_t v = id[s.index];
