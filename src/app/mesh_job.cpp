@@ -16,6 +16,7 @@
 #include "base/user_error.hpp"
 #include "export/export_file.hpp"
 #include "mesh/closest_pair.hpp"
+#include "mesh/deviation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
@@ -106,14 +107,15 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.max_memory = request.max_memory;
         options.cap = request.cap;
         options.method = request.method;
-        options.vertex_tapes = request.coloring.by != ColorBy::none;
+        // --stats measures the mesh's deviation on them too.
+        options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(tape, options);
         bar.finish();
         // Checking the topology costs a pass over the mesh: only for --stats,
         // and outside the timed phases.
-        std::string topology, closest, smallest;
+        std::string topology, closest, smallest, deviation;
         if (request.stats) {
             TopologyReport report = analyze_topology(result.mesh);
             topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
@@ -122,6 +124,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             closest = fmt::format("{:.3g} ({:.3g} of a cell)", pair.distance, pair.distance / cell);
             smallest = fmt::format("{:.3g} ({:.3g} of a cell's face)", report.smallest_triangle_area,
                                    report.smallest_triangle_area / (cell * cell));
+            const double strays = largest_deviation(result.mesh, tape, result.vertex_tapes);
+            deviation = fmt::format("{:.3g} ({:.3g} of a cell)", strays, strays / cell);
         }
 
         stopwatch.lap();
@@ -157,6 +161,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "topology       {}\n", topology);
             fmt::print(out, "closest pair   {}\n", closest);
             fmt::print(out, "smallest area  {}\n", smallest);
+            fmt::print(out, "deviation      {}\n", deviation);
             if (request.method == MeshMethod::cubes)
                 fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
             else

@@ -19,6 +19,7 @@ add_library(imp_mesh
   mesher.cpp
   topology.cpp
   closest_pair.cpp
+  deviation.cpp
   qef.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)

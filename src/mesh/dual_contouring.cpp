@@ -55,6 +55,9 @@ constexpr int kDoubleSteps = 4;
 constexpr double kVertexInset = 2e-4;
 // Crossings whose normals are this close (the cosine of 20 degrees) lie on one face.
 constexpr double kSameFace = 0.94;
+// Rounds of unfolding (unfold below): each puts back the vertices of the triangles
+// that fold.
+constexpr int kUnfoldPasses = 2;
 // Newton steps that stall this near the surface (in cells) have done what they can.
 constexpr double kNearEnough = 1e-2;
 
@@ -85,6 +88,11 @@ public:
         TriangleList out{scratch_.triangles};
         emit_interior_rings(cells, out);
         emit_interior_segments(cells, out);
+        for (int pass = 0; pass < kUnfoldPasses && unfold(); ++pass) {
+            scratch_.triangles.clear();
+            emit_interior_rings(cells, out);
+            emit_interior_segments(cells, out);
+        }
         polygons_.forget_edges();
         keep_used_vertices();
         record_seam_cells();
@@ -122,9 +130,11 @@ private:
         if (scratch_.cells.size() < static_cast<std::size_t>(cell_count())) scratch_.cells.resize(cell_count());
         const auto& sizes = scratch_.polygons.polygon_sizes;
         const std::uint32_t* ids = scratch_.polygons.polygon_vertices.data();
+        const std::uint8_t* edges = scratch_.polygons.polygon_edges.data();
         const std::size_t n = sizes.size();
         scratch_.dual_positions.resize(n);
         scratch_.feature_normals.resize(n);
+        scratch_.means.resize(n);
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -144,14 +154,25 @@ private:
             glm::dvec3 x = glm::clamp(fit.position, lo, hi);
             glm::dvec3 facing(0.0);
             for (std::uint8_t v = 0; v < sizes[q]; ++v) facing += glm::dvec3(piece_.vertices[ids[v]].normal);
-            // A fit that leaves the polygon's fan folded is no feature: the mean is safer.
-            const bool feature = fit.rank >= 2 && fan_faces_out(x, ids, sizes[q]);
+            // A fit that leaves the polygon's fan folded is no feature. Held on a face of
+            // the cell, the edge it missed may lie in that face, through the crossings
+            // there; failing that, the mean is safer.
+            bool feature = fit.rank >= 2 && fan_faces_out(x, q, ids, edges, sizes[q], fit.held);
+            if (fit.rank >= 2 && !feature && fit.held) {
+                const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);
+                if (fan_faces_out(in_face, q, ids, edges, sizes[q], true)) {
+                    x = in_face;
+                    feature = true;
+                }
+            }
             if (fit.rank >= 2 && !feature) x = glm::clamp(qef.mean(), lo, hi);
             scratch_.dual_positions[q] = x;
+            scratch_.means[q] = glm::clamp(qef.mean(), lo, hi);
             // On an edge or corner the gradient is one side's; the crossings' mean normal
             // faces every side the vertex's triangles lie on.
             scratch_.feature_normals[q] = feature ? glm::vec3(glm::normalize(facing)) : glm::vec3(0.0f);
             ids += sizes[q];
+            edges += sizes[q];
         }
         settle_dual_vertices();
     }
@@ -330,14 +351,82 @@ private:
     }
 
     // Whether the fan of the polygon around x faces the way its crossings' normals do.
-    bool fan_faces_out(glm::dvec3 x, const std::uint32_t* ids, std::uint8_t size) const {
+    // The mean of the polygon's crossings in the cell faces that x lies on (or x itself,
+    // with fewer than two).
+    glm::dvec3 crossings_in_face_of(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, std::uint8_t size) const {
+        const auto [lo, hi] = cell_box(q);
+        const double near = 2.0 * kVertexInset * (hi.x - lo.x);
+        glm::dvec3 sum(0.0);
+        int count = 0;
+        for (std::uint8_t v = 0; v < size; ++v) {
+            const glm::dvec3 p = scratch_.polygons.positions[ids[v]];
+            bool shared = false;
+            for (int a = 0; a < 3; ++a)
+                for (const double plane : {lo[a], hi[a]})
+                    shared = shared || (std::fabs(x[a] - plane) <= near && std::fabs(p[a] - plane) <= near);
+            if (!shared) continue;
+            sum += p;
+            ++count;
+        }
+        return count >= 2 ? sum / double(count) : x;
+    }
+
+    // Where the fit was held on a cell face (an edge that lies in the face), a fan
+    // triangle whose corners all lie in the face of its segment has no direction of its
+    // own, and is not asked.
+    bool fan_faces_out(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, const std::uint8_t* edges,
+                       std::uint8_t size, bool held) const {
+        const auto [lo, hi] = cell_box(q);
+        const double in_face = 2.0 * kVertexInset * (hi.x - lo.x);
         for (std::uint8_t i = 0; i < size; ++i) {
             const std::uint32_t a = ids[i], b = ids[(i + 1) % size];
+            const int face = cube_faces().between[edges[i]][edges[(i + 1) % size]];
+            const double plane = face % 2 ? hi[face / 2] : lo[face / 2];
+            if (held && std::fabs(x[face / 2] - plane) <= in_face) continue;
             const glm::dvec3 pa = scratch_.polygons.positions[a], pb = scratch_.polygons.positions[b];
             const glm::dvec3 facing = glm::dvec3(piece_.vertices[a].normal) + glm::dvec3(piece_.vertices[b].normal);
             if (glm::dot(glm::cross(pa - x, pb - x), facing) <= 0.0) return false;
         }
         return true;
+    }
+
+    // A triangle that faces against its corners' normals folds over its neighbours: a
+    // vertex of it placed on an edge or corner was put there wrongly. Such vertices go
+    // back to their crossings' mean, settled onto the surface, and the faces are made
+    // again; true when any went back.
+    bool unfold() {
+        bool any = false;
+        const auto& t = scratch_.triangles;
+        for (std::size_t i = 0; i < t.size(); i += 3) {
+            const BrickVertex& a = piece_.vertices[t[i]];
+            const BrickVertex& b = piece_.vertices[t[i + 1]];
+            const BrickVertex& c = piece_.vertices[t[i + 2]];
+            const glm::dvec3 facing = glm::cross(glm::dvec3(b.position) - glm::dvec3(a.position),
+                                                 glm::dvec3(c.position) - glm::dvec3(a.position));
+            if (glm::dot(facing, glm::dvec3(a.normal + b.normal + c.normal)) >= 0.0) continue;
+            for (std::size_t k = i; k < i + 3; ++k) {
+                if (t[k] < crossings_) continue;
+                const std::size_t q = t[k] - crossings_;
+                if (scratch_.feature_normals[q] == glm::vec3(0.0f)) continue;
+                unfit(q);
+                any = true;
+            }
+        }
+        return any;
+    }
+
+    void unfit(std::size_t q) {
+        scratch_.feature_normals[q] = glm::vec3(0.0f);
+        scratch_.dual_positions[q] = scratch_.means[q];
+        glm::dvec3 normal(0.0);
+        for (int step = 0; step < kDoubleSteps; ++step) {
+            const Gradient at = field_.gradient(scratch_.dual_positions[q]);
+            ++piece_.refine_evaluations;
+            normal = at.grad;
+            if (std::fabs(at.value) <= placement_.tolerance.exact * glm::length(at.grad)) break;
+            if (!step_within_cell(q, at.value, at.grad)) break;
+        }
+        piece_.vertices[crossings_ + q] = {glm::vec3(scratch_.dual_positions[q]), unit_or_zero(glm::vec3(normal))};
     }
 
     // The crossings whose four cells are all this brick's.

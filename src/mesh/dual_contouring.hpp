@@ -30,6 +30,7 @@ struct DualScratch {
     std::vector<DualCell> cells;             // per local cell; case 0 where it has no polygon
     std::vector<std::uint32_t> touched;      // the cells with polygons, in order
     std::vector<glm::dvec3> dual_positions;  // per polygon
+    std::vector<glm::dvec3> means;           // per polygon: its crossings' mean, in its vertex's box
     std::vector<glm::vec3> feature_normals;  // per polygon: its crossings' mean normal where its vertex is on an edge or corner, else 0
     std::vector<float> xs, ys, zs, value, gx, gy, gz;
     std::vector<std::uint8_t> settled;       // per polygon: on the surface within float's reach

@@ -189,6 +189,21 @@ TEST(DualMesher, PiercedBallKeepsItsRims) {
     EXPECT_LT(dual, 0.5 * cubes);
 }
 
+TEST(DualMesher, ACreaseOnAGridPlaneIsKept) {
+    // Two unioned spheres meet in a circle in the plane x = 0, a grid plane: neither
+    // cell beside it holds both spheres' crossings but for those in the plane itself,
+    // and where the fit misses the circle the vertex goes between those. (Before, the
+    // cells on either side fitted their own sphere and bridged the groove by a third of
+    // a cell.) Not yet exact: an eighth of a cell at worst here.
+    Field f;
+    Graph& g = *f.graph;
+    f.root = g.min(test::sphere_node(g, {-0.5, 0.0, 0.0}, 1.0), test::sphere_node(g, {0.5, 0.0, 0.0}, 1.0));
+    f.compile();
+    const MeshResult r = dual_mesh(f, cube_box(2.0), 64);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(f, r), 0.13);
+}
+
 TEST(DualMesher, TorusAndSphereAreClosed) {
     expect_sound(dual_mesh(test::torus(1.0, 0.35), Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 40), 0);
     expect_sound(dual_mesh(test::sphere(0.8, {0.1, -0.05, 0.02}), cube_box(1.0), 33), 2);
