@@ -5,6 +5,7 @@
 namespace imp {
 
 std::array<DualCase, 256> make_dual_cases() {
+    const CubeFaces faces = make_cube_faces();
     std::array<DualCase, 256> t{};
     for (int bits = 0; bits < 256; ++bits) {
         DualCase& d = t[bits];
@@ -24,6 +25,10 @@ std::array<DualCase, 256> make_dual_cases() {
                 d.edges[q] = static_cast<std::uint16_t>(d.edges[q] | 1u << e);
             }
         }
+        std::uint16_t crossed = 0;
+        for (int q = 0; q < d.polygon_count; ++q) crossed = static_cast<std::uint16_t>(crossed | d.edges[q]);
+        for (int f = 0; f < 6; ++f)
+            if ((crossed & faces.edges[f]) == faces.edges[f]) d.ambiguous_faces = static_cast<std::uint8_t>(d.ambiguous_faces | 1u << f);
     }
     return t;
 }

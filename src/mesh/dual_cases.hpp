@@ -18,6 +18,7 @@ struct DualCase {
     std::array<std::int8_t, 12> previous;     // and the one before
     std::array<std::uint16_t, 4> edges;       // each polygon's edges, as bits
     std::uint8_t polygon_count = 0;
+    std::uint8_t ambiguous_faces = 0;         // bit f: face f has four crossings (CubeFaces' numbering)
 };
 
 std::array<DualCase, 256> make_dual_cases();

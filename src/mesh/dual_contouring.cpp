@@ -144,7 +144,7 @@ private:
             }
             Qef qef;
             for (std::uint8_t v = 0; v < sizes[q]; ++v)
-                qef.add(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
+                qef.add_unit(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
             // Fitted in the whole cell, as an edge may lie in one of its faces, then kept
             // off the faces.
             const auto [cell_lo, cell_hi] = cell_box(q);
@@ -450,7 +450,8 @@ private:
                 const std::int64_t across = l[face / 2] + (face % 2 ? 1 : -1);
                 return across >= 0 && across < range_.cells[face / 2];
             };
-            emit_segments(cells, global_cell(c), scratch_.cells[c], inside_brick, out);
+            // A cell across a face with a segment shares its crossings: it is there.
+            emit_segments(cells, global_cell(c), scratch_.cells[c], inside_brick, true, out);
         }
     }
 

@@ -52,6 +52,8 @@ inline std::uint64_t cell_edge_key(const CellIndex& cell, int edge) {
 inline bool segment_flips(const CellIndex& at, const DualCell& a, const DualCell& b, int face, int edge, int other) {
     const CubeFaces& faces = cube_faces();
     const DualCase& da = dual_cases()[a.bits];
+    // Only a face with four crossings has two segments to join twice.
+    if (!(da.ambiguous_faces >> face & 1)) return dual_cases()[b.bits].polygon_of[faces.across[face / 2][edge]] >= 0;
     const DualCase& db = dual_cases()[b.bits];
     const int pa = da.polygon_of[edge];
     const int pb = db.polygon_of[faces.across[face / 2][edge]];
@@ -187,16 +189,21 @@ void emit_ring(const Cells& cells, const CellIndex& point, int axis, std::uint32
 }
 
 // The fan triangles of a cell's segments that do not flip, on the faces `consider`
-// accepts (a face number, 0..5).
+// accepts (a face number, 0..5). Where every cell across those faces is known to be
+// there (inside one brick), only faces with four crossings are looked at.
 template <class Cells, class Consider, class Out>
-void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell, Consider consider, Out& out) {
+void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell, Consider consider,
+                   bool neighbours_present, Out& out) {
     const CubeFaces& faces = cube_faces();
+    const std::uint8_t ambiguous = dual_cases()[cell.bits].ambiguous_faces;
+    if (neighbours_present && ambiguous == 0) return;
     const auto& polygons = cube_cases()[cell.bits].polygons;
     for (std::size_t q = 0; q < polygons.size(); ++q) {
         const auto& cycle = polygons[q];
         for (std::size_t i = 0; i < cycle.size(); ++i) {
             const int from = cycle[i], to = cycle[(i + 1) % cycle.size()];
             const int face = faces.between[from][to];
+            if (neighbours_present && !(ambiguous >> face & 1)) continue;
             if (!consider(face)) continue;
             CellIndex across = at;
             across[face / 2] += face % 2 ? 1 : -1;

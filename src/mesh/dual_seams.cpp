@@ -113,7 +113,7 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
                 const std::int64_t across = at[a] + (face % 2 ? 1 : -1);
                 return across < range.first[a] || across >= range.first[a] + range.cells[a];
             };
-            emit_segments(seams, at, *cells.get(c.key), across_bricks, out);
+            emit_segments(seams, at, *cells.get(c.key), across_bricks, false, out);
         }
     });
     std::size_t added = 0;

@@ -22,6 +22,17 @@ void Qef::add(glm::dvec3 point, glm::dvec3 normal) {
     btb_ += d * d;
 }
 
+void Qef::add_unit(glm::dvec3 point, glm::dvec3 n) {
+    point_sum_ += point;
+    ++count_;
+    if (n == glm::dvec3(0.0)) return;
+    const double d = glm::dot(n, point);
+    ata_ += glm::outerProduct(n, n);
+    normal_sum_ += n;
+    atb_ += n * d;
+    btb_ += d * d;
+}
+
 void Qef::add(const Qef& other) {
     ata_ += other.ata_;
     atb_ += other.atb_;

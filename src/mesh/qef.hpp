@@ -23,6 +23,8 @@ public:
     // One crossing: a point on the surface and the surface's normal there (any length;
     // it is normalised; a zero or non-finite one adds the point to the mean only).
     void add(glm::dvec3 point, glm::dvec3 normal);
+    // The same for a normal of length 1 or 0 (the mesher's, already normalised).
+    void add_unit(glm::dvec3 point, glm::dvec3 normal);
     // Another cell's crossings, as when cells merge.
     void add(const Qef& other);
 
