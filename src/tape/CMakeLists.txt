@@ -4,6 +4,8 @@ add_library(imp_tape
   simplify.cpp
   simplification_cache.cpp
   scalar_evaluators.cpp
+  branch_jet_evaluator.cpp
+  common_direction.cpp
   batch_evaluator.cpp
   batch_gradient_evaluator.cpp
   batch_jet_evaluator.cpp

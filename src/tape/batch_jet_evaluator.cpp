@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "tape/derivative_rules.hpp"
@@ -209,12 +210,42 @@ IMP_LANE_LOOP void power(Rows o, Rows a, Rows b) {
     apply_binary(o, a, b, p);
 }
 
+// Marks the lanes where min(a, b), max(a, b) or abs (a = u, b = -u) is tied: the rule
+// of branch_ties.hpp in squares, with no square root per lane.
+template <class Difference>
+IMP_LANE_LOOP void mark_ties(const double* tolerance, std::uint8_t* tied, Difference difference) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+        double d, gap2 = 0.0;
+        difference(l, d, gap2);
+        tied[l] |= static_cast<std::uint8_t>(d == 0.0 || d * d <= tolerance[l] * tolerance[l] * gap2);
+    }
+}
+
+IMP_LANE_LOOP void mark_operand_ties(Rows a, Rows b, const double* tolerance, std::uint8_t* tied) {
+    mark_ties(tolerance, tied, [a, b](std::size_t l, double& d, double& gap2) {
+        d = a.v()[l] - b.v()[l];
+        for (int i = 0; i < 3; ++i) gap2 += (a.g(i)[l] - b.g(i)[l]) * (a.g(i)[l] - b.g(i)[l]);
+    });
+}
+
+// abs(u): |u - (-u)| <= t |grad u - (-grad u)|, halved on both sides.
+IMP_LANE_LOOP void mark_sign_ties(Rows u, const double* tolerance, std::uint8_t* tied) {
+    mark_ties(tolerance, tied, [u](std::size_t l, double& d, double& gap2) {
+        d = u.v()[l];
+        for (int i = 0; i < 3; ++i) gap2 += u.g(i)[l] * u.g(i)[l];
+    });
+}
+
 // Values, gradients and Hessians in double: ten rows per slot.
 struct JetLanes {
     using Out = Rows;
     using In = Rows;
 
     const LaneInputs<double, kLanes>& inputs;
+    // Where given, each lane's tie tolerance and its mark, set where any min, max or
+    // abs is tied.
+    const double* tolerance = nullptr;
+    std::uint8_t* tied = nullptr;
 
     IMP_LANE_LOOP static void constant(Out o, double c) {
         std::fill(o.v(), o.v() + kLanes, c);
@@ -232,7 +263,11 @@ struct JetLanes {
     }
 #define IMP_JET_LANES_UNARY(Enumerator, name) \
     IMP_LANE_LOOP static void name(Out o, In a) { unary<Op::Enumerator>(o, a); }
-    IMP_JET_LANES_UNARY(Abs, abs) IMP_JET_LANES_UNARY(Square, square) IMP_JET_LANES_UNARY(Sqrt, sqrt)
+    IMP_LANE_LOOP void abs(Out o, In a) const {
+        if (tied) mark_sign_ties(a, tolerance, tied);
+        unary<Op::Abs>(o, a);
+    }
+    IMP_JET_LANES_UNARY(Square, square) IMP_JET_LANES_UNARY(Sqrt, sqrt)
     IMP_JET_LANES_UNARY(Sin, sin) IMP_JET_LANES_UNARY(Cos, cos) IMP_JET_LANES_UNARY(Tan, tan)
     IMP_JET_LANES_UNARY(Asin, asin) IMP_JET_LANES_UNARY(Acos, acos) IMP_JET_LANES_UNARY(Atan, atan)
     IMP_JET_LANES_UNARY(Exp, exp) IMP_JET_LANES_UNARY(Log, log) IMP_JET_LANES_UNARY(Floor, floor)
@@ -243,8 +278,14 @@ struct JetLanes {
     IMP_LANE_LOOP static void sub(Out o, In a, In b) { all_rows(o, a, b, [](double x, double y, std::size_t) { return x - y; }); }
     IMP_LANE_LOOP static void mul(Out o, In a, In b) { multiply(o, a, b); }
     IMP_LANE_LOOP static void div(Out o, In a, In b) { divide(o, a, b); }
-    IMP_LANE_LOOP static void min(Out o, In a, In b) { select(o, a, b, [](double u, double w) { return u <= w || w != w; }); }
-    IMP_LANE_LOOP static void max(Out o, In a, In b) { select(o, a, b, [](double u, double w) { return u >= w || w != w; }); }
+    IMP_LANE_LOOP void min(Out o, In a, In b) const {
+        if (tied) mark_operand_ties(a, b, tolerance, tied);
+        select(o, a, b, [](double u, double w) { return u <= w || w != w; });
+    }
+    IMP_LANE_LOOP void max(Out o, In a, In b) const {
+        if (tied) mark_operand_ties(a, b, tolerance, tied);
+        select(o, a, b, [](double u, double w) { return u >= w || w != w; });
+    }
     IMP_LANE_LOOP static void atan2(Out o, In a, In b) { angle(o, a, b); }
     IMP_LANE_LOOP static void pow(Out o, In a, In b) { power(o, a, b); }
     IMP_LANE_LOOP static void mod(Out o, In a, In b) { modulo(o, a, b); }
@@ -257,16 +298,31 @@ BatchJetEvaluator::BatchJetEvaluator(const Tape& tape)
     if (tape.empty()) throw std::invalid_argument("BatchJetEvaluator: the tape is empty");
 }
 
-IMP_AVX2_CLONES
 void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, std::size_t n,
                              Jet* out) {
+    eval(xs, ys, zs, n, out, nullptr, nullptr);
+}
+
+IMP_AVX2_CLONES
+void BatchJetEvaluator::eval(const float* xs, const float* ys, const float* zs, std::size_t n,
+                             Jet* out, const double* tolerance, std::uint8_t* tied) {
     double* const base = slots_.data();
     auto rows = [base](std::uint32_t s) { return Rows{base + std::size_t{s} * kRows * kBatch}; };
+    alignas(64) double lane_tolerance[kLanes];
+    std::uint8_t lane_tied[kLanes];
     for (std::size_t start = 0; start < n; start += kBatch) {
         const std::size_t m = std::min(kBatch, n - start);
         inputs_.load(xs, ys, zs, start, m);
         JetLanes domain{inputs_};
+        if (tied) {
+            std::copy(tolerance + start, tolerance + start + m, lane_tolerance);
+            std::fill(lane_tolerance + m, lane_tolerance + kLanes, 0.0);
+            std::fill(lane_tied, lane_tied + kLanes, std::uint8_t{0});
+            domain.tolerance = lane_tolerance;
+            domain.tied = lane_tied;
+        }
         walk(tape_, domain, rows);
+        if (tied) std::copy(lane_tied, lane_tied + m, tied + start);
         const Rows r = rows(tape_.result_slot());
         for (std::size_t l = 0; l < m; ++l) {
             Jet& j = out[start + l];

@@ -68,8 +68,10 @@ struct DualArithmetic {
         return q;
     }
     // The chosen operand, with fmin/fmax's rule for NaN; ties take a.
-    static D min(const D& a, const D& b) { return (a.value <= b.value || std::isnan(b.value)) ? a : b; }
-    static D max(const D& a, const D& b) { return (a.value >= b.value || std::isnan(b.value)) ? a : b; }
+    static bool min_takes_a(const D& a, const D& b) { return a.value <= b.value || std::isnan(b.value); }
+    static bool max_takes_a(const D& a, const D& b) { return a.value >= b.value || std::isnan(b.value); }
+    static D min(const D& a, const D& b) { return min_takes_a(a, b) ? a : b; }
+    static D max(const D& a, const D& b) { return max_takes_a(a, b) ? a : b; }
     static D atan2(const D& a, const D& b) { return chain(rules::atan2(a.value, b.value), a, b); }
     // A constant operand drops the terms that would need log of a negative base.
     static D pow(const D& a, const D& b) {

@@ -6,6 +6,8 @@
 //                      root refinement): a Jet without the Hessian, about half the cost
 //   JetEvaluator       value, exact gradient and Hessian by forward-mode AD (queries,
 //                      normals, curvature)
+//   BranchJetEvaluator the jet, which min, max and abs are tied at the point, and the
+//                      jets with those branches taken the other ways (creases)
 //   IntervalEvaluator  a conservative range of f over a box (bounds, pruning), and which
 //                      min/max branches the box decides (for Tape::simplified)
 //   BatchEvaluator     values at many points in float, structure of arrays (meshing)
@@ -19,10 +21,12 @@
 // throws std::invalid_argument.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "tape/branch_arithmetic.hpp"
 #include "tape/domain_values.hpp"
 #include "tape/lane_inputs.hpp"
 #include "tape/tape.hpp"
@@ -61,6 +65,54 @@ public:
 private:
     const Tape& tape_;
     std::vector<Jet> slots_;
+};
+
+// The jet evaluator's walk, telling also where the field may have a kink at a point:
+// which of its min, max and abs are tied there (branch_ties.hpp, numbered by ordinal
+// as branch_arithmetic.hpp does), and the jets of the field with those branches taken
+// the other ways. At a crease of a CSG shape these are the jets of the surfaces that
+// meet there.
+class BranchJetEvaluator {
+public:
+    // branch_jets flips at most the first kMaxTies ties and walks the tape at most
+    // kMaxWalks times: where more ops than that tie it finds the sides reached first.
+    static constexpr std::size_t kMaxTies = 16;
+    static constexpr std::size_t kMaxWalks = 256;
+
+    explicit BranchJetEvaluator(const Tape& tape);
+    explicit BranchJetEvaluator(const Tape&&) = delete;
+    // The jet evaluator's jet at p, bit for bit, recording which ops tie within
+    // `tolerance` (a distance).
+    Jet eval(glm::dvec3 p, double tolerance);
+    // The ordinals of the ops tied at the last eval's point, in tape order.
+    const std::vector<std::uint32_t>& ties() const { return ties_; }
+    // The distinct jets of the sides that meet at the last eval's point: for each way
+    // its tied branches may go (each taking the operand the values chose there, or the
+    // other), the field's jet, kept where some neighbourhood of the
+    // point takes all of those branches together (common_direction.hpp, treating the
+    // ties as exact). Only ties the result depends on count: one under a branch that
+    // no later op takes neither splits a side nor rules one out. A search from the
+    // field's own choices, flipping one such tie at a time; the field's own side first
+    // if it is one.
+    std::vector<Jet> branch_jets();
+
+private:
+    struct Walked;
+    Walked walk_with(std::uint32_t flips);
+
+    const Tape& tape_;
+    std::vector<Jet> slots_;
+    std::vector<std::uint32_t> branch_ordinal_;   // per instruction: its ordinal, if it branches
+    std::size_t branch_ops_ = 0;                  // min, max and abs instructions
+    glm::dvec3 point_{0.0};
+    Jet jet_;
+    std::vector<std::uint32_t> ties_;
+    std::vector<std::uint8_t> own_first_;   // per tie: whether the field's own walk took a
+    // The search's scratch: choices by ordinal, what a walk took, the slots it needs.
+    std::vector<std::uint8_t> forced_;
+    BranchesTaken taken_;
+    std::vector<std::uint8_t> needed_;
+    std::vector<std::uint8_t> live_;   // by ordinal
 };
 
 class IntervalEvaluator {
@@ -127,6 +179,11 @@ public:
     explicit BatchJetEvaluator(const Tape&&) = delete;
     // out[i] = the jet of f at (xs, ys, zs)[i], for i < n (processed kBatch at a time).
     void eval(const float* xs, const float* ys, const float* zs, std::size_t n, Jet* out);
+    // The same jets, and tied[i] = 1 where some min, max or abs is tied at point i
+    // within tolerance[i] (branch_ties.hpp), else 0: lanes to hand to a
+    // BranchJetEvaluator, which decides in its own arithmetic.
+    void eval(const float* xs, const float* ys, const float* zs, std::size_t n, Jet* out,
+              const double* tolerance, std::uint8_t* tied);
 
 private:
     const Tape& tape_;

@@ -1,29 +1,18 @@
 // The scalar evaluators: one tape walk over each scalar domain's arithmetic, in double.
 
-#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "field/real_arithmetic.hpp"
-#include "field/scalar_domain.hpp"
 #include "tape/dual_arithmetic.hpp"
 #include "tape/evaluators.hpp"
 #include "tape/interval_arithmetic.hpp"
-#include "tape/walk.hpp"
+#include "tape/scalar_walk.hpp"
 
 namespace imp {
 
 namespace {
-
-template <class Arithmetic>
-typename Arithmetic::Value run(const Tape& tape, std::vector<typename Arithmetic::Value>& slots,
-                               const Arithmetic& arithmetic) {
-    ScalarDomain<Arithmetic> domain{arithmetic};
-    auto* const s = slots.data();
-    walk(tape, domain, [s](std::uint32_t slot) -> auto& { return s[slot]; });
-    return s[tape.result_slot()];
-}
 
 void require_instructions(const Tape& tape, const char* evaluator) {
     if (tape.empty()) throw std::invalid_argument(std::string(evaluator) + ": the tape is empty");
@@ -35,21 +24,21 @@ PointEvaluator::PointEvaluator(const Tape& tape) : tape_(tape), slots_(tape.slot
     require_instructions(tape, "PointEvaluator");
 }
 
-double PointEvaluator::eval(glm::dvec3 p) { return run(tape_, slots_, RealArithmetic{p}); }
+double PointEvaluator::eval(glm::dvec3 p) { return walk_scalar(tape_, slots_, RealArithmetic{p}); }
 
 GradientEvaluator::GradientEvaluator(const Tape& tape) : tape_(tape), slots_(tape.slot_count()) {
     require_instructions(tape, "GradientEvaluator");
 }
 
 Gradient GradientEvaluator::eval(glm::dvec3 p) {
-    return run(tape_, slots_, DualArithmetic<Gradient>{p});
+    return walk_scalar(tape_, slots_, DualArithmetic<Gradient>{p});
 }
 
 JetEvaluator::JetEvaluator(const Tape& tape) : tape_(tape), slots_(tape.slot_count()) {
     require_instructions(tape, "JetEvaluator");
 }
 
-Jet JetEvaluator::eval(glm::dvec3 p) { return run(tape_, slots_, DualArithmetic<Jet>{p}); }
+Jet JetEvaluator::eval(glm::dvec3 p) { return walk_scalar(tape_, slots_, DualArithmetic<Jet>{p}); }
 
 IntervalEvaluator::IntervalEvaluator(const Tape& tape)
     : tape_(tape), slots_(tape.slot_count()), choices_(tape.choice_count(), Choice::Both) {
@@ -57,7 +46,7 @@ IntervalEvaluator::IntervalEvaluator(const Tape& tape)
 }
 
 Interval IntervalEvaluator::eval(glm::dvec3 lo, glm::dvec3 hi) {
-    return run(tape_, slots_, IntervalArithmetic{lo, hi, &choices_});
+    return walk_scalar(tape_, slots_, IntervalArithmetic{lo, hi, &choices_});
 }
 
 }  // namespace imp

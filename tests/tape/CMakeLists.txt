@@ -8,6 +8,7 @@ add_executable(imp_tape_tests
   batch_gradient_test.cpp
   batch_jet_test.cpp
   jet_test.cpp
+  branch_jet_test.cpp
   interval_test.cpp
   simplify_test.cpp
   simplification_cache_test.cpp

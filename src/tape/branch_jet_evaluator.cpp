@@ -1,0 +1,136 @@
+// The branch jet evaluator: the jet walk with BranchingJetArithmetic, and the search
+// over the ways the tied branches at a point may go.
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "tape/branch_arithmetic.hpp"
+#include "tape/common_direction.hpp"
+#include "tape/evaluators.hpp"
+#include "tape/scalar_walk.hpp"
+
+namespace imp {
+
+namespace {
+
+bool branches(Op op) { return op == Op::Min || op == Op::Max || op == Op::Abs; }
+
+// The same bits: a jet is a new side only if some number in it differs (NaN included).
+bool same_jet(const Jet& a, const Jet& b) { return std::memcmp(&a, &b, sizeof(Jet)) == 0; }
+
+constexpr std::uint32_t kNotABranch = ~0u;
+
+}  // namespace
+
+// One walk of the search, with the ties whose bits are set in its flips taking the
+// other operand than the field's own walk took: its jet, which of the ties its result
+// depends on (bits likewise), and whether a neighbourhood takes all of their branches.
+struct BranchJetEvaluator::Walked {
+    Jet jet;
+    std::uint32_t live = 0;
+    bool realised = false;
+};
+
+BranchJetEvaluator::BranchJetEvaluator(const Tape& tape)
+    : tape_(tape), slots_(tape.slot_count()), needed_(tape.slot_count()) {
+    if (tape.empty()) throw std::invalid_argument("BranchJetEvaluator: the tape is empty");
+    for (const Instruction& in : tape.instructions())
+        branch_ordinal_.push_back(branches(in.op) ? static_cast<std::uint32_t>(branch_ops_++) : kNotABranch);
+    forced_.assign(branch_ops_, BranchingJetArithmetic::kByValue);
+    taken_.first.assign(branch_ops_, 0);
+    taken_.towards.assign(branch_ops_, glm::dvec3(0.0));
+    live_.assign(branch_ops_, 0);
+}
+
+Jet BranchJetEvaluator::eval(glm::dvec3 p, double tolerance) {
+    point_ = p;
+    // The last search's choices, undone.
+    for (std::uint32_t ordinal : ties_) forced_[ordinal] = BranchingJetArithmetic::kByValue;
+    ties_.clear();
+    BranchingJetArithmetic arithmetic;
+    arithmetic.point = p;
+    arithmetic.tolerance = tolerance;
+    arithmetic.ties = &ties_;
+    arithmetic.taken = &taken_;
+    jet_ = walk_scalar(tape_, slots_, arithmetic);
+    own_first_.clear();
+    for (std::uint32_t ordinal : ties_) own_first_.push_back(taken_.first[ordinal]);
+    return jet_;
+}
+
+BranchJetEvaluator::Walked BranchJetEvaluator::walk_with(std::uint32_t flips) {
+    const std::size_t ties = std::min(ties_.size(), kMaxTies);
+    for (std::size_t t = 0; t < ties; ++t) {
+        const bool first = (own_first_[t] != 0) != (((flips >> t) & 1u) != 0);
+        forced_[ties_[t]] = first ? BranchingJetArithmetic::kFirst : BranchingJetArithmetic::kSecond;
+    }
+    BranchingJetArithmetic arithmetic;
+    arithmetic.point = point_;
+    arithmetic.forced = &forced_;
+    arithmetic.taken = &taken_;
+    Walked w;
+    w.jet = walk_scalar(tape_, slots_, arithmetic);
+    // Back from the result, the slots it reads: through a min or max only the operand
+    // taken. A branch op whose slot is needed is one the result depends on.
+    const std::vector<Instruction>& code = tape_.instructions();
+    std::fill(needed_.begin(), needed_.end(), std::uint8_t{0});
+    needed_[tape_.result_slot()] = 1;
+    std::fill(live_.begin(), live_.end(), std::uint8_t{0});
+    for (std::size_t i = code.size(); i-- > 0;) {
+        const Instruction& in = code[i];
+        if (!needed_[in.out]) continue;
+        needed_[in.out] = 0;
+        const int arity = op_arity(in.op);
+        const std::uint32_t ordinal = branch_ordinal_[i];
+        if (ordinal != kNotABranch) live_[ordinal] = 1;
+        if (arity == 2 && (in.op == Op::Min || in.op == Op::Max)) {
+            needed_[taken_.first[ordinal] ? in.a : in.b] = 1;
+        } else {
+            if (arity >= 1) needed_[in.a] = 1;
+            if (arity == 2) needed_[in.b] = 1;
+        }
+    }
+    std::vector<glm::dvec3> regions;
+    for (std::size_t t = 0; t < ties; ++t) {
+        if (!live_[ties_[t]]) continue;
+        w.live |= 1u << t;
+        regions.push_back(taken_.towards[ties_[t]]);
+    }
+    w.realised = common_direction(regions);
+    return w;
+}
+
+std::vector<Jet> BranchJetEvaluator::branch_jets() {
+    if (ties_.empty()) return {jet_};
+    std::vector<Jet> found;
+    const auto keep = [&found](const Walked& w) {
+        if (w.realised && std::none_of(found.begin(), found.end(), [&](const Jet& j) { return same_jet(j, w.jet); }))
+            found.push_back(w.jet);
+    };
+    // Flips count only at live ties: a choice is its flips there.
+    const Walked first = walk_with(0);
+    keep(first);
+    std::deque<std::pair<std::uint32_t, std::uint32_t>> frontier{{0u, first.live}};   // flips, live ties
+    std::unordered_set<std::uint32_t> seen{0u};
+    std::size_t walks = 1;
+    while (!frontier.empty() && walks < kMaxWalks) {
+        const auto [flips, live] = frontier.front();
+        frontier.pop_front();
+        for (std::size_t k = 0; k < std::min(ties_.size(), kMaxTies) && walks < kMaxWalks; ++k) {
+            if (!((live >> k) & 1u)) continue;
+            const std::uint32_t next = flips ^ (1u << k);
+            const Walked w = walk_with(next);
+            ++walks;
+            const std::uint32_t choice = next & w.live;
+            if (!seen.insert(choice).second) continue;
+            keep(w);
+            frontier.emplace_back(choice, w.live);
+        }
+    }
+    return found;
+}
+
+}  // namespace imp
