@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "query/creases.hpp"
 #include "query/curvature.hpp"
 #include "tape/evaluators.hpp"
 
@@ -26,13 +28,19 @@ namespace {
 constexpr std::size_t kChunk = 4 * BatchJetEvaluator::kBatch;
 
 // One worker's evaluators and buffers, reused across its blocks of points: one for the
-// whole tape, one for the tape of the run at hand (remade when the run's tape changes).
+// whole tape, one for the tape of the run at hand (remade when the run's tape changes),
+// and the same for the branch search at marked points, made when first needed.
 struct Worker {
     explicit Worker(const Tape& tape) : whole(tape) {}
     BatchJetEvaluator whole;
     const Tape* local_tape = nullptr;
     std::optional<BatchJetEvaluator> local;
+    std::optional<BranchJetEvaluator> whole_branches;
+    const Tape* branch_tape = nullptr;
+    std::optional<BranchJetEvaluator> local_branches;
     std::array<float, kChunk> xs, ys, zs;
+    std::array<double, kChunk> tolerance;
+    std::array<std::uint8_t, kChunk> tied;
     std::array<Jet, kChunk> out;
     std::array<std::size_t, kChunk> which;   // the points in the chunk's batch
 
@@ -43,23 +51,89 @@ struct Worker {
         }
         return *local;
     }
+
+    BranchJetEvaluator& branches_for(const Tape& tape, const Tape& whole_tape) {
+        if (&tape == &whole_tape) {
+            if (!whole_branches) whole_branches.emplace(whole_tape);
+            return *whole_branches;
+        }
+        if (branch_tape != &tape) {
+            local_branches.emplace(tape);
+            branch_tape = &tape;
+        }
+        return *local_branches;
+    }
+};
+
+// What to compute: the kind, and the mesh's cell size (0: the point query's rule, with
+// no singular vertices).
+struct Rule {
+    CurvatureKind kind;
+    double cell;
 };
 
 double curvature_or_nan(const Jet& jet, CurvatureKind kind) {
     return curvature_from_jet(jet, kind).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
-// The curvature at the points `which[0, n)` (indices into points), through `jets`.
-void curvatures_of(BatchJetEvaluator& jets, std::span<const glm::vec3> points, Worker& w, std::size_t n,
-                   CurvatureKind kind, double* result) {
+double value_of_kind(const Curvatures& c, CurvatureKind kind) {
+    switch (kind) {
+    case CurvatureKind::gauss: return c.gauss;
+    case CurvatureKind::max: return c.k1;
+    case CurvatureKind::min: return c.k2;
+    case CurvatureKind::mean: break;
+    }
+    return c.mean;
+}
+
+// The value at a point that is on no crease, from its jet, and on a mesh whether it is
+// singular.
+double off_crease(const Jet& jet, const Rule& rule, SurfaceFeature& feature) {
+    if (rule.cell == 0.0) return curvature_or_nan(jet, rule.kind);
+    const auto value = curvature_from_jet(jet, rule.kind);
+    if (value && surely_resolved(jet, rule.cell)) return *value;
+    // The same value from all four curvatures (bit for bit), which singularity needs.
+    const auto c = curvatures_from_jet(jet);
+    if (c && !unresolved(*c, rule.cell)) return value_of_kind(*c, rule.kind);
+    feature = SurfaceFeature::singular;
+    return c ? value_of_kind(resolved(*c, rule.cell), rule.kind) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Where the batch marked a tie: the crease the point lies on, if any.
+double at_marked_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& jet, const Rule& rule,
+                       SurfaceFeature& feature) {
+    branches.eval(p, crease_tolerance(p, rule.cell));
+    if (const auto crease = crease_after(branches, p, rule.cell)) {
+        feature = crease->feature;
+        return value_of_kind(crease->sharpest, rule.kind);
+    }
+    return off_crease(jet, rule, feature);
+}
+
+// The batch marks ties within this many times the crease tolerance, so that rounding
+// in its arithmetic does not hide one the branch search would find.
+constexpr double kNominationMargin = 2.0;
+
+// The curvature at the points `which[0, n)` (indices into points), through `jets`,
+// whose tape is `tape`.
+void curvatures_of(BatchJetEvaluator& jets, const Tape& tape, const Tape& whole_tape,
+                   std::span<const glm::vec3> points, Worker& w, std::size_t n, const Rule& rule,
+                   VertexCurvatures& result) {
     for (std::size_t k = 0; k < n; ++k) {
         const glm::vec3 p = points[w.which[k]];
         w.xs[k] = p.x;
         w.ys[k] = p.y;
         w.zs[k] = p.z;
+        w.tolerance[k] = kNominationMargin * crease_tolerance(glm::dvec3(p), rule.cell);
     }
-    jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data());
-    for (std::size_t k = 0; k < n; ++k) result[w.which[k]] = curvature_or_nan(w.out[k], kind);
+    jets.eval(w.xs.data(), w.ys.data(), w.zs.data(), n, w.out.data(), w.tolerance.data(), w.tied.data());
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = w.which[k];
+        SurfaceFeature& feature = result.features[i];
+        result.values[i] = w.tied[k] ? at_marked_point(w.branches_for(tape, whole_tape), glm::dvec3(points[i]),
+                                                       w.out[k], rule, feature)
+                                     : off_crease(w.out[k], rule, feature);
+    }
 }
 
 // A stretch of points [begin, end) of one run.
@@ -69,18 +143,14 @@ struct Stretch {
 
 }  // namespace
 
-HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
-                                         CurvatureKind kind, int threads) {
-    const VertexTapeRun whole{0, std::shared_ptr<const Tape>(std::shared_ptr<const Tape>(), &tape),
-                              glm::dvec3(-INFINITY), glm::dvec3(INFINITY)};
-    return vertex_curvatures(tape, points, std::span<const VertexTapeRun>(&whole, 1), kind, threads);
-}
+namespace {
 
-HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
-                                         std::span<const VertexTapeRun> runs, CurvatureKind kind,
-                                         int threads) {
+VertexCurvatures curvatures_at(const Tape& tape, std::span<const glm::vec3> points,
+                               std::span<const VertexTapeRun> runs, const Rule& rule, int threads) {
     if (threads < 0) throw std::invalid_argument("vertex curvature: the thread count must not be negative");
-    HugePageVector<double> result(points.size());
+    VertexCurvatures result;
+    result.values.resize(points.size());
+    result.features.assign(points.size(), SurfaceFeature::smooth);
     if (points.empty()) return result;
     if (runs.empty() || runs.front().first != 0)
         throw std::invalid_argument("vertex curvature: the runs of tapes must start at the first point");
@@ -106,7 +176,8 @@ HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::
             for (std::size_t s = some.begin(); s != some.end(); ++s) {
                 const Stretch& st = stretches[s];
                 const VertexTapeRun& run = runs[st.run];
-                BatchJetEvaluator& jets = run.tape && run.tape.get() != &tape ? w.evaluator_for(*run.tape) : w.whole;
+                const Tape& run_tape = run.tape ? *run.tape : tape;
+                BatchJetEvaluator& jets = &run_tape != &tape ? w.evaluator_for(run_tape) : w.whole;
                 const auto in_box = [&](std::size_t i) {
                     const glm::dvec3 p(points[i]);
                     return glm::all(glm::greaterThanEqual(p, run.lo)) && glm::all(glm::lessThanEqual(p, run.hi));
@@ -118,18 +189,45 @@ HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::
                     for (std::size_t i = first; i < last; ++i) {
                         if (in_box(i)) w.which[inside++] = i;
                     }
-                    curvatures_of(jets, points, w, inside, kind, result.data());
+                    curvatures_of(jets, run_tape, tape, points, w, inside, rule, result);
                     if (inside == last - first) continue;
                     std::size_t outside = 0;
                     for (std::size_t i = first; i < last; ++i) {
                         if (!in_box(i)) w.which[outside++] = i;
                     }
-                    curvatures_of(w.whole, points, w, outside, kind, result.data());
+                    curvatures_of(w.whole, tape, tape, points, w, outside, rule, result);
                 }
             }
         });
     });
     return result;
+}
+
+VertexTapeRun whole_tape_run(const Tape& tape) {
+    return {0, std::shared_ptr<const Tape>(std::shared_ptr<const Tape>(), &tape), glm::dvec3(-INFINITY),
+            glm::dvec3(INFINITY)};
+}
+
+}  // namespace
+
+HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                         CurvatureKind kind, int threads) {
+    const VertexTapeRun whole = whole_tape_run(tape);
+    return vertex_curvatures(tape, points, std::span<const VertexTapeRun>(&whole, 1), kind, threads);
+}
+
+HugePageVector<double> vertex_curvatures(const Tape& tape, std::span<const glm::vec3> points,
+                                         std::span<const VertexTapeRun> runs, CurvatureKind kind,
+                                         int threads) {
+    return curvatures_at(tape, points, runs, {kind, 0.0}, threads).values;
+}
+
+VertexCurvatures vertex_curvatures_and_features(const Tape& tape, std::span<const glm::vec3> points,
+                                                std::span<const VertexTapeRun> runs, CurvatureKind kind,
+                                                double cell, int threads) {
+    if (!(cell > 0.0) || !std::isfinite(cell))
+        throw std::invalid_argument("vertex curvature: the cell size must be positive and finite");
+    return curvatures_at(tape, points, runs, {kind, cell}, threads);
 }
 
 namespace {
@@ -146,10 +244,16 @@ CurvatureKind kind_of(ColorBy by) {
 
 }  // namespace
 
+VertexCurvatures vertex_curvatures_and_features_for(const Tape& tape, const MeshResult& meshed, ColorBy by,
+                                                    int threads) {
+    if (by == ColorBy::none) return {};
+    return vertex_curvatures_and_features(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by),
+                                          meshed.stats.cell_size, threads);
+}
+
 HugePageVector<double> vertex_curvatures_for(const Tape& tape, const MeshResult& meshed, ColorBy by,
                                              int threads) {
-    if (by == ColorBy::none) return {};
-    return vertex_curvatures(tape, meshed.mesh.positions, meshed.vertex_tapes, kind_of(by), threads);
+    return vertex_curvatures_and_features_for(tape, meshed, by, threads).values;
 }
 
 }  // namespace imp

@@ -102,7 +102,8 @@ void register_query_builtins(BuiltinRegistry& r) {
            "The mean curvature H = 1/2 div(grad f / |grad f|) of the level set through p, from exact "
            "second derivatives: 1/r on a sphere of radius r, positive where the surface is convex. "
            "With eps: h, the discrete version (central differences of the normalised central-difference "
-           "gradient, error O(h^2)). Fails where the gradient vanishes (a cone's apex).",
+           "gradient, error O(h^2)). Fails where the gradient vanishes (a cone's apex). On a crease (an edge or "
+           "corner of CSG) it is the sharper side's.",
            "curvature(sphere(2), [2, 0, 0])   # 0.5", [](const Arguments& args, CallContext& ctx) {
                const auto tape = queried_tape(args, ctx);
                const glm::dvec3 p = point(args);

@@ -3,6 +3,7 @@ add_library(imp_query
   tape_memo.cpp
   point_queries.cpp
   curvature.cpp
+  creases.cpp
   tighten_bounds.cpp
 )
 target_include_directories(imp_query PUBLIC ${PROJECT_SOURCE_DIR}/src)

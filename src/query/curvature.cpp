@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "query/creases.hpp"
 #include "query/point_queries.hpp"
 
 namespace imp {
@@ -56,6 +57,17 @@ double gauss_of(const Jet& jet, double len) {
 
 // How far k1 and k2 lie from H.
 double principal_spread(double mean, double gauss) { return std::sqrt(std::max(mean * mean - gauss, 0.0)); }
+
+// H, K, k1 and k2 where the jet defines them.
+Curvatures defined_curvatures(const Jet& jet, double len) {
+    Curvatures c;
+    c.mean = mean_of(jet, len);
+    c.gauss = gauss_of(jet, len);
+    const double spread = principal_spread(c.mean, c.gauss);
+    c.k1 = c.mean + spread;
+    c.k2 = c.mean - spread;
+    return c;
+}
 }  // namespace
 
 QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p) {
@@ -63,13 +75,13 @@ QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p) {
     const double len = glm::length(jet.grad);
     if (const char* why = undefined_because(jet, len))
         return Result::undefined("curvature is undefined at " + describe_point(p) + ": " + why);
-    Curvatures c;
-    c.mean = mean_of(jet, len);
-    c.gauss = gauss_of(jet, len);
-    const double spread = principal_spread(c.mean, c.gauss);
-    c.k1 = c.mean + spread;
-    c.k2 = c.mean - spread;
-    return Result::defined(c);
+    return Result::defined(defined_curvatures(jet, len));
+}
+
+std::optional<Curvatures> curvatures_from_jet(const Jet& jet) {
+    const double len = glm::length(jet.grad);
+    if (undefined_because(jet, len)) return std::nullopt;
+    return defined_curvatures(jet, len);
 }
 
 std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind) {
@@ -84,8 +96,10 @@ std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind) {
 }
 
 QueryResult<Curvatures> curvatures(const Tape& tape, glm::dvec3 p) {
-    JetEvaluator eval(tape);
-    return curvatures_from_jet(eval.eval(p), p);
+    BranchJetEvaluator eval(tape);
+    const Jet jet = eval.eval(p, crease_tolerance(p));
+    if (const auto crease = crease_after(eval, p)) return QueryResult<Curvatures>::defined(crease->sharpest);
+    return curvatures_from_jet(jet, p);
 }
 
 QueryResult<double> mean_curvature_discrete(const Tape& tape, glm::dvec3 p, double h) {

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "query/query_result.hpp"
+#include "query/surface_feature.hpp"
 #include "tape/evaluators.hpp"
 #include "tape/tape.hpp"
 
@@ -22,11 +23,16 @@ struct Curvatures {
     double gauss = 0.0;
     double k1 = 0.0;   // the larger principal curvature
     double k2 = 0.0;
+    // Where the point lies: on a crease the values are its sharper side's (creases.hpp).
+    SurfaceFeature feature = SurfaceFeature::smooth;
 };
 
-// From a jet already evaluated at p (p only names the point in messages).
-// Undefined where the gradient vanishes or the derivatives are not finite.
+// From a jet already evaluated at p (p only names the point in messages), as the
+// level set of that jet has them: no crease rule. Undefined where the gradient
+// vanishes or the derivatives are not finite.
 QueryResult<Curvatures> curvatures_from_jet(const Jet& jet, glm::dvec3 p);
+// The same values, without a message: nullopt where undefined.
+std::optional<Curvatures> curvatures_from_jet(const Jet& jet);
 
 enum class CurvatureKind { mean, gauss, max, min };   // H, K, k1, k2
 
@@ -35,6 +41,9 @@ enum class CurvatureKind { mean, gauss, max, min };   // H, K, k1, k2
 // points at once, such as a mesh's vertices.
 std::optional<double> curvature_from_jet(const Jet& jet, CurvatureKind kind);
 
+// The curvatures at p: on a crease of the field (an edge or corner of CSG, within
+// crease_tolerance(p)) its sharper side's, marked with the feature; elsewhere the
+// level set's through p, as curvatures_from_jet gives them from the field's jet.
 QueryResult<Curvatures> curvatures(const Tape& tape, glm::dvec3 p);
 
 // The discrete mean curvature: 1/2 div(n) by central differences with step h, where

@@ -55,8 +55,10 @@ PointReport point_report(const Tape& tape, glm::dvec3 p) {
     QueryResult<glm::dvec3> n = normal(tape, p);
     row("normal", n ? vector_text(*n) : why_no_normal.empty() ? "undefined" : why_no_normal);
 
-    QueryResult<Curvatures> k = curvatures_from_jet(jet, p);
+    QueryResult<Curvatures> k = curvatures(tape, p);
     if (k) {
+        if (k->feature != SurfaceFeature::smooth)
+            row("crease", std::string(feature_name(k->feature)) + ": the sharper side's curvatures");
         row("mean curvature H", format_number(k->mean));
         row("Gaussian curvature K", format_number(k->gauss));
         row("principal k1, k2", format_number(k->k1) + ", " + format_number(k->k2));

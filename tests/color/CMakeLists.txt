@@ -6,6 +6,7 @@ add_executable(color_tests
   linear_light_test.cpp
   percentiles_test.cpp
   vertex_curvature_test.cpp
+  feature_vertex_test.cpp
 )
-target_link_libraries(color_tests PRIVATE imp_color imp_mesh imp_query GTest::gtest_main)
+target_link_libraries(color_tests PRIVATE imp_color imp_mesh imp_query imp_field GTest::gtest_main)
 gtest_discover_tests(color_tests TEST_PREFIX "color.")

@@ -3,6 +3,7 @@
 # and the domain operations' and profiles' values, gradients and curvatures.
 add_executable(imp_query_tests
   curvature_test.cpp
+  crease_curvature_test.cpp
   gradient_test.cpp
   bounds_query_test.cpp
   warps_query_test.cpp

@@ -4,7 +4,9 @@
 
 #include <memory>
 
+#include "field/csg.hpp"
 #include "field/graph.hpp"
+#include "field/primitives.hpp"
 #include "query/tape_memo.hpp"
 #include "repl/point_report.hpp"
 
@@ -37,6 +39,19 @@ TEST(PointReport, SphereOfRadiusTwo) {
     EXPECT_EQ(row(r, "mean curvature H"), "0.5");
     EXPECT_EQ(row(r, "Gaussian curvature K"), "0.25");
     EXPECT_EQ(row(r, "principal k1, k2"), "0.5, 0.5");
+}
+
+TEST(PointReport, RimOfABoreIsAnEdgeWithTheBoresCurvature) {
+    auto g = std::make_shared<Graph>();
+    const Shape bored = shape_difference(make_box(g, {2, 2, 2}), make_infinite_cylinder(g, 0.5));
+    PointReport r = point_report(compile_tape(bored), {0.5, 0, 1});
+    EXPECT_EQ(row(r, "crease"), "edge: the sharper side's curvatures");
+    EXPECT_EQ(row(r, "mean curvature H"), "-1");
+    EXPECT_EQ(row(r, "principal k1, k2"), "0, -2");
+    // Off the rim, on the top face: no crease row.
+    PointReport face = point_report(compile_tape(bored), {0.8, 0.1, 1});
+    EXPECT_EQ(row(face, "crease"), "(missing)");
+    EXPECT_EQ(row(face, "mean curvature H"), "0");
 }
 
 TEST(PointReport, Cylinder) {
