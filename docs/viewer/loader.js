@@ -10,6 +10,8 @@ import { autoRange, definedCurvature } from './range.js';
 
 // three.js lower-cases custom attribute names; glTF requires the leading underscore.
 export const curvatureAttribute = '_curvature';
+// Where imp marks vertices on creases or singular: 0 smooth, 1 edge, 2 corner, 3 singular.
+export const featureAttribute = '_feature';
 
 const curvatureKinds = {
   mean: 'mean curvature',
@@ -67,7 +69,10 @@ function describe(gltf, name) {
     const index = geometry.index;
     triangleCount += (index ? index.count : geometry.attributes.position.count) / 3;
     const curvature = geometry.getAttribute(curvatureAttribute);
-    if (curvature && curvature.itemSize === 1) surfaces.push({ mesh: object, curvature });
+    const features = geometry.getAttribute(featureAttribute);
+    if (curvature && curvature.itemSize === 1) {
+      surfaces.push({ mesh: object, curvature, features: features?.itemSize === 1 && features.count === curvature.count ? features : null });
+    }
   });
   if (triangleCount === 0 && surfaces.length === 0) {
     let anything = false;

@@ -9,7 +9,8 @@ const raycaster = new THREE.Raycaster();
 // pointer: normalised device coordinates (x, y in [-1, 1]). `meshes` are all the model's
 // meshes, so that one without curvature (a slice plane) in front hides what is behind.
 // Returns null unless the nearest hit is a surface, else { value, point (world), local
-// (the point in the hit part's coordinates, which imp writes in the script's), surface }.
+// (the point in the hit part's coordinates, which imp writes in the script's), surface,
+// feature (of the hit triangle's nearest corner: 'edge', 'corner', 'singular' or null) }.
 export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfaces.map((s) => s.mesh)) {
   if (surfaces.length === 0) return null;
   raycaster.setFromCamera(pointer, camera);
@@ -19,7 +20,27 @@ export function curvatureUnderPointer(pointer, camera, surfaces, meshes = surfac
   if (!surface) return null;
   const inGeometry = hit.object.worldToLocal(hit.point.clone());
   const value = interpolateOnTriangle(hit.object.geometry, surface.curvature, hit.face, inGeometry, surface.undefinedMask);
-  return { value, point: hit.point, local: partPoint(hit.object, hit.point), surface };
+  const feature = nearestCornerFeature(hit.object.geometry, surface.features, hit.face, inGeometry);
+  return { value, point: hit.point, local: partPoint(hit.object, hit.point), surface, feature };
+}
+
+const featureNames = [null, 'edge', 'corner', 'singular'];
+
+// What imp marks at the corner of face abc nearest the point (in the geometry's own
+// coordinates): 'edge', 'corner', 'singular', or null where it is smooth or unmarked.
+export function nearestCornerFeature(geometry, features, face, point) {
+  if (!features) return null;
+  const position = geometry.getAttribute('position');
+  let nearest = face.a;
+  let best = Infinity;
+  for (const vertex of [face.a, face.b, face.c]) {
+    const d = a.fromBufferAttribute(position, vertex).distanceToSquared(point);
+    if (d < best) {
+      best = d;
+      nearest = vertex;
+    }
+  }
+  return featureNames[features.getX(nearest)] ?? null;
 }
 
 // A point in the part's coordinates. Quantized positions (KHR_mesh_quantization, as

@@ -1,6 +1,7 @@
 // The automatic colour range: the exporter's rule (src/color/color_range.hpp), number
 // for number, so that a colormap chosen here gets the range imp would have written
-// for it. Over the defined values (NaN and infinities are left out):
+// for it. Over the defined values of smooth vertices (NaN, infinities and the vertices
+// a file marks as on a crease or singular are left out):
 //   - lo and hi are the 2nd and 98th percentiles, so that a crease's few wild values
 //     do not wash out the rest;
 //   - values that agree to sameValue relative are one value v (lo or hi, whichever is
@@ -74,11 +75,12 @@ export function automaticRange(model, colormap) {
   return rangeOfSorted(sorted, colormap);
 }
 
-// The curvature of every vertex the file does not mark undefined.
+// The curvature of every vertex the file marks neither undefined nor on a crease or
+// singular (_FEATURE): the exporter chooses its range over the smooth vertices alone.
 export function* definedCurvature(surfaces) {
-  for (const { curvature, undefinedMask } of surfaces) {
+  for (const { curvature, undefinedMask, features } of surfaces) {
     for (let i = 0; i < curvature.count; i++) {
-      if (!undefinedMask?.[i]) yield curvature.getX(i);
+      if (!undefinedMask?.[i] && !(features?.getX(i) > 0)) yield curvature.getX(i);
     }
   }
 }

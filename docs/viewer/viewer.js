@@ -287,7 +287,8 @@ function updateReadout() {
   }
   const { x, y, z } = hit.local; // the part's own coordinates: for imp's files, the script's
   const value = Number.isFinite(hit.value) ? hit.value.toPrecision(5) : 'undefined';
-  ui.readout.textContent = `${model.extras.kindLabel} ${value}  at (${x.toFixed(3)}, ${y.toFixed(3)}, ${z.toFixed(3)})`;
+  const where = hit.feature ? ` (${hit.feature})` : '';
+  ui.readout.textContent = `${model.extras.kindLabel} ${value}${where}  at (${x.toFixed(3)}, ${y.toFixed(3)}, ${z.toFixed(3)})`;
   ui.readout.dataset.value = String(hit.value);
   ui.readout.dataset.point = JSON.stringify([x, y, z]);
   ui.readout.hidden = false;

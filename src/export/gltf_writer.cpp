@@ -10,7 +10,7 @@
 // The buffer is never assembled for .glb: tinygltf writes the JSON, and the BIN chunk
 // goes to the sink straight from the scene's arrays, or, for what the file holds in
 // another form than the scene (normals not unit already, linear colours, float
-// curvature, 16-bit indices), made block by block as it is written (value_stream.hpp). A mesh of millions
+// curvature and features, 16-bit indices), made block by block as it is written (value_stream.hpp). A mesh of millions
 // of triangles is then written without a copy in memory: fresh memory has to be
 // cleared and mapped, for bytes that are written once.
 
@@ -46,13 +46,21 @@ constexpr int kArrayBuffer = TINYGLTF_TARGET_ARRAY_BUFFER;
 constexpr int kElementArrayBuffer = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER;
 constexpr const char* kUnlit = "KHR_materials_unlit";
 
-tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quantity_key) {
+// The legend, and the counts of the vertices marked on creases or singular where any are.
+tinygltf::Value legend_value(const ColorLegend& legend, const std::string& quantity_key,
+                             const FeatureCounts& features = {}) {
     tinygltf::Value::Object o;
     o[quantity_key] = tinygltf::Value(legend.quantity);
     o["colormap"] = tinygltf::Value(std::string(colormap_name(legend.colormap)));
     o["range"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(legend.range.lo),
                                                         tinygltf::Value(legend.range.hi)});
     o["undefined_vertices"] = tinygltf::Value(static_cast<int>(legend.undefined_count));
+    if (features.total() > 0) {
+        o["feature_vertices"] = tinygltf::Value(tinygltf::Value::Object{
+            {"edge", tinygltf::Value(static_cast<int>(features.edge))},
+            {"corner", tinygltf::Value(static_cast<int>(features.corner))},
+            {"singular", tinygltf::Value(static_cast<int>(features.singular))}});
+    }
     return tinygltf::Value(std::move(o));
 }
 
@@ -116,6 +124,7 @@ public:
 
     // `prepared` must stay alive until the buffer is written.
     void add_surface(const PreparedSurface& prepared) {
+        if (!main_features_) main_features_ = prepared.features;
         if (compress_) return add_compact_surface(prepared);
         const TrianglePart& part = *prepared.part;
         const std::size_t n = part.mesh.positions.size();
@@ -137,9 +146,12 @@ public:
             primitive.attributes["COLOR_0"] = add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_VEC3);
         }
         if (prepared.has_curvature()) primitive.attributes["_CURVATURE"] = add_curvature(prepared);
+        if (prepared.has_features()) {
+            primitive.attributes["_FEATURE"] = add_features(n, [&prepared](std::size_t v) { return prepared.feature(v); });
+        }
         primitive.indices = add_indices(part.mesh.indices, part.mesh.positions.size());
         primitive.material = add_material(part.name, part.base_color, part.double_sided);
-        add_node(part.name, std::move(primitive), part.legend);
+        add_node(part.name, std::move(primitive), part.legend, prepared.features);
     }
 
     // The compressed form: quantized attributes (KHR_mesh_quantization), with curvature
@@ -172,9 +184,13 @@ public:
             primitive.attributes["_CURVATURE"] = add_accessor(add_made_view<float>(n, k, kArrayBuffer),
                                                               TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_SCALAR, {lo}, {hi});
         }
+        if (prepared.has_features()) {
+            primitive.attributes["_FEATURE"] =
+                add_features(n, [&prepared, &c](std::size_t v) { return prepared.feature(c.old_vertex[v]); });
+        }
         primitive.indices = add_indices(c.indices, n);
         primitive.material = add_material(part.name, part.base_color, part.double_sided);
-        add_node(part.name, std::move(primitive), part.legend);
+        add_node(part.name, std::move(primitive), part.legend, prepared.features);
         tinygltf::Node& node = model_.nodes.back();
         node.translation = {c.origin.x, c.origin.y, c.origin.z};
         node.scale = {c.step, c.step, c.step};
@@ -200,7 +216,7 @@ public:
         const ColorLegend* legend = nullptr;
         if (!scene.surfaces.empty() && scene.surfaces.front().legend) legend = &*scene.surfaces.front().legend;
         if (legend) {
-            model_.asset.extras = legend_value(*legend, "curvature");
+            model_.asset.extras = legend_value(*legend, "curvature", main_features_.value_or(FeatureCounts{}));
         } else {
             model_.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"curvature", tinygltf::Value(std::string("none"))}});
         }
@@ -382,6 +398,15 @@ private:
         return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, n, TINYGLTF_TYPE_SCALAR, {lo}, {hi});
     }
 
+    // Each vertex's SurfaceFeature number as a float (as _CURVATURE, which every glTF
+    // reader and meshopt's codec take), with its exact min and max.
+    template <typename Value>
+    int add_features(std::size_t n, Value feature) {
+        const auto [lo, hi] = bounds_of<float>(n, feature);
+        return add_accessor(add_made_view<float>(n, feature, kArrayBuffer), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
+                            TINYGLTF_TYPE_SCALAR, {lo}, {hi});
+    }
+
     // UNSIGNED_SHORT while every index fits below 65535 (the primitive-restart value).
     int add_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {
         if (vertex_count <= 65535) {
@@ -407,11 +432,11 @@ private:
     }
 
     void add_node(const std::string& name, tinygltf::Primitive primitive,
-                  const std::optional<ColorLegend>& legend) {
+                  const std::optional<ColorLegend>& legend, const FeatureCounts& features = {}) {
         tinygltf::Mesh mesh;
         mesh.name = name.empty() ? "part" : name;
         mesh.primitives.push_back(std::move(primitive));
-        if (legend) mesh.extras = legend_value(*legend, "quantity");
+        if (legend) mesh.extras = legend_value(*legend, "quantity", features);
         model_.meshes.push_back(std::move(mesh));
         tinygltf::Node node;
         node.name = name.empty() ? "part" : name;   // tinygltf writes an empty node as null
@@ -435,6 +460,7 @@ private:
     std::vector<std::string> compressed_;        // each view's stream, when compressing
     std::size_t compressed_size_ = 0;
     std::deque<CompactSurface> compact_;         // what compressed surfaces' views read
+    std::optional<FeatureCounts> main_features_;  // the first surface's
 };
 
 // The model's JSON, with the buffers (the BIN chunk's, and a compressed model's

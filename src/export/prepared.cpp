@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -41,6 +42,16 @@ std::optional<std::size_t> first_failing(std::size_t n, const Ok& ok) {
         [](std::size_t a, std::size_t b) { return std::min(a, b); });
     if (first == none) return std::nullopt;
     return first;
+}
+
+FeatureCounts count_features(std::span<const SurfaceFeature> features) {
+    FeatureCounts counts;
+    for (SurfaceFeature f : features) {
+        counts.edge += f == SurfaceFeature::edge;
+        counts.corner += f == SurfaceFeature::corner;
+        counts.singular += f == SurfaceFeature::singular;
+    }
+    return counts;
 }
 
 }  // namespace
@@ -89,7 +100,10 @@ std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene) {
         if (part.colors_from_curvature && !part.colors.empty()) {
             fail("surface", name, "has stored colours as well as colours from curvature");
         }
-        out.push_back(PreparedSurface{&part, UnitNormals(mesh), VertexColors(part)});
+        if (!part.features.empty() && part.features.size() != n) {
+            fail("surface", name, std::to_string(part.features.size()) + " features for " + std::to_string(n) + " vertices");
+        }
+        out.push_back(PreparedSurface{&part, UnitNormals(mesh), VertexColors(part), count_features(part.features)});
     }
     return out;
 }

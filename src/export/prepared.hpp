@@ -22,12 +22,24 @@
 
 namespace imp {
 
+// How many of a surface's vertices lie on creases or are singular (query/creases.hpp).
+struct FeatureCounts {
+    std::size_t edge = 0, corner = 0, singular = 0;
+    std::size_t total() const { return edge + corner + singular; }
+};
+
 struct PreparedSurface {
     const TrianglePart* part = nullptr;
     UnitNormals normals;    // unit length in float, one per vertex
     VertexColors colors;    // empty: no vertex colours
 
     bool has_curvature() const { return !part->curvature.empty(); }
+    // How many vertices lie on creases or are singular: where any do, files mark each
+    // vertex's feature, and count them beside the legend.
+    FeatureCounts features;
+    bool has_features() const { return features.total() > 0; }
+    // Vertex v's feature as files hold it: its SurfaceFeature number, as a float.
+    float feature(std::size_t v) const { return static_cast<float>(part->features[v]); }
     // Vertex v's curvature as files hold it: float, undefined written as 0.
     float curvature(std::size_t v) const;
     // The least and the greatest of those, over all vertices (on all cores).
@@ -36,8 +48,8 @@ struct PreparedSurface {
 
 // Throws UserError ("surface 'surface': triangle 3 refers to vertex 12, but there
 // are 10 vertices") for: no parts, an empty part, a non-finite position, an index out
-// of range, attribute arrays of the wrong length, colours from curvature without a
-// legend or beside stored colours.
+// of range, attribute arrays of the wrong length (features: one per vertex or none),
+// colours from curvature without a legend or beside stored colours.
 std::vector<PreparedSurface> prepare_surfaces(const ExportScene& scene);
 void check_lines(const ExportScene& scene);
 

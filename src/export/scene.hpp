@@ -18,6 +18,7 @@
 #include "color/colormap.hpp"
 #include "base/huge_pages.hpp"
 #include "mesh/mesh.hpp"
+#include "query/surface_feature.hpp"
 
 namespace imp {
 
@@ -37,6 +38,9 @@ struct TrianglePart {
     // The raw value per vertex, written as _CURVATURE; empty: none. NaN or infinite
     // means undefined and is written as 0 (the colour, grey, tells the two apart).
     HugePageVector<double> curvature;
+    // Where each vertex lies, written as _FEATURE where any is not smooth; empty: all
+    // are smooth.
+    HugePageVector<SurfaceFeature> features;
     std::optional<ColorLegend> legend;
     // Colour each vertex by its curvature through the legend's colormap and range
     // (grey where undefined) instead of by stored colours; needs the legend and a

@@ -24,29 +24,67 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
     return out;
 }
 
-TrianglePart colored_surface(Mesh mesh, HugePageVector<double> curvature,
-                             const SurfaceColoring& how, std::string name) {
-    TrianglePart part;
-    part.name = std::move(name);
-    part.mesh = std::move(mesh);
-    if (how.by == ColorBy::none) {
-        part.base_color = kPlainGray;
-        return part;
+namespace {
+
+void require_one_per_vertex(std::size_t count, const char* what, const TrianglePart& part) {
+    if (count != part.mesh.positions.size()) {
+        throw UserError("cannot colour '" + part.name + "': " + std::to_string(count) + " " + what + " for " +
+                        std::to_string(part.mesh.positions.size()) + " vertices");
     }
-    if (curvature.size() != part.mesh.positions.size()) {
-        throw UserError("cannot colour '" + part.name + "': " + std::to_string(curvature.size()) +
-                          " curvature values for " + std::to_string(part.mesh.positions.size()) +
-                          " vertices");
-    }
-    const ColorRange range = resolve_range(how.range, curvature, how.colormap);
+}
+
+// The part coloured by `curvature` over the range the spec gives for `range_values`
+// (which may view `curvature`'s own values: moving a vector keeps its buffer).
+TrianglePart colored(TrianglePart part, HugePageVector<double> curvature, const SurfaceColoring& how,
+                     std::span<const double> range_values) {
     ColorLegend legend;
     legend.quantity = std::string(color_by_name(how.by));
     legend.colormap = how.colormap;
-    legend.range = range;
+    legend.range = resolve_range(how.range, range_values, how.colormap);
     legend.undefined_count = curvature.size() - count_finite(curvature);
     part.curvature = std::move(curvature);
     part.legend = std::move(legend);
     part.colors_from_curvature = true;
+    return part;
+}
+
+TrianglePart uncoloured(Mesh mesh, std::string name) {
+    TrianglePart part;
+    part.name = std::move(name);
+    part.mesh = std::move(mesh);
+    return part;
+}
+
+}  // namespace
+
+TrianglePart colored_surface(Mesh mesh, HugePageVector<double> curvature,
+                             const SurfaceColoring& how, std::string name) {
+    TrianglePart part = uncoloured(std::move(mesh), std::move(name));
+    if (how.by == ColorBy::none) {
+        part.base_color = kPlainGray;
+        return part;
+    }
+    require_one_per_vertex(curvature.size(), "curvature values", part);
+    const std::span<const double> values(curvature);
+    return colored(std::move(part), std::move(curvature), how, values);
+}
+
+TrianglePart colored_surface_with_features(Mesh mesh, VertexCurvatures curvature, const SurfaceColoring& how,
+                                           std::string name) {
+    if (how.by == ColorBy::none) return colored_surface(std::move(mesh), HugePageVector<double>{}, how, std::move(name));
+    TrianglePart part = uncoloured(std::move(mesh), std::move(name));
+    require_one_per_vertex(curvature.values.size(), "curvature values", part);
+    require_one_per_vertex(curvature.features.size(), "features", part);
+    std::vector<double> smooth;
+    bool marked = false;
+    for (std::size_t v = 0; v < curvature.values.size(); ++v) {
+        if (curvature.features[v] == SurfaceFeature::smooth) smooth.push_back(curvature.values[v]);
+        else marked = true;
+    }
+    const std::span<const double> range_values =
+        marked ? std::span<const double>(smooth) : std::span<const double>(curvature.values);
+    part = colored(std::move(part), std::move(curvature.values), how, range_values);
+    if (marked) part.features = std::move(curvature.features);
     return part;
 }
 

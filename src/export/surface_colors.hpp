@@ -14,6 +14,7 @@
 #include "color/color_by.hpp"
 #include "color/color_range.hpp"
 #include "color/colormap.hpp"
+#include "color/vertex_curvature.hpp"
 #include "export/scene.hpp"
 #include "export/vertex_colors.hpp"
 #include "mesh/mesh.hpp"
@@ -39,6 +40,14 @@ std::vector<glm::vec3> colors_for(std::span<const double> values, Colormap map,
 // Throws UserError when the counts disagree.
 TrianglePart colored_surface(Mesh mesh, HugePageVector<double> curvature,
                              const SurfaceColoring& how, std::string name = "surface");
+
+// The same from values with where each vertex lies (vertex_curvature.hpp): the
+// automatic range is chosen over the smooth vertices alone, so that a crease's sharper
+// side or a singular vertex's bound does not set the colours of the rest, and the part
+// keeps every vertex's feature for files to mark and count.
+// Throws UserError when the counts disagree.
+TrianglePart colored_surface_with_features(Mesh mesh, VertexCurvatures curvature, const SurfaceColoring& how,
+                                           std::string name = "surface");
 
 // Curvature as it may come from a query: optional (nullopt = undefined) or float.
 HugePageVector<double> curvature_values(std::span<const std::optional<double>> values);

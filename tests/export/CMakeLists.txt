@@ -6,6 +6,7 @@ target_link_libraries(imp_export_test_support PUBLIC imp_export glm::glm)
 add_executable(export_tests
   atomic_file_test.cpp
   export_file_test.cpp
+  feature_export_test.cpp
   gltf_test.cpp
   gltf_compressed_test.cpp
   mesh_formats_test.cpp

@@ -19,22 +19,13 @@
 #include "base/user_error.hpp"
 #include "export/encoders.hpp"
 #include "export/surface_colors.hpp"
+#include "glb_chunks.hpp"
 #include "sample_meshes.hpp"
 
 namespace imp {
 namespace {
 
-struct Glb {
-    nlohmann::json json;
-    std::string bin;
-};
-
-Glb split(const std::string& bytes) {
-    std::uint32_t json_length = 0, bin_length = 0;
-    std::memcpy(&json_length, bytes.data() + 12, 4);
-    std::memcpy(&bin_length, bytes.data() + 20 + json_length, 4);
-    return {nlohmann::json::parse(bytes.substr(20, json_length)), bytes.substr(28 + json_length, bin_length)};
-}
+using test::Glb;
 
 // The bytes of a compressed view, decoded.
 std::vector<unsigned char> decode_view(const Glb& glb, int view_index) {
@@ -69,7 +60,7 @@ Triangle canonical(Triangle t) {
 }
 
 void expect_decodes_to(const TrianglePart& part, const std::string& bytes) {
-    const Glb glb = split(bytes);
+    const Glb glb = test::split_glb(bytes);
     ASSERT_TRUE(glb.json.contains("extensionsRequired"));
     const nlohmann::json& primitive = glb.json["meshes"][0]["primitives"][0];
     const nlohmann::json& node = glb.json["nodes"][0];
@@ -150,6 +141,31 @@ TEST(GltfCompressed, IsSmallerThanThePlainFile) {
     scene.compress = false;
     const std::size_t plain = encode_glb(scene).size();
     EXPECT_LT(compressed * 3, plain) << compressed << " against " << plain;
+}
+
+TEST(GltfCompressed, FeaturesFollowTheirVertices) {
+    // Each vertex's curvature is its own index, so the decoded curvature names the plain
+    // vertex a decoded one came from.
+    test::TorusSample torus = test::torus(2.0, 0.7, 24, 12);
+    VertexCurvatures marked;
+    for (std::size_t v = 0; v < torus.mesh.positions.size(); ++v) {
+        marked.values.push_back(static_cast<double>(v));
+        marked.features.push_back(static_cast<SurfaceFeature>(v % 4));
+    }
+    ExportScene scene;
+    scene.compress = true;
+    scene.surfaces.push_back(colored_surface_with_features(torus.mesh, marked, {}, "torus"));
+    const Glb glb = test::split_glb(encode_glb(scene));
+    const nlohmann::json& primitive = glb.json["meshes"][0]["primitives"][0];
+    auto view_of = [&](const char* attribute) { return glb.json["accessors"][primitive["attributes"][attribute].get<int>()]; };
+    const auto curvature = decode_view(glb, view_of("_CURVATURE")["bufferView"]);
+    const auto features = decode_view(glb, view_of("_FEATURE")["bufferView"]);
+    const std::size_t n = view_of("_FEATURE")["count"];
+    ASSERT_EQ(n, torus.mesh.positions.size());
+    for (std::size_t v = 0; v < n; ++v) {
+        const auto plain = static_cast<std::size_t>(element<float>(curvature, 4, v, 0));
+        EXPECT_EQ(element<float>(features, 4, v, 0), static_cast<float>(plain % 4)) << v;
+    }
 }
 
 TEST(GltfCompressed, IsWrittenAsGlbOnly) {

@@ -1,6 +1,6 @@
 // Writes sample glTF files for the validator test: every colormap, every curvature
-// kind, --unlit, --color none, undefined vertices, a lines part, both containers, and
-// compressed files.
+// kind, --unlit, --color none, undefined vertices, vertices on creases, a lines part,
+// both containers, and compressed files.
 // Usage: export_write_samples DIR; prints the paths it wrote, one a line.
 
 #include <cmath>
@@ -30,6 +30,20 @@ ExportScene torus_scene(ColorBy by, Colormap map, bool unlit) {
     scene.name = "torus";
     scene.unlit = unlit;
     scene.surfaces.push_back(colored_surface(torus.mesh, values, {by, map, RangeSpec::automatic()}, "torus"));
+    return scene;
+}
+
+// A sphere with vertices marked on creases and singular (_FEATURE, feature_vertices).
+ExportScene sphere_with_features(bool compress) {
+    Mesh mesh = test::icosphere(1.5f, 3);
+    VertexCurvatures v;
+    v.values.assign(mesh.positions.size(), 1.0 / 1.5);
+    v.features.assign(mesh.positions.size(), SurfaceFeature::smooth);
+    for (std::size_t i = 0; i < mesh.positions.size(); i += 9) v.features[i] = static_cast<SurfaceFeature>(1 + i % 3);
+    ExportScene scene;
+    scene.name = "sphere";
+    scene.compress = compress;
+    scene.surfaces.push_back(colored_surface_with_features(std::move(mesh), std::move(v), {}, "sphere"));
     return scene;
 }
 
@@ -75,6 +89,8 @@ int main(int argc, char** argv) {
         write("torus-gauss-unlit.glb", torus_scene(ColorBy::gauss, Colormap::coolwarm, true));
         write("torus-kmin.gltf", torus_scene(ColorBy::kmin, Colormap::viridis, false));
         write("torus-none.glb", torus_scene(ColorBy::none, Colormap::coolwarm, false));
+        write("sphere-features.glb", sphere_with_features(false));
+        write("sphere-features-compressed.glb", sphere_with_features(true));
         write("sphere-gradients.glb", sphere_with_gradients());
         write("sphere-gradients.gltf", sphere_with_gradients());
         ExportScene big;

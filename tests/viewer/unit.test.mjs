@@ -8,11 +8,11 @@ import * as THREE from 'three';
 import { colormapNames, isColormap, isDiverging, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
 import { formatValue } from '../../docs/viewer/legend.js';
 import { describeStage, meshUrl } from '../../docs/viewer/live.js';
-import { curvatureAttribute, parseGlb } from '../../docs/viewer/loader.js';
+import { curvatureAttribute, featureAttribute, parseGlb } from '../../docs/viewer/loader.js';
 import { readOptions } from '../../docs/viewer/options.js';
 import { impText, layoutKey, settingFromInput } from '../../docs/viewer/parameters.js';
-import { curvatureUnderPointer, interpolateOnTriangle } from '../../docs/viewer/pick.js';
-import { autoRange, automaticRange } from '../../docs/viewer/range.js';
+import { curvatureUnderPointer, interpolateOnTriangle, nearestCornerFeature } from '../../docs/viewer/pick.js';
+import { autoRange, automaticRange, definedCurvature } from '../../docs/viewer/range.js';
 import { findUndefinedVertices, linearColour, recolourSurface, tabulatedLinearColour, undefinedSrgb } from '../../docs/viewer/recolour.js';
 import { torusGlb } from './make-fixture.mjs';
 
@@ -407,4 +407,18 @@ test('the parameter panel posts settings as imp source', () => {
   const key = layoutKey([{ ...number, min: 0, max: 5 }]);
   assert.equal(layoutKey([{ ...number, value: 4, text: '4', min: 0, max: 5 }]), key);
   assert.notEqual(layoutKey([{ ...number, min: 0, max: 6 }]), key);
+});
+
+test('vertices imp marks on creases: the readout names the nearest corner\'s, the range leaves them out', () => {
+  const geometry = triangle([0, 5, -2]);
+  geometry.setAttribute(featureAttribute, new THREE.Float32BufferAttribute([0, 1, 2], 1));
+  const features = geometry.getAttribute(featureAttribute);
+  const face = { a: 0, b: 1, c: 2 };
+  assert.equal(nearestCornerFeature(geometry, features, face, new THREE.Vector3(0.1, 0.1, 0)), null);
+  assert.equal(nearestCornerFeature(geometry, features, face, new THREE.Vector3(0.8, 0.1, 0)), 'edge');
+  assert.equal(nearestCornerFeature(geometry, features, face, new THREE.Vector3(0.1, 0.7, 0)), 'corner');
+  assert.equal(nearestCornerFeature(geometry, null, face, new THREE.Vector3(0.8, 0.1, 0)), null);
+  const surface = { mesh: null, curvature: geometry.getAttribute(curvatureAttribute), undefinedMask: null, features };
+  assert.deepEqual([...definedCurvature([surface])], [0]);
+  assert.deepEqual([...definedCurvature([{ ...surface, features: null }])], [0, 5, -2]);
 });
