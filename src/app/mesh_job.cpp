@@ -129,7 +129,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         }
 
         stopwatch.lap();
-        HugePageVector<double> curvature = vertex_curvatures_for(tape, result, request.coloring.by, request.threads);
+        // With each vertex's kind (smooth, edge, corner, singular), marked in the file.
+        VertexCurvatures curvature = vertex_curvatures_and_features_for(tape, result, request.coloring.by, request.threads);
         ExportScene scene;
         scene.unlit = request.unlit;
         scene.compress = request.compress;
@@ -137,7 +138,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             scene.lines.push_back(gradient_lines(tape, result.mesh, *request.gradients, request.gradient_scale));
         const std::size_t vertices = result.mesh.positions.size();
         const std::size_t triangles = result.mesh.triangle_count();
-        scene.surfaces.push_back(colored_surface(std::move(result.mesh), std::move(curvature), request.coloring));
+        scene.surfaces.push_back(
+            colored_surface_with_features(std::move(result.mesh), std::move(curvature), request.coloring));
         if (request.slice) scene.surfaces.push_back(slice_plane(tape, where.box, *request.slice));
         double colour_seconds = stopwatch.lap();
 
