@@ -450,8 +450,9 @@ private:
                 const std::int64_t across = l[face / 2] + (face % 2 ? 1 : -1);
                 return across >= 0 && across < range_.cells[face / 2];
             };
-            // A cell across a face with a segment shares its crossings: it is there.
-            emit_segments(cells, global_cell(c), scratch_.cells[c], inside_brick, true, out);
+            const DualCell& cell = scratch_.cells[c];
+            if (dual_cases()[cell.bits].ambiguous_faces == 0) continue;
+            emit_segments(cells, global_cell(c), cell, inside_brick, [](int) { return true; }, out);
         }
     }
 

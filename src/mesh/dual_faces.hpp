@@ -189,22 +189,23 @@ void emit_ring(const Cells& cells, const CellIndex& point, int axis, std::uint32
 }
 
 // The fan triangles of a cell's segments that do not flip, on the faces `consider`
-// accepts (a face number, 0..5). Where every cell across those faces is known to be
-// there (inside one brick), only faces with four crossings are looked at.
-template <class Cells, class Consider, class Out>
+// accepts (a face number, 0..5). A segment flips unless its face has four crossings
+// or no cell lies across it: where `present` says a cell surely lies across a face
+// (inside the grid, a cell across a segment shares its crossings, so it is meshed),
+// only faces with four crossings are looked at.
+template <class Cells, class Consider, class Present, class Out>
 void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell, Consider consider,
-                   bool neighbours_present, Out& out) {
+                   Present present, Out& out) {
     const CubeFaces& faces = cube_faces();
     const std::uint8_t ambiguous = dual_cases()[cell.bits].ambiguous_faces;
-    if (neighbours_present && ambiguous == 0) return;
     const auto& polygons = cube_cases()[cell.bits].polygons;
     for (std::size_t q = 0; q < polygons.size(); ++q) {
         const auto& cycle = polygons[q];
         for (std::size_t i = 0; i < cycle.size(); ++i) {
             const int from = cycle[i], to = cycle[(i + 1) % cycle.size()];
             const int face = faces.between[from][to];
-            if (neighbours_present && !(ambiguous >> face & 1)) continue;
             if (!consider(face)) continue;
+            if (!(ambiguous >> face & 1) && present(face)) continue;
             CellIndex across = at;
             across[face / 2] += face % 2 ? 1 : -1;
             const DualCell* other = cells.cell(across);

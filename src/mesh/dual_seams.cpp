@@ -1,6 +1,7 @@
 #include "mesh/dual_seams.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -113,7 +114,12 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
                 const std::int64_t across = at[a] + (face % 2 ? 1 : -1);
                 return across < range.first[a] || across >= range.first[a] + range.cells[a];
             };
-            emit_segments(seams, at, *cells.get(c.key), across_bricks, false, out);
+            auto inside_grid = [&](int face) {
+                const int a = face / 2;
+                const std::int64_t across = at[a] + (face % 2 ? 1 : -1);
+                return across >= 0 && across < bricks.grid.cells[a];
+            };
+            emit_segments(seams, at, *cells.get(c.key), across_bricks, inside_grid, out);
         }
     });
     std::size_t added = 0;
@@ -130,21 +136,38 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
 
 void drop_unused_vertices(Mesh& mesh, std::span<std::uint32_t> first) {
     const std::size_t n = mesh.positions.size();
+    // Each vertex's new id, by a prefix count over blocks, on all cores.
     std::vector<std::uint32_t> renumber(n, 0);
-    for (std::uint32_t v : mesh.indices) renumber[v] = 1;
-    std::uint32_t kept = 0;
-    std::size_t next_first = 0;
-    for (std::size_t v = 0; v < n; ++v) {
-        while (next_first < first.size() && first[next_first] <= v) first[next_first++] = kept;
-        if (!renumber[v]) continue;
-        mesh.positions[kept] = mesh.positions[v];
-        mesh.normals[kept] = mesh.normals[v];
-        renumber[v] = kept++;
-    }
-    for (; next_first < first.size(); ++next_first) first[next_first] = kept;
-    mesh.positions.resize(kept);
-    mesh.normals.resize(kept);
-    for (std::uint32_t& v : mesh.indices) v = renumber[v];
+    tbb::parallel_for(std::size_t{0}, mesh.indices.size(), [&](std::size_t i) {
+        std::atomic_ref<std::uint32_t>(renumber[mesh.indices[i]]).store(1, std::memory_order_relaxed);
+    });
+    constexpr std::size_t kBlock = 1 << 16;
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+    std::vector<std::uint32_t> kept_before(blocks + 1, 0);
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+        std::uint32_t kept = 0;
+        for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) kept += renumber[v];
+        kept_before[b + 1] = kept;
+    });
+    for (std::size_t b = 0; b < blocks; ++b) kept_before[b + 1] += kept_before[b];
+    const std::uint32_t total = kept_before[blocks];
+    HugePageVector<glm::vec3> positions(total), normals(total);
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+        std::uint32_t next = kept_before[b];
+        for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
+            if (!renumber[v]) {
+                renumber[v] = next;   // an unused vertex's place: the next kept one's
+                continue;
+            }
+            positions[next] = mesh.positions[v];
+            normals[next] = mesh.normals[v];
+            renumber[v] = next++;
+        }
+    });
+    for (std::uint32_t& f : first) f = f < n ? renumber[f] : total;
+    mesh.positions = std::move(positions);
+    mesh.normals = std::move(normals);
+    tbb::parallel_for(std::size_t{0}, mesh.indices.size(), [&](std::size_t i) { mesh.indices[i] = renumber[mesh.indices[i]]; });
 }
 
 }  // namespace imp
