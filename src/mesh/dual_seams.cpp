@@ -136,37 +136,24 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
 
 void drop_unused_vertices(Mesh& mesh, std::span<std::uint32_t> first) {
     const std::size_t n = mesh.positions.size();
-    // Each vertex's new id, by a prefix count over blocks, on all cores.
     std::vector<std::uint32_t> renumber(n, 0);
     tbb::parallel_for(std::size_t{0}, mesh.indices.size(), [&](std::size_t i) {
         std::atomic_ref<std::uint32_t>(renumber[mesh.indices[i]]).store(1, std::memory_order_relaxed);
     });
-    constexpr std::size_t kBlock = 1 << 16;
-    const std::size_t blocks = (n + kBlock - 1) / kBlock;
-    std::vector<std::uint32_t> kept_before(blocks + 1, 0);
-    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-        std::uint32_t kept = 0;
-        for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) kept += renumber[v];
-        kept_before[b + 1] = kept;
-    });
-    for (std::size_t b = 0; b < blocks; ++b) kept_before[b + 1] += kept_before[b];
-    const std::uint32_t total = kept_before[blocks];
-    HugePageVector<glm::vec3> positions(total), normals(total);
-    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-        std::uint32_t next = kept_before[b];
-        for (std::size_t v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
-            if (!renumber[v]) {
-                renumber[v] = next;   // an unused vertex's place: the next kept one's
-                continue;
-            }
-            positions[next] = mesh.positions[v];
-            normals[next] = mesh.normals[v];
-            renumber[v] = next++;
+    // In place, in order: fresh arrays would cost more to fault in than the move.
+    std::uint32_t kept = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+        if (!renumber[v]) {
+            renumber[v] = kept;   // an unused vertex's place: the next kept one's
+            continue;
         }
-    });
-    for (std::uint32_t& f : first) f = f < n ? renumber[f] : total;
-    mesh.positions = std::move(positions);
-    mesh.normals = std::move(normals);
+        mesh.positions[kept] = mesh.positions[v];
+        mesh.normals[kept] = mesh.normals[v];
+        renumber[v] = kept++;
+    }
+    for (std::uint32_t& f : first) f = f < n ? renumber[f] : kept;
+    mesh.positions.resize(kept);
+    mesh.normals.resize(kept);
     tbb::parallel_for(std::size_t{0}, mesh.indices.size(), [&](std::size_t i) { mesh.indices[i] = renumber[mesh.indices[i]]; });
 }
 
