@@ -20,6 +20,7 @@ add_library(imp_mesh
   topology.cpp
   closest_pair.cpp
   qef.cpp
+  corner_table.cpp collapse_rules.cpp collapse_samples.cpp simplify.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb PRIVATE Eigen3::Eigen)

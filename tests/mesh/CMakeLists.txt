@@ -19,6 +19,7 @@ add_executable(imp_mesh_tests
   marching_cubes_test.cpp
   self_intersection.cpp
   self_intersection_test.cpp
+  simplify_test.cpp
 )
 target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main PkgConfig::GMPXX)
 gtest_discover_tests(imp_mesh_tests)
