@@ -1,11 +1,13 @@
 // imp_bench: meshing the benchmark scenes at 128, 256 and 512 cells on two threads
-// (wall-clock time), the same at 512 on one thread and two (how meshing scales), and
-// the batch evaluator's throughput on each scene's tape (one thread, counted as
-// instructions x points per second).
+// (wall-clock time), the same at 512 on one thread and two (how meshing scales),
+// simplifying the meshes at 512 to a twentieth and a tenth of a cell, and the batch
+// evaluator's throughput on each scene's tape (one thread, counted as instructions x
+// points per second).
 //
 //   imp_bench                                  everything
 //   imp_bench --benchmark_filter=Throughput    the evaluator alone
 //   imp_bench --benchmark_filter=Threads       one thread against two
+//   imp_bench --benchmark_filter=Simplify      simplifying against meshing
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "mesh/mesher.hpp"
+#include "mesh/simplify.hpp"
 #include "scenes.hpp"
 #include "tape/evaluators.hpp"
 
@@ -42,6 +45,33 @@ void mesh_scene(benchmark::State& state, const Scene& scene) {
     state.counters["grid_points"] = static_cast<double>(stats.grid_points_evaluated);
     state.counters["bricks_sampled"] =
         static_cast<double>(stats.bricks_sampled) / static_cast<double>(stats.bricks);
+}
+
+// range(0): cells along the box's longest side; range(1): the tolerance in thousandths
+// of a cell. Times simplifying alone; the counters give the triangles before and after
+// and the meshing's own time for comparison.
+void simplify_scene(benchmark::State& state, const Scene& scene) {
+    const Tape tape = Tape::compile(*scene.shape.graph, scene.shape.node);
+    MeshOptions options;
+    options.box = scene.box;
+    options.resolution = static_cast<int>(state.range(0));
+    options.threads = kMeshThreads;
+    const MeshResult meshed = mesh_tape(tape, options);
+    SimplifyOptions simplify;
+    simplify.cell = meshed.stats.cell_size;
+    simplify.tolerance = 1e-3 * static_cast<double>(state.range(1)) * simplify.cell;
+    simplify.threads = kMeshThreads;
+    std::size_t after = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        MeshResult result = meshed;
+        state.ResumeTiming();
+        simplify_mesh(result.mesh, result.vertex_tapes, tape, simplify);
+        after = result.mesh.triangle_count();
+    }
+    state.counters["triangles"] = static_cast<double>(meshed.stats.triangles);
+    state.counters["simplified"] = static_cast<double>(after);
+    state.counters["mesh_ms"] = 1e3 * meshed.stats.seconds_total;
 }
 
 // Points spread uniformly over the scene's box, the same ones every run.
@@ -108,6 +138,14 @@ void register_all() {
                 ->Repetitions(5)
                 ->ReportAggregatesOnly(true);
         }
+        benchmark::RegisterBenchmark(("Simplify/" + scene.name).c_str(), simplify_scene, scene)
+            ->ArgNames({"cells", "tolerance_millicells"})
+            ->Args({512, 50})->Args({512, 100})
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(1)
+            ->Repetitions(3)
+            ->ReportAggregatesOnly(true);
         benchmark::RegisterBenchmark(("Throughput/" + scene.name).c_str(), batch_throughput, scene)
             ->Unit(benchmark::kMicrosecond)
             ->MinTime(0.3);
