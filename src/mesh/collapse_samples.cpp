@@ -31,29 +31,32 @@ struct Points {
     std::vector<float> margin;          // what the deviation may peak at near it, over its own
     std::vector<float> value, gx, gy, gz;
 
-    void clear() {
-        x.clear();
-        y.clear();
-        z.clear();
-        group.clear();
-        facet.clear();
-        margin.clear();
+    std::size_t count = 0;   // the points in use; the arrays only grow
+
+    void clear() { count = 0; }
+    // Room for k more points: the index of the first.
+    std::size_t grow(std::size_t k) {
+        const std::size_t at = count;
+        count += k;
+        if (count > x.size()) {
+            const std::size_t capacity = std::max(count, 2 * x.size());
+            for (auto* v : {&x, &y, &z, &margin, &value, &gx, &gy, &gz}) v->resize(capacity);
+            group.resize(capacity);
+            facet.resize(capacity);
+        }
+        return at;
     }
-    void add(glm::dvec3 p, std::uint32_t g, std::int32_t f, float m) {
-        x.push_back(static_cast<float>(p.x));
-        y.push_back(static_cast<float>(p.y));
-        z.push_back(static_cast<float>(p.z));
-        group.push_back(g);
-        facet.push_back(f);
-        margin.push_back(m);
+    void set(std::size_t i, glm::dvec3 p, std::uint32_t g, std::int32_t f, float m) {
+        x[i] = static_cast<float>(p.x);
+        y[i] = static_cast<float>(p.y);
+        z[i] = static_cast<float>(p.z);
+        group[i] = g;
+        facet[i] = f;
+        margin[i] = m;
     }
-    std::size_t size() const { return x.size(); }
+    std::size_t size() const { return count; }
     // The field's values and gradients at points [from, to).
     void evaluate(MeshField& field, std::size_t from, std::size_t to) {
-        value.resize(size());
-        gx.resize(size());
-        gy.resize(size());
-        gz.resize(size());
         field.gradients(x.data() + from, y.data() + from, z.data() + from, to - from, value.data() + from,
                         gx.data() + from, gy.data() + from, gz.data() + from);
     }
@@ -155,17 +158,19 @@ std::size_t TriangleSampler::measure_chunk(std::size_t first, std::size_t last, 
         const int n = divisions(longest, limits_.spacing, tri.sharp);
         const float margin = lattice_margin(n, tri.sharp);
         const double step = 1.0 / double(n);
+        const bool centroid = n % 3 != 0;
+        std::size_t at = to.grow(std::size_t((n - 1) * (n - 2) / 2) + (centroid ? 1 : 0));
+        const glm::dvec3 e0 = (c[0] - c[2]) * step, e1 = (c[1] - c[2]) * step;
         for (int p = 1; p < n; ++p)
-            for (int q = 1; p + q < n; ++q)
-                to.add(c[2] + (c[0] - c[2]) * (double(p) * step) + (c[1] - c[2]) * (double(q) * step), group, facet,
-                       margin);
-        if (n % 3 != 0) to.add((c[0] + c[1] + c[2]) / 3.0, group, facet, margin);
+            for (int q = 1; p + q < n; ++q) to.set(at++, c[2] + e0 * double(p) + e1 * double(q), group, facet, margin);
+        if (centroid) to.set(at++, (c[0] + c[1] + c[2]) / 3.0, group, facet, margin);
         for (int e = 0; e < 3; ++e) {
             if (!(tri.edges >> e & 1)) continue;
             const glm::dvec3 a = c[e], b = c[(e + 1) % 3];
             const int m = divisions(glm::length(b - a), limits_.spacing, tri.sharp);
             const float edge_margin = lattice_margin(m, tri.sharp);
-            for (int k = 1; k < m; ++k) to.add(a + (b - a) * (double(k) / double(m)), group, kOnEdge, edge_margin);
+            at = to.grow(std::size_t(m - 1));
+            for (int k = 1; k < m; ++k) to.set(at++, a + (b - a) * (double(k) / double(m)), group, kOnEdge, edge_margin);
         }
         if (inside) s.run.resize(s.inside.size(), run);
     }

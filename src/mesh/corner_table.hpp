@@ -7,7 +7,9 @@
 // Corner c of triangle c / 3 sits at vertex(c); next(c) and previous(c) go round the
 // triangle counter-clockwise (seen from outside), and the edge facing c runs from
 // next(c) to previous(c). opposite(c) is the corner facing the same edge the other
-// way, in the neighbouring triangle.
+// way, in the neighbouring triangle. The table keeps the triangles in order of their
+// lowest vertex, so that a fan's lie close together in memory; input_triangle says
+// which one each was.
 
 #include <array>
 #include <cstddef>
