@@ -15,6 +15,7 @@
 
 #include "mesh/closest_pair.hpp"
 #include "mesh/corner_table.hpp"
+#include "mesh/mesh_field.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/simplify.hpp"
 #include "mesh/topology.hpp"
@@ -233,6 +234,40 @@ TEST(Simplify, CsgCreasesStayWithinTheTolerance) {
         EXPECT_LE(worst_deviation(f, r.mesh, cell), std::max(0.05, was) * (1.0 + 1e-3));
         expect_sound(r.mesh, cell, euler);
     }
+}
+
+TEST(Simplify, CappedShapesKeepToTheCappedField) {
+    // A sphere cut by the box and closed on its faces: the faces are the field's too.
+    const Field f = test::sphere(1.2);
+    MeshOptions o;
+    o.box = cube_box(1.0);
+    o.resolution = 48;
+    o.cap = true;
+    MeshResult r = mesh_tape(f.tape, o);
+    const double cell = r.stats.cell_size;
+    const std::size_t before = r.mesh.triangle_count();
+    SimplifyOptions so;
+    so.tolerance = 0.05 * cell;
+    so.cell = cell;
+    // Measured against the sphere alone, the faces' rims look far off and stay fine.
+    MeshResult uncapped = r;
+    simplify_mesh(uncapped.mesh, uncapped.vertex_tapes, f.tape, so);
+    so.cap = o.box;
+    simplify_mesh(r.mesh, r.vertex_tapes, f.tape, so);
+    EXPECT_LE(r.mesh.triangle_count() * 5, before);
+    EXPECT_LT(r.mesh.triangle_count() * 5, uncapped.mesh.triangle_count() * 4);
+    MeshField capped(f.tape, o.box);
+    double worst = 0.0;
+    const auto& ix = r.mesh.indices;
+    for (std::size_t t = 0; t < ix.size(); t += 3) {
+        const glm::dvec3 a(r.mesh.positions[ix[t]]), b(r.mesh.positions[ix[t + 1]]), c(r.mesh.positions[ix[t + 2]]);
+        for (const glm::dvec3& p : {(a + b) / 2.0, (b + c) / 2.0, (c + a) / 2.0, (a + b + c) / 3.0}) {
+            const Gradient g = capped.gradient(p);
+            worst = std::max(worst, std::fabs(g.value) / glm::length(g.grad));
+        }
+    }
+    EXPECT_LE(worst / cell, 0.05 * (1.0 + 1e-3));
+    expect_sound(r.mesh, cell, 2);
 }
 
 TEST(Simplify, ZeroToleranceLeavesTheMeshAsItIs) {
