@@ -17,6 +17,7 @@
 #include "export/export_file.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/deviation.hpp"
+#include "mesh/simplify.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
@@ -108,11 +109,22 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.cap = request.cap;
         options.method = request.method;
         // --stats measures the mesh's deviation on them too.
-        options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats;
+        options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats || request.tolerance > 0.0;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(tape, options);
         bar.finish();
+        if (request.tolerance > 0.0) {
+            SimplifyOptions simplify;
+            simplify.tolerance = request.tolerance;
+            simplify.cell = result.stats.cell_size;
+            if (request.cap) simplify.cap = where.box;
+            simplify.threads = request.threads;
+            const SimplifyReport simplified = simplify_mesh(result.mesh, result.vertex_tapes, tape, simplify);
+            result.stats.triangles = result.mesh.triangle_count();
+            result.stats.vertices = result.mesh.positions.size();
+            result.stats.seconds_total += simplified.seconds;
+        }
         // Checking the topology costs a pass over the mesh: only for --stats,
         // and outside the timed phases.
         std::string topology, closest, smallest, deviation;

@@ -131,6 +131,10 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
     app.add_flag("--compress", request.compress,
                  "Quantize and compress the .glb (KHR_mesh_quantization, EXT_meshopt_compression)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
+    app.add_option("--tolerance", request.tolerance,
+                   "Merge flat and gently curved regions into larger triangles, every point within this "
+                   "distance of the surface (0: uniform cells)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--mesher", text.mesher,
                    "dual (vertices on sharp edges and corners) or cubes (marching cubes)")->capture_default_str();
     app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores; more than the cores: all cores)")
@@ -150,6 +154,8 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
     try {
         request.coloring.by = parse_color_by(text.color);
         request.method = parse_mesh_method(text.mesher);
+        if (request.tolerance > 0.0 && request.method != MeshMethod::dual)
+            throw std::invalid_argument("--tolerance simplifies the dual mesher's meshes; drop --mesher cubes");
         request.coloring.colormap = parse_colormap(text.colormap);
         request.coloring.range = parse_range(text.range);
         if (request.output == "-") {

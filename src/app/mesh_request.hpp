@@ -33,6 +33,7 @@ struct MeshRequest {
     bool compress = false;                  // --compress: quantized, meshopt-compressed .glb
     bool cap = false;
     MeshMethod method = MeshMethod::dual;   // --mesher
+    double tolerance = 0.0;                 // --tolerance: larger triangles within this distance; 0: uniform
     int threads = 0;                        // 0: all cores; at most the cores
     std::size_t max_memory = kDefaultMaxMemory;   // bytes the grid and mesh may take (--max-memory)
     bool stats = false;

@@ -267,3 +267,39 @@ TEST_F(AutoRangeTest, APlaneIsTheMiddleOfTheMap) {
 
 }  // namespace
 }  // namespace imp::cli
+
+namespace imp::cli {
+namespace {
+
+TEST_F(MeshJobTest, ToleranceMergesFlatFacesIntoLargeTriangles) {
+    // A box of uniform cells is tens of thousands of triangles; within a thousandth of
+    // the box's size its six faces need two triangles each.
+    auto g = std::make_shared<Graph>();
+    const Shape box = make_box(g, {2.0, 2.0, 2.0});
+    MeshRequest request;
+    request.resolution = 48;
+    request.coloring.by = ColorBy::none;
+    request.output = (dir_ / "uniform.glb").string();
+    const tinygltf::Model uniform = run_and_load(box, request);
+    request.tolerance = 1e-3;
+    request.output = (dir_ / "merged.glb").string();
+    const tinygltf::Model merged = run_and_load(box, request);
+    const auto triangles = [](const tinygltf::Model& m) {
+        return m.accessors[m.meshes[0].primitives[0].indices].count / 3;
+    };
+    EXPECT_GT(triangles(uniform), 20000u);
+    EXPECT_LE(triangles(merged), 300u);
+    // Every corner is still a vertex (the box's faces lie on grid planes here, so the
+    // vertices keep their 2e-4 of a cell, about 1e-5, inside their cells).
+    const std::vector<float> p = floats(merged, merged.meshes[0].primitives[0].attributes.at("POSITION"));
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0);
+        double nearest = INFINITY;
+        for (std::size_t i = 0; i < p.size(); i += 3)
+            nearest = std::min(nearest, glm::distance(glm::dvec3(p[i], p[i + 1], p[i + 2]), corner));
+        EXPECT_LT(nearest, 3e-5) << c;
+    }
+}
+
+}  // namespace
+}  // namespace imp::cli
