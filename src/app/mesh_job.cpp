@@ -17,8 +17,8 @@
 #include "export/export_file.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/deviation.hpp"
-#include "mesh/simplify.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/simplify.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
 #include "query/tape_memo.hpp"
@@ -108,7 +108,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.max_memory = request.max_memory;
         options.cap = request.cap;
         options.method = request.method;
-        // --stats measures the mesh's deviation on them too.
+        // --stats measures the mesh's deviation on them, and --tolerance samples the field on them.
         options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats || request.tolerance > 0.0;
         options.cancel = request.cancel;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
