@@ -17,6 +17,7 @@
 #include "self_intersection.hpp"
 #include "tape/evaluators.hpp"
 #include "describe_topology.hpp"
+#include "dual_mesh.hpp"
 #include "test_shapes.hpp"
 
 namespace imp {
@@ -24,16 +25,8 @@ namespace {
 
 using test::Field;
 
-Bounds cube_box(double h) { return Bounds::box(glm::dvec3(-h), glm::dvec3(h)); }
-
-MeshResult dual_mesh(const Field& f, Bounds box, int resolution, int threads = 0) {
-    MeshOptions o;
-    o.box = box;
-    o.resolution = resolution;
-    o.threads = threads;
-    o.method = MeshMethod::dual;
-    return mesh_tape(f.tape, o);
-}
+using test::cube_box;
+using test::dual_mesh;
 
 // The box [-h, h]^3 turned by `degrees` about `axis`: the field at p is the box's at
 // R^T p.
@@ -253,12 +246,7 @@ TEST(DualMesher, SameMeshOnOneTwoAndFourThreads) {
     const MeshResult one = dual_mesh(f, cube_box(1.05), 40, 1);
     for (int threads : {2, 4}) {
         const MeshResult other = dual_mesh(f, cube_box(1.05), 40, threads);
-        EXPECT_TRUE(std::equal(one.mesh.positions.begin(), one.mesh.positions.end(), other.mesh.positions.begin(),
-                               other.mesh.positions.end()))
-            << threads;
-        EXPECT_TRUE(std::equal(one.mesh.indices.begin(), one.mesh.indices.end(), other.mesh.indices.begin(),
-                               other.mesh.indices.end()))
-            << threads;
+        EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
     }
 }
 

@@ -14,6 +14,7 @@
 #include "mesh/topology.hpp"
 #include "tape/evaluators.hpp"
 #include "describe_topology.hpp"
+#include "dual_mesh.hpp"
 #include "test_shapes.hpp"
 
 namespace imp {
@@ -320,9 +321,7 @@ TEST_P(Mesher, CapClosesAShapeLargerThanTheBox) {
     EXPECT_GT(volume, 1.0 - 4 * (2.0 + 1.0 + 0.5) * 0.125 * 0.125 / 2);
 }
 
-bool same_mesh(const Mesh& a, const Mesh& b) {
-    return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
-}
+using test::same_mesh;
 
 TEST_P(Mesher, OutputIsTheSameForAnyThreadCount) {
     const Field f = test::pierced_cube(0.6, 0.3);

@@ -22,6 +22,7 @@
 #include "self_intersection.hpp"
 #include "tape/evaluators.hpp"
 #include "describe_topology.hpp"
+#include "dual_mesh.hpp"
 #include "test_shapes.hpp"
 
 namespace imp {
@@ -29,16 +30,8 @@ namespace {
 
 using test::Field;
 
-Bounds cube_box(double h) { return Bounds::box(glm::dvec3(-h), glm::dvec3(h)); }
-
-MeshResult dual_mesh(const Field& f, Bounds box, int resolution, int threads = 0) {
-    MeshOptions o;
-    o.box = box;
-    o.resolution = resolution;
-    o.threads = threads;
-    o.method = MeshMethod::dual;
-    return mesh_tape(f.tape, o);
-}
+using test::cube_box;
+using test::dual_mesh;
 
 SimplifyReport simplify(const Field& f, MeshResult& r, double cells, int threads = 0) {
     SimplifyOptions o;
@@ -292,12 +285,7 @@ TEST(Simplify, SameMeshOnOneAndTwoThreads) {
     for (int threads : {2, 4}) {
         MeshResult other = meshed;
         simplify(f, other, 0.05, threads);
-        EXPECT_TRUE(std::equal(one.mesh.positions.begin(), one.mesh.positions.end(), other.mesh.positions.begin(),
-                               other.mesh.positions.end()))
-            << threads;
-        EXPECT_TRUE(std::equal(one.mesh.indices.begin(), one.mesh.indices.end(), other.mesh.indices.begin(),
-                               other.mesh.indices.end()))
-            << threads;
+        EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
     }
 }
 
