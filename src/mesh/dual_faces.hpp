@@ -9,8 +9,8 @@
 // each cell around it, is dropped, and its quad remains. Flips and that removal keep a
 // closed manifold a closed manifold, but for one case, which is avoided: two polygons
 // that share both segments of a face (an ambiguous face whose two inside corners both
-// cells join) would be joined twice. There only the segment holding the face's lowest
-// edge flips; the other keeps its two fan triangles, and its crossings stay.
+// cells join) would be joined twice. There neither segment flips: each keeps its two
+// fan triangles, and its crossings stay.
 //
 // Cells provide, by global cell index:
 //   const DualCell* cell(const CellIndex&) const;            null where it has no polygon
@@ -24,7 +24,6 @@
 #include <cstdint>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <glm/glm.hpp>
 
@@ -46,10 +45,9 @@ inline std::uint64_t cell_edge_key(const CellIndex& cell, int edge) {
     return edge_key(cell[0] + (c & 1), cell[1] + (c >> 1 & 1), cell[2] + (c >> 2 & 1), edge / 4);
 }
 
-// Whether the segment on face `face` of cell `at` (case a), from the crossing on
-// `edge` to the one on `other`, flips into an edge between the dual vertices of a and
-// of b, the cell across that face.
-inline bool segment_flips(const CellIndex& at, const DualCell& a, const DualCell& b, int face, int edge, int other) {
+// Whether the segment on face `face` of cell a that holds the crossing on `edge` flips
+// into an edge between the dual vertices of a and of b, the cell across that face.
+inline bool segment_flips(const DualCell& a, const DualCell& b, int face, int edge) {
     const CubeFaces& faces = cube_faces();
     const DualCase& da = dual_cases()[a.bits];
     // Only a face with four crossings has two segments to join twice.
@@ -58,20 +56,11 @@ inline bool segment_flips(const CellIndex& at, const DualCell& a, const DualCell
     const int pa = da.polygon_of[edge];
     const int pb = db.polygon_of[faces.across[face / 2][edge]];
     if (pa < 0 || pb < 0) return false;   // the cells disagree on the face's signs
+    // Joined through both segments, the two vertices keep their fans on the face: an
+    // edge between them for one segment would pass through the fin the other's fan
+    // triangles make.
     const std::uint16_t fa = faces.edges[face], fb = faces.edges[face ^ 1];
-    const bool joined_twice = (da.edges[pa] & fa) == fa && (db.edges[pb] & fb) == fb;
-    if (!joined_twice) return true;
-    int lowest = -1;
-    std::uint64_t lowest_key = std::numeric_limits<std::uint64_t>::max();
-    for (int e = 0; e < 12; ++e) {
-        if (!(fa >> e & 1)) continue;
-        const std::uint64_t key = cell_edge_key(at, e);
-        if (key < lowest_key) {
-            lowest_key = key;
-            lowest = e;
-        }
-    }
-    return edge == lowest || other == lowest;
+    return (da.edges[pa] & fa) != fa || (db.edges[pb] & fb) != fb;
 }
 
 // The distance from p to the triangle abc.
@@ -158,10 +147,7 @@ void emit_ring(const Cells& cells, const CellIndex& point, int axis, std::uint32
         const int n = (r + 1) % 4;
         if (cell[r] && cell[n]) {
             const int edge = ring.edge[r];
-            const int face = ring.face_to_next[r];
-            const DualCase& d = dual_cases()[cell[r]->bits];
-            const int other = faces.between[edge][d.next[edge]] == face ? d.next[edge] : d.previous[edge];
-            flips[r] = segment_flips(at[r], *cell[r], *cell[n], face, edge, other);
+            flips[r] = segment_flips(*cell[r], *cell[n], ring.face_to_next[r], edge);
         }
         all = all && flips[r];
     }
@@ -209,7 +195,7 @@ void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell
             CellIndex across = at;
             across[face / 2] += face % 2 ? 1 : -1;
             const DualCell* other = cells.cell(across);
-            if (other && segment_flips(at, cell, *other, face, from, to)) continue;
+            if (other && segment_flips(cell, *other, face, from)) continue;
             out.triangle(cell.first + static_cast<std::uint32_t>(q), cells.crossing(at, from), cells.crossing(at, to));
         }
     }
