@@ -58,20 +58,27 @@ find_package(PkgConfig REQUIRED)
 # libedit is linked statically, with the libraries it needs (libtinfo, libbsd, libmd):
 # four shared libraries fewer to map and relocate make every run of imp start about
 # 1 ms sooner where page faults are dear (a virtual machine). The Debian packages that
-# ship the shared libraries ship the archives too.
+# ship the shared libraries ship the archives too. GMP, whose integers decide the
+# mesher's exact triangle contacts where doubles leave the sign in doubt, likewise.
 # The sanitizer build links the shared libraries: the archives are not instrumented,
 # and their allocations would be invisible to LeakSanitizer's stack traces.
-pkg_check_modules(LIBEDIT REQUIRED libedit)
-add_library(imp_libedit INTERFACE)
-target_include_directories(imp_libedit INTERFACE ${LIBEDIT_INCLUDE_DIRS})
-if(IMP_SANITIZE)
-  target_link_libraries(imp_libedit INTERFACE ${LIBEDIT_LINK_LIBRARIES})
-else()
-  foreach(name edit tinfo bsd md)   # in link order: each needs those after it
-    find_library(IMP_${name}_ARCHIVE NAMES lib${name}.a REQUIRED)
-    target_link_libraries(imp_libedit INTERFACE ${IMP_${name}_ARCHIVE})
-  endforeach()
-endif()
+# imp_static_archives(target module archive...): the archives in link order, each
+# needing those after it.
+function(imp_static_archives target module)
+  pkg_check_modules(${target}_PKG REQUIRED ${module})
+  add_library(${target} INTERFACE)
+  target_include_directories(${target} INTERFACE ${${target}_PKG_INCLUDE_DIRS})
+  if(IMP_SANITIZE)
+    target_link_libraries(${target} INTERFACE ${${target}_PKG_LINK_LIBRARIES})
+  else()
+    foreach(name ${ARGN})
+      find_library(IMP_${name}_ARCHIVE NAMES lib${name}.a REQUIRED)
+      target_link_libraries(${target} INTERFACE ${IMP_${name}_ARCHIVE})
+    endforeach()
+  endif()
+endfunction()
+imp_static_archives(imp_libedit libedit edit tinfo bsd md)
+imp_static_archives(imp_gmp gmpxx gmpxx gmp)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 

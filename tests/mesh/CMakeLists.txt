@@ -1,9 +1,8 @@
 # Tests for mesh: the case table, the topology checks, the mesher's parts (pruning,
 # brick values, the layer schedule, marching cubes), the mesher on shapes built
 # straight on the expression graph, and on every domain operation, profile CSG
-# operator and profile solid of the shape library, and the exact self-intersection
-# check for meshes (exact arithmetic from GMP).
-pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+# operator and profile solid of the shape library, the exact triangle contacts and
+# the self-intersection check built on them.
 add_executable(imp_mesh_tests
   case_table_test.cpp
   topology_test.cpp
@@ -19,7 +18,8 @@ add_executable(imp_mesh_tests
   marching_cubes_test.cpp
   self_intersection.cpp
   self_intersection_test.cpp
+  triangle_contact_test.cpp
   simplify_test.cpp
 )
-target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query GTest::gtest_main PkgConfig::GMPXX)
+target_link_libraries(imp_mesh_tests PRIVATE imp_mesh imp_query imp_gmp GTest::gtest_main)
 gtest_discover_tests(imp_mesh_tests)

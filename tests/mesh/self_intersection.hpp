@@ -1,8 +1,6 @@
 #pragma once
 // An exact check that a triangle mesh does not pass through or touch itself, for the
-// mesh tests. The float coordinates are exact binary fractions, and every predicate is
-// decided exactly on them: a double evaluation with a bound on its rounding error,
-// and integer arithmetic (GMP) where that bound leaves the sign in doubt.
+// mesh tests: every pair of triangles whose boxes touch, by mesh/triangle_contact.hpp.
 
 #include <cstddef>
 #include <utility>
@@ -11,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "mesh/mesh.hpp"
+#include "mesh/triangle_contact.hpp"
 
 namespace imp::test {
 
@@ -28,8 +27,6 @@ namespace imp::test {
 // and for a triangle with a corner not finite.
 std::vector<std::pair<std::size_t, std::size_t>> self_intersections(const Mesh& mesh, std::size_t limit = 16);
 
-// The sign (+1, 0, -1) of det[b - a, c - a, d - a], exactly: +1 when d lies on the side
-// of plane abc that sees a, b, c counter-clockwise.
-int orientation(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d);
+using imp::orientation;
 
 }  // namespace imp::test
