@@ -178,8 +178,12 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "deviation      {}\n", deviation);
             if (request.method == MeshMethod::cubes)
                 fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
-            else
+            else {
                 fmt::print(out, "seams          {} triangles between bricks\n", s.seam_triangles);
+                fmt::print(out, "untangled      {} of {} fitted vertices back to their mean, {:.3f} s{}\n",
+                           s.vertices_untangled, s.vertices_fitted, s.seconds_untangle,
+                           s.crossings_left > 0 ? fmt::format(" ({} crossing pairs left)", s.crossings_left) : "");
+            }
             // Evaluate and extract overlap across bricks, so they are CPU seconds summed
             // over the threads; the meshing wall time is what they took together.
             fmt::print(out, "time parse     {:.3f} s\n", parse_seconds);

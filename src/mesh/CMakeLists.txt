@@ -14,6 +14,7 @@ add_library(imp_mesh
   dual_cases.cpp
   dual_contouring.cpp
   dual_seams.cpp
+  dual_untangle.cpp
   vertex_tapes.cpp
   weld.cpp
   snap.cpp

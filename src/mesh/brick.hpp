@@ -73,10 +73,19 @@ struct SeamCell {
     std::uint8_t bits;     // its case
 };
 
+// A dual vertex its fit put well away from its crossings' mean (on a sharp edge or
+// corner, or held at a side of its cell), and the mean, where it goes should its
+// triangles pass through others (dual_untangle.hpp).
+struct FittedVertex {
+    std::uint32_t vertex = 0;   // the piece's; once welded, the mesh's
+    glm::dvec3 mean{0.0};       // inside its vertex's box in its cell
+};
+
 // Its arrays live in `memory`, which the extractor keeps until the pieces are welded.
 struct BrickPiece {
     explicit BrickPiece(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
-        : vertices(memory), shared(memory), small_triangles(memory), triangles(memory), seam_cells(memory) {}
+        : vertices(memory), shared(memory), small_triangles(memory), triangles(memory), seam_cells(memory),
+          fitted(memory) {}
 
     std::uint64_t order = 0;                     // bricks merge in this order
     std::pmr::vector<BrickVertex> vertices;
@@ -88,6 +97,7 @@ struct BrickPiece {
     std::pmr::vector<std::uint32_t> triangles;
     std::size_t index_count() const { return small_triangles.size() + triangles.size(); }
     std::pmr::vector<SeamCell> seam_cells;       // dual mesher only
+    std::pmr::vector<FittedVertex> fitted;       // dual mesher only
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule

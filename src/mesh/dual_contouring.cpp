@@ -51,13 +51,17 @@ struct TriangleList {
 constexpr int kFloatRounds = 3;
 constexpr int kDoubleSteps = 4;
 
-// How far, in cells, dual vertices keep inside their cell's faces.
-constexpr double kVertexInset = 2e-4;
 // Crossings whose normals are this close (the cosine of 20 degrees) lie on one face.
 constexpr double kSameFace = 0.94;
+// See off_smooth: the cosines of 30 and 11.5 degrees, and a distance in cells.
+constexpr float kWideCos = 0.8660254f;
+constexpr float kShallowCos = 0.98f;
+constexpr double kFarFromMean = 0.3;
 // Rounds of unfolding (unfold below): each puts back the vertices of the triangles
 // that fold.
 constexpr int kUnfoldPasses = 2;
+// Vertices of one cell keep at least this far apart (in cells).
+constexpr double kCellMatesApart = 1e-3;
 // Newton steps that stall this near the surface (in cells) have done what they can.
 constexpr double kNearEnough = 1e-2;
 
@@ -96,6 +100,7 @@ public:
         polygons_.forget_edges();
         keep_used_vertices();
         record_seam_cells();
+        record_fitted();
         for (std::uint32_t c : scratch_.touched) scratch_.cells[c] = DualCell{};
         if (piece_.vertices.size() <= 65536)
             piece_.small_triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
@@ -135,6 +140,7 @@ private:
         scratch_.dual_positions.resize(n);
         scratch_.feature_normals.resize(n);
         scratch_.means.resize(n);
+        scratch_.fitted.resize(n);
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -166,8 +172,10 @@ private:
                 }
             }
             if (fit.rank >= 2 && !feature) x = glm::clamp(qef.mean(), lo, hi);
-            scratch_.dual_positions[q] = x;
             scratch_.means[q] = glm::clamp(qef.mean(), lo, hi);
+            scratch_.fitted[q] = fit.held || (feature && off_smooth(ids, sizes[q], glm::distance(x, scratch_.means[q]) /
+                                                                                   (cell_hi.x - cell_lo.x)));
+            scratch_.dual_positions[q] = x;
             // On an edge or corner the gradient is one side's; the crossings' mean normal
             // faces every side the vertex's triangles lie on.
             scratch_.feature_normals[q] = feature ? glm::vec3(glm::normalize(facing)) : glm::vec3(0.0f);
@@ -241,6 +249,30 @@ private:
             piece_.vertices.push_back({glm::vec3(scratch_.dual_positions[q]),
                                        feature != glm::vec3(0.0f) ? feature : unit_or_zero(glm::vec3(normal))});
         }
+        keep_cell_mates_apart();
+    }
+
+    // Two polygons of one cell whose vertices the steps took to the same point (held
+    // along the same edge of the cell, where the surface crosses it) would make two
+    // vertices of one: the later one stays at its crossings' mean instead.
+    void keep_cell_mates_apart() {
+        const auto& cells = scratch_.polygons.polygon_cells;
+        for (std::size_t q = 1; q < cells.size(); ++q) {
+            if (cells[q] != cells[q - 1]) continue;
+            const double apart = kCellMatesApart * cell_size(q);
+            for (std::size_t p = q; p-- > 0 && cells[p] == cells[q];) {
+                if (glm::distance(glm::dvec3(piece_.vertices[crossings_ + p].position),
+                                  glm::dvec3(piece_.vertices[crossings_ + q].position)) >= apart)
+                    continue;
+                scratch_.dual_positions[q] = scratch_.means[q];
+                scratch_.feature_normals[q] = glm::vec3(0.0f);
+                scratch_.fitted[q] = 0;
+                const Gradient at = field_.gradient(scratch_.means[q]);
+                ++piece_.refine_evaluations;
+                piece_.vertices[crossings_ + q] = {glm::vec3(scratch_.means[q]), unit_or_zero(glm::vec3(at.grad))};
+                break;
+            }
+        }
     }
 
     // Where Newton steps cannot reach the surface inside the cell (a sliver of surface
@@ -312,7 +344,7 @@ private:
     // the face between them would) and keep off the crossings on the cell's edges.
     std::pair<glm::dvec3, glm::dvec3> vertex_box(std::size_t q) const {
         const auto [lo, hi] = cell_box(q);
-        const glm::dvec3 margin = kVertexInset * (hi - lo);
+        const glm::dvec3 margin = kDualVertexInset * (hi - lo);
         return {lo + margin, hi - margin};
     }
 
@@ -350,12 +382,24 @@ private:
         return best;
     }
 
-    // Whether the fan of the polygon around x faces the way its crossings' normals do.
+    // Whether a feature's fit lies where the smooth placement would not: on crossings
+    // whose normals part by more than 30 degrees, or by more than 11.5 and moved more
+    // than kFarFromMean cells from their mean (two planes meeting at a shallow angle
+    // meet far off). Only those are checked for crossing triangles (dual_untangle.hpp):
+    // a fit on normals closer together lies about where their mean settles.
+    bool off_smooth(const std::uint32_t* ids, std::uint8_t size, double moved_cells) const {
+        float closest = 1.0f;
+        for (std::uint8_t i = 0; i < size; ++i)
+            for (std::uint8_t j = i + 1; j < size; ++j)
+                closest = std::min(closest, glm::dot(piece_.vertices[ids[i]].normal, piece_.vertices[ids[j]].normal));
+        return closest < kWideCos || (closest < kShallowCos && moved_cells > kFarFromMean);
+    }
+
     // The mean of the polygon's crossings in the cell faces that x lies on (or x itself,
     // with fewer than two).
     glm::dvec3 crossings_in_face_of(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, std::uint8_t size) const {
         const auto [lo, hi] = cell_box(q);
-        const double near = 2.0 * kVertexInset * (hi.x - lo.x);
+        const double near = 2.0 * kDualVertexInset * (hi.x - lo.x);
         glm::dvec3 sum(0.0);
         int count = 0;
         for (std::uint8_t v = 0; v < size; ++v) {
@@ -371,13 +415,14 @@ private:
         return count >= 2 ? sum / double(count) : x;
     }
 
+    // Whether the fan of the polygon around x faces the way its crossings' normals do.
     // Where the fit was held on a cell face (an edge that lies in the face), a fan
     // triangle whose corners all lie in the face of its segment has no direction of its
     // own, and is not asked.
     bool fan_faces_out(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, const std::uint8_t* edges,
                        std::uint8_t size, bool held) const {
         const auto [lo, hi] = cell_box(q);
-        const double in_face = 2.0 * kVertexInset * (hi.x - lo.x);
+        const double in_face = 2.0 * kDualVertexInset * (hi.x - lo.x);
         for (std::uint8_t i = 0; i < size; ++i) {
             const std::uint32_t a = ids[i], b = ids[(i + 1) % size];
             const int face = cube_faces().between[edges[i]][edges[(i + 1) % size]];
@@ -417,6 +462,7 @@ private:
 
     void unfit(std::size_t q) {
         scratch_.feature_normals[q] = glm::vec3(0.0f);
+        scratch_.fitted[q] = 0;
         scratch_.dual_positions[q] = scratch_.means[q];
         glm::dvec3 normal(0.0);
         for (int step = 0; step < kDoubleSteps; ++step) {
@@ -488,6 +534,12 @@ private:
             piece_.seam_cells.push_back({cell_key(g[0], g[1], g[2]),
                                          static_cast<std::uint32_t>(scratch_.renumber[cell.first]), cell.bits});
         }
+    }
+
+    void record_fitted() {
+        for (std::size_t q = 0; q < scratch_.fitted.size(); ++q)
+            if (scratch_.fitted[q])
+                piece_.fitted.push_back({static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]), scratch_.means[q]});
     }
 
     const BrickRange& range_;

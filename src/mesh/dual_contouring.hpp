@@ -34,6 +34,7 @@ struct DualScratch {
     std::vector<glm::vec3> feature_normals;  // per polygon: its crossings' mean normal where its vertex is on an edge or corner, else 0
     std::vector<float> xs, ys, zs, value, gx, gy, gz;
     std::vector<std::uint8_t> settled;       // per polygon: on the surface within float's reach
+    std::vector<std::uint8_t> fitted;        // per polygon: placed off the mean where triangles may cross (FittedVertex)
     std::vector<double> values_at;           // per polygon: the field at its vertex...
     std::vector<glm::dvec3> gradients_at;    // ...and its gradient, from the last batch that took it
     std::vector<std::uint32_t> active;       // the polygons still settling
@@ -51,6 +52,9 @@ private:
     VertexPlacement placement_;
     tbb::enumerable_thread_specific<DualScratch> scratch_;
 };
+
+// How far, in cells, dual vertices keep inside their cell's faces.
+inline constexpr double kDualVertexInset = 2e-4;
 
 // Eigenvalues of a cell's normal matrix below this fraction of the largest count as
 // zero: smooth surfaces stay one plane, edges down to a few degrees stay edges.

@@ -74,8 +74,8 @@ struct TriangleList {
 
 }  // namespace
 
-std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
-                               const BrickGrid& bricks, Mesh& mesh) {
+std::vector<std::uint32_t> add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
+                                              const BrickGrid& bricks, Mesh& mesh) {
     std::size_t outer = 0;
     for (const BrickPiece* p : pieces) outer += p->seam_cells.size();
     HugePageArena memory;
@@ -127,11 +127,14 @@ std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const 
     const std::size_t start = mesh.indices.size();
     mesh.indices.resize(start + added);
     std::size_t at = start;
+    std::vector<std::uint32_t> counts;
+    counts.reserve(made.size());
     for (const auto& m : made) {
         std::copy(m.begin(), m.end(), mesh.indices.begin() + static_cast<std::ptrdiff_t>(at));
         at += m.size();
+        counts.push_back(static_cast<std::uint32_t>(m.size() / 3));
     }
-    return added / 3;
+    return counts;
 }
 
 void drop_unused_vertices(Mesh& mesh, std::span<std::uint32_t> first) {

@@ -6,7 +6,9 @@
 // the same for any thread count, in piece order after the pieces' own.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "mesh/brick.hpp"
 #include "mesh/mesh.hpp"
@@ -15,10 +17,10 @@
 namespace imp {
 
 // `welded` must hold the pieces' vertex ids (weld_pieces with keep_vertex_ids). Appends
-// to mesh.indices and returns how many triangles it added. Runs on TBB, in the
-// caller's task arena.
-std::size_t add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
-                               const BrickGrid& bricks, Mesh& mesh);
+// to mesh.indices and returns how many triangles each piece added, in order (each lies
+// within a cell of its piece's brick). Runs on TBB, in the caller's task arena.
+std::vector<std::uint32_t> add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
+                                              const BrickGrid& bricks, Mesh& mesh);
 
 // Removes the vertices no triangle uses (crossings the dual mesh dropped), keeping the
 // others' order, and moves each entry of `first` (vertex ids, increasing) to the

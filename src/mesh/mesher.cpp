@@ -23,6 +23,7 @@
 #include "mesh/brick_values.hpp"
 #include "mesh/dual_contouring.hpp"
 #include "mesh/dual_seams.hpp"
+#include "mesh/dual_untangle.hpp"
 #include "mesh/marching_cubes.hpp"
 #include "mesh/prune.hpp"
 #include "mesh/schedule.hpp"
@@ -88,6 +89,10 @@ Grid make_grid(const MeshOptions& o) {
 // it, has area sqrt(a^2 b^2 + b^2 c^2 + c^2 a^2) / 2).
 constexpr double kSnapReach = 1e-3;
 constexpr double kSpreadTo = 2e-4;
+// Crossings of the dual mesh keep this many cells from the grid points.
+constexpr double kDualCrossingMargin = 1e-4;
+// Vertices come within this many cells of the surface, in double steps.
+constexpr double kExactRootTolerance = 1e-6;
 
 // How far vertices keep from grid points: far enough that distinct vertices stay
 // distinct once written as floats, and never more than 1e-5 of a cell.
@@ -122,8 +127,12 @@ public:
         // times closer, the double fallback a hundred.
         VertexPlacement placement;
         placement.tolerance.batch = 1e-5 * grid.cell;
-        placement.tolerance.exact = 1e-6 * grid.cell;
+        placement.tolerance.exact = kExactRootTolerance * grid.cell;
         placement.margin = vertex_margin(grid);
+        // The dual mesh keeps a crossing only where a segment does not flip, and snaps
+        // none: two on the edges out of one grid point keep 1e-4 cells apart this way.
+        if (options.method == MeshMethod::dual)
+            placement.margin = std::max(placement.margin, kDualCrossingMargin * grid.cell);
         recheck_ = 1e-4 * grid.cell;
         if (options.method == MeshMethod::dual)
             extractor_ = std::make_unique<DualContouring>(bricks_.grid, placement);
@@ -171,11 +180,13 @@ public:
         result.mesh = std::move(welded.mesh);
         if (dual) {
             arena.execute([&] {
-                s.seam_triangles = add_seam_triangles(in_order, welded, bricks_, result.mesh);
+                const std::vector<std::uint32_t> seams = add_seam_triangles(in_order, welded, bricks_, result.mesh);
+                for (const std::uint32_t count : seams) s.seam_triangles += count;
+                untangle(in_order, welded, seams, result.mesh, s);
                 drop_unused_vertices(result.mesh, welded.first_new);
             });
             welded.normal_fallbacks = fill_missing_normals(result.mesh);
-            s.seconds_weld = weld_time.seconds();
+            s.seconds_weld = weld_time.seconds() - s.seconds_untangle;
         } else {
             s.seconds_weld = weld_time.seconds();
             // Dual vertices lie inside cells, away from grid points: only marching cubes crowds them.
@@ -224,6 +235,37 @@ private:
         std::size_t points = 0;
         std::size_t rechecked = 0;
     };
+
+    // The fitted vertices whose triangles pass through others go back to their mean.
+    void untangle(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
+                  std::span<const std::uint32_t> seams, Mesh& mesh, MeshStats& s) {
+        const Stopwatch watch;
+        std::vector<FittedVertex> fitted;
+        TriangleGroups groups;
+        groups.bricks = bricks_;
+        std::uint32_t own = 0;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            for (const FittedVertex& f : pieces[p]->fitted)
+                fitted.push_back({welded.vertex_ids[welded.vertex_start[p] + f.vertex], f.mean});
+            groups.order.push_back(pieces[p]->order);
+            groups.own.push_back(own);
+            own += static_cast<std::uint32_t>(pieces[p]->index_count() / 3);
+        }
+        groups.own.push_back(own);
+        std::uint32_t across = own;
+        for (const std::uint32_t count : seams) {
+            groups.across.push_back(across);
+            across += count;
+        }
+        groups.across.push_back(across);
+        MeshField field(tape_, cap_);
+        const UntangleReport report = untangle_fitted_vertices(mesh, fitted, groups, field, kDualVertexInset,
+                                                               kExactRootTolerance * bricks_.grid.cell);
+        s.vertices_fitted = fitted.size();
+        s.vertices_untangled = report.vertices_moved;
+        s.crossings_left = report.pairs_left;
+        s.seconds_untangle = watch.seconds();
+    }
 
     void stop_if_cancelled() const {
         if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) throw MeshCancelled();

@@ -111,6 +111,9 @@ struct MeshStats {
     std::size_t crowds_merged = 0;       // grid points whose crowded vertices were merged into one
     std::size_t crowds_spread = 0;       // crowds spread apart instead, as merging would break the manifold
     std::size_t seam_triangles = 0;      // dual: triangles joining cells of different bricks
+    std::size_t vertices_fitted = 0;     // dual: vertices placed off their crossings' mean (on features, or held)
+    std::size_t vertices_untangled = 0;  // dual: fitted vertices moved back to their mean, their triangles crossing others
+    std::size_t crossings_left = 0;      // dual: triangle pairs still crossing with no fitted vertex (expected 0)
     // Seconds, summed over threads (the phases overlap across bricks).
     double seconds_prune = 0.0;      // interval evaluation and tape simplification
     double seconds_evaluate = 0.0;   // sampling grid points
@@ -118,6 +121,7 @@ struct MeshStats {
     double seconds_refine = 0.0;     // root finding and normals
     double seconds_weld = 0.0;       // merging bricks into one mesh
     double seconds_snap = 0.0;       // merging vertices crowded at grid points
+    double seconds_untangle = 0.0;   // dual: finding triangles that cross and moving their vertices (wall clock)
     bool welded_serially = false;    // some piece lacked a shared vertex it owns (or asked for)
     double seconds_total = 0.0;      // wall clock
 };
