@@ -73,9 +73,10 @@ struct SeamCell {
     std::uint8_t bits;     // its case
 };
 
-// A dual vertex its fit put well away from its crossings' mean (on a sharp edge or
-// corner, or held at a side of its cell), and the mean, where it goes should its
-// triangles pass through others (dual_untangle.hpp).
+// A dual vertex whose triangles may pass through others: one its fit put well away
+// from its crossings' mean (on a sharp edge or corner, or held at a side of its cell),
+// or one within half a cell of a second sheet in its cell. With the mean, where it
+// goes should they (dual_untangle.hpp).
 struct FittedVertex {
     std::uint32_t vertex = 0;   // the piece's; once welded, the mesh's
     glm::dvec3 mean{0.0};       // inside its vertex's box in its cell

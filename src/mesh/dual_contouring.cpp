@@ -60,8 +60,10 @@ constexpr double kFarFromMean = 0.3;
 // Rounds of unfolding (unfold below): each puts back the vertices of the triangles
 // that fold.
 constexpr int kUnfoldPasses = 2;
-// Vertices of one cell keep at least this far apart (in cells).
+// Vertices of one cell keep at least this far apart (in cells), and closer than
+// kCellMatesNear, their triangles are checked for crossings (dual_untangle.hpp).
 constexpr double kCellMatesApart = 1e-3;
+constexpr double kCellMatesNear = 0.5;
 // Newton steps that stall this near the surface (in cells) have done what they can.
 constexpr double kNearEnough = 1e-2;
 
@@ -141,6 +143,7 @@ private:
         scratch_.feature_normals.resize(n);
         scratch_.means.resize(n);
         scratch_.fitted.resize(n);
+        scratch_.facing.resize(n);
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -179,6 +182,7 @@ private:
             // On an edge or corner the gradient is one side's; the crossings' mean normal
             // faces every side the vertex's triangles lie on.
             scratch_.feature_normals[q] = feature ? glm::vec3(glm::normalize(facing)) : glm::vec3(0.0f);
+            scratch_.facing[q] = glm::vec3(facing);
             ids += sizes[q];
             edges += sizes[q];
         }
@@ -252,26 +256,31 @@ private:
         keep_cell_mates_apart();
     }
 
-    // Two polygons of one cell whose vertices the steps took to the same point (held
-    // along the same edge of the cell, where the surface crosses it) would make two
-    // vertices of one: the later one stays at its crossings' mean instead.
+    // Where two sheets pass through one cell (a thin wall, a narrow gap), the steps onto
+    // the surface may take a vertex to the other sheet, or two to the same point (held
+    // on the same edge of the cell): a smooth vertex that faces against its crossings,
+    // or comes within kCellMatesApart of its cell mate, stays at its crossings' mean.
     void keep_cell_mates_apart() {
         const auto& cells = scratch_.polygons.polygon_cells;
-        for (std::size_t q = 1; q < cells.size(); ++q) {
-            if (cells[q] != cells[q - 1]) continue;
-            const double apart = kCellMatesApart * cell_size(q);
-            for (std::size_t p = q; p-- > 0 && cells[p] == cells[q];) {
-                if (glm::distance(glm::dvec3(piece_.vertices[crossings_ + p].position),
-                                  glm::dvec3(piece_.vertices[crossings_ + q].position)) >= apart)
-                    continue;
-                scratch_.dual_positions[q] = scratch_.means[q];
-                scratch_.feature_normals[q] = glm::vec3(0.0f);
-                scratch_.fitted[q] = 0;
-                const Gradient at = field_.gradient(scratch_.means[q]);
-                ++piece_.refine_evaluations;
-                piece_.vertices[crossings_ + q] = {glm::vec3(scratch_.means[q]), unit_or_zero(glm::vec3(at.grad))};
-                break;
+        for (std::size_t q = 0; q < cells.size(); ++q) {
+            const bool alone = (q == 0 || cells[q - 1] != cells[q]) && (q + 1 == cells.size() || cells[q + 1] != cells[q]);
+            if (alone) continue;
+            const BrickVertex& v = piece_.vertices[crossings_ + q];
+            bool back = scratch_.feature_normals[q] == glm::vec3(0.0f) && glm::dot(v.normal, scratch_.facing[q]) <= 0.0f;
+            const double apart = kCellMatesApart * cell_size(q), near = kCellMatesNear * cell_size(q);
+            for (std::size_t p = q; !back && p-- > 0 && cells[p] == cells[q];) {
+                const double d = glm::distance(glm::dvec3(piece_.vertices[crossings_ + p].position), glm::dvec3(v.position));
+                back = d < apart;
+                // Sheets this close may cross between their vertices: both are checked.
+                if (d < near) scratch_.fitted[p] = scratch_.fitted[q] = 1;
             }
+            if (!back) continue;
+            scratch_.dual_positions[q] = scratch_.means[q];
+            scratch_.feature_normals[q] = glm::vec3(0.0f);
+            scratch_.fitted[q] = 0;
+            const Gradient at = field_.gradient(scratch_.means[q]);
+            ++piece_.refine_evaluations;
+            piece_.vertices[crossings_ + q] = {glm::vec3(scratch_.means[q]), unit_or_zero(glm::vec3(at.grad))};
         }
     }
 

@@ -35,6 +35,7 @@ struct DualScratch {
     std::vector<float> xs, ys, zs, value, gx, gy, gz;
     std::vector<std::uint8_t> settled;       // per polygon: on the surface within float's reach
     std::vector<std::uint8_t> fitted;        // per polygon: placed off the mean where triangles may cross (FittedVertex)
+    std::vector<glm::vec3> facing;           // per polygon: the sum of its crossings' normals
     std::vector<double> values_at;           // per polygon: the field at its vertex...
     std::vector<glm::dvec3> gradients_at;    // ...and its gradient, from the last batch that took it
     std::vector<std::uint32_t> active;       // the polygons still settling

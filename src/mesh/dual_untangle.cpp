@@ -30,6 +30,9 @@ constexpr std::size_t kMostBlocks = std::size_t(1) << 24;
 // Newton steps from the mean onto the surface.
 constexpr int kSettleSteps = 4;
 constexpr std::uint32_t kGrain = 4096;
+// Where a fitted vertex is: as fitted, moved to its mean and settled onto the surface,
+// or (its triangles crossing still) at the mean itself.
+constexpr std::uint8_t kFitted = 0, kSettled = 1, kAtMean = 2;
 
 struct Box {
     glm::vec3 lo, hi;
@@ -86,11 +89,11 @@ public:
                 for (int c = 0; c < 3; ++c) flagged[corners(t)[c]] = 0;
             std::fill(holding.begin(), holding.end(), 0);
             for (const std::uint32_t v : moving) {
+                report.vertices_moved += moved_[*fitted_index_.find(v)] == kFitted ? 1 : 0;
                 move_back(v);
                 flagged[v] = 1;
                 mark_pieces_near(Box{mesh_.positions[v], mesh_.positions[v]}, holding);
             }
-            report.vertices_moved += moving.size();
         }
         return report;
     }
@@ -103,7 +106,7 @@ private:
     // The vertex's entry in fitted_, while it has not moved.
     std::optional<std::uint32_t> fitted_of(std::uint32_t v) const {
         const std::optional<std::uint32_t> k = fitted_index_.find(v);
-        if (!k || moved_[*k]) return std::nullopt;
+        if (!k || moved_[*k] == kAtMean) return std::nullopt;
         return k;
     }
 
@@ -317,7 +320,8 @@ private:
     void move_back(std::uint32_t v) {
         const std::uint32_t k = *fitted_of(v);
         const FittedVertex& f = fitted_[k];
-        moved_[k] = 1;
+        const bool settle = moved_[k] == kFitted;
+        moved_[k] = settle ? kSettled : kAtMean;
         glm::ivec3 cell;
         for (int a = 0; a < 3; ++a)
             cell[a] = std::clamp(floor_int((f.mean[a] - grid_.origin[a]) / grid_.cell), 0, int(grid_.cells[a] - 1));
@@ -327,12 +331,12 @@ private:
         const glm::dvec3 lo = cell_lo + margin, hi = cell_hi - margin;
         glm::dvec3 x = glm::clamp(f.mean, lo, hi);
         glm::dvec3 normal(0.0);
-        for (int step = 0; step < kSettleSteps; ++step) {
+        for (int step = 0; step < (settle ? kSettleSteps : 1); ++step) {
             const Gradient at = field_.gradient(x);
             normal = at.grad;
             const double g2 = glm::dot(at.grad, at.grad);
             if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(at.value)) break;
-            if (std::fabs(at.value) <= tolerance_ * std::sqrt(g2)) break;
+            if (!settle || std::fabs(at.value) <= tolerance_ * std::sqrt(g2)) break;
             const glm::dvec3 next = glm::clamp(x - at.grad * (at.value / g2), lo, hi);
             if (next == x) break;
             x = next;
@@ -351,7 +355,7 @@ private:
     double tolerance_;
     glm::dvec3 origin_;   // of block 0, two cells below the grid's
     KeyTable<std::uint32_t> fitted_index_;   // vertex -> its entry in fitted_
-    std::vector<std::uint8_t> moved_;        // per entry of fitted_
+    std::vector<std::uint8_t> moved_;        // per entry of fitted_: kFitted, kSettled or kAtMean
     // This round's listing: blocks of 1 / per_block_ over the span from span_lo_, a bit
     // in wanted_ for each a suspect reaches, and for the k-th of those its triangles
     // (list_around).

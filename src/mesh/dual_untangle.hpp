@@ -5,14 +5,14 @@
 // spheres, thin lattice walls meeting a skin) such a vertex, with its neighbours, can
 // make triangles that cut through others. Those triangles are found exactly
 // (triangle_contact.hpp), and their fitted vertices go back to their crossings' mean,
-// settled onto the surface inside their cell, as a smooth surface would have them.
-// The triangles of the vertices moved are checked again, for a few rounds.
+// settled onto the surface inside their cell, as a smooth surface would have them (a
+// vertex whose triangles cross still goes to the mean itself). The triangles of the
+// vertices moved are checked again, for a few rounds.
 //
 // Only triangles with a fitted corner are asked about, against the triangles whose
 // boxes reach theirs: those of the pieces near them, listed in a uniform grid of
 // blocks over the fitted triangles' span. Each round decides from the mesh as the
-// last one left it, in no order, so the mesh is the same for any thread count and
-// any brick size.
+// last one left it, in no order, so the mesh is the same for any thread count.
 
 #include <cstddef>
 #include <cstdint>

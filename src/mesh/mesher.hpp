@@ -111,7 +111,7 @@ struct MeshStats {
     std::size_t crowds_merged = 0;       // grid points whose crowded vertices were merged into one
     std::size_t crowds_spread = 0;       // crowds spread apart instead, as merging would break the manifold
     std::size_t seam_triangles = 0;      // dual: triangles joining cells of different bricks
-    std::size_t vertices_fitted = 0;     // dual: vertices placed off their crossings' mean (on features, or held)
+    std::size_t vertices_fitted = 0;     // dual: vertices checked for crossing triangles (FittedVertex)
     std::size_t vertices_untangled = 0;  // dual: fitted vertices moved back to their mean, their triangles crossing others
     std::size_t crossings_left = 0;      // dual: triangle pairs still crossing with no fitted vertex (expected 0)
     // Seconds, summed over threads (the phases overlap across bricks).

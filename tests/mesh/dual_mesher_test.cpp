@@ -267,5 +267,35 @@ TEST(DualMesher, BrickSizeDoesNotChangeTheSurface) {
     for (std::size_t n : triangles) EXPECT_EQ(n, triangles[0]);
 }
 
+// Unions of 30 to 90 small spheres, 1 to 4 cells in radius: creases the cells resolve
+// poorly, near-touches, gaps under a cell. The fits once made crossing triangles in a
+// third of such meshes; the untangling (dual_untangle.hpp) moves their vertices back.
+TEST(DualMesher, SmallSphereCloudsHaveNoCrossingTriangles) {
+    std::size_t untangled = 0;
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        const int count = 30 + 30 * int(seed % 3);
+        const int resolution = 64 + 7 * int(seed % 4);
+        SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(count) + " spheres at " +
+                     std::to_string(resolution));
+        const MeshResult r = dual_mesh(test::sphere_cloud(count, seed), cube_box(1.1), resolution);
+        const TopologyReport t = analyze_topology(r.mesh);
+        expect_sound(r, t.euler_characteristic);
+        EXPECT_EQ(r.stats.crossings_left, 0u);
+        untangled += r.stats.vertices_untangled;
+    }
+    EXPECT_GT(untangled, 0u) << "the clouds no longer need the untangling: find ones that do";
+}
+
+TEST(DualMesher, UntanglingIsTheSameOnOneTwoAndFourThreads) {
+    const Field f = test::sphere_cloud(90, 4);
+    const MeshResult one = dual_mesh(f, cube_box(1.1), 80, 1);
+    EXPECT_GT(one.stats.vertices_untangled, 0u) << "pick a cloud the untangling moves vertices of";
+    for (int threads : {2, 4}) {
+        const MeshResult other = dual_mesh(f, cube_box(1.1), 80, threads);
+        EXPECT_EQ(other.stats.vertices_untangled, one.stats.vertices_untangled) << threads;
+        EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
+    }
+}
+
 }  // namespace
 }  // namespace imp
