@@ -115,6 +115,16 @@ private:
         return contact_triangle({c[0], c[1], c[2]}, {mesh_.positions[c[0]], mesh_.positions[c[1]], mesh_.positions[c[2]]});
     }
 
+    // Whether the triangle faces against its corners' normals: folded over its
+    // neighbours, though it may cross none. The bricks repair their own (dual
+    // contouring's unfold); this reaches the triangles across bricks too.
+    bool folds(std::uint32_t t) const {
+        const std::uint32_t* c = corners(t);
+        const glm::dvec3 a(mesh_.positions[c[0]]), b(mesh_.positions[c[1]]), d(mesh_.positions[c[2]]);
+        const glm::dvec3 n = glm::dvec3(mesh_.normals[c[0]]) + glm::dvec3(mesh_.normals[c[1]]) + glm::dvec3(mesh_.normals[c[2]]);
+        return glm::dot(glm::cross(b - a, d - a), n) < 0.0;
+    }
+
     Box box_of(std::uint32_t t) const {
         const std::uint32_t* c = corners(t);
         const glm::vec3 a = mesh_.positions[c[0]], b = mesh_.positions[c[1]], d = mesh_.positions[c[2]];
@@ -264,8 +274,8 @@ private:
         return rank_[b >> 6] + std::uint32_t(std::popcount(wanted_[b >> 6] & ((std::uint64_t(1) << (b & 63)) - 1)));
     }
 
-    // The fitted vertices of every suspect triangle that meets another improperly, and
-    // of the triangle it meets; `unmovable` counts the pairs with none. Which pairs meet
+    // The fitted vertices of every suspect triangle that folds or meets another
+    // improperly, and of the triangle it meets; `unmovable` counts the pairs with none. Which pairs meet
     // does not depend on the order of a block's list.
     std::vector<std::uint32_t> vertices_to_move(const std::vector<std::uint32_t>& suspects, std::size_t& unmovable) {
         for (const std::uint32_t s : suspects) suspect_[s] = 1;
@@ -282,6 +292,9 @@ private:
                 const Box box = box_of(s);
                 const ContactTriangle a = triangle(s);
                 if (a.axis < 0) continue;
+                if (folds(s))
+                    for (const std::uint32_t v : a.v)
+                        if (fitted_of(v)) out.vertices.push_back(v);
                 for_each_block(box, [&](std::size_t b) {
                     const std::uint32_t k = rank_of(b);
                     for (std::uint32_t j = first_[k + 1]; j < first_[k + 2]; ++j) {

@@ -3,11 +3,12 @@
 // vertex on the sharp edge or corner its cell holds, or holds it at a side of its cell
 // (dual_contouring.hpp); where the cells resolve the surface poorly (small unioned
 // spheres, thin lattice walls meeting a skin) such a vertex, with its neighbours, can
-// make triangles that cut through others. Those triangles are found exactly
-// (triangle_contact.hpp), and their fitted vertices go back to their crossings' mean,
-// settled onto the surface inside their cell, as a smooth surface would have them (a
-// vertex whose triangles cross still goes to the mean itself). The triangles of the
-// vertices moved are checked again, for a few rounds.
+// make triangles that cut through others, or fold over their neighbours. Those
+// triangles are found (crossings exactly, by triangle_contact.hpp; folds as triangles
+// facing against their corners' normals), and their fitted vertices go back to their
+// crossings' mean, settled onto the surface inside their cell, as a smooth surface
+// would have them (a vertex whose triangles cross still goes to the mean itself). The
+// triangles of the vertices moved are checked again, for a few rounds.
 //
 // Only triangles with a fitted corner are asked about, against the triangles whose
 // boxes reach theirs: those of the pieces near them, listed in a uniform grid of

@@ -26,15 +26,29 @@ struct Case {
     const char* file;     // under the source tree
     double half_box;      // the box [-h, h]^3 to mesh; 0: the mesh job's own box
     int resolution;       // cells along the longest side
+    // How many triangles may face against their corners' normals: the folds of
+    // non-fitted vertices are not repaired (-1: not counted).
+    int most_folds;
 };
 
 const Case kCases[] = {
-    {"gyroid_lattice", "examples/gyroid_lattice.imp", 0.0, 128},
-    {"chain", "examples/chain.imp", 0.0, 128},
-    {"lattice_cube", "examples/lattice_cube.imp", 0.0, 96},
-    {"sphere_cloud_128", "bench/sphere_cloud.imp", 1.5, 128},
-    {"sphere_cloud_160", "bench/sphere_cloud.imp", 1.5, 160},
+    {"gyroid_lattice", "examples/gyroid_lattice.imp", 0.0, 128, -1},
+    {"chain", "examples/chain.imp", 0.0, 128, -1},
+    {"lattice_cube", "examples/lattice_cube.imp", 0.0, 96, 0},
+    {"sphere_cloud_128", "bench/sphere_cloud.imp", 1.5, 128, -1},
+    {"sphere_cloud_160", "bench/sphere_cloud.imp", 1.5, 160, -1},
 };
+
+int folded_triangles(const Mesh& mesh) {
+    int folded = 0;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const std::uint32_t* c = &mesh.indices[3 * t];
+        const glm::dvec3 a(mesh.positions[c[0]]), b(mesh.positions[c[1]]), d(mesh.positions[c[2]]);
+        const glm::dvec3 n = glm::dvec3(mesh.normals[c[0]]) + glm::dvec3(mesh.normals[c[1]]) + glm::dvec3(mesh.normals[c[2]]);
+        folded += glm::dot(glm::cross(b - a, d - a), n) < 0.0 ? 1 : 0;
+    }
+    return folded;
+}
 
 class UntangledMesh : public ::testing::TestWithParam<Case> {};
 
@@ -64,6 +78,9 @@ TEST_P(UntangledMesh, NoTrianglePassesThroughAnother) {
         const auto crossings = test::self_intersections(result.mesh);
         EXPECT_TRUE(crossings.empty()) << crossings.size() << " pairs, the first triangles " << crossings[0].first
                                        << " and " << crossings[0].second;
+        if (c.most_folds >= 0) {
+            EXPECT_LE(folded_triangles(result.mesh), c.most_folds);
+        }
         // The untangling had work to do here: the test would pass without it only if the
         // fits stopped making crossing triangles on these shapes.
         EXPECT_GT(result.stats.vertices_untangled, 0u);
