@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "base/stopwatch.hpp"
+#include "mesh/mesh.hpp"
 #include "mesh/qef.hpp"
 
 namespace imp {
@@ -455,9 +456,7 @@ private:
             const BrickVertex& a = piece_.vertices[t[i]];
             const BrickVertex& b = piece_.vertices[t[i + 1]];
             const BrickVertex& c = piece_.vertices[t[i + 2]];
-            const glm::dvec3 facing = glm::cross(glm::dvec3(b.position) - glm::dvec3(a.position),
-                                                 glm::dvec3(c.position) - glm::dvec3(a.position));
-            if (glm::dot(facing, glm::dvec3(a.normal + b.normal + c.normal)) >= 0.0) continue;
+            if (!faces_against_normals(a.position, b.position, c.position, a.normal, b.normal, c.normal)) continue;
             for (std::size_t k = i; k < i + 3; ++k) {
                 if (t[k] < crossings_) continue;
                 const std::size_t q = t[k] - crossings_;
@@ -472,16 +471,11 @@ private:
     void unfit(std::size_t q) {
         scratch_.feature_normals[q] = glm::vec3(0.0f);
         scratch_.fitted[q] = 0;
-        scratch_.dual_positions[q] = scratch_.means[q];
-        glm::dvec3 normal(0.0);
-        for (int step = 0; step < kDoubleSteps; ++step) {
-            const Gradient at = field_.gradient(scratch_.dual_positions[q]);
-            ++piece_.refine_evaluations;
-            normal = at.grad;
-            if (std::fabs(at.value) <= placement_.tolerance.exact * glm::length(at.grad)) break;
-            if (!step_within_cell(q, at.value, at.grad)) break;
-        }
-        piece_.vertices[crossings_ + q] = {glm::vec3(scratch_.dual_positions[q]), unit_or_zero(glm::vec3(normal))};
+        const auto [lo, hi] = vertex_box(q);
+        const SettledPoint p = settle_in_box(field_, scratch_.means[q], lo, hi, placement_.tolerance.exact, kDoubleSteps);
+        piece_.refine_evaluations += static_cast<std::size_t>(p.evaluations);
+        scratch_.dual_positions[q] = p.position;
+        piece_.vertices[crossings_ + q] = {glm::vec3(p.position), unit_or_zero(glm::vec3(p.gradient))};
     }
 
     // The crossings whose four cells are all this brick's.

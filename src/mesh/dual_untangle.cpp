@@ -15,6 +15,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include "mesh/key_table.hpp"
+#include "mesh/refine.hpp"
 #include "mesh/triangle_contact.hpp"
 
 namespace imp {
@@ -115,14 +116,12 @@ private:
         return contact_triangle({c[0], c[1], c[2]}, {mesh_.positions[c[0]], mesh_.positions[c[1]], mesh_.positions[c[2]]});
     }
 
-    // Whether the triangle faces against its corners' normals: folded over its
-    // neighbours, though it may cross none. The bricks repair their own (dual
-    // contouring's unfold); this reaches the triangles across bricks too.
+    // A fold: the bricks repair their own (dual contouring's unfold); this reaches the
+    // triangles across bricks too.
     bool folds(std::uint32_t t) const {
         const std::uint32_t* c = corners(t);
-        const glm::dvec3 a(mesh_.positions[c[0]]), b(mesh_.positions[c[1]]), d(mesh_.positions[c[2]]);
-        const glm::dvec3 n = glm::dvec3(mesh_.normals[c[0]]) + glm::dvec3(mesh_.normals[c[1]]) + glm::dvec3(mesh_.normals[c[2]]);
-        return glm::dot(glm::cross(b - a, d - a), n) < 0.0;
+        return faces_against_normals(mesh_.positions[c[0]], mesh_.positions[c[1]], mesh_.positions[c[2]],
+                                     mesh_.normals[c[0]], mesh_.normals[c[1]], mesh_.normals[c[2]]);
     }
 
     Box box_of(std::uint32_t t) const {
@@ -342,18 +341,9 @@ private:
         const glm::dvec3 cell_hi = grid_.point(cell.x + 1, cell.y + 1, cell.z + 1);
         const glm::dvec3 margin = inset_ * (cell_hi - cell_lo);
         const glm::dvec3 lo = cell_lo + margin, hi = cell_hi - margin;
-        glm::dvec3 x = glm::clamp(f.mean, lo, hi);
-        glm::dvec3 normal(0.0);
-        for (int step = 0; step < (settle ? kSettleSteps : 1); ++step) {
-            const Gradient at = field_.gradient(x);
-            normal = at.grad;
-            const double g2 = glm::dot(at.grad, at.grad);
-            if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(at.value)) break;
-            if (!settle || std::fabs(at.value) <= tolerance_ * std::sqrt(g2)) break;
-            const glm::dvec3 next = glm::clamp(x - at.grad * (at.value / g2), lo, hi);
-            if (next == x) break;
-            x = next;
-        }
+        const SettledPoint p = settle_in_box(field_, f.mean, lo, hi, tolerance_, settle ? kSettleSteps : 1);
+        const glm::dvec3 x = settle ? p.position : glm::clamp(f.mean, lo, hi);
+        const glm::dvec3 normal = p.gradient;
         mesh_.positions[v] = glm::vec3(x);
         const double length = glm::length(normal);
         mesh_.normals[v] = std::isfinite(length) && length > 0.0 ? glm::vec3(normal / length) : glm::vec3(0.0f);

@@ -18,4 +18,11 @@ struct Mesh {
     std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// Whether the triangle abc faces against the sum of its corners' normals: folded over
+// its neighbours.
+inline bool faces_against_normals(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 na, glm::vec3 nb, glm::vec3 nc) {
+    const glm::dvec3 facing = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+    return glm::dot(facing, glm::dvec3(na) + glm::dvec3(nb) + glm::dvec3(nc)) < 0.0;
+}
+
 }  // namespace imp

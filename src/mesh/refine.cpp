@@ -6,6 +6,24 @@
 
 namespace imp {
 
+SettledPoint settle_in_box(MeshField& field, glm::dvec3 start, glm::dvec3 lo, glm::dvec3 hi, double tolerance,
+                           int steps) {
+    SettledPoint out;
+    out.position = glm::clamp(start, lo, hi);
+    for (int step = 0; step < steps; ++step) {
+        const Gradient at = field.gradient(out.position);
+        ++out.evaluations;
+        out.gradient = at.grad;
+        const double g2 = glm::dot(at.grad, at.grad);
+        if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(at.value)) break;
+        if (std::fabs(at.value) <= tolerance * std::sqrt(g2)) break;
+        const glm::dvec3 next = glm::clamp(out.position - at.grad * (at.value / g2), lo, hi);
+        if (next == out.position) break;
+        out.position = next;
+    }
+    return out;
+}
+
 EdgeRoot refine_edge_root(MeshField& field, glm::dvec3 inside, glm::dvec3 outside,
                           float v_in, float v_out, double tolerance) {
     constexpr int kMaxSteps = 24;

@@ -29,6 +29,17 @@ EdgeRoot refine_edge_root(MeshField& field, glm::dvec3 inside, glm::dvec3 outsid
                           float v_in, float v_out, double tolerance);
 
 // A cell edge whose crossing is wanted.
+// Newton steps along the exact gradient from `start`, each clamped to the box
+// [lo, hi], until within `tolerance` of the surface, after `steps`, or where a step
+// stalls or the field is not finite: where a dual vertex settles inside its cell.
+struct SettledPoint {
+    glm::dvec3 position{0.0};
+    glm::dvec3 gradient{0.0};   // the last evaluated: at position, or one step before where the steps ran out
+    int evaluations = 0;
+};
+SettledPoint settle_in_box(MeshField& field, glm::dvec3 start, glm::dvec3 lo, glm::dvec3 hi, double tolerance,
+                           int steps);
+
 struct EdgeCrossing {
     glm::dvec3 inside, outside;   // ends, with sampled values v_in < 0 and v_out >= 0 (or NaN)
     float v_in = -1.0f, v_out = 1.0f;

@@ -43,9 +43,8 @@ int folded_triangles(const Mesh& mesh) {
     int folded = 0;
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
         const std::uint32_t* c = &mesh.indices[3 * t];
-        const glm::dvec3 a(mesh.positions[c[0]]), b(mesh.positions[c[1]]), d(mesh.positions[c[2]]);
-        const glm::dvec3 n = glm::dvec3(mesh.normals[c[0]]) + glm::dvec3(mesh.normals[c[1]]) + glm::dvec3(mesh.normals[c[2]]);
-        folded += glm::dot(glm::cross(b - a, d - a), n) < 0.0 ? 1 : 0;
+        folded += faces_against_normals(mesh.positions[c[0]], mesh.positions[c[1]], mesh.positions[c[2]],
+                                        mesh.normals[c[0]], mesh.normals[c[1]], mesh.normals[c[2]]) ? 1 : 0;
     }
     return folded;
 }
