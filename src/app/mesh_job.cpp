@@ -108,15 +108,17 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         options.max_memory = request.max_memory;
         options.cap = request.cap;
         options.method = request.method;
-        // --stats measures the mesh's deviation on them, and --tolerance samples the field on them.
-        options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats || request.tolerance > 0.0;
+        // --stats measures the mesh's deviation on them, and --simplify samples the field on them.
+        options.vertex_tapes = request.coloring.by != ColorBy::none || request.stats || request.simplify;
         options.cancel = request.cancel;
+        const double tolerance = mesh_tolerance(request, where.cell);
+        if (request.method == MeshMethod::dual) options.merge_tolerance = tolerance;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
         MeshResult result = mesh_tape(tape, options);
         bar.finish();
-        if (request.tolerance > 0.0) {
+        if (request.simplify) {
             SimplifyOptions simplify;
-            simplify.tolerance = request.tolerance;
+            simplify.tolerance = tolerance;
             simplify.cell = result.stats.cell_size;
             if (request.cap) simplify.cap = where.box;
             simplify.threads = request.threads;
@@ -179,6 +181,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             if (request.method == MeshMethod::cubes)
                 fmt::print(out, "snapped        {} grid points ({} spread apart)\n", s.crowds_merged, s.crowds_spread);
             else {
+                fmt::print(out, "merged         {} cells into {} vertices, within {:.3g} ({:.3g} of a cell)\n",
+                           s.cells_merged, s.merged_vertices, tolerance, tolerance / s.cell_size);
                 fmt::print(out, "seams          {} triangles between bricks\n", s.seam_triangles);
                 fmt::print(out, "untangled      {} of {} fitted vertices back to their mean, {:.3f} s{}\n",
                            s.vertices_untangled, s.vertices_fitted, s.seconds_untangle,

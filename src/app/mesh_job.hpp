@@ -29,4 +29,11 @@ struct MeshBox {
 };
 MeshBox choose_mesh_box(const Shape& shape, const Tape& tape, const MeshRequest& request);
 
+// How far the dual mesh may stray where its cells merge, without --tolerance.
+inline constexpr double kDefaultToleranceCells = 0.05;
+// --tolerance, or its default for a grid of this cell size.
+inline double mesh_tolerance(const MeshRequest& request, double cell) {
+    return request.tolerance ? *request.tolerance : kDefaultToleranceCells * cell;
+}
+
 }  // namespace imp

@@ -61,6 +61,16 @@ CLI::Validator positive_number() {
         "POSITIVE");
 }
 
+CLI::Validator distance() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            auto v = parse_double(text);
+            if (v && *v >= 0 && std::isfinite(*v)) return {};
+            return fmt::format("needs a distance of 0 or more, got `{}`", text);
+        },
+        "DISTANCE");
+}
+
 std::vector<std::string_view> split(std::string_view s, char sep) {
     std::vector<std::string_view> parts;
     std::size_t start = 0;
@@ -132,9 +142,11 @@ void add_mesh_options(CLI::App& app, MeshRequest& request, MeshOptionText& text)
                  "Quantize and compress the .glb (KHR_mesh_quantization, EXT_meshopt_compression)");
     app.add_flag("--cap", request.cap, "Close shapes cut by the bounds on the box's faces");
     app.add_option("--tolerance", request.tolerance,
-                   "Merge flat and gently curved regions into larger triangles, every point within this "
-                   "distance of the surface (0: uniform cells)")
-        ->check(CLI::NonNegativeNumber);
+                   "Merge cells where the surface is flat or gently curved, every point within this "
+                   "distance of the surface (default 0.05 of a cell; 0: uniform cells)")
+        ->check(distance());
+    app.add_flag("--simplify", request.simplify,
+                 "Then collapse edges for larger triangles still, within the same tolerance (slower)");
     app.add_option("--mesher", text.mesher,
                    "dual (vertices on sharp edges and corners) or cubes (marching cubes)")->capture_default_str();
     app.add_option("--threads", request.threads, "Worker threads for every stage (0: all cores; more than the cores: all cores)")
@@ -154,8 +166,11 @@ void finish_mesh_request(MeshRequest& request, const MeshOptionText& text) {
     try {
         request.coloring.by = parse_color_by(text.color);
         request.method = parse_mesh_method(text.mesher);
-        if (request.tolerance > 0.0 && request.method != MeshMethod::dual)
-            throw std::invalid_argument("--tolerance simplifies the dual mesher's meshes; drop --mesher cubes");
+        if ((request.tolerance || request.simplify) && request.method != MeshMethod::dual)
+            throw std::invalid_argument(fmt::format("{} merges and simplifies the dual mesher's meshes; drop --mesher cubes",
+                                                    request.tolerance ? "--tolerance" : "--simplify"));
+        if (request.simplify && request.tolerance && *request.tolerance == 0.0)
+            throw std::invalid_argument("--simplify needs a tolerance above 0");
         request.coloring.colormap = parse_colormap(text.colormap);
         request.coloring.range = parse_range(text.range);
         if (request.output == "-") {

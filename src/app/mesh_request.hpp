@@ -33,7 +33,10 @@ struct MeshRequest {
     bool compress = false;                  // --compress: quantized, meshopt-compressed .glb
     bool cap = false;
     MeshMethod method = MeshMethod::dual;   // --mesher
-    double tolerance = 0.0;                 // --tolerance: larger triangles within this distance; 0: uniform
+    // --tolerance: how far the mesh may stray where cells merge (world units); none:
+    // kDefaultToleranceCells of a cell; 0: uniform cells.
+    std::optional<double> tolerance;
+    bool simplify = false;                  // --simplify: collapse edges within the tolerance too
     int threads = 0;                        // 0: all cores; at most the cores
     std::size_t max_memory = kDefaultMaxMemory;   // bytes the grid and mesh may take (--max-memory)
     bool stats = false;

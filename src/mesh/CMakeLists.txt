@@ -13,6 +13,7 @@ add_library(imp_mesh
   marching_cubes.cpp
   dual_cases.cpp
   dual_contouring.cpp
+  dual_merge.cpp
   dual_seams.cpp
   dual_untangle.cpp
   vertex_tapes.cpp

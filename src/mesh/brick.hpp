@@ -102,6 +102,8 @@ struct BrickPiece {
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule
+    std::size_t cells_merged = 0;      // dual: cells whose vertex became a block's
+    std::size_t merged_vertices = 0;   // dual: the vertices that stand for blocks
     double seconds_extract = 0.0;
     double seconds_refine = 0.0;
 };

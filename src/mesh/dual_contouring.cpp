@@ -76,9 +76,10 @@ glm::vec3 unit_or_zero(glm::vec3 g) {
 class BrickDual {
 public:
     BrickDual(const Grid& grid, const BrickRange& range, std::span<const float> values, MeshField& field,
-              const VertexPlacement& placement, DualScratch& scratch)
+              const VertexPlacement& placement, double merge_tolerance, DualScratch& scratch)
         : range_(range), field_(field), scratch_(scratch), piece_(&scratch.polygons.pieces),
-          polygons_(grid, range, values, field, placement, scratch.polygons, piece_), placement_(placement) {}
+          polygons_(grid, range, values, field, placement, scratch.polygons, piece_), placement_(placement),
+          merge_tolerance_(merge_tolerance) {}
 
     BrickPiece run() {
         scratch_.triangles.clear();
@@ -100,6 +101,7 @@ public:
             emit_interior_rings(cells, out);
             emit_interior_segments(cells, out);
         }
+        if (merge_tolerance_ > 0.0) merge();
         polygons_.forget_edges();
         keep_used_vertices();
         record_seam_cells();
@@ -145,6 +147,7 @@ private:
         scratch_.means.resize(n);
         scratch_.fitted.resize(n);
         scratch_.facing.resize(n);
+        scratch_.qefs.resize(n);
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -152,7 +155,8 @@ private:
                 cell = {case_of(local_cell(c)), crossings_ + static_cast<std::uint32_t>(q)};
                 scratch_.touched.push_back(c);
             }
-            Qef qef;
+            Qef& qef = scratch_.qefs[q];
+            qef = Qef{};
             for (std::uint8_t v = 0; v < sizes[q]; ++v)
                 qef.add_unit(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
             // Fitted in the whole cell, as an edge may lie in one of its faces, then kept
@@ -505,17 +509,61 @@ private:
         }
     }
 
+    // Blocks of cells where the surface is flat or gently curved become one vertex
+    // each (dual_merge.hpp); the others' polygons keep theirs.
+    void merge() {
+        const auto& sizes = scratch_.polygons.polygon_sizes;
+        auto& starts = scratch_.crossings_of;
+        starts.resize(sizes.size() + 1);
+        starts[0] = 0;
+        for (std::size_t q = 0; q < sizes.size(); ++q) starts[q + 1] = starts[q] + sizes[q];
+        MergeView view;
+        view.cells = range_.cells;
+        view.planes = &scratch_.polygons.coordinates;
+        view.inside = scratch_.polygons.inside;
+        view.cell = std::span<const DualCell>(scratch_.cells.data(), static_cast<std::size_t>(cell_count()));
+        view.touched = scratch_.touched;
+        view.first_dual = crossings_;
+        view.qef = scratch_.qefs;
+        view.crossings_of = starts;
+        view.crossing_ids = scratch_.polygons.polygon_vertices;
+        view.crossing_edges = scratch_.polygons.polygon_edges;
+        view.crossing_positions = scratch_.polygons.positions;
+        MergeScratch& m = scratch_.merge;
+        piece_.refine_evaluations += merge_cells(view, field_, merge_tolerance_, placement_.tolerance.exact,
+                                                 piece_.vertices, scratch_.triangles, m);
+        if (m.merged.empty()) return;
+        for (std::uint32_t q = 0; q < m.parent.size(); ++q)
+            if (m.parent[q] != q) {
+                scratch_.fitted[q] = 0;
+                ++piece_.cells_merged;
+            }
+        piece_.cells_merged += m.merged.size();
+        piece_.merged_vertices += m.merged.size();
+        // The brick's outer cells, which the seams join, never merge: only the
+        // vertices that stand for blocks change.
+        for (const MergedVertex& v : m.merged) {
+            scratch_.fitted[v.polygon] = v.fitted;
+            scratch_.means[v.polygon] = v.mean;
+        }
+        merged_ = true;
+    }
+
     // Crossings on the brick's faces stay, shared, for the faces across bricks; of the
-    // others only those a face kept.
+    // others only those a face kept. A cell's vertex goes where its block merged.
     void keep_used_vertices() {
         auto& renumber = scratch_.renumber;
         renumber.assign(piece_.vertices.size(), -1);
         for (const SharedVertex& s : scratch_.polygons.shared) renumber[s.index] = 0;
         for (std::uint32_t v : scratch_.triangles)
             if (v < crossings_) renumber[v] = 0;
+        for (std::size_t v = crossings_; v < piece_.vertices.size(); ++v) {
+            const std::uint32_t q = static_cast<std::uint32_t>(v - crossings_);
+            if (!merged_ || scratch_.merge.parent[q] == q) renumber[v] = 0;
+        }
         std::int32_t next = 0;
         for (std::size_t v = 0; v < piece_.vertices.size(); ++v) {
-            if (v < crossings_ && renumber[v] < 0) continue;
+            if (renumber[v] < 0) continue;
             piece_.vertices[static_cast<std::size_t>(next)] = piece_.vertices[v];
             renumber[v] = next++;
         }
@@ -552,15 +600,17 @@ private:
     BrickPolygons polygons_;
     std::uint32_t crossings_ = 0;
     const VertexPlacement& placement_;
+    double merge_tolerance_;
+    bool merged_ = false;
 };
 
 }  // namespace
 
-DualContouring::DualContouring(const Grid& grid, const VertexPlacement& placement)
-    : grid_(grid), placement_(placement) {}
+DualContouring::DualContouring(const Grid& grid, const VertexPlacement& placement, double merge_tolerance)
+    : grid_(grid), placement_(placement), merge_tolerance_(merge_tolerance) {}
 
 BrickPiece DualContouring::extract(const BrickRange& range, std::span<const float> values, MeshField& field) {
-    return BrickDual(grid_, range, values, field, placement_, scratch_.local()).run();
+    return BrickDual(grid_, range, values, field, placement_, merge_tolerance_, scratch_.local()).run();
 }
 
 }  // namespace imp

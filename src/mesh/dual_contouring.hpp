@@ -20,6 +20,7 @@
 
 #include "mesh/brick_polygons.hpp"
 #include "mesh/dual_faces.hpp"
+#include "mesh/dual_merge.hpp"
 #include "mesh/extract.hpp"
 
 namespace imp {
@@ -41,16 +42,22 @@ struct DualScratch {
     std::vector<std::uint32_t> active;       // the polygons still settling
     std::vector<std::uint32_t> triangles;    // the piece's triangles, being built
     std::vector<std::int32_t> renumber;      // old vertex index -> kept index, or -1
+    std::vector<Qef> qefs;                   // per polygon: its crossings' planes
+    std::vector<std::uint32_t> crossings_of; // per polygon: where its crossings start (and one more)
+    MergeScratch merge;
 };
 
 class DualContouring final : public Extractor {
 public:
-    DualContouring(const Grid& grid, const VertexPlacement& placement);
+    // Cells merge where their crossings' planes pass within `merge_tolerance` (world
+    // units) of one vertex (dual_merge.hpp); 0: every cell keeps its own.
+    DualContouring(const Grid& grid, const VertexPlacement& placement, double merge_tolerance = 0.0);
     BrickPiece extract(const BrickRange& range, std::span<const float> values, MeshField& field) override;
 
 private:
     const Grid& grid_;
     VertexPlacement placement_;
+    double merge_tolerance_;
     tbb::enumerable_thread_specific<DualScratch> scratch_;
 };
 

@@ -121,6 +121,8 @@ public:
         if (options.brick_cells < 1 || options.brick_cells > 128)
             fail("the brick size must be between 1 and 128 cells");
         if (options.threads < 0) fail("the thread count must not be negative");
+        if (!(options.merge_tolerance >= 0.0) || !std::isfinite(options.merge_tolerance))
+            fail("the merge tolerance must be a distance of 0 or more");
         if (tape.empty()) fail("the shape has no field to mesh");
         bricks_ = BrickGrid(grid, options.brick_cells);
         // The mesh needs vertices within 1e-4 cells of the surface; float steps aim ten
@@ -135,7 +137,7 @@ public:
             placement.margin = std::max(placement.margin, kDualCrossingMargin * grid.cell);
         recheck_ = 1e-4 * grid.cell;
         if (options.method == MeshMethod::dual)
-            extractor_ = std::make_unique<DualContouring>(bricks_.grid, placement);
+            extractor_ = std::make_unique<DualContouring>(bricks_.grid, placement, options.merge_tolerance);
         else
             extractor_ = std::make_unique<MarchingCubes>(bricks_.grid, placement);
         if (options.cap) cap_ = options.box;
@@ -223,6 +225,8 @@ public:
             s.refine_evaluations += p.refine_evaluations;
             s.refined_in_double += p.refined_in_double;
             s.fallback_triangulations += p.fallback_triangulations;
+            s.cells_merged += p.cells_merged;
+            s.merged_vertices += p.merged_vertices;
         }
         s.seconds_total = total.seconds();
         if (options_.progress) options_.progress(1.0);

@@ -72,6 +72,10 @@ struct MeshOptions {
     bool cap = false;             // close shapes cut by the box on its faces
     bool prune = true;            // skip boxes whose interval excludes 0
     bool simplify = true;         // with prune: simplify the tape per surviving node
+    // The dual mesher's cells merge into blocks of up to 16 where every crossing's plane
+    // in the block passes within this distance (world units) of one vertex
+    // (dual_merge.hpp); 0: uniform cells.
+    double merge_tolerance = 0.0;
     int brick_cells = 16;         // cells along a brick's side
     // Number the welded vertices serially in merge order instead of on all cores by
     // owner: the same mesh, more slowly; tests compare the two.
@@ -112,6 +116,8 @@ struct MeshStats {
     std::size_t crowds_spread = 0;       // crowds spread apart instead, as merging would break the manifold
     std::size_t seam_triangles = 0;      // dual: triangles joining cells of different bricks
     std::size_t vertices_fitted = 0;     // dual: vertices checked for crossing triangles (FittedVertex)
+    std::size_t cells_merged = 0;        // dual: cells whose vertex became a merged block's (dual_merge.hpp)
+    std::size_t merged_vertices = 0;     // dual: vertices that stand for merged blocks
     std::size_t vertices_untangled = 0;  // dual: fitted vertices moved back to their mean, their triangles crossing others
     std::size_t crossings_left = 0;      // dual: triangle pairs still crossing with no fitted vertex (expected 0)
     // Seconds, summed over threads (the phases overlap across bricks).

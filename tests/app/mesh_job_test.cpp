@@ -271,22 +271,29 @@ TEST_F(AutoRangeTest, APlaneIsTheMiddleOfTheMap) {
 namespace imp::cli {
 namespace {
 
-TEST_F(MeshJobTest, ToleranceMergesFlatFacesIntoLargeTriangles) {
-    // A box of uniform cells is tens of thousands of triangles; within a thousandth of
-    // the box's size its six faces need two triangles each.
+TEST_F(MeshJobTest, ToleranceMergesCellsAndSimplifyCollapsesTheRest) {
+    // A box of uniform cells (--tolerance 0) is tens of thousands of triangles. By
+    // default its cells merge within 0.05 of a cell, which takes most of them; within
+    // a thousandth of the box's size, --simplify leaves two per face.
     auto g = std::make_shared<Graph>();
     const Shape box = make_box(g, {2.0, 2.0, 2.0});
     MeshRequest request;
     request.resolution = 48;
     request.coloring.by = ColorBy::none;
+    request.tolerance = 0.0;
     request.output = (dir_ / "uniform.glb").string();
     const tinygltf::Model uniform = run_and_load(box, request);
+    request.tolerance.reset();
+    request.output = (dir_ / "default.glb").string();
+    const tinygltf::Model by_default = run_and_load(box, request);
     request.tolerance = 1e-3;
+    request.simplify = true;
     request.output = (dir_ / "merged.glb").string();
     const tinygltf::Model merged = run_and_load(box, request);
     const auto triangles = [](const tinygltf::Model& m) {
         return m.accessors[m.meshes[0].primitives[0].indices].count / 3;
     };
+    EXPECT_LT(triangles(by_default) * 2, triangles(uniform));
     EXPECT_GT(triangles(uniform), 20000u);
     EXPECT_LE(triangles(merged), 300u);
     // Every corner is still a vertex (the box's faces lie on grid planes here, so the

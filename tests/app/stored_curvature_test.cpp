@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -134,10 +136,13 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    fs::path mesh(const Shape& shape, ColorBy by, int threads, const char* extension) {
+    fs::path mesh(const Shape& shape, ColorBy by, int threads, const char* extension,
+                  std::optional<double> tolerance = std::nullopt, int resolution = 0) {
         MeshRequest request;
-        request.output = (dir_ / fmt::format("{}_{}.{}", static_cast<int>(by), threads, extension)).string();
-        request.resolution = GetParam().resolution;
+        request.output = (dir_ / fmt::format("{}_{}_{}.{}", static_cast<int>(by), threads, tolerance ? "t" : "d",
+                                             extension)).string();
+        request.tolerance = tolerance;
+        request.resolution = resolution > 0 ? resolution : GetParam().resolution;
         request.threads = threads;
         request.coloring.by = by;
         request.quiet = true;
@@ -207,6 +212,26 @@ TEST_P(StoredCurvature, PlyStoresTheQueryAtEveryVertex) {
         }
         EXPECT_EQ(wrong, 0u) << "of " << ply.positions.size() << " vertices";
     }
+}
+
+// Merged cells' vertices lie on smooth sheets: their curvature is about what the
+// uniform mesh's vertices have (a point between them may reach a little past their
+// extremes), never a crease's singular value (a vertex next to an edge, not on it).
+TEST_P(StoredCurvature, MergedCellsStayWithinTheUniformMeshsRange) {
+    Interpreter interpreter;
+    const Shape shape = shape_of(interpreter, GetParam());
+    auto range_of = [&](std::optional<double> tolerance) {
+        // The examples' resolution: where the machined part once had a vertex next to
+        // its counterbore's floor.
+        const PlyVertices ply = read_ply(mesh(shape, ColorBy::mean, 2, "ply", tolerance, 128));
+        const auto [lo, hi] = std::minmax_element(ply.curvature.begin(), ply.curvature.end());
+        return std::pair<double, double>(*lo, *hi);
+    };
+    const auto uniform = range_of(0.0);
+    const auto merged = range_of(std::nullopt);
+    const double slack = 0.01 * (uniform.second - uniform.first) + 1e-6;
+    EXPECT_GE(merged.first, uniform.first - slack);
+    EXPECT_LE(merged.second, uniform.second + slack);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, StoredCurvature, ::testing::ValuesIn(kCases),

@@ -27,6 +27,7 @@ using test::Field;
 
 using test::cube_box;
 using test::dual_mesh;
+using test::merged_mesh;
 
 // The box [-h, h]^3 turned by `degrees` about `axis`: the field at p is the box's at
 // R^T p.
@@ -224,7 +225,8 @@ TEST(DualMesher, ThinWallsAndCloseSheetsStayApart) {
     }
 }
 
-TEST(DualMesher, GyroidLatticeIsClosed) {
+// A gyroid shell in a ball: thin curved walls meeting a skin.
+Field gyroid_lattice() {
     Field f;
     Graph& g = *f.graph;
     auto wave = [&](NodeId p, double phase) { return g.unary(Op::Sin, g.add(g.mul(p, g.constant(6.0)), g.constant(phase))); };
@@ -234,6 +236,11 @@ TEST(DualMesher, GyroidLatticeIsClosed) {
     const NodeId shell = g.sub(g.abs(gyroid), g.constant(0.4));
     f.root = g.max(g.mul(shell, g.constant(1.0 / 6.0)), test::sphere_node(g, glm::dvec3(0.0), 1.0));
     f.compile();
+    return f;
+}
+
+TEST(DualMesher, GyroidLatticeIsClosed) {
+    const Field f = gyroid_lattice();
     const MeshResult r = dual_mesh(f, cube_box(1.1), 44);
     const TopologyReport t = analyze_topology(r.mesh);
     EXPECT_GT(r.mesh.triangle_count(), 10000u);
@@ -295,6 +302,115 @@ TEST(DualMesher, UntanglingIsTheSameOnOneTwoAndFourThreads) {
         EXPECT_EQ(other.stats.vertices_untangled, one.stats.vertices_untangled) << threads;
         EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
     }
+}
+
+// Cells merged into blocks where the surface is flat or gently curved (dual_merge.hpp).
+
+
+// The bench's gyroid in a ball of radius 3: curved creases where the two meet.
+Field gyroid_ball() {
+    Field f;
+    Graph& g = *f.graph;
+    auto s = [&](NodeId p) { return g.unary(Op::Sin, g.mul(p, g.constant(2.0))); };
+    auto c = [&](NodeId p) { return g.unary(Op::Cos, g.mul(p, g.constant(2.0))); };
+    const NodeId gyroid = g.add(g.add(g.mul(s(g.x()), c(g.y())), g.mul(s(g.y()), c(g.z()))), g.mul(s(g.z()), c(g.x())));
+    f.root = g.max(gyroid, test::sphere_node(g, glm::dvec3(0.0), 3.0));
+    f.compile();
+    return f;
+}
+
+TEST(MergedCells, BoxFacesMergeWhileEdgesAndCornersStayExact) {
+    const Field f = test::cube(1.0);
+    const MeshResult uniform = dual_mesh(f, cube_box(1.3), 64);
+    for (double cells : {0.05, 0.5}) {
+        SCOPED_TRACE(cells);
+        const MeshResult r = merged_mesh(f, cube_box(1.3), 64, cells);
+        expect_sound(r, 2);
+        EXPECT_LT(r.mesh.triangle_count() * 2, uniform.mesh.triangle_count());
+        // A face crosses 4 cells of a block of 2, 16 of one of 4 and 64 of one of 8:
+        // most of it lies in the larger ones.
+        EXPECT_GT(r.stats.cells_merged, 6u * r.stats.merged_vertices);
+        EXPECT_LT(worst_deviation(f, r), 1e-3);
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0);
+            EXPECT_LT(nearest_vertex(r.mesh, corner), 1e-6) << c;
+        }
+    }
+}
+
+TEST(MergedCells, NoPointStraysFartherThanTheToleranceOrTheUniformMesh) {
+    // Where the uniform mesh itself strays (a box edge grazing a cell, chords of a
+    // crease), merging must not make it worse; elsewhere it keeps within the tolerance.
+    struct Case {
+        const char* name;
+        Field field;
+        Bounds box;
+        int resolution;
+    };
+    std::vector<Case> cases;
+    cases.push_back({"sphere", test::sphere(0.8, {0.1, -0.05, 0.02}), cube_box(1.0), 80});
+    cases.push_back({"torus", test::torus(1.0, 0.35), Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 90});
+    cases.push_back({"two spheres", test::two_spheres(test::Csg::Union), Bounds::box({-1.7, -1.1, -1.1}, {1.7, 1.1, 1.1}), 120});
+    cases.push_back({"pierced ball", pierced_ball(), cube_box(1.05), 64});
+    cases.push_back({"rotated box", rotated_cube(0.5, {1.0, 1.0, 0.0}, 30.0), cube_box(1.0), 64});
+    cases.push_back({"gyroid ball", gyroid_ball(), cube_box(3.2), 128});
+    for (const Case& c : cases) {
+        const MeshResult uniform = dual_mesh(c.field, c.box, c.resolution);
+        const double uniform_worst = worst_deviation(c.field, uniform);
+        for (double cells : {0.05, 0.2}) {
+            SCOPED_TRACE(std::string(c.name) + " within " + std::to_string(cells));
+            const MeshResult r = merged_mesh(c.field, c.box, c.resolution, cells);
+            EXPECT_LT(r.mesh.triangle_count(), uniform.mesh.triangle_count());
+            EXPECT_LE(worst_deviation(c.field, r), std::max(cells, uniform_worst * 1.0001));
+        }
+    }
+}
+
+TEST(MergedCells, EveryShapeStaysAClosedManifoldWithoutCrossings) {
+    for (double cells : {0.05, 0.5}) {
+        SCOPED_TRACE(cells);
+        expect_sound(merged_mesh(test::torus(1.0, 0.35), Bounds::box({-1.5, -1.5, -0.5}, {1.5, 1.5, 0.5}), 60, cells), 0);
+        expect_sound(merged_mesh(pierced_ball(), cube_box(1.05), 48, cells), -8);
+        expect_sound(merged_mesh(rotated_cube(0.5, {1.0, 1.0, 0.0}, 30.0), cube_box(1.0), 48, cells), 2);
+        expect_sound(merged_mesh(test::two_spheres(test::Csg::Difference), cube_box(1.7), 64, cells), 2);
+        const double cell = 2.0 / 48;
+        for (double shift : {0.0, 0.1 * cell}) {
+            Field wall;
+            wall.root = inside_cube(*wall.graph, slab_node(*wall.graph, shift, cell / 3), 0.8);
+            wall.compile();
+            expect_sound(merged_mesh(wall, cube_box(1.0), 48, cells), 2);
+            Field pair;
+            Graph& g = *pair.graph;
+            pair.root = inside_cube(g, g.min(slab_node(g, shift - 0.25, 0.5 - cell / 3), slab_node(g, shift + 0.25, 0.5 - cell / 3)), 0.8);
+            pair.compile();
+            expect_sound(merged_mesh(pair, cube_box(1.0), 48, cells), 4);
+        }
+        const MeshResult lattice = merged_mesh(gyroid_lattice(), cube_box(1.1), 60, cells);
+        const TopologyReport t = analyze_topology(dual_mesh(gyroid_lattice(), cube_box(1.1), 60).mesh);
+        expect_sound(lattice, t.euler_characteristic);
+        for (unsigned seed : {2u, 5u}) {
+            const Field cloud = test::sphere_cloud(60, seed);
+            const long long chi = analyze_topology(dual_mesh(cloud, cube_box(1.1), 72).mesh).euler_characteristic;
+            expect_sound(merged_mesh(cloud, cube_box(1.1), 72, cells), chi);
+        }
+    }
+}
+
+TEST(MergedCells, SameMeshOnOneTwoAndFourThreads) {
+    const Field f = pierced_ball();
+    const MeshResult one = merged_mesh(f, cube_box(1.05), 56, 0.2, 1);
+    EXPECT_GT(one.stats.cells_merged, 1000u);
+    for (int threads : {2, 4}) {
+        const MeshResult other = merged_mesh(f, cube_box(1.05), 56, 0.2, threads);
+        EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
+    }
+}
+
+TEST(MergedCells, ToleranceZeroKeepsTheUniformMesh) {
+    const Field f = pierced_ball();
+    const MeshResult merged = merged_mesh(f, cube_box(1.05), 40, 0.0);
+    EXPECT_EQ(merged.stats.cells_merged, 0u);
+    EXPECT_TRUE(test::same_mesh(merged.mesh, dual_mesh(f, cube_box(1.05), 40).mesh));
 }
 
 }  // namespace
