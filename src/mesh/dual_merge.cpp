@@ -329,7 +329,14 @@ private:
         }
         s_.next.resize(vertices_.size());
         std::iota(s_.next.begin(), s_.next.end(), 0u);
+        s_.moving.assign(vertices_.size(), 0);
         for (const auto& cand : s_.candidates) point_children(k, cand.block, true);
+        // The triangles the candidates' fans are made of: those with a corner that
+        // moves to a block's vertex, or is one.
+        s_.nearby.clear();
+        for (std::uint32_t t = 0; t + 2 < triangles_.size(); t += 3)
+            if (s_.moving[triangles_[t]] | s_.moving[triangles_[t + 1]] | s_.moving[triangles_[t + 2]])
+                s_.nearby.push_back(t);
         while (check_fans()) {
             for (auto& cand : s_.candidates) {
                 if (!cand.failed || here.state[cand.block] != kMerged) continue;
@@ -373,6 +380,7 @@ private:
             if (below.state[child] != kMerged) continue;
             const std::uint32_t from = v_.first_dual + rep_of(k - 1, child);
             s_.next[from] = merge ? to : from;
+            if (merge) s_.moving[from] = 1;
         }
     }
 
@@ -383,7 +391,7 @@ private:
         for (std::uint32_t c = 0; c < s_.candidates.size(); ++c)
             if (!s_.candidates[c].failed) s_.candidate_of[s_.candidates[c].vertex] = c;
         s_.spokes.clear();
-        for (std::size_t t = 0; t + 2 < triangles_.size(); t += 3) {
+        for (const std::uint32_t t : s_.nearby) {
             const std::uint32_t tri[3] = {s_.next[triangles_[t]], s_.next[triangles_[t + 1]], s_.next[triangles_[t + 2]]};
             if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
             const std::uint32_t owner[3] = {s_.candidate_of[tri[0]], s_.candidate_of[tri[1]], s_.candidate_of[tri[2]]};
@@ -393,9 +401,7 @@ private:
             for (int i = 0; i < 3; ++i)
                 if (owner[i] != kNone) s_.spokes.push_back({owner[i], tri[(i + 1) % 3], tri[(i + 2) % 3], folds});
         }
-        std::sort(s_.spokes.begin(), s_.spokes.end(), [](const auto& p, const auto& q) {
-            return p.candidate != q.candidate ? p.candidate < q.candidate : p.from < q.from;
-        });
+        group_spokes();
         bool failed = false;
         for (std::size_t i = 0; i < s_.spokes.size();) {
             std::size_t j = i;
@@ -408,6 +414,25 @@ private:
             i = j;
         }
         return failed;
+    }
+
+    // The spokes by candidate, each candidate's by the vertex they start at: counted
+    // into place, then a few sorted in each.
+    void group_spokes() {
+        auto& start = s_.spoke_start;
+        start.assign(s_.candidates.size() + 1, 0);
+        for (const auto& sp : s_.spokes) ++start[sp.candidate + 1];
+        for (std::size_t c = 0; c < s_.candidates.size(); ++c) start[c + 1] += start[c];
+        s_.sorted_spokes.resize(s_.spokes.size());
+        for (const auto& sp : s_.spokes) s_.sorted_spokes[start[sp.candidate]++] = sp;
+        std::swap(s_.spokes, s_.sorted_spokes);
+        std::size_t begin = 0;
+        for (std::size_t c = 0; c < s_.candidates.size(); ++c) {
+            const std::size_t end = start[c];
+            std::sort(s_.spokes.begin() + static_cast<std::ptrdiff_t>(begin), s_.spokes.begin() + static_cast<std::ptrdiff_t>(end),
+                      [](const auto& p, const auto& q) { return p.from < q.from; });
+            begin = end;
+        }
     }
 
     // The fan of a block's vertex, all of it inside the brick: one cycle of at least

@@ -95,7 +95,10 @@ struct MergeScratch {
         std::uint32_t candidate, from, to;
         bool folds;
     };
-    std::vector<Spoke> spokes;
+    std::vector<Spoke> spokes, sorted_spokes;
+    std::vector<std::uint32_t> spoke_start;     // per candidate, while grouping
+    std::vector<std::uint8_t> moving;           // per piece vertex, during a level: a candidate's child's
+    std::vector<std::uint32_t> nearby;          // the triangles (first index) the candidates' fans are made of
     std::vector<std::uint32_t> ends;
     std::vector<std::uint8_t> seen;
     std::vector<MergedVertex> merged;
