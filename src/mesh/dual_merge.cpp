@@ -325,7 +325,11 @@ private:
             here.blocks.push_back(b);
             const std::uint32_t vertex = v_.first_dual + b.rep;
             s_.candidates.push_back({p, vertex, vertices_[vertex], false});
-            vertices_[vertex] = {glm::vec3(b.position), b.normal};
+        }
+        // Every block decided from the vertices as the level below left them.
+        for (const auto& cand : s_.candidates) {
+            const Block& b = here.blocks[here.slot[cand.block]];
+            vertices_[cand.vertex] = {glm::vec3(b.position), b.normal};
         }
         s_.next.resize(vertices_.size());
         std::iota(s_.next.begin(), s_.next.end(), 0u);
