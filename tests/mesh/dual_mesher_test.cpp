@@ -396,6 +396,32 @@ TEST(MergedCells, EveryShapeStaysAClosedManifoldWithoutCrossings) {
     }
 }
 
+TEST(MergedCells, AnyBrickSizeAndACapKeepTheMeshSound) {
+    // Bricks of 7 leave blocks of 4 at most, bricks of 64 blocks of 16; a cap closes the
+    // shape on the box's faces, where no cell merges.
+    const Field f = pierced_ball();
+    for (int brick : {7, 16, 64}) {
+        SCOPED_TRACE(brick);
+        MeshOptions o;
+        o.box = cube_box(1.05);
+        o.resolution = 70;
+        o.brick_cells = brick;
+        o.merge_tolerance = 0.2 * 2.1 / 70;
+        const MeshResult r = mesh_tape(f.tape, o);
+        expect_sound(r, -8);
+        EXPECT_GT(r.stats.cells_merged, 1000u);
+        EXPECT_LE(worst_deviation(f, r), std::max(0.2, worst_deviation(f, dual_mesh(f, cube_box(1.05), 70))));
+    }
+    MeshOptions capped;
+    capped.box = cube_box(0.6);
+    capped.resolution = 48;
+    capped.cap = true;
+    capped.merge_tolerance = 0.2 * 1.2 / 48;
+    const MeshResult r = mesh_tape(test::sphere(1.0).tape, capped);
+    expect_sound(r, 2);
+    EXPECT_GT(r.stats.cells_merged, 0u);
+}
+
 TEST(MergedCells, SameMeshOnOneTwoAndFourThreads) {
     const Field f = pierced_ball();
     const MeshResult one = merged_mesh(f, cube_box(1.05), 56, 0.2, 1);
