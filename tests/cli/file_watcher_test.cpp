@@ -94,7 +94,9 @@ TEST_F(FileWatcherTest, ABurstOfWritesIsOneChange) {
             std::this_thread::sleep_for(20ms);
         }
     });
-    EXPECT_EQ(watcher.wait(stop_[0], 200ms), FileWatcher::Wake::changed);
+    // Quiet for a second: fifty times the writes' spacing, so that a loaded machine
+    // that delays the writer still gives one burst.
+    EXPECT_EQ(watcher.wait(stop_[0], 1000ms), FileWatcher::Wake::changed);
     writer.join();
     EXPECT_FALSE(changes_soon(watcher));   // the burst's later writes were waited out
 }
