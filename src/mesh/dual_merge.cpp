@@ -407,15 +407,16 @@ private:
         }
         group_spokes();
         bool failed = false;
-        for (std::size_t i = 0; i < s_.spokes.size();) {
-            std::size_t j = i;
-            while (j < s_.spokes.size() && s_.spokes[j].candidate == s_.spokes[i].candidate) ++j;
-            auto& cand = s_.candidates[s_.spokes[i].candidate];
-            if (!fan_is_disc(i, j)) {
+        std::size_t begin = 0;
+        for (std::size_t c = 0; c < s_.candidates.size(); ++c) {
+            const std::size_t end = s_.spoke_start[c];
+            auto& cand = s_.candidates[c];
+            // A vertex left without triangles would take its surface with it.
+            if (!cand.failed && (begin == end || !fan_is_disc(begin, end))) {
                 cand.failed = true;
                 failed = true;
             }
-            i = j;
+            begin = end;
         }
         return failed;
     }

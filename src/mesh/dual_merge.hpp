@@ -5,8 +5,8 @@
 //
 // The brick less its outer layer of cells is tiled by aligned blocks of 2, 4, 8 and 16
 // cells (8 at most in the mesher's bricks of 16), tried in that order, each from its
-// eight halves. A block whose halves all
-// merged (or hold no surface) merges into one vertex when
+// eight halves. A block whose halves all merged (or hold no surface) merges into one
+// vertex when
 // - its topology is what one vertex can stand for: its corners make a case of one
 //   polygon with no ambiguous face, and the sign at the middle of each of its edges,
 //   of its faces and of the block agrees with one of the corners around it;
@@ -82,15 +82,15 @@ struct MergeScratch {
     std::array<Level, 5> levels;
     std::vector<std::uint32_t> parent;          // per polygon: the polygon whose vertex it merged into
     std::vector<std::uint32_t> next;            // per piece vertex, during a level
-    std::vector<std::uint32_t> candidate_of;    // per piece vertex, during a level
+    std::vector<std::uint32_t> candidate_of;    // per piece vertex, during a level: the candidate it is the vertex of
     struct Candidate {
         std::uint32_t block;
         std::uint32_t vertex;    // its rep's
         BrickVertex before;      // what that vertex was
         bool failed;
     };
-    std::vector<Candidate> candidates;
-    std::vector<std::uint32_t> tried;
+    std::vector<Candidate> candidates;          // blocks of this level whose vertex is placed, awaiting their fans
+    std::vector<std::uint32_t> tried;           // blocks of this level with a merged half
     struct Spoke {
         std::uint32_t candidate, from, to;
         bool folds;
