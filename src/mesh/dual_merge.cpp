@@ -182,7 +182,8 @@ private:
         if (fit.error > tolerance_ * tolerance_ * double(b.qef.count())) return false;
         glm::dvec3 x = fit.position;
         b.held = fit.held;
-        if (!planes_pass_near(x, x0, y0, z0, side)) return false;
+        // Both checks before the field: its evaluation in double is the dearest part.
+        if (!planes_pass_near(x, x0, y0, z0, side) || !neighbours_pass_near(x0, y0, z0, side)) return false;
         Gradient at = field_.gradient(x);
         ++evaluations_;
         bool moved = false;
@@ -203,7 +204,6 @@ private:
         // grid plane): its curvature is the surface's.
         if (!(std::fabs(at.value) <= std::max(exact_, 2.0 * margin.x) * length)) return false;
         if (moved && !planes_pass_near(x, x0, y0, z0, side)) return false;
-        if (!neighbours_pass_near(x0, y0, z0, side)) return false;
         b.position = x;
         b.mean = glm::clamp(b.qef.mean(), box_lo, box_hi);
         b.normal = glm::vec3(at.grad / length);
