@@ -111,14 +111,21 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
     const Tape tape = compile_tape(shape);
     const MeshBox where = choose_mesh_box(shape, tape, request);
 
-    for (const auto& [method, threads] : {std::pair{MeshMethod::dual, 1}, std::pair{MeshMethod::dual, 2},
-                                          std::pair{MeshMethod::cubes, 1}, std::pair{MeshMethod::cubes, 2}}) {
-        SCOPED_TRACE(fmt::format("{}, {} thread(s)", method == MeshMethod::dual ? "dual" : "cubes", threads));
+    struct Run {
+        MeshMethod method;
+        int threads;
+        bool merged;   // cells merged within the default tolerance, as imp mesh does
+    };
+    for (const Run& r : {Run{MeshMethod::dual, 1, false}, Run{MeshMethod::dual, 2, false}, Run{MeshMethod::dual, 2, true},
+                         Run{MeshMethod::cubes, 1, false}, Run{MeshMethod::cubes, 2, false}}) {
+        SCOPED_TRACE(fmt::format("{}{}, {} thread(s)", r.method == MeshMethod::dual ? "dual" : "cubes",
+                                 r.merged ? " merged" : "", r.threads));
         MeshOptions options;
-        options.method = method;
+        options.method = r.method;
         options.box = where.box;
         options.cell_size = where.cell;
-        options.threads = threads;
+        options.threads = r.threads;
+        if (r.merged) options.merge_tolerance = mesh_tolerance(request, where.cell);
         const MeshResult result = mesh_tape(tape, options);
         const Mesh& mesh = result.mesh;
         const double cell = result.stats.cell_size;

@@ -221,8 +221,8 @@ TEST_P(StoredCurvature, MergedCellsStayWithinTheUniformMeshsRange) {
     Interpreter interpreter;
     const Shape shape = shape_of(interpreter, GetParam());
     auto range_of = [&](std::optional<double> tolerance) {
-        // The examples' resolution: where the machined part once had a vertex next to
-        // its counterbore's floor.
+        // The examples' resolution, at which an edge block on the machined part's
+        // counterbore floor would put its vertex next to the crease.
         const PlyVertices ply = read_ply(mesh(shape, ColorBy::mean, 2, "ply", tolerance, 128));
         const auto [lo, hi] = std::minmax_element(ply.curvature.begin(), ply.curvature.end());
         return std::pair<double, double>(*lo, *hi);
