@@ -71,6 +71,10 @@ private:
     std::uint32_t block_index(int k, std::int64_t x, std::int64_t y, std::int64_t z) const {
         return static_cast<std::uint32_t>(x + blocks_along(k, 0) * (y + blocks_along(k, 1) * z));
     }
+    // Child c (0..7, x fastest) of the level-k block at `at`, at level k - 1.
+    std::uint32_t child_of(int k, const std::array<std::int64_t, 3>& at, int c) const {
+        return block_index(k - 1, 2 * at[0] + (c & 1), 2 * at[1] + (c >> 1 & 1), 2 * at[2] + (c >> 2 & 1));
+    }
     // The block at level k + 1 that holds block `index` of level k, or kNone where the
     // brick ends before a whole one.
     std::uint32_t parent_of(int k, std::uint32_t index) const {
@@ -301,7 +305,7 @@ private:
             Block b;
             int children = 0;
             for (int c = 0; c < 8; ++c) {
-                const std::uint32_t child = block_index(k - 1, 2 * at[0] + (c & 1), 2 * at[1] + (c >> 1 & 1), 2 * at[2] + (c >> 2 & 1));
+                const std::uint32_t child = child_of(k, at, c);
                 if (below.state[child] != kMerged) continue;
                 if (children++ == 0) b.rep = rep_of(k - 1, child);
                 b.qef.add(qef_of(k - 1, child));
@@ -380,7 +384,7 @@ private:
         const auto at = block_at(k, p);
         const std::uint32_t to = v_.first_dual + here.blocks[here.slot[p]].rep;
         for (int c = 0; c < 8; ++c) {
-            const std::uint32_t child = block_index(k - 1, 2 * at[0] + (c & 1), 2 * at[1] + (c >> 1 & 1), 2 * at[2] + (c >> 2 & 1));
+            const std::uint32_t child = child_of(k, at, c);
             if (below.state[child] != kMerged) continue;
             const std::uint32_t from = v_.first_dual + rep_of(k - 1, child);
             s_.next[from] = merge ? to : from;
