@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
-#include <deque>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "tape/branch_arithmetic.hpp"
 #include "tape/common_direction.hpp"
@@ -56,6 +54,7 @@ Jet BranchJetEvaluator::eval(glm::dvec3 p, double tolerance) {
     arithmetic.ties = &ties_;
     arithmetic.taken = &taken_;
     jet_ = walk_scalar(tape_, slots_, arithmetic);
+    taken_is_own_ = true;
     own_first_.clear();
     for (std::uint32_t ordinal : ties_) own_first_.push_back(taken_.first[ordinal]);
     return jet_;
@@ -71,8 +70,13 @@ BranchJetEvaluator::Walked BranchJetEvaluator::walk_with(std::uint32_t flips) {
     arithmetic.point = point_;
     arithmetic.forced = &forced_;
     arithmetic.taken = &taken_;
+    taken_is_own_ = flips == 0;
+    return walked(walk_scalar(tape_, slots_, arithmetic));
+}
+
+BranchJetEvaluator::Walked BranchJetEvaluator::walked(const Jet& jet) {
     Walked w;
-    w.jet = walk_scalar(tape_, slots_, arithmetic);
+    w.jet = jet;
     // Back from the result, the slots it reads: through a min or max only the operand
     // taken. A branch op whose slot is needed is one the result depends on.
     const std::vector<Instruction>& code = tape_.instructions();
@@ -93,13 +97,14 @@ BranchJetEvaluator::Walked BranchJetEvaluator::walk_with(std::uint32_t flips) {
             if (arity == 2) needed_[in.b] = 1;
         }
     }
-    std::vector<glm::dvec3> regions;
+    regions_.clear();
+    const std::size_t ties = std::min(ties_.size(), kMaxTies);
     for (std::size_t t = 0; t < ties; ++t) {
         if (!live_[ties_[t]]) continue;
         w.live |= 1u << t;
-        regions.push_back(taken_.towards[ties_[t]]);
+        regions_.push_back(taken_.towards[ties_[t]]);
     }
-    w.realised = common_direction(regions);
+    w.realised = common_direction(regions_);
     return w;
 }
 
@@ -110,24 +115,30 @@ std::vector<Jet> BranchJetEvaluator::branch_jets() {
         if (w.realised && std::none_of(found.begin(), found.end(), [&](const Jet& j) { return same_jet(j, w.jet); }))
             found.push_back(w.jet);
     };
-    // Flips count only at live ties: a choice is its flips there.
-    const Walked first = walk_with(0);
-    keep(first);
-    std::deque<std::pair<std::uint32_t, std::uint32_t>> frontier{{0u, first.live}};   // flips, live ties
-    std::unordered_set<std::uint32_t> seen{0u};
+    // Flips count only at live ties: a choice is its flips there. The field's own
+    // choices are eval's walk, whose branches are still recorded unless a search
+    // after it walked others.
+    const Walked own = taken_is_own_ ? walked(jet_) : walk_with(0);
+    keep(own);
+    frontier_.assign(1, {0u, own.live});   // flips, live ties
+    seen_.assign(1, 0u);
+    const auto seen = [this](std::uint32_t choice) { return std::find(seen_.begin(), seen_.end(), choice) != seen_.end(); };
+    const std::size_t ties = std::min(ties_.size(), kMaxTies);
     std::size_t walks = 1;
-    while (!frontier.empty() && walks < kMaxWalks) {
-        const auto [flips, live] = frontier.front();
-        frontier.pop_front();
-        for (std::size_t k = 0; k < std::min(ties_.size(), kMaxTies) && walks < kMaxWalks; ++k) {
+    for (std::size_t next_state = 0; next_state < frontier_.size() && walks < kMaxWalks; ++next_state) {
+        const auto [flips, live] = frontier_[next_state];
+        for (std::size_t k = 0; k < ties && walks < kMaxWalks; ++k) {
             if (!((live >> k) & 1u)) continue;
             const std::uint32_t next = flips ^ (1u << k);
+            // A choice already made is walked again only to be dropped.
+            if (seen(next)) continue;
             const Walked w = walk_with(next);
             ++walks;
             const std::uint32_t choice = next & w.live;
-            if (!seen.insert(choice).second) continue;
+            if (seen(choice)) continue;
+            seen_.push_back(choice);
             keep(w);
-            frontier.emplace_back(choice, w.live);
+            frontier_.emplace_back(choice, w.live);
         }
     }
     return found;

@@ -99,6 +99,8 @@ public:
 private:
     struct Walked;
     Walked walk_with(std::uint32_t flips);
+    // The walk just made, whose branches taken_ holds, with what it depends on.
+    Walked walked(const Jet& jet);
 
     const Tape& tape_;
     std::vector<Jet> slots_;
@@ -111,8 +113,12 @@ private:
     // The search's scratch: choices by ordinal, what a walk took, the slots it needs.
     std::vector<std::uint8_t> forced_;
     BranchesTaken taken_;
+    bool taken_is_own_ = false;   // taken_ is the field's own walk's
     std::vector<std::uint8_t> needed_;
     std::vector<std::uint8_t> live_;   // by ordinal
+    std::vector<glm::dvec3> regions_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> frontier_;   // flips, live ties
+    std::vector<std::uint32_t> seen_;                                   // the choices made
 };
 
 class IntervalEvaluator {

@@ -88,6 +88,20 @@ TEST(BranchJetEvaluator, FindsTheFacesMeetingAtACorner) {
     EXPECT_EQ(e.branch_jets().size(), 1u);
 }
 
+TEST(BranchJetEvaluator, AskingTwiceAfterOneEvalFindsTheSameSides) {
+    // The search starts from the record of eval's walk; a second search after it must
+    // not start from the first search's last walk instead.
+    Graph g;
+    const Tape t = Tape::compile(g, g.max(g.max(g.x(), g.y()), g.z()));
+    BranchJetEvaluator e(t);
+    // x leads by less than the tolerance: x's side is the field's own, and the last
+    // walk of the first search takes another.
+    e.eval({1e-9, 0, 0}, 1e-6);
+    const std::vector<glm::dvec3> first = gradients(e.branch_jets());
+    EXPECT_EQ(first, (std::vector<glm::dvec3>{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}}));
+    EXPECT_EQ(gradients(e.branch_jets()), first);
+}
+
 TEST(BranchJetEvaluator, ReachesSidesTwoFlipsAway) {
     // min(max(x, y), max(z, w)), w = -(x + y + z), all four tied at 0: w's side takes the
     // other operand at both the min and the second max.
