@@ -5,6 +5,7 @@
 add_library(imp_app
   mesh_request.cpp
   mesh_job.cpp
+  mesh_copies.cpp
   scene_extras.cpp
   progress_bar.cpp
   meshable.cpp

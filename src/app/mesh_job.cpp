@@ -4,12 +4,14 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "app/mesh_copies.hpp"
 #include "app/progress_bar.hpp"
 #include "app/scene_extras.hpp"
 #include "app/thread_limit.hpp"
@@ -18,6 +20,7 @@
 #include "mesh/closest_pair.hpp"
 #include "mesh/deviation.hpp"
 #include "mesh/mesher.hpp"
+#include "mesh/placed_copies.hpp"
 #include "mesh/simplify.hpp"
 #include "mesh/topology.hpp"
 #include "color/vertex_curvature.hpp"
@@ -114,37 +117,77 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         const double tolerance = mesh_tolerance(request, where.cell);
         if (request.method == MeshMethod::dual) options.merge_tolerance = tolerance;
         if (bar.active()) options.progress = [&bar](double f) { bar.update(f); };
-        MeshResult result = mesh_tape(tape, options);
+        // Copies apart are meshed once, on the first copy's tape and box at the whole
+        // shape's cell size, unless that mesh strays out of the first copy's cell.
+        const CopyPattern* pattern = placeable_copies(shape, request);
+        std::optional<Tape> first_tape;
+        std::optional<MeshResult> meshed;
+        Bounds meshed_box = where.box;
+        if (pattern) {
+            first_tape.emplace(compile_tape(pattern->first));
+            MeshRequest first_request = request;
+            first_request.cell = where.cell;
+            MeshOptions first = options;
+            first.box = choose_mesh_box(pattern->first, *first_tape, first_request).box;
+            meshed = mesh_tape(*first_tape, first);
+            if (first_copy_stays_in_its_cell(meshed->mesh, *pattern, where.cell)) {
+                meshed_box = first.box;
+            } else {
+                meshed.reset();
+                pattern = nullptr;
+            }
+        }
+        if (!meshed) meshed = mesh_tape(tape, options);
+        MeshResult& result = *meshed;
+        // The tape the mesh was made from: the first copy's where copies are placed.
+        const Tape& meshed_tape = pattern ? *first_tape : tape;
         bar.finish();
         if (request.simplify) {
             SimplifyOptions simplify;
             simplify.tolerance = tolerance;
             simplify.cell = result.stats.cell_size;
-            if (request.cap) simplify.cap = where.box;
+            if (request.cap) simplify.cap = meshed_box;
             simplify.threads = request.threads;
-            const SimplifyReport simplified = simplify_mesh(result.mesh, result.vertex_tapes, tape, simplify);
-            result.stats.triangles = result.mesh.triangle_count();
-            result.stats.vertices = result.mesh.positions.size();
+            const SimplifyReport simplified = simplify_mesh(result.mesh, result.vertex_tapes, meshed_tape, simplify);
             result.stats.seconds_total += simplified.seconds;
         }
-        // Checking the topology costs a pass over the mesh: only for --stats,
-        // and outside the timed phases.
-        std::string topology, closest, smallest, deviation;
+        // Checking the mesh costs passes over it: only for --stats, and outside the
+        // timed phases. A copy strays as far as the first.
+        std::string deviation;
+        const double cell = result.stats.cell_size;
         if (request.stats) {
-            TopologyReport report = analyze_topology(result.mesh);
-            topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
-            const double cell = result.stats.cell_size;
-            const ClosestPair pair = closest_vertex_pair(result.mesh);
-            closest = fmt::format("{:.3g} ({:.3g} of a cell)", pair.distance, pair.distance / cell);
-            smallest = fmt::format("{:.3g} ({:.3g} of a cell's face)", report.smallest_triangle_area,
-                                   report.smallest_triangle_area / (cell * cell));
-            const double strays = largest_deviation(result.mesh, tape, result.vertex_tapes);
+            const double strays = largest_deviation(result.mesh, meshed_tape, result.vertex_tapes);
             deviation = fmt::format("{:.3g} ({:.3g} of a cell)", strays, strays / cell);
         }
 
         stopwatch.lap();
         // With each vertex's kind (smooth, edge, corner, singular), marked in the file.
-        VertexCurvatures curvature = vertex_curvatures_and_features_for(tape, result, request.coloring.by, request.threads);
+        VertexCurvatures curvature =
+            vertex_curvatures_and_features_for(meshed_tape, result, request.coloring.by, request.threads);
+        double colour_seconds = stopwatch.lap();
+        double place_seconds = 0.0;
+        if (pattern) {
+            const std::size_t copies = pattern->placements.size();
+            result.mesh = placed_copies(result.mesh, pattern->placements);
+            curvature.values = repeated_per_copy(curvature.values, copies);
+            curvature.features = repeated_per_copy(curvature.features, copies);
+            result.vertex_tapes.clear();
+            place_seconds = stopwatch.lap();
+        }
+        result.stats.triangles = result.mesh.triangle_count();
+        result.stats.vertices = result.mesh.positions.size();
+
+        std::string topology, closest, smallest;
+        if (request.stats) {
+            TopologyReport report = analyze_topology(result.mesh);
+            topology = report.summary() + (report.signed_volume > 0.0 ? ", facing outwards" : ", facing inwards");
+            const ClosestPair pair = closest_vertex_pair(result.mesh);
+            closest = fmt::format("{:.3g} ({:.3g} of a cell)", pair.distance, pair.distance / cell);
+            smallest = fmt::format("{:.3g} ({:.3g} of a cell's face)", report.smallest_triangle_area,
+                                   report.smallest_triangle_area / (cell * cell));
+        }
+
+        stopwatch.lap();
         ExportScene scene;
         scene.unlit = request.unlit;
         scene.compress = request.compress;
@@ -155,7 +198,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         scene.surfaces.push_back(
             colored_surface_with_features(std::move(result.mesh), std::move(curvature), request.coloring));
         if (request.slice) scene.surfaces.push_back(slice_plane(tape, where.box, *request.slice));
-        double colour_seconds = stopwatch.lap();
+        colour_seconds += stopwatch.lap();
 
         stopwatch.lap();
         if (glb) *glb = encode_scene(scene, FileFormat::glb);
@@ -165,6 +208,9 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
 
         if (request.stats) {
             const MeshStats& s = result.stats;
+            if (pattern)
+                fmt::print(out, "copies         {} placed, apart: the grid below meshed the first\n",
+                           pattern->placements.size());
             fmt::print(out, "grid           {} x {} x {} cells of {:.6g}\n", s.cells[0], s.cells[1], s.cells[2], s.cell_size);
             fmt::print(out, "grid points    {} evaluated ({} of {} bricks sampled)\n", s.grid_points_evaluated, s.bricks_sampled, s.bricks);
             if (s.tapes_simplified > 0)
@@ -200,6 +246,7 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
             fmt::print(out, "time mesh      {:.3f} s wall, {} threads\n", s.seconds_total,
                        request.threads == 0 ? std::string("all") : std::to_string(request.threads));
             fmt::print(out, "time colour    {:.3f} s\n", colour_seconds);
+            if (pattern) fmt::print(out, "time place     {:.3f} s\n", place_seconds);
             fmt::print(out, "time write     {:.3f} s\n", write_seconds);
         }
         return 0;

@@ -15,6 +15,7 @@ add_library(imp_field
   axis_frame.cpp
   warps.cpp
   repeats.cpp
+  copy_pattern.cpp
   profile_csg.cpp
   profiles.cpp
 )

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "field/axis_frame.hpp"
+#include "field/copy_pattern.hpp"
 #include "field/csg.hpp"
 #include "field/field_builders.hpp"
 #include "field/transforms.hpp"
@@ -136,6 +137,35 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing) {
     return build::make_shape(s.graph, folded, box, s.growth, "repeat");
 }
 
+namespace {
+
+// The copies of a finite repeat whose copies stay apart, for meshing s once: the
+// first copy's cell is the slab of its spacing around its box along each repeated
+// axis.
+std::shared_ptr<const CopyPattern> repeated_copies(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts,
+                                                   NodeId whole) {
+    auto pattern = std::make_shared<CopyPattern>();
+    pattern->whole = whole;
+    pattern->first = s;
+    pattern->cell = CopyPattern::Cell::box;
+    pattern->box = Bounds::everything();
+    glm::ivec3 n(1);
+    for (int i = 0; i < 3; ++i) {
+        if (spacing[i] == 0.0 || counts[i] == 1) continue;
+        n[i] = counts[i];
+        const double centre = (s.bounds.lo[i] + s.bounds.hi[i]) / 2.0;
+        pattern->box.lo[i] = centre - std::fabs(spacing[i]) / 2.0;
+        pattern->box.hi[i] = centre + std::fabs(spacing[i]) / 2.0;
+    }
+    for (int k = 0; k < n.z; ++k)
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i)
+                pattern->placements.push_back(translation_matrix(glm::dvec3(i, j, k) * spacing));
+    return pattern;
+}
+
+}  // namespace
+
 Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
     require_spacing(spacing);
     for (int i = 0; i < 3; ++i)
@@ -146,6 +176,7 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
     if (s.bounds.is_empty()) return s;
     const NodeId p[3] = {g.x(), g.y(), g.z()};
     AxisFold folds[3];
+    bool apart = true;   // no copy reaches into another's cell
     auto spread = [&](Bounds b) {
         for (int i = 0; i < 3; ++i) {
             if (spacing[i] == 0.0 || counts[i] == 1 || b.is_empty()) continue;
@@ -165,6 +196,7 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
         // The index of the nearest copy, before clamping to the copies there are.
         const NodeId nearest = g.unary(Op::Round, build::scaled(g, 1.0 / cell, g.sub(p[i], g.constant(centre))));
         const int reach = reaching_neighbours(width, std::fabs(cell));
+        apart = apart && reach == 0;
         for (int j = -reach; j <= reach; ++j) {
             const NodeId index = g.min(g.max(g.add(nearest, g.constant(j)), g.constant(0.0)),
                                        g.constant(counts[i] - 1.0));
@@ -178,6 +210,7 @@ Shape repeat_shape(const Shape& s, glm::dvec3 spacing, glm::ivec3 counts) {
     const NodeId folded = bounded_below(g, min_over_copies(g, s.node, folds), s, box_sides(g, box));
     Shape out = build::make_shape(s.graph, folded, box, s.growth, "repeat");
     if (s.meshing_box) out.meshing_box = spread(*s.meshing_box);
+    else if (apart) out.copies = repeated_copies(s, spacing, counts, out.node);
     return out;
 }
 
@@ -220,6 +253,19 @@ double angular_half_width(const Bounds& box, double mid) {
             widest = std::max(widest, std::fabs(d));
         }
     return widest;
+}
+
+// The copies of a polar array whose copies stay apart, for meshing s once: the first
+// copy's cell is its sector, the wedge centred on the direction `mid` of its box.
+std::shared_ptr<const CopyPattern> turned_copies(const Shape& s, int n, double mid, NodeId whole) {
+    auto pattern = std::make_shared<CopyPattern>();
+    pattern->whole = whole;
+    pattern->first = s;
+    pattern->cell = CopyPattern::Cell::wedge;
+    pattern->mid = mid;
+    pattern->half_angle = kPi / n;
+    for (int k = 0; k < n; ++k) pattern->placements.push_back(rotation_matrix({0, 0, 1}, 360.0 * k / n));
+    return pattern;
 }
 
 Shape polar_about_z(const Shape& s, int n) {
@@ -275,6 +321,7 @@ Shape polar_about_z(const Shape& s, int n) {
     out = bounded_below(g, out, s, ring);
     Shape result = build::make_shape(s.graph, out, polar_bounds(s.bounds, n), s.growth, "polar_array");
     if (s.meshing_box) result.meshing_box = polar_bounds(*s.meshing_box, n);
+    else if (reach == 0) result.copies = turned_copies(s, n, mid, result.node);
     return result;
 }
 

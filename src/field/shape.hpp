@@ -32,6 +32,8 @@ struct Bounds {
     Bounds padded(double d) const;
 };
 
+struct CopyPattern;
+
 struct Shape {
     std::shared_ptr<Graph> graph;
     NodeId node = kNoNode;
@@ -43,6 +45,8 @@ struct Shape {
     double growth = 0.0;
     std::optional<glm::dmat4> quadric;   // f = p^T Q p exactly, when known
     std::optional<Bounds> meshing_box;   // set by bounded(): where to mesh
+    // Set by polar_array and repeat when their copies stay apart (copy_pattern.hpp).
+    std::shared_ptr<const CopyPattern> copies;
     std::string kind;                    // "sphere", "union", "quadric", ... for summaries
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "field/copy_pattern.hpp"
 #include "field/field_builders.hpp"
 #include "field/linear_algebra.hpp"
 #include "field/quadrics.hpp"
@@ -130,6 +131,7 @@ Shape transform_shape(const Shape& s, const glm::dmat4& m, std::string kind) {
     }
     out.bounds = mapped;
     out.growth = growth;
+    if (const CopyPattern* copies = copies_apart(s)) out.copies = moved_pattern(*copies, m, out.node);
     return out;
 }
 

@@ -1,6 +1,6 @@
 # mesh stage: pruning the grid to bricks, their values and schedule, marching cubes and
-# dual contouring over them, welding, seams, snapping, mesh topology checks and exact
-# triangle contacts.
+# dual contouring over them, welding, seams, snapping, mesh topology checks, exact
+# triangle contacts, and copies of a mesh placed by rigid maps.
 add_library(imp_mesh
   area_normals.cpp
   case_table.cpp
@@ -26,6 +26,7 @@ add_library(imp_mesh
   qef.cpp
   corner_table.cpp collapse_rules.cpp collapse_samples.cpp simplify.cpp
   triangle_contact.cpp
+  placed_copies.cpp
 )
 target_include_directories(imp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(imp_mesh PUBLIC imp_tape imp_field glm::glm TBB::tbb PRIVATE Eigen3::Eigen imp_gmp)

@@ -34,7 +34,7 @@ struct Case {
 };
 
 // The shapes whose curvature went wrong, or could: distance terms with a face
-// (capped cylinder, box), transforms, seams, blends, periodic fields.
+// (capped cylinder, box), transforms, seams, blends, periodic fields, placed copies.
 const Case kCases[] = {
     {"capped_cylinder", "cylinder(0.8, 1.4)", nullptr, 64},
     {"torus_off_axis", "torus(1, 0.3).rotate([1, 2, 0.5], 35)", nullptr, 56},
@@ -45,6 +45,11 @@ const Case kCases[] = {
     {"blend", "blend_union(sphere(0.6).move(-0.45, 0, 0), cylinder(0.3, 1.6).move(0.45, 0, 0), 7)", nullptr, 64},
     {"gyroid_in_sphere", "gyroid(0.8, 0.08) & sphere(1.2)", nullptr, 72},
     {"machined_part", nullptr, "examples/machined_part.imp", 96},
+    // Copies apart, meshed once and placed: each copy stores the first's values.
+    {"placed_copies",
+     "polar_array(smooth_union(cylinder(0.2, 0.8), sphere(0.3).move(0, 0, 0.4), 0.1).move(1.2, 0, 0), 6)"
+     ".rotate([1, 1, 0], 25)",
+     nullptr, 64},
 };
 
 struct Kind {

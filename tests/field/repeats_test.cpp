@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "box_checks.hpp"
+#include "field/copy_pattern.hpp"
 #include "field/shapes.hpp"
 #include "field_eval.hpp"
 
@@ -136,6 +137,64 @@ TEST_F(Repeats, BadArgumentsAreShapeErrors) {
     EXPECT_THROW(repeat_shape(make_plane(g, {0, 0, 1}, 0), {1, 0, 0}), ShapeError);   // unbounded along x
     EXPECT_THROW(repeat_shape(s, {0.01, 0, 0}), ShapeError);   // hundreds of copies per cell
     EXPECT_THROW(polar_array_shape(s, 0), ShapeError);
+}
+
+// Copies apart (copy_pattern.hpp): each placement takes the first copy onto a copy,
+// and the first copy's cell holds it and no other copy.
+class CopiesApart : public Repeats {
+protected:
+    // Whether placement k of the pattern takes the first copy's field to copy k's: the
+    // whole field at the placed point equals the first copy's at the point.
+    static void expect_placements_hold(const Shape& whole) {
+        const CopyPattern* pattern = copies_apart(whole);
+        ASSERT_NE(pattern, nullptr);
+        EXPECT_EQ(pattern->placements.front(), glm::dmat4(1.0));
+        const Bounds& b = pattern->first.bounds;
+        const glm::dvec3 centre = (b.lo + b.hi) / 2.0;
+        for (std::size_t k = 0; k < pattern->placements.size(); ++k) {
+            SCOPED_TRACE(k);
+            const glm::dmat4& m = pattern->placements[k];
+            for (glm::dvec3 offset : {glm::dvec3(0.0), glm::dvec3(0.05, -0.03, 0.02), glm::dvec3(-0.1, 0.02, 0.04)}) {
+                const glm::dvec3 p = centre + offset;
+                const glm::dvec3 placed(m * glm::dvec4(p, 1.0));
+                EXPECT_NEAR(field_at(whole, placed), field_at(pattern->first, p), 1e-12);
+                // The first copy's cell holds its own points and no other copy's.
+                EXPECT_EQ(pattern->first_cell_holds(placed, 1e-6), k == 0);
+            }
+        }
+    }
+};
+
+TEST_F(CopiesApart, PolarArraysAndFiniteRepeatsOfCopiesApartKnowTheirCopies) {
+    const Shape bolt = make_capped_cylinder(g, 0.2, 0.8);
+    const Shape ring = polar_array_shape(move_shape(bolt, {2.0, 0.5, 0.0}), 8);
+    ASSERT_NE(copies_apart(ring), nullptr);
+    EXPECT_EQ(copies_apart(ring)->placements.size(), 8u);
+    expect_placements_hold(ring);
+    expect_placements_hold(polar_array_shape(move_shape(bolt, {0.0, 2.0, 0.3}), 5, {1, 0, 0}));
+    const Shape grid = repeat_shape(make_sphere(g, 0.3, {0.1, 0.0, 0.0}), {1.0, -0.8, 0.0}, {3, 2, 4});
+    ASSERT_NE(copies_apart(grid), nullptr);
+    EXPECT_EQ(copies_apart(grid)->placements.size(), 6u);   // z is not repeated
+    expect_placements_hold(grid);
+}
+
+TEST_F(CopiesApart, RigidMovesAndUniformScalesKeepThemAndOtherOpsDoNot) {
+    const Shape ring = polar_array_shape(make_sphere(g, 0.3, {2.0, 0.0, 0.0}), 6);
+    expect_placements_hold(rotate_shape(ring, {1, 1, 0}, 30));
+    expect_placements_hold(move_shape(rotate_shape(ring, {0, 1, 0}, 90), {1, 2, 3}));
+    expect_placements_hold(mirror_shape(ring, {1, 0, 0}));
+    expect_placements_hold(scale_shape(ring, {2, 2, 2}));
+    // A stretch would make the copies differ in shape; CSG makes another field.
+    EXPECT_EQ(copies_apart(scale_shape(ring, {2, 1, 1})), nullptr);
+    EXPECT_EQ(copies_apart(shape_union(ring, make_sphere(g, 0.5))), nullptr);
+    EXPECT_EQ(copies_apart(shape_difference(ring, make_sphere(g, 0.5))), nullptr);
+}
+
+TEST_F(CopiesApart, CopiesThatReachIntoEachOthersCellsAreNotApart) {
+    EXPECT_EQ(copies_apart(polar_array_shape(make_sphere(g, 0.9, {2.0, 0.0, 0.0}), 12)), nullptr);
+    EXPECT_EQ(copies_apart(repeat_shape(make_sphere(g, 0.6), {1.0, 0.0, 0.0}, {4, 1, 1})), nullptr);
+    EXPECT_EQ(copies_apart(repeat_shape(make_sphere(g, 0.3), {1.0, 0.0, 0.0})), nullptr);   // without end
+    EXPECT_EQ(copies_apart(make_sphere(g, 1.0)), nullptr);
 }
 
 }  // namespace
