@@ -204,43 +204,29 @@ NodeId trapezoid_field(Graph& g, const std::vector<glm::dvec2>& v) {
 
 NodeId polygon_distance(Graph& g, const std::vector<glm::dvec2>& v) {
     const std::size_t n = v.size();
-    // Twice the signed area: positive when the points go round counter-clockwise, with
-    // the inside on the left of each edge.
-    double area = 0.0;
-    for (std::size_t i = 0; i < n; ++i) area += cross(v[i], v[(i + 1) % n]);
-    std::vector<NodeId> distances;
+    std::vector<NodeId> squared;
     for (std::size_t i = 0; i < n; ++i) {
         const glm::dvec2 a = v[i], b = v[(i + 1) % n], e = b - a;
         const double length = glm::length(e);
-        // The distance across the edge's line, positive inside: edge_line is positive
-        // on the right of the edge taken from left to right.
-        const NodeId line = edge_line(g, a, b);
-        const glm::dvec2 inward = area > 0.0 ? glm::dvec2(-e.y, e.x) : glm::dvec2(e.y, -e.x);
-        const glm::dvec2 sorted = (b.x < a.x || (b.x == a.x && b.y < a.y)) ? -e : e;
-        const bool inside_on_the_right = glm::dot(glm::dvec2(sorted.y, -sorted.x), inward) > 0.0;
-        const NodeId across = inside_on_the_right ? line : g.neg(line);
-        // The distance along it past its ends (0 between them, exactly).
+        // The squared distance to the edge: across its line, plus along it past its
+        // ends (0 between them, exactly).
         const NodeId along = build::linear(g, {e.x / length, e.y / length, 0.0}, -glm::dot(a, e) / length);
         const NodeId past = g.max(g.max(g.neg(along), g.sub(along, g.constant(length))), g.constant(0.0));
-        // The distance to the edge. Between its ends both terms are |across|, bit for
-        // bit, and a tied max takes its first operand, the lower node (made first here):
-        // on the edge itself the derivative is then the inward normal, where the square
-        // root's would be 0 / 0.
-        const NodeId across_distance = g.abs(across);
-        const NodeId segment_distance = g.sqrt(g.add(g.square(across), g.square(past)));
-        distances.push_back(g.max(across_distance, segment_distance));
+        squared.push_back(g.add(g.square(edge_line(g, a, b)), g.square(past)));
     }
     const NodeId inside = trapezoid_field(g, v);
     if (inside == kNoNode) throw ShapeError("the polygon's edges could not be sorted into an inside and an outside");
-    // The sign of the trapezoid field, as exactly -1, 0 or +1 with no derivative: the
-    // factor saturates the clamp for any |field| above 1e-150, and its square stays
-    // finite, so that round's second-derivative term is 0 rather than 0 x inf. Where
-    // the field is 0 off the edges the point lies inside, so 0 counts as -1. On an
-    // edge the distance is 0 and the gradient the outward normal.
-    const NodeId unit = g.unary(Op::Round, g.min(g.max(build::scaled(g, 1e150, inside), g.constant(-1.0)),
+    // The sign of the trapezoid field, as exactly -1, 0 or +1 with no derivative (the
+    // factor saturates the clamp for any |field| above 1e-300); where it is 0 off the
+    // edges the point lies inside, so 0 counts as -1.
+    const NodeId unit = g.unary(Op::Round, g.min(g.max(build::scaled(g, 1e300, inside), g.constant(-1.0)),
                                                  g.constant(1.0)));
     const NodeId sign = g.sub(g.add(unit, g.abs(unit)), g.constant(1.0));
-    return g.mul(sign, balanced(g, Op::Min, distances));
+    // The square root is kept off 0, as in slab_distance: exactly on an edge the value
+    // is 1e-100 and the derivatives are 0 rather than 0/0.
+    constexpr double kTiny = 1e-100;
+    const NodeId distance = g.sqrt(g.max(balanced(g, Op::Min, squared), g.constant(kTiny * kTiny)));
+    return g.mul(sign, distance);
 }
 
 }  // namespace

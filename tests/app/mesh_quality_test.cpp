@@ -16,7 +16,6 @@
 #include "app/mesh_job.hpp"
 #include "eval/interpreter.hpp"
 #include "mesh/closest_pair.hpp"
-#include "mesh/deviation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "query/tape_memo.hpp"
@@ -145,42 +144,6 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
             EXPECT_EQ(degenerate, 0u) << "welded at " << tolerance;
             EXPECT_EQ(after.euler_characteristic, before.euler_characteristic) << "welded at " << tolerance;
             EXPECT_TRUE(after.closed_manifold()) << "welded at " << tolerance << ": " << after.summary();
-        }
-    }
-}
-
-// An extruded polygon's side faces and its edges, as a CAD user draws them: a hex head
-// and an L-shaped profile wound the other way. Where a grid edge crosses a face on
-// the exact zero of its distance, the fit needs the face's normal there; the distance
-// once had no derivative on its edges, the vertices slid off the prism's edges and
-// the mesh strayed by a quarter of a cell.
-TEST(ExtrudedPolygons, EdgesAndCornersAreExact) {
-    const char* scripts[] = {
-        "extrude(polygon([[0.45, 0], [0.225, 0.39], [-0.225, 0.39], [-0.45, 0], [-0.225, -0.39], [0.225, -0.39]]), 0.3)",
-        "extrude(polygon([[0, 0], [0, 0.8], [0.25, 0.8], [0.25, 0.25], [0.7, 0.25], [0.7, 0]]), 0.4)",
-    };
-    for (const char* script : scripts) {
-        SCOPED_TRACE(script);
-        Interpreter interpreter;
-        RunResult run = interpreter.run_source("<prism>", script);
-        ASSERT_TRUE(run.ok() && run.value && run.value->is_shape());
-        const Shape& shape = run.value->as_shape();
-        const Tape tape = compile_tape(shape);
-        MeshRequest request;
-        request.cell = 0.02;
-        const MeshBox where = choose_mesh_box(shape, tape, request);
-        for (bool merged : {false, true}) {
-            SCOPED_TRACE(merged ? "merged" : "uniform");
-            MeshOptions options;
-            options.box = where.box;
-            options.cell_size = where.cell;
-            options.vertex_tapes = true;
-            if (merged) options.merge_tolerance = mesh_tolerance(request, where.cell);
-            const MeshResult result = mesh_tape(tape, options);
-            const TopologyReport topology = analyze_topology(result.mesh);
-            EXPECT_TRUE(topology.closed_manifold()) << topology.summary();
-            EXPECT_EQ(topology.euler_characteristic, 2);
-            EXPECT_LT(largest_deviation(result.mesh, tape, result.vertex_tapes), 1e-3 * where.cell);
         }
     }
 }

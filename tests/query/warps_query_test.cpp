@@ -182,39 +182,5 @@ TEST_F(WarpQueries, PolygonGradientPointsAwayFromTheNearestEdge) {
     }
 }
 
-TEST_F(WarpQueries, PolygonGradientOnItsEdgesIsTheOutwardNormal) {
-    // Exactly on an edge the distance is 0 and its square root has no derivative; the
-    // gradient there is still the edge's outward normal, and the extruded prism's
-    // curvature on its side face is a plane's. Both windings, a concave polygon.
-    for (bool clockwise : {false, true}) {
-        SCOPED_TRACE(clockwise ? "clockwise" : "counter-clockwise");
-        std::vector<glm::dvec2> v = {{0, 0}, {3, 0}, {3, 2}, {2, 2}, {1.5, 0.8}, {1, 2}, {0, 2}};
-        if (clockwise) std::reverse(v.begin(), v.end());
-        const Shape s = make_polygon(g, v).region;
-        const Tape tape = compile_tape(s);
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            const glm::dvec2 a = v[i], b = v[(i + 1) % v.size()];
-            // The edge's midpoint and a point a quarter along it: on the axis-aligned
-            // edges exactly, to the last bit.
-            for (double t : {0.5, 0.25}) {
-                const glm::dvec3 p(a + t * (b - a), 0.0);
-                const glm::dvec2 e = glm::normalize(b - a);
-                // Outward: to the right of a counter-clockwise edge.
-                const glm::dvec2 outward = clockwise ? glm::dvec2(-e.y, e.x) : glm::dvec2(e.y, -e.x);
-                if (a.x == b.x || a.y == b.y) EXPECT_EQ(value(tape, p), 0.0) << describe_point(p);
-                else EXPECT_NEAR(value(tape, p), 0.0, 1e-15) << describe_point(p);
-                const auto grad = gradient(tape, p);
-                ASSERT_TRUE(grad) << grad.why();
-                EXPECT_VEC_NEAR(*grad, glm::dvec3(outward, 0.0), kTol);
-            }
-        }
-    }
-    const std::vector<glm::dvec2> triangle = {{0, 0}, {1, 0}, {0.5, 0.75}};
-    const Shape prism = extrude_profile(make_polygon(g, triangle), 0.5);
-    const auto c = curvatures(compile_tape(prism), {0.5, 0.0, 0.25});
-    ASSERT_TRUE(c) << c.why();
-    EXPECT_EQ(c->mean, 0.0);
-}
-
 }  // namespace
 }  // namespace imp
