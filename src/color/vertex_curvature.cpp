@@ -99,9 +99,12 @@ double off_crease(const Jet& jet, const Rule& rule, SurfaceFeature& feature) {
     return c ? value_of_kind(resolved(*c, rule.cell), rule.kind) : std::numeric_limits<double>::quiet_NaN();
 }
 
-// Where the batch marked a tie: the crease the point lies on, if any.
+// Where the batch marked a tie: the crease the point lies on, if any. Most marked
+// points tie only where the sides share a normal (the guards of distances on their
+// faces), which the gradients alone tell.
 double at_marked_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& jet, const Rule& rule,
                        SurfaceFeature& feature) {
+    if (!may_lie_on_crease(branches, p, rule.cell)) return off_crease(jet, rule, feature);
     branches.eval(p, crease_tolerance(p, rule.cell));
     if (const auto crease = crease_after(branches, p, rule.cell)) {
         feature = crease->feature;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace imp {
@@ -69,6 +70,21 @@ Curvatures resolved(const Curvatures& c, double cell) {
     r.k2 *= s;
     r.gauss *= s * s;
     return r;
+}
+
+bool may_lie_on_crease(BranchJetEvaluator& eval, glm::dvec3 p, double cell) {
+    const auto gradients = eval.side_gradients(p, crease_tolerance(p, cell));
+    if (!gradients) return true;
+    // Sides without a normal are no sides (sides_of); the rest agree with the first.
+    std::optional<glm::dvec3> first;
+    for (const glm::dvec3& g : *gradients) {
+        const double length = glm::length(g);
+        if (!(length > 0.0) || !std::isfinite(length)) continue;
+        const glm::dvec3 normal = glm::normalize(g);
+        if (!first) first = normal;
+        else if (!(angle_between(*first, normal) <= kCreaseAngle / 2.0)) return true;
+    }
+    return false;
 }
 
 std::optional<Crease> crease_after(BranchJetEvaluator& eval, glm::dvec3 p, double cell) {

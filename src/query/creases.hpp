@@ -56,6 +56,12 @@ struct Crease {
 // resolve. Costs nothing more where nothing is tied.
 std::optional<Crease> crease_after(BranchJetEvaluator& eval, glm::dvec3 p, double cell = 0.0);
 
+// A cheaper first look, from gradients alone (BranchJetEvaluator::side_gradients):
+// false where every side at p has its normal within kCreaseAngle / 2 of the first
+// one's, so that crease_after could find no crease there; true where it may. Afterwards
+// `eval` needs eval(p, ...) again before crease_after.
+bool may_lie_on_crease(BranchJetEvaluator& eval, glm::dvec3 p, double cell = 0.0);
+
 // max(|k1|, |k2|).
 double sharpness(const Curvatures& c);
 

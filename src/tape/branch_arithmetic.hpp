@@ -1,13 +1,15 @@
 #pragma once
-// The jet arithmetic with a say over its branches, for finding the surfaces that meet
-// at a crease. Every min, max and abs of a walk is numbered in tape order (its
+// The jet (or gradient) arithmetic with a say over its branches, for finding the
+// surfaces that meet at a crease. Every min, max and abs of a walk is numbered in tape order (its
 // ordinal, the same in every walk of one tape). A walk may record the ordinals of
 // those tied at the point (branch_ties.hpp); may be told which operand to take at
 // chosen ordinals (min and max a or b, abs(u) u or -u), whatever the values say; and
 // may record, per ordinal, which operand it took and the direction into the region
 // where that operand is the one taken (for min(a, b) taking a, grad b - grad a: moving
 // along it a falls below b). Every branch taken as the values say is
-// DualArithmetic<Jet>'s own, bit for bit.
+// DualArithmetic<Jet>'s own, bit for bit. Over Gradient it is the same walk without
+// the Hessians: the same values, gradients and choices, bit for bit (the arithmetic
+// writes them once for both; pow alone tells constants apart by the Hessian too).
 
 #include <cstdint>
 #include <vector>
@@ -23,8 +25,9 @@ struct BranchesTaken {
     std::vector<glm::dvec3> towards;    // into the region where that is so
 };
 
-struct BranchingJetArithmetic : DualArithmetic<Jet> {
-    using Base = DualArithmetic<Jet>;
+template <class D>
+struct BranchingArithmetic : DualArithmetic<D> {
+    using Base = DualArithmetic<D>;
 
     double tolerance = 0.0;                         // for recording ties
     std::vector<std::uint32_t>* ties = nullptr;     // where to record them; null: do not
@@ -34,9 +37,9 @@ struct BranchingJetArithmetic : DualArithmetic<Jet> {
     BranchesTaken* taken = nullptr;                 // sized to the ordinals; null: not kept
     std::uint32_t next = 0;                         // the next min, max or abs's ordinal
 
-    Jet min(const Jet& a, const Jet& b) { return choose(a, b, Base::min_takes_a(a, b), b.grad - a.grad); }
-    Jet max(const Jet& a, const Jet& b) { return choose(a, b, Base::max_takes_a(a, b), a.grad - b.grad); }
-    Jet abs(const Jet& u) {
+    D min(const D& a, const D& b) { return choose(a, b, Base::min_takes_a(a, b), b.grad - a.grad); }
+    D max(const D& a, const D& b) { return choose(a, b, Base::max_takes_a(a, b), a.grad - b.grad); }
+    D abs(const D& u) {
         const std::uint32_t ordinal = next++;
         if (ties && branches_tied(u.value, -u.value, 2.0 * glm::length(u.grad), tolerance))
             ties->push_back(ordinal);
@@ -59,7 +62,7 @@ private:
     }
 
     // `towards_a`: the direction in which a wins.
-    Jet choose(const Jet& a, const Jet& b, bool takes_a, glm::dvec3 towards_a) {
+    D choose(const D& a, const D& b, bool takes_a, glm::dvec3 towards_a) {
         const std::uint32_t ordinal = next++;
         if (ties && branches_tied(a.value, b.value, glm::length(a.grad - b.grad), tolerance))
             ties->push_back(ordinal);
@@ -68,5 +71,8 @@ private:
         return first ? a : b;
     }
 };
+
+using BranchingJetArithmetic = BranchingArithmetic<Jet>;
+using BranchingGradientArithmetic = BranchingArithmetic<Gradient>;
 
 }  // namespace imp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "tape/branch_arithmetic.hpp"
@@ -24,10 +25,12 @@ constexpr std::uint32_t kNotABranch = ~0u;
 }  // namespace
 
 // One walk of the search, with the ties whose bits are set in its flips taking the
-// other operand than the field's own walk took: its jet, which of the ties its result
-// depends on (bits likewise), and whether a neighbourhood takes all of their branches.
+// other operand than the field's own walk took: its jet (or gradient), which of the
+// ties its result depends on (bits likewise), and whether a neighbourhood takes all of
+// their branches.
+template <class D>
 struct BranchJetEvaluator::Walked {
-    Jet jet;
+    D jet;
     std::uint32_t live = 0;
     bool realised = false;
 };
@@ -35,47 +38,57 @@ struct BranchJetEvaluator::Walked {
 BranchJetEvaluator::BranchJetEvaluator(const Tape& tape)
     : tape_(tape), slots_(tape.slot_count()), needed_(tape.slot_count()) {
     if (tape.empty()) throw std::invalid_argument("BranchJetEvaluator: the tape is empty");
-    for (const Instruction& in : tape.instructions())
+    for (const Instruction& in : tape.instructions()) {
         branch_ordinal_.push_back(branches(in.op) ? static_cast<std::uint32_t>(branch_ops_++) : kNotABranch);
+        gradients_match_jets_ = gradients_match_jets_ && in.op != Op::Pow;
+    }
     forced_.assign(branch_ops_, BranchingJetArithmetic::kByValue);
     taken_.first.assign(branch_ops_, 0);
     taken_.towards.assign(branch_ops_, glm::dvec3(0.0));
     live_.assign(branch_ops_, 0);
 }
 
-Jet BranchJetEvaluator::eval(glm::dvec3 p, double tolerance) {
+template <class D>
+D BranchJetEvaluator::own_walk(glm::dvec3 p, double tolerance, std::vector<D>& slots) {
     point_ = p;
     // The last search's choices, undone.
     for (std::uint32_t ordinal : ties_) forced_[ordinal] = BranchingJetArithmetic::kByValue;
     ties_.clear();
-    BranchingJetArithmetic arithmetic;
+    BranchingArithmetic<D> arithmetic;
     arithmetic.point = p;
     arithmetic.tolerance = tolerance;
     arithmetic.ties = &ties_;
     arithmetic.taken = &taken_;
-    jet_ = walk_scalar(tape_, slots_, arithmetic);
+    const D result = walk_scalar(tape_, slots, arithmetic);
     taken_is_own_ = true;
     own_first_.clear();
     for (std::uint32_t ordinal : ties_) own_first_.push_back(taken_.first[ordinal]);
+    return result;
+}
+
+Jet BranchJetEvaluator::eval(glm::dvec3 p, double tolerance) {
+    jet_ = own_walk(p, tolerance, slots_);
     return jet_;
 }
 
-BranchJetEvaluator::Walked BranchJetEvaluator::walk_with(std::uint32_t flips) {
+template <class D>
+BranchJetEvaluator::Walked<D> BranchJetEvaluator::walk_with(std::uint32_t flips, std::vector<D>& slots) {
     const std::size_t ties = std::min(ties_.size(), kMaxTies);
     for (std::size_t t = 0; t < ties; ++t) {
         const bool first = (own_first_[t] != 0) != (((flips >> t) & 1u) != 0);
         forced_[ties_[t]] = first ? BranchingJetArithmetic::kFirst : BranchingJetArithmetic::kSecond;
     }
-    BranchingJetArithmetic arithmetic;
+    BranchingArithmetic<D> arithmetic;
     arithmetic.point = point_;
     arithmetic.forced = &forced_;
     arithmetic.taken = &taken_;
     taken_is_own_ = flips == 0;
-    return walked(walk_scalar(tape_, slots_, arithmetic));
+    return walked(walk_scalar(tape_, slots, arithmetic));
 }
 
-BranchJetEvaluator::Walked BranchJetEvaluator::walked(const Jet& jet) {
-    Walked w;
+template <class D>
+BranchJetEvaluator::Walked<D> BranchJetEvaluator::walked(const D& jet) {
+    Walked<D> w;
     w.jet = jet;
     // Back from the result, the slots it reads: through a min or max only the operand
     // taken. A branch op whose slot is needed is one the result depends on.
@@ -108,17 +121,12 @@ BranchJetEvaluator::Walked BranchJetEvaluator::walked(const Jet& jet) {
     return w;
 }
 
-std::vector<Jet> BranchJetEvaluator::branch_jets() {
-    if (ties_.empty()) return {jet_};
-    std::vector<Jet> found;
-    const auto keep = [&found](const Walked& w) {
-        if (w.realised && std::none_of(found.begin(), found.end(), [&](const Jet& j) { return same_jet(j, w.jet); }))
-            found.push_back(w.jet);
-    };
+template <class D, class Keep>
+void BranchJetEvaluator::search(const D& own_value, std::vector<D>& slots, Keep&& keep) {
     // Flips count only at live ties: a choice is its flips there. The field's own
-    // choices are eval's walk, whose branches are still recorded unless a search
+    // choices are the own walk's, whose branches are still recorded unless a search
     // after it walked others.
-    const Walked own = taken_is_own_ ? walked(jet_) : walk_with(0);
+    const Walked<D> own = taken_is_own_ ? walked(own_value) : walk_with<D>(0, slots);
     keep(own);
     frontier_.assign(1, {0u, own.live});   // flips, live ties
     seen_.assign(1, 0u);
@@ -132,7 +140,7 @@ std::vector<Jet> BranchJetEvaluator::branch_jets() {
             const std::uint32_t next = flips ^ (1u << k);
             // A choice already made is walked again only to be dropped.
             if (seen(next)) continue;
-            const Walked w = walk_with(next);
+            const Walked<D> w = walk_with<D>(next, slots);
             ++walks;
             const std::uint32_t choice = next & w.live;
             if (seen(choice)) continue;
@@ -141,6 +149,30 @@ std::vector<Jet> BranchJetEvaluator::branch_jets() {
             frontier_.emplace_back(choice, w.live);
         }
     }
+}
+
+std::vector<Jet> BranchJetEvaluator::branch_jets() {
+    if (ties_.empty()) return {jet_};
+    std::vector<Jet> found;
+    search(jet_, slots_, [&found](const Walked<Jet>& w) {
+        if (w.realised && std::none_of(found.begin(), found.end(), [&](const Jet& j) { return same_jet(j, w.jet); }))
+            found.push_back(w.jet);
+    });
+    return found;
+}
+
+std::optional<std::vector<glm::dvec3>> BranchJetEvaluator::side_gradients(glm::dvec3 p, double tolerance) {
+    if (!gradients_match_jets_) return std::nullopt;
+    if (gradient_slots_.empty()) gradient_slots_.resize(tape_.slot_count());
+    const Gradient own = own_walk(p, tolerance, gradient_slots_);
+    std::vector<glm::dvec3> found;
+    if (ties_.empty()) {
+        found.push_back(own.grad);
+        return found;
+    }
+    search(own, gradient_slots_, [&found](const Walked<Gradient>& w) {
+        if (w.realised) found.push_back(w.jet.grad);
+    });
     return found;
 }
 

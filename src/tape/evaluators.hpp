@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -96,14 +97,33 @@ public:
     // if it is one.
     std::vector<Jet> branch_jets();
 
+    // The gradients of the sides branch_jets would find after eval(p, tolerance), bit
+    // for bit, each realised choice's (repeats kept), from walks that skip the Hessians:
+    // a cheaper first look at whether p may lie on a crease at all. None where the
+    // tape holds an op whose gradient walk may choose otherwise (pow). Afterwards the
+    // evaluator must be given eval() before branch_jets().
+    std::optional<std::vector<glm::dvec3>> side_gradients(glm::dvec3 p, double tolerance);
+
 private:
+    template <class D>
     struct Walked;
-    Walked walk_with(std::uint32_t flips);
+    // The field's own walk at p, recording its ties.
+    template <class D>
+    D own_walk(glm::dvec3 p, double tolerance, std::vector<D>& slots);
+    template <class D>
+    Walked<D> walk_with(std::uint32_t flips, std::vector<D>& slots);
     // The walk just made, whose branches taken_ holds, with what it depends on.
-    Walked walked(const Jet& jet);
+    template <class D>
+    Walked<D> walked(const D& jet);
+    // From the own walk (its result `own`), each choice once, breadth first: keep(w)
+    // for each walked choice.
+    template <class D, class Keep>
+    void search(const D& own, std::vector<D>& slots, Keep&& keep);
 
     const Tape& tape_;
     std::vector<Jet> slots_;
+    std::vector<Gradient> gradient_slots_;        // made when side_gradients is first asked
+    bool gradients_match_jets_ = true;            // no pow
     std::vector<std::uint32_t> branch_ordinal_;   // per instruction: its ordinal, if it branches
     std::size_t branch_ops_ = 0;                  // min, max and abs instructions
     glm::dvec3 point_{0.0};

@@ -12,6 +12,7 @@
 #include "query/creases.hpp"
 #include "query/curvature.hpp"
 #include "query/tape_memo.hpp"
+#include "tape/evaluators.hpp"
 
 namespace imp {
 namespace {
@@ -136,6 +137,25 @@ TEST(CreaseRules, ToleranceSingularAndScaling) {
     const Curvatures small{2.0 / 0.01, 4.0 / 1e-4, 2.0 / 0.01, 2.0 / 0.01};
     EXPECT_FALSE(unresolved(small, 0.01));
     EXPECT_EQ(resolved(small, 0.01).mean, small.mean);
+}
+
+TEST(MayLieOnACrease, FacesWhoseGuardsTieAreToldApartFromEdgesByGradients) {
+    // A box's face ties in its distance's guards, and every side there has the face's
+    // normal: no crease, which the gradients alone tell. On its edge and at its corner
+    // they do not, and crease_after finds the crease there.
+    auto g = std::make_shared<Graph>();
+    const Shape box = make_box(g, {2, 2, 2});
+    const Tape tape = compile_tape(box);
+    BranchJetEvaluator eval(tape);
+    const glm::dvec3 face(1, 0.3, -0.2), edge(1, 1, 0.4), corner(1, 1, 1);
+    eval.eval(face, crease_tolerance(face));
+    EXPECT_FALSE(eval.ties().empty());
+    EXPECT_FALSE(may_lie_on_crease(eval, face));
+    for (glm::dvec3 p : {edge, corner}) {
+        EXPECT_TRUE(may_lie_on_crease(eval, p));
+        eval.eval(p, crease_tolerance(p));
+        EXPECT_TRUE(crease_after(eval, p).has_value());
+    }
 }
 
 }  // namespace

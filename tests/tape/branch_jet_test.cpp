@@ -88,6 +88,37 @@ TEST(BranchJetEvaluator, FindsTheFacesMeetingAtACorner) {
     EXPECT_EQ(e.branch_jets().size(), 1u);
 }
 
+TEST(BranchJetEvaluator, SideGradientsAreTheSidesGradientsBitForBit) {
+    // A box's corner, edge and face, and a capsule-like seam, through abs, min and max
+    // with the guards of a distance: the gradient walks find the jets' gradients.
+    Graph g;
+    const NodeId box = g.max(g.max(g.sub(g.abs(g.x()), g.constant(1.0)), g.sub(g.abs(g.y()), g.constant(1.0))),
+                             g.sub(g.abs(g.z()), g.constant(1.0)));
+    const NodeId round = g.sqrt(g.max(g.add(g.square(g.x()), g.square(g.y())), g.constant(1e-200)));
+    const Tape t = Tape::compile(g, g.min(box, g.sub(round, g.constant(0.5))));
+    BranchJetEvaluator e(t);
+    for (glm::dvec3 p : {glm::dvec3(1, 1, 1), glm::dvec3(1, 1, 0.3), glm::dvec3(1, 0.2, 0.3), glm::dvec3(1e-9, 1, -1),
+                         glm::dvec3(0.5, 0, 2), glm::dvec3(0.3, 0.2, 0.1)}) {
+        SCOPED_TRACE(testing::Message() << p.x << " " << p.y << " " << p.z);
+        const auto found = e.side_gradients(p, 1e-6);
+        ASSERT_TRUE(found.has_value());
+        e.eval(p, 1e-6);
+        std::vector<glm::dvec3> from_jets;
+        for (const Jet& j : e.branch_jets()) from_jets.push_back(j.grad);
+        // The jets' sides are the distinct realised ones; the gradients keep repeats.
+        std::vector<glm::dvec3> distinct;
+        for (glm::dvec3 v : *found)
+            if (std::find(distinct.begin(), distinct.end(), v) == distinct.end()) distinct.push_back(v);
+        for (glm::dvec3 v : from_jets) EXPECT_NE(std::find(distinct.begin(), distinct.end(), v), distinct.end());
+        for (glm::dvec3 v : distinct) EXPECT_NE(std::find(from_jets.begin(), from_jets.end(), v), from_jets.end());
+    }
+    // pow may tell constants apart by their Hessians: no gradient walks then.
+    Graph h;
+    const Tape powered = Tape::compile(h, h.binary(Op::Pow, h.x(), h.y()));
+    BranchJetEvaluator q(powered);
+    EXPECT_FALSE(q.side_gradients({1, 2, 3}, 1e-6).has_value());
+}
+
 TEST(BranchJetEvaluator, AskingTwiceAfterOneEvalFindsTheSameSides) {
     // The search starts from the record of eval's walk; a second search after it must
     // not start from the first search's last walk instead.
