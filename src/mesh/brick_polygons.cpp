@@ -24,6 +24,16 @@ glm::vec3 unit_or_zero(glm::dvec3 g) {
     return std::isfinite(len) && len > 0.0 ? glm::vec3(g / len) : glm::vec3(0.0f);
 }
 
+bool has_direction(glm::dvec3 g) {
+    const double len = glm::length(g);
+    return std::isfinite(len) && len > 0.0;
+}
+
+// Where a crossing's gradient vanishes, how far along its edge (as a share of it) the
+// gradient is looked for instead: off the exact zero of a distance whose guard has no
+// derivative there (a polygon's, on its edges), well inside the cell.
+constexpr double kNormalProbe = 1e-6;
+
 }  // namespace
 
 BrickPolygons::BrickPolygons(const Grid& grid, const BrickRange& range, std::span<const float> values,
@@ -175,6 +185,14 @@ BrickVertex BrickPolygons::finish_vertex(std::size_t v) {
     if (t != s) {
         at = field_.gradient(position);
         ++piece_.refine_evaluations;
+    }
+    // The crossing's normal is a plane of the dual mesher's fit: one lost there cuts
+    // the edge or corner of its cell. Past the crossing on either side, along the edge.
+    for (double side : {1.0, -1.0}) {
+        if (has_direction(at.grad)) break;
+        const Gradient near = field_.gradient(position + side * kNormalProbe * (pb - pa));
+        ++piece_.refine_evaluations;
+        if (has_direction(near.grad)) at.grad = near.grad;
     }
     return {glm::vec3(position), unit_or_zero(at.grad)};
 }

@@ -16,6 +16,7 @@
 #include "app/mesh_job.hpp"
 #include "eval/interpreter.hpp"
 #include "mesh/closest_pair.hpp"
+#include "mesh/deviation.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
 #include "query/tape_memo.hpp"
@@ -144,6 +145,43 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
             EXPECT_EQ(degenerate, 0u) << "welded at " << tolerance;
             EXPECT_EQ(after.euler_characteristic, before.euler_characteristic) << "welded at " << tolerance;
             EXPECT_TRUE(after.closed_manifold()) << "welded at " << tolerance << ": " << after.summary();
+        }
+    }
+}
+
+// An extruded polygon's side faces and its edges, as a CAD user draws them: a hex head
+// and an L-shaped profile wound the other way, neither with its edges on grid lines. Where a grid edge crosses a face on
+// the exact zero of its distance, whose guard has no derivative there, the fit still
+// needs the face's normal: without it the vertices slid off the prism's edges and the
+// mesh strayed by a quarter of a cell.
+TEST(ExtrudedPolygons, EdgesAndCornersAreExact) {
+    const char* scripts[] = {
+        "extrude(polygon([[0.45, 0], [0.225, 0.39], [-0.225, 0.39], [-0.45, 0], [-0.225, -0.39], [0.225, -0.39]]), 0.3)",
+        "extrude(polygon([[0.013, 0.007], [0.013, 0.807], [0.263, 0.807], [0.263, 0.257], [0.713, 0.257], "
+        "[0.713, 0.007]]), 0.4)",
+    };
+    for (const char* script : scripts) {
+        SCOPED_TRACE(script);
+        Interpreter interpreter;
+        RunResult run = interpreter.run_source("<prism>", script);
+        ASSERT_TRUE(run.ok() && run.value && run.value->is_shape());
+        const Shape& shape = run.value->as_shape();
+        const Tape tape = compile_tape(shape);
+        MeshRequest request;
+        request.cell = 0.02;
+        const MeshBox where = choose_mesh_box(shape, tape, request);
+        for (bool merged : {false, true}) {
+            SCOPED_TRACE(merged ? "merged" : "uniform");
+            MeshOptions options;
+            options.box = where.box;
+            options.cell_size = where.cell;
+            options.vertex_tapes = true;
+            if (merged) options.merge_tolerance = mesh_tolerance(request, where.cell);
+            const MeshResult result = mesh_tape(tape, options);
+            const TopologyReport topology = analyze_topology(result.mesh);
+            EXPECT_TRUE(topology.closed_manifold()) << topology.summary();
+            EXPECT_EQ(topology.euler_characteristic, 2);
+            EXPECT_LT(largest_deviation(result.mesh, tape, result.vertex_tapes), 1e-3 * where.cell);
         }
     }
 }
