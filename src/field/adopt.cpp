@@ -3,6 +3,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "field/copy_pattern.hpp"
+
 namespace imp {
 
 NodeId copy_subgraph(const Graph& from, NodeId root, Graph& into) {
@@ -40,6 +42,13 @@ Shape adopt(const Shape& s, const std::shared_ptr<Graph>& g) {
     Shape out = s;
     out.graph = g;
     out.node = copy_subgraph(*s.graph, s.node, *g);
+    out.copies = nullptr;
+    if (const CopyPattern* copies = copies_apart(s)) {
+        auto adopted = std::make_shared<CopyPattern>(*copies);
+        adopted->whole = out.node;
+        adopted->first = adopt(copies->first, g);
+        out.copies = std::move(adopted);
+    }
     return out;
 }
 

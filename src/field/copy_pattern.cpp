@@ -39,7 +39,7 @@ bool CopyPattern::first_cell_holds(glm::dvec3 world, double world_margin) const 
 }
 
 const CopyPattern* copies_apart(const Shape& s) {
-    return s.copies && s.copies->whole == s.node ? s.copies.get() : nullptr;
+    return s.copies && s.copies->whole == s.node && s.copies->first.graph == s.graph ? s.copies.get() : nullptr;
 }
 
 std::shared_ptr<const CopyPattern> moved_pattern(const CopyPattern& pattern, const glm::dmat4& m,

@@ -20,7 +20,7 @@ namespace imp {
 
 struct CopyPattern {
     // The field the copies make: the pattern speaks for a shape only while that
-    // shape's node is this one.
+    // shape's node is this one (on the graph `first` lives on).
     NodeId whole = kNoNode;
     Shape first;
     // Rigid maps (rotation and translation) from the first copy to each copy, the

@@ -190,6 +190,21 @@ TEST_F(CopiesApart, RigidMovesAndUniformScalesKeepThemAndOtherOpsDoNot) {
     EXPECT_EQ(copies_apart(shape_difference(ring, make_sphere(g, 0.5))), nullptr);
 }
 
+TEST_F(CopiesApart, AdoptionIntoAnotherGraphCarriesThem) {
+    // A bolt circle from an imported script lives on that script's graph until used.
+    const Shape ring = polar_array_shape(make_sphere(g, 0.3, {2.0, 0.0, 0.0}), 6);
+    const auto other = std::make_shared<Graph>();
+    for (int i = 0; i < 50; ++i) other->constant(i);   // node ids that differ from g's
+    const Shape adopted = adopt(ring, other);
+    ASSERT_NE(copies_apart(adopted), nullptr);
+    EXPECT_EQ(copies_apart(adopted)->first.graph, other);
+    expect_placements_hold(adopted);
+    // A shape whose pattern names another graph's node speaks for nothing.
+    Shape stale = adopted;
+    stale.graph = g;
+    EXPECT_EQ(copies_apart(stale), nullptr);
+}
+
 TEST_F(CopiesApart, CopiesThatReachIntoEachOthersCellsAreNotApart) {
     EXPECT_EQ(copies_apart(polar_array_shape(make_sphere(g, 0.9, {2.0, 0.0, 0.0}), 12)), nullptr);
     EXPECT_EQ(copies_apart(repeat_shape(make_sphere(g, 0.6), {1.0, 0.0, 0.0}, {4, 1, 1})), nullptr);
