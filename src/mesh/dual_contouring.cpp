@@ -168,10 +168,12 @@ private:
             glm::dvec3 x = glm::clamp(fit.position, lo, hi);
             glm::dvec3 facing(0.0);
             for (std::uint8_t v = 0; v < sizes[q]; ++v) facing += glm::dvec3(piece_.vertices[ids[v]].normal);
-            // A fit that leaves the polygon's fan folded is no feature. Held on a face of
-            // the cell, the edge it missed may lie in that face, through the crossings
-            // there; failing that, the mean is safer.
-            bool feature = fit.rank >= 2 && fan_faces_out(x, q, ids, edges, sizes[q], fit.held);
+            // A fit that leaves the polygon's fan folded is no feature; one on a face of
+            // the cell (held there, or kept off the face it lay on) is not asked about
+            // the triangles in that face. Held on a face, the edge it missed may lie in
+            // that face, through the crossings there; failing that, the mean is safer.
+            const bool on_face = fit.held || x != fit.position;
+            bool feature = fit.rank >= 2 && fan_faces_out(x, q, ids, edges, sizes[q], on_face);
             if (fit.rank >= 2 && !feature && fit.held) {
                 const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);
                 if (fan_faces_out(in_face, q, ids, edges, sizes[q], true)) {

@@ -150,7 +150,7 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
 }
 
 // An extruded polygon's side faces and its edges, as a CAD user draws them: a hex head
-// and an L-shaped profile wound the other way, neither with its edges on grid lines. Where a grid edge crosses a face on
+// and an L-shaped profile wound the other way, off the grid lines and on them. Where a grid edge crosses a face on
 // the exact zero of its distance, whose guard has no derivative there, the fit still
 // needs the face's normal: without it the vertices slid off the prism's edges and the
 // mesh strayed by a quarter of a cell.
@@ -159,6 +159,10 @@ TEST(ExtrudedPolygons, EdgesAndCornersAreExact) {
         "extrude(polygon([[0.45, 0], [0.225, 0.39], [-0.225, 0.39], [-0.45, 0], [-0.225, -0.39], [0.225, -0.39]]), 0.3)",
         "extrude(polygon([[0.013, 0.007], [0.013, 0.807], [0.263, 0.807], [0.263, 0.257], [0.713, 0.257], "
         "[0.713, 0.007]]), 0.4)",
+        // The same L with its edges on grid lines (the box, two cells out, starts on
+        // a multiple of the cell): a corner's fit lies on its cell's face, among the
+        // crossings there, and is kept a sliver inside.
+        "extrude(polygon([[0, 0], [0, 0.8], [0.25, 0.8], [0.25, 0.25], [0.7, 0.25], [0.7, 0]]), 0.4)",
     };
     for (const char* script : scripts) {
         SCOPED_TRACE(script);
