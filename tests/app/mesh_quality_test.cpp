@@ -152,8 +152,8 @@ TEST_P(MeshQuality, WeldingByPositionChangesNothing) {
 // An extruded polygon's side faces and its edges, as a CAD user draws them: a hex head
 // and an L-shaped profile wound the other way, off the grid lines and on them. Where a grid edge crosses a face on
 // the exact zero of its distance, whose guard has no derivative there, the fit still
-// needs the face's normal: without it the vertices slid off the prism's edges and the
-// mesh strayed by a quarter of a cell.
+// needs the face's normal: without it the vertices slide off the prism's edges and the
+// mesh strays by a quarter of a cell.
 TEST(ExtrudedPolygons, EdgesAndCornersAreExact) {
     const char* scripts[] = {
         "extrude(polygon([[0.45, 0], [0.225, 0.39], [-0.225, 0.39], [-0.45, 0], [-0.225, -0.39], [0.225, -0.39]]), 0.3)",
