@@ -18,6 +18,7 @@ constexpr Alias kAliases[] = {
     {"translate", "move"},    {"cube", "box"},     {"cuboid", "box"},
     {"power", "pow"},         {"magnitude", "length"}, {"norm", "length"},
     {"subtract", "difference"}, {"smin", "smooth_union"}, {"echo", "print"},
+    {"gradient", "grad"},
 };
 
 }  // namespace
