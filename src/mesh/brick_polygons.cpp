@@ -19,15 +19,12 @@ const std::array<std::uint8_t, 12>& low_corners() {
     return table;
 }
 
-glm::vec3 unit_or_zero(glm::dvec3 g) {
-    const double len = glm::length(g);
-    return std::isfinite(len) && len > 0.0 ? glm::vec3(g / len) : glm::vec3(0.0f);
-}
-
 bool has_direction(glm::dvec3 g) {
     const double len = glm::length(g);
     return std::isfinite(len) && len > 0.0;
 }
+
+glm::vec3 unit_or_zero(glm::dvec3 g) { return has_direction(g) ? glm::vec3(g / glm::length(g)) : glm::vec3(0.0f); }
 
 // Where a crossing's gradient vanishes, how far along its edge (as a share of it) the
 // gradient is looked for instead: off the exact zero of a distance whose guard has no
