@@ -1,6 +1,7 @@
 #include "mesh/corner_table.hpp"
 
 #include <algorithm>
+#include <span>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -38,22 +39,30 @@ CornerTable::CornerTable(std::span<const std::uint32_t> indices, std::size_t ver
     for (std::uint32_t c = 0; c < vertex_.size(); ++c) corners_of[at[vertex_[c]]++] = c;
     for (std::size_t v = 0; v < vertex_count; ++v)
         if (first[v] < first[v + 1]) some_corner_[v] = corners_of[first[v]];
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(vertex_.size()), 4096),
-                      [&](const tbb::blocked_range<std::uint32_t>& r) {
-        for (std::uint32_t c = r.begin(); c != r.end(); ++c) {
-            // c faces the edge a -> b; the corner across faces b -> a, so its next
-            // corner sits at b and its previous one at a.
-            const std::uint32_t a = vertex_[next(c)], b = vertex_[previous(c)];
-            std::uint32_t found = kNoCorner;
-            int matches = 0;
-            for (std::uint32_t k = first[b]; k < first[b + 1]; ++k) {
-                const std::uint32_t e = corners_of[k];
-                if (vertex_[next(e)] == a) {
-                    found = previous(e);
+    // Per vertex b, for locality: the corner previous(e) of each corner e at b faces
+    // the edge b -> x, x = vertex(next(e)); across it lies the triangle (x, b, y), whose
+    // corner f at b has vertex(previous(f)) = x, and whose corner next(f) faces x -> b.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertex_count, 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+        std::vector<std::uint32_t> ahead, behind;
+        for (std::size_t b = r.begin(); b != r.end(); ++b) {
+            const std::span<const std::uint32_t> around(corners_of.data() + first[b], first[b + 1] - first[b]);
+            ahead.resize(around.size());
+            behind.resize(around.size());
+            for (std::size_t k = 0; k < around.size(); ++k) {
+                ahead[k] = vertex_[next(around[k])];
+                behind[k] = vertex_[previous(around[k])];
+            }
+            for (std::size_t k = 0; k < around.size(); ++k) {
+                std::uint32_t found = kNoCorner;
+                int matches = 0;
+                for (std::size_t i = 0; i < around.size(); ++i) {
+                    if (behind[i] != ahead[k]) continue;
+                    found = next(around[i]);
                     ++matches;
                 }
+                if (matches == 1) opposite_[previous(around[k])] = found;
             }
-            if (matches == 1) opposite_[c] = found;
         }
     });
 }
