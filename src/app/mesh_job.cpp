@@ -142,13 +142,17 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         // The tape the mesh was made from: the first copy's where copies are placed.
         const Tape& meshed_tape = pattern ? *first_tape : tape;
         bar.finish();
-        if (request.simplify) {
+        // Flat faces and edges always collapse across bricks; --simplify collapses
+        // everywhere.
+        SimplifyReport simplified;
+        if (request.method == MeshMethod::dual && tolerance > 0.0) {
             SimplifyOptions simplify;
+            simplify.flat_only = !request.simplify;
             simplify.tolerance = tolerance;
             simplify.cell = result.stats.cell_size;
             if (request.cap) simplify.cap = meshed_box;
             simplify.threads = request.threads;
-            const SimplifyReport simplified = simplify_mesh(result.mesh, result.vertex_tapes, meshed_tape, simplify);
+            simplified = simplify_mesh(result.mesh, result.vertex_tapes, meshed_tape, simplify);
             result.stats.seconds_total += simplified.seconds;
         }
         // Checking the mesh costs passes over it: only for --stats, and outside the
@@ -233,6 +237,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
                 fmt::print(out, "untangled      {} of {} fitted vertices back to their mean, {:.3f} s{}\n",
                            s.vertices_untangled, s.vertices_fitted, s.seconds_untangle,
                            s.crossings_left > 0 ? fmt::format(" ({} crossing pairs left)", s.crossings_left) : "");
+                fmt::print(out, "collapsed      {} vertices {}, {:.3f} s\n", simplified.collapses,
+                           request.simplify ? "everywhere" : "on flat faces and edges", simplified.seconds);
             }
             // Evaluate and extract overlap across bricks, so they are CPU seconds summed
             // over the threads; the meshing wall time is what they took together.

@@ -1,6 +1,7 @@
 #include "mesh/collapse_rules.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace imp {
@@ -33,6 +34,14 @@ double quality(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, double double_area) {
     return squares > 0.0 ? 2.0 * std::sqrt(3.0) * double_area / squares : 0.0;
 }
 
+// The band along a crease that uniform cells shade as a bevel: the vertices next to
+// the crease's lie within about a cell and a half of it.
+constexpr double kBandCells = 1.6;
+
+bool normals_agree(const CollapseMesh& m, std::uint32_t a, std::uint32_t b) {
+    return glm::dot(glm::dvec3(m.normals[a]), glm::dvec3(m.normals[b])) >= std::cos(kFlatAngle);
+}
+
 // Collapsing u into fan.at[j] = v: its fan's triangles i = j + 1 .. j - 2 become
 // (v, at[i], at[i + 1]); the edges (v, at[i]) for i = j + 2 .. j - 2 are new.
 bool collapse_allowed(std::uint32_t u, const Fan& fan, int j, const CollapseMesh& m, double& height) {
@@ -45,6 +54,14 @@ bool collapse_allowed(std::uint32_t u, const Fan& fan, int j, const CollapseMesh
     const glm::dvec3 nv(m.normals[v]);
     const double cell2 = m.cell * m.cell;
     height = 0.0;
+    // The widest band u's triangles make along a crease, or a band as wide as the
+    // uniform cells make: the new ones may be as wide, no wider (next to a corner,
+    // where no one crease says how wide, only as wide).
+    double widest_band = kBandCells * m.cell;
+    for (int i = 0; m.keep_bands && i < fan.size; ++i) {
+        const double width = band_width(u, fan.at[i], fan.at[fan.next(i)], m);
+        if (std::isfinite(width)) widest_band = std::max(widest_band, width);
+    }
     for (int i = after; i != before; i = fan.next(i)) {
         const std::uint32_t a = fan.at[i], b = fan.at[fan.next(i)];
         const glm::dvec3 pa = at(m.positions, a), pb = at(m.positions, b);
@@ -64,6 +81,7 @@ bool collapse_allowed(std::uint32_t u, const Fan& fan, int j, const CollapseMesh
                 glm::dot(normal, glm::dvec3(m.normals[w])) < kVertexNormalCos)
                 return false;
         }
+        if (m.keep_bands && !(band_width(v, a, b, m) <= widest_band * (1.0 + 1e-9))) return false;
         if (quality(pv, pa, pb, double_area) < kMinQuality &&
             quality(pv, pa, pb, double_area) < quality(pu, pa, pb, glm::length(old_cross)))
             return false;
@@ -88,12 +106,29 @@ bool collapse_allowed(std::uint32_t u, const Fan& fan, int j, const CollapseMesh
 
 }  // namespace
 
-void classify_vertex(std::uint32_t u, const CornerTable& table, std::span<const glm::vec3> positions,
-                     VertexFeature& feature, std::array<std::uint32_t, 2>& crease_neighbours) {
-    feature = VertexFeature::corner;
-    crease_neighbours = {kNoVertex, kNoVertex};
+double band_width(std::uint32_t a, std::uint32_t b, std::uint32_t c, const CollapseMesh& m) {
+    if (normals_agree(m, a, b) && normals_agree(m, a, c)) return 0.0;
+    const std::array<std::uint32_t, 3> corners = {a, b, c};
+    for (const std::uint32_t on : corners) {
+        if (m.features[on] != VertexFeature::crease) continue;
+        const std::array<std::uint32_t, 2>& ends = m.crease_neighbours[on];
+        const glm::dvec3 along = glm::normalize(at(m.positions, ends[1]) - at(m.positions, ends[0]));
+        double width = 0.0;
+        for (const std::uint32_t x : corners) {
+            // A corner of the mesh's features says nothing of how wide the band is.
+            if (m.features[x] == VertexFeature::corner) return INFINITY;
+            const glm::dvec3 d = at(m.positions, x) - at(m.positions, on);
+            width = std::max(width, glm::length(d - glm::dot(d, along) * along));
+        }
+        return width;
+    }
+    return INFINITY;
+}
+
+VertexClass classify_vertex(std::uint32_t u, const CornerTable& table, std::span<const glm::vec3> positions) {
+    VertexClass c;
     Fan fan;
-    if (!table.fan(u, fan)) return;
+    if (!table.fan(u, fan)) return c;
     // The fan's triangles' unit normals, or zero where too thin to tell.
     const glm::dvec3 pu = at(positions, u);
     std::array<glm::dvec3, Fan::kMax> normals;
@@ -110,17 +145,30 @@ void classify_vertex(std::uint32_t u, const CornerTable& table, std::span<const 
         const glm::dvec3 n0 = normals[fan.previous(i)], n1 = normals[i];
         const bool sure = n0 != glm::dvec3(0.0) && n1 != glm::dvec3(0.0);
         if (sure && glm::dot(n0, n1) >= kFeatureCos) continue;
-        if (features < 2) crease_neighbours[features] = fan.at[i];
+        if (features < 2) c.crease_neighbours[features] = fan.at[i];
         ++features;
     }
     if (features == 0) {
-        feature = VertexFeature::smooth;
+        c.feature = VertexFeature::smooth;
     } else if (features == 2) {
-        const glm::dvec3 d0 = glm::normalize(at(positions, crease_neighbours[0]) - pu);
-        const glm::dvec3 d1 = glm::normalize(at(positions, crease_neighbours[1]) - pu);
-        if (glm::dot(d0, d1) <= kStraightCreaseCos) feature = VertexFeature::crease;
+        const glm::dvec3 d0 = glm::normalize(at(positions, c.crease_neighbours[0]) - pu);
+        const glm::dvec3 d1 = glm::normalize(at(positions, c.crease_neighbours[1]) - pu);
+        if (glm::dot(d0, d1) <= kStraightCreaseCos) c.feature = VertexFeature::crease;
     }
-    if (feature != VertexFeature::crease) crease_neighbours = {kNoVertex, kNoVertex};
+    if (c.feature != VertexFeature::crease) c.crease_neighbours = {kNoVertex, kNoVertex};
+    // The planes the triangles lie in, up to two.
+    const double flat_cos = std::cos(kFlatAngle);
+    std::array<glm::dvec3, 2> planes;
+    int count = 0;
+    c.planar = true;
+    for (int i = 0; i < fan.size && c.planar; ++i) {
+        int k = 0;
+        while (k < count && glm::dot(planes[k], normals[i]) < flat_cos) ++k;
+        if (k < count) continue;
+        if (count == 2 || normals[i] == glm::dvec3(0.0)) c.planar = false;
+        else planes[count++] = normals[i];
+    }
+    return c;
 }
 
 Collapse find_collapse(std::uint32_t u, const Fan& fan, const CollapseMesh& m,

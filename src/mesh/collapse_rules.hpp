@@ -44,6 +44,10 @@ struct CollapseMesh {
     // it, as the removed vertex's must (the caller's to check).
     std::span<const std::uint32_t> region_of;
     std::uint32_t region = 0;
+    // Where set, the shading stays: a new triangle whose corners' normals part (it lies
+    // along a crease, whose vertices' normals are their sides' mean) may reach no
+    // farther across the crease than the removed vertex's triangles did (band_width).
+    bool keep_bands = false;
 };
 
 struct Collapse {
@@ -64,8 +68,24 @@ Collapse find_collapse(std::uint32_t u, const Fan& fan, const CollapseMesh& mesh
 void collapse_triangles(std::uint32_t u, const Fan& fan, int j, const CollapseMesh& mesh,
                         std::vector<MeasuredTriangle>& out);
 
-// u's sharp features, from the dihedral angles of its edges.
-void classify_vertex(std::uint32_t u, const CornerTable& table, std::span<const glm::vec3> positions,
-                     VertexFeature& feature, std::array<std::uint32_t, 2>& crease_neighbours);
+// Triangles whose normals part by no more than this (radians) lie in one plane, for
+// simplify_mesh's flat-only mode.
+inline constexpr double kFlatAngle = 1e-3;
+
+// How far triangle (a, b, c) reaches across the crease its corners' normals part at: 0
+// where they agree (it shades as the plane it lies in), else the farthest of its other
+// corners from the line of its first crease corner along that crease, and infinite
+// where none of its corners is on a crease. A viewer interpolates the normals across
+// that width: the band along an edge that shades as a bevel.
+double band_width(std::uint32_t a, std::uint32_t b, std::uint32_t c, const CollapseMesh& mesh);
+
+// What u is to the sharp features, from the dihedral angles of its edges, and whether
+// its triangles lie in one plane or two (a crease between flat faces), to kFlatAngle.
+struct VertexClass {
+    VertexFeature feature = VertexFeature::corner;
+    std::array<std::uint32_t, 2> crease_neighbours{kNoVertex, kNoVertex};   // for a crease
+    bool planar = false;
+};
+VertexClass classify_vertex(std::uint32_t u, const CornerTable& table, std::span<const glm::vec3> positions);
 
 }  // namespace imp

@@ -14,12 +14,14 @@ int Fan::find(std::uint32_t v) const {
     return -1;
 }
 
-CornerTable::CornerTable(std::span<const std::uint32_t> indices, std::size_t vertex_count)
-    : vertex_(indices.size()), opposite_(indices.size(), kNoCorner), input_triangle_(indices.size() / 3),
-      some_corner_(vertex_count, kNoCorner), valence_(vertex_count, 0) {
+CornerTable::CornerTable(std::span<const std::uint32_t> indices, std::size_t vertex_count,
+                         std::span<const std::uint32_t> elsewhere, std::pmr::memory_resource* memory)
+    : vertex_(indices.size(), memory), opposite_(indices.size(), kNoCorner, memory),
+      input_triangle_(indices.size() / 3, memory), some_corner_(vertex_count, kNoCorner, memory),
+      valence_(vertex_count, 0, memory) {
     // Triangles in order of their first vertex, so that a fan's lie close together.
     const std::size_t triangles = indices.size() / 3;
-    std::vector<std::uint32_t> place(vertex_count + 1, 0);
+    std::pmr::vector<std::uint32_t> place(vertex_count + 1, 0, memory);
     auto lowest = [&](std::size_t t) { return std::min({indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]}); };
     for (std::size_t t = 0; t < triangles; ++t) ++place[lowest(t) + 1];
     for (std::size_t v = 0; v < vertex_count; ++v) place[v + 1] += place[v];
@@ -29,13 +31,13 @@ CornerTable::CornerTable(std::span<const std::uint32_t> indices, std::size_t ver
         for (int c = 0; c < 3; ++c) vertex_[3 * std::size_t(to) + c] = indices[3 * t + c];
     }
     // Corners by vertex, in corner order.
-    std::vector<std::uint32_t> first(vertex_count + 1, 0);
+    std::pmr::vector<std::uint32_t> first(vertex_count + 1, 0, memory);
     for (const std::uint32_t v : vertex_) ++first[v + 1];
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        valence_[v] = first[v + 1];
+        valence_[v] = first[v + 1] + (elsewhere.empty() ? 0 : elsewhere[v]);
         first[v + 1] += first[v];
     }
-    std::vector<std::uint32_t> at(first.begin(), first.end() - 1), corners_of(vertex_.size());
+    std::pmr::vector<std::uint32_t> at(first.begin(), first.end() - 1, memory), corners_of(vertex_.size(), memory);
     for (std::uint32_t c = 0; c < vertex_.size(); ++c) corners_of[at[vertex_[c]]++] = c;
     for (std::size_t v = 0; v < vertex_count; ++v)
         if (first[v] < first[v + 1]) some_corner_[v] = corners_of[first[v]];

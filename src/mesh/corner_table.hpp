@@ -14,10 +14,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
-
-#include "base/huge_pages.hpp"
 
 namespace imp {
 
@@ -39,7 +38,12 @@ class CornerTable {
 public:
     // Edges used by other than exactly two triangles, in opposite directions, get no
     // opposite corners: the fans through them do not close, and their vertices stay.
-    CornerTable(std::span<const std::uint32_t> indices, std::size_t vertex_count);
+    // `elsewhere`, where given, counts per vertex its triangles that are not in
+    // `indices` (a mesh's part): a vertex with any has no closed fan, and keeps that
+    // many triangles whatever happens here. The table's arrays come from `memory`.
+    CornerTable(std::span<const std::uint32_t> indices, std::size_t vertex_count,
+                std::span<const std::uint32_t> elsewhere = {},
+                std::pmr::memory_resource* memory = std::pmr::get_default_resource());
 
     static std::uint32_t next(std::uint32_t c) { return c % 3 == 2 ? c - 2 : c + 1; }
     static std::uint32_t previous(std::uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; }
@@ -65,11 +69,11 @@ public:
 
 private:
     static constexpr std::uint32_t kDead = UINT32_MAX;
-    HugePageVector<std::uint32_t> vertex_;     // per corner; kDead on a dead triangle's first
-    HugePageVector<std::uint32_t> opposite_;   // per corner
-    HugePageVector<std::uint32_t> input_triangle_;
-    HugePageVector<std::uint32_t> some_corner_;   // per vertex: one of its live corners
-    HugePageVector<std::uint32_t> valence_;
+    std::pmr::vector<std::uint32_t> vertex_;     // per corner; kDead on a dead triangle's first
+    std::pmr::vector<std::uint32_t> opposite_;   // per corner
+    std::pmr::vector<std::uint32_t> input_triangle_;
+    std::pmr::vector<std::uint32_t> some_corner_;   // per vertex: one of its live corners
+    std::pmr::vector<std::uint32_t> valence_;
 };
 
 }  // namespace imp

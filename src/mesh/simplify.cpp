@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <memory_resource>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
 #include "base/huge_pages.hpp"
@@ -74,13 +78,140 @@ struct Region {
     std::size_t points = 0;
 };
 
+// The simplifier's arrays, from one arena of huge pages: a virtual machine pays far
+// more for fresh memory in small pages than for the work done in it.
+template <class T>
+using Scratch = std::pmr::vector<T>;
+
+// A mesh's arrays, as the simplifier reads them.
+struct MeshArrays {
+    std::span<const glm::vec3> positions, normals;
+    std::span<const std::uint32_t> indices;
+};
+
+// The part of a mesh that collapses may touch, numbered on its own: its vertices and
+// triangles (each list increasing, into the mesh), how many triangles each of its
+// vertices has outside it, which of its vertices may go, and the runs of tapes
+// renumbered to its vertices.
+struct MeshPart {
+    explicit MeshPart(std::pmr::memory_resource* memory)
+        : positions(memory), normals(memory), indices(memory), vertex_of(memory), triangle_of(memory),
+          elsewhere(memory), may_go(memory) {}
+    Scratch<glm::vec3> positions, normals;
+    Scratch<std::uint32_t> indices;
+    Scratch<std::uint32_t> vertex_of;
+    Scratch<std::uint32_t> triangle_of;
+    Scratch<std::uint32_t> elsewhere;
+    Scratch<std::uint8_t> may_go;
+    std::vector<VertexTapeRun> runs;
+};
+
+// For flat_only. A triangle is flat where one of its corners' normals is its own (to
+// kFlatAngle), which holds on flat faces and on the creases between them, and nowhere
+// the surface bends more than that within a triangle; a vertex is flat where all its
+// triangles are. Flat vertices whose neighbours are all flat may go, so that every
+// triangle a collapse makes has flat corners only: their curvature is the flat face's
+// (or the crease's between flat faces), and the colours interpolated over the larger
+// triangles stay right. The part is the flat vertices' triangles. Nothing, where
+// under kFlatShare of the triangles have corners whose normals agree: a quick pass
+// that spares curved meshes the rest.
+std::optional<MeshPart> flat_part(const Mesh& mesh, std::span<const VertexTapeRun> runs,
+                                  std::pmr::memory_resource* memory) {
+    const float min_cos = static_cast<float>(std::cos(kFlatAngle));
+    const std::size_t triangles = mesh.indices.size() / 3;
+    const auto corner = [&](std::size_t t, int k) { return mesh.indices[3 * t + std::size_t(k)]; };
+    const std::size_t agreeing = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, triangles, 8192), std::size_t(0),
+        [&](const tbb::blocked_range<std::size_t>& r, std::size_t count) {
+            for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                const glm::vec3 a = mesh.normals[corner(t, 0)];
+                count += glm::dot(a, mesh.normals[corner(t, 1)]) >= min_cos &&
+                         glm::dot(a, mesh.normals[corner(t, 2)]) >= min_cos;
+            }
+            return count;
+        },
+        std::plus<>());
+    if (double(agreeing) < kFlatShare * double(triangles)) return std::nullopt;
+    // Vertices with a triangle that is not flat are rough; their neighbours stay too.
+    const std::size_t n = mesh.positions.size();
+    Scratch<std::uint8_t> rough(n, 0, memory), stays(n, 0, memory);
+    for_each_index(triangles, 8192, [&](std::size_t t) {
+        const glm::vec3 a = mesh.positions[corner(t, 0)];
+        const glm::vec3 cross = glm::cross(mesh.positions[corner(t, 1)] - a, mesh.positions[corner(t, 2)] - a);
+        const float length = glm::length(cross);
+        bool flat = false;
+        for (int k = 0; k < 3 && length > 0.0f; ++k) flat |= glm::dot(cross, mesh.normals[corner(t, k)]) >= min_cos * length;
+        if (flat) return;
+        for (int k = 0; k < 3; ++k) std::atomic_ref<std::uint8_t>(rough[corner(t, k)]).store(1, std::memory_order_relaxed);
+    });
+    for_each_index(triangles, 8192, [&](std::size_t t) {
+        if (!rough[corner(t, 0)] && !rough[corner(t, 1)] && !rough[corner(t, 2)]) return;
+        for (int k = 0; k < 3; ++k) std::atomic_ref<std::uint8_t>(stays[corner(t, k)]).store(1, std::memory_order_relaxed);
+    });
+    constexpr std::uint32_t kOut = UINT32_MAX;
+    Scratch<std::uint32_t> id(n, kOut, memory);   // in the part
+    MeshPart part(memory);
+    part.triangle_of.reserve(triangles);   // only what is written is touched
+    part.vertex_of.reserve(n);
+    for (std::size_t t = 0; t < triangles; ++t) {
+        if (rough[corner(t, 0)] && rough[corner(t, 1)] && rough[corner(t, 2)]) continue;
+        part.triangle_of.push_back(std::uint32_t(t));
+        for (int k = 0; k < 3; ++k) id[corner(t, k)] = 0;
+    }
+    for (std::uint32_t v = 0; v < n; ++v) {
+        if (id[v] == kOut) continue;
+        id[v] = std::uint32_t(part.vertex_of.size());
+        part.vertex_of.push_back(v);
+    }
+    const std::size_t count = part.vertex_of.size();
+    part.positions.resize(count);
+    part.normals.resize(count);
+    part.may_go.resize(count);
+    for (std::size_t p = 0; p < count; ++p) {
+        part.positions[p] = mesh.positions[part.vertex_of[p]];
+        part.normals[p] = mesh.normals[part.vertex_of[p]];
+        part.may_go[p] = !stays[part.vertex_of[p]];
+    }
+    part.indices.reserve(3 * part.triangle_of.size());
+    for (const std::uint32_t t : part.triangle_of)
+        for (int k = 0; k < 3; ++k) part.indices.push_back(id[corner(t, k)]);
+    part.elsewhere.assign(count, 0);
+    for (std::size_t t = 0, next = 0; t < triangles; ++t) {
+        if (next < part.triangle_of.size() && part.triangle_of[next] == t) {
+            ++next;
+            continue;
+        }
+        for (int k = 0; k < 3; ++k)
+            if (id[corner(t, k)] != kOut) ++part.elsewhere[id[corner(t, k)]];
+    }
+    // Each run starts at its first vertex in the part; runs with none there go.
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const auto at = [&](std::size_t k) {
+            return std::uint32_t(std::lower_bound(part.vertex_of.begin(), part.vertex_of.end(), runs[k].first) -
+                                 part.vertex_of.begin());
+        };
+        const std::uint32_t first = at(r), end = r + 1 < runs.size() ? at(r + 1) : std::uint32_t(count);
+        if (end <= first) continue;
+        part.runs.push_back(runs[r]);
+        part.runs.back().first = first;
+    }
+    return part;
+}
+
 class Simplifier {
 public:
-    Simplifier(Mesh& mesh, std::vector<VertexTapeRun>& runs, const Tape& tape, const SimplifyOptions& options)
-        : mesh_(mesh), runs_(runs), options_(options), table_(mesh.indices, mesh.positions.size()),
-          sampler_(tape, runs, mesh.positions.size(), SampleLimits{kSpacingInCells * options.cell, options.cap}) {
+    // `elsewhere` as CornerTable's; `may_go`, where given, says which vertices may go.
+    Simplifier(const MeshArrays& mesh, std::span<const VertexTapeRun> runs, std::span<const std::uint32_t> elsewhere,
+               std::span<const std::uint8_t> may_go, const Tape& tape, const SimplifyOptions& options,
+               std::pmr::memory_resource* memory)
+        : mesh_(mesh), options_(options), may_go_(may_go), memory_(memory),
+          table_(mesh.indices, mesh.positions.size(), elsewhere, memory),
+          sampler_(tape, runs, mesh.positions.size(), SampleLimits{kSpacingInCells * options.cell, options.cap}),
+          features_(memory), planar_(memory), crease_(memory), bound_(memory), state_(memory), excluded_(memory),
+          excluded_count_(memory), mark_(memory), queued_(memory) {
         const std::size_t n = mesh.positions.size();
         features_.resize(n);
+        planar_.assign(n, 1);
         crease_.resize(n);
         state_.assign(n, State::active);
         excluded_.resize(n);
@@ -101,9 +232,11 @@ public:
             if (state_[u] == State::active) everywhere.queue.push_back(u);
         simplify_region(everywhere);
         add(everywhere, report);
-        compact();
         return report;
     }
+
+    // The mesh as the collapses left it.
+    const CornerTable& table() const { return table_; }
 
 private:
     std::size_t vertex_count() const { return mesh_.positions.size(); }
@@ -120,6 +253,7 @@ private:
         m.cell = options_.cell;
         m.region_of = r.region_of;
         m.region = r.id;
+        m.keep_bands = options_.flat_only;
         return m;
     }
 
@@ -131,11 +265,17 @@ private:
     // Features; every vertex but the corners starts active.
     void classify() {
         for_each_index(vertex_count(), 1024, [&](std::size_t u) {
-            classify_vertex(std::uint32_t(u), table_, positions(), features_[u], crease_[u]);
+            const VertexClass c = classify_vertex(std::uint32_t(u), table_, positions());
+            features_[u] = c.feature;
+            crease_[u] = c.crease_neighbours;
+            planar_[u] = (!options_.flat_only || c.planar) && (may_go_.empty() || may_go_[u]);
             if (table_.valence(std::uint32_t(u)) == 0) state_[u] = State::gone;
-            else if (features_[u] == VertexFeature::corner) state_[u] = State::dormant;
+            else if (!may_go(std::uint32_t(u))) state_[u] = State::dormant;
         });
     }
+
+    // Corners stay, and in flat_only mode all but the flat vertices that may go.
+    bool may_go(std::uint32_t u) const { return features_[u] != VertexFeature::corner && planar_[u]; }
 
     // A bound on how far each triangle strays from the surface. For those the mesher
     // made on smooth parts, from the curvature their corners' normals show (the
@@ -145,12 +285,15 @@ private:
         const std::size_t n = table_.triangle_count();
         const std::span<const std::uint32_t> corners = table_.corners();
         bound_.resize(n);
-        HugePageVector<std::uint8_t> sharp(n, 0);
+        Scratch<std::uint8_t> sharp(n, 0, memory_);
         for_each_index(n, 4096, [&](std::size_t t) {
             float sagitta = 0.0f;
+            // Only triangles around a vertex that may go are ever read.
+            bool read = false;
+            for (int k = 0; k < 3; ++k) read |= may_go(corners[3 * t + k]);
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t a = corners[3 * t + k], b = corners[3 * t + (k + 1) % 3];
-                sharp[t] |= features_[a] != VertexFeature::smooth ? 1 : 0;
+                sharp[t] |= read && features_[a] != VertexFeature::smooth ? 1 : 0;
                 const glm::vec3 chord = mesh_.positions[b] - mesh_.positions[a];
                 sagitta = std::max(sagitta, std::fabs(glm::dot(chord, mesh_.normals[a] - mesh_.normals[b])) / 8.0f);
             }
@@ -182,7 +325,7 @@ private:
         }
         lo -= glm::dvec3(0.5 * size * pass);
         const glm::ivec3 cubes = glm::ivec3(glm::floor((hi - lo) / size)) + 1;
-        HugePageVector<std::uint32_t> region_of(vertex_count());
+        Scratch<std::uint32_t> region_of(vertex_count(), memory_);
         for (std::size_t v = 0; v < vertex_count(); ++v) {
             const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor((glm::dvec3(mesh_.positions[v]) - lo) / size)),
                                             glm::ivec3(0), cubes - 1);
@@ -194,7 +337,7 @@ private:
         for (std::size_t v = 0; v < vertex_count(); ++v)
             if (state_[v] == State::active) ++first[region_of[v] + 1];
         for (std::size_t c = 0; c < count; ++c) first[c + 1] += first[c];
-        HugePageVector<std::uint32_t> members(first[count]);
+        Scratch<std::uint32_t> members(first[count], memory_);
         {
             std::vector<std::uint32_t> at(first.begin(), first.end() - 1);
             for (std::uint32_t v = 0; v < vertex_count(); ++v)
@@ -345,63 +488,76 @@ private:
 
     void wake(Region& r, std::uint32_t w) {
         excluded_count_[w] = 0;
-        if (state_[w] == State::dormant && features_[w] != VertexFeature::corner) state_[w] = State::active;
+        if (state_[w] == State::dormant && may_go(w)) state_[w] = State::active;
         if (state_[w] == State::active) enqueue(r, w);
     }
 
-    void compact() {
-        const std::size_t n = vertex_count();
-        std::vector<std::uint32_t> new_id(n + 1, 0);   // kept vertices before each
-        for (std::size_t v = 0; v < n; ++v) new_id[v + 1] = new_id[v] + (table_.valence(std::uint32_t(v)) > 0 ? 1 : 0);
-        Mesh out;
-        out.positions.resize(new_id[n]);
-        out.normals.resize(new_id[n]);
-        for (std::size_t v = 0; v < n; ++v) {
-            if (new_id[v + 1] == new_id[v]) continue;
-            out.positions[new_id[v]] = mesh_.positions[v];
-            out.normals[new_id[v]] = mesh_.normals[v];
-        }
-        // The triangles left, in their input order.
-        const std::span<const std::uint32_t> corners = table_.corners();
-        const std::size_t triangles = table_.triangle_count();
-        std::vector<std::uint32_t> place(triangles + 1, 0);
-        for (std::uint32_t t = 0; t < triangles; ++t)
-            if (table_.live(t)) place[table_.input_triangle(t) + 1] = 1;
-        for (std::size_t t = 0; t < triangles; ++t) place[t + 1] += place[t];
-        out.indices.resize(3 * std::size_t(place[triangles]));
-        for (std::uint32_t t = 0; t < triangles; ++t) {
-            if (!table_.live(t)) continue;
-            const std::size_t to = place[table_.input_triangle(t)];
-            for (int c = 0; c < 3; ++c) out.indices[3 * to + c] = new_id[corners[3 * std::size_t(t) + c]];
-        }
-        mesh_ = std::move(out);
-        // Each run starts at the first vertex kept from it; runs left empty go.
-        std::vector<VertexTapeRun> runs;
-        for (std::size_t r = 0; r < runs_.size(); ++r) {
-            const std::uint32_t first = new_id[std::min<std::size_t>(runs_[r].first, n)];
-            const std::uint32_t end = r + 1 < runs_.size() ? new_id[std::min<std::size_t>(runs_[r + 1].first, n)]
-                                                           : new_id[n];
-            if (end <= first) continue;
-            runs.push_back(runs_[r]);
-            runs.back().first = first;
-        }
-        runs_ = std::move(runs);
-    }
-
-    Mesh& mesh_;
-    std::vector<VertexTapeRun>& runs_;
+    MeshArrays mesh_;
     const SimplifyOptions& options_;
+    std::span<const std::uint8_t> may_go_;
+    std::pmr::memory_resource* memory_;
     CornerTable table_;
     TriangleSampler sampler_;
-    HugePageVector<VertexFeature> features_;
-    HugePageVector<std::array<std::uint32_t, 2>> crease_;
-    HugePageVector<float> bound_;   // per triangle: how far it may stray from the surface
-    HugePageVector<State> state_;
-    HugePageVector<std::array<std::uint32_t, kMaxExcluded>> excluded_;
-    HugePageVector<std::uint8_t> excluded_count_;
-    HugePageVector<std::uint64_t> mark_;   // the lock that holds it
-    HugePageVector<std::uint8_t> queued_;  // in its region's queue
+    Scratch<VertexFeature> features_;
+    Scratch<std::uint8_t> planar_;   // flat_only: its triangles in one or two planes, and it may go
+    Scratch<std::array<std::uint32_t, 2>> crease_;
+    Scratch<float> bound_;   // per triangle: how far it may stray from the surface
+    Scratch<State> state_;
+    Scratch<std::array<std::uint32_t, kMaxExcluded>> excluded_;
+    Scratch<std::uint8_t> excluded_count_;
+    Scratch<std::uint64_t> mark_;   // the lock that holds it
+    Scratch<std::uint8_t> queued_;  // in its region's queue
 };
+
+// Writes what `table` left of `part` (none: the whole mesh) back into the mesh, in
+// place: the vertices left, in their order, and the triangles left, in theirs, the
+// part's as the table has them now.
+void put_back(Mesh& mesh, std::vector<VertexTapeRun>& runs, const CornerTable& table, const MeshPart* part,
+              std::pmr::memory_resource* memory) {
+    const std::size_t n = mesh.positions.size(), triangles = mesh.indices.size() / 3;
+    const auto vertex_of = [&](std::uint32_t v) { return part ? part->vertex_of[v] : v; };
+    Scratch<std::uint8_t> gone(n, 0, memory);
+    const std::size_t table_vertices = part ? part->vertex_of.size() : n;
+    for (std::uint32_t v = 0; v < table_vertices; ++v)
+        if (table.valence(v) == 0) gone[vertex_of(v)] = 1;
+    Scratch<std::uint32_t> new_id(n + 1, 0, memory);   // vertices kept before each
+    for (std::size_t v = 0; v < n; ++v) new_id[v + 1] = new_id[v] + (gone[v] ? 0 : 1);
+    for (std::size_t v = 0; v < n; ++v) {
+        if (gone[v]) continue;
+        mesh.positions[new_id[v]] = mesh.positions[v];
+        mesh.normals[new_id[v]] = mesh.normals[v];
+    }
+    mesh.positions.resize(new_id[n]);
+    mesh.normals.resize(new_id[n]);
+    // Per triangle of the table's, its row there, or none once it died.
+    constexpr std::uint32_t kDied = UINT32_MAX;
+    Scratch<std::uint32_t> row(table.triangle_count(), kDied, memory);
+    for (std::uint32_t t = 0; t < table.triangle_count(); ++t)
+        if (table.live(t)) row[table.input_triangle(t)] = t;
+    const std::span<const std::uint32_t> corners = table.corners();
+    std::size_t to = 0, next = 0;   // next: the part's next triangle
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const bool in_table = !part || (next < part->triangle_of.size() && part->triangle_of[next] == t);
+        if (!in_table) {
+            for (int c = 0; c < 3; ++c) mesh.indices[to++] = new_id[mesh.indices[3 * t + std::size_t(c)]];
+            continue;
+        }
+        const std::uint32_t r = row[part ? next++ : t];
+        if (r == kDied) continue;
+        for (int c = 0; c < 3; ++c) mesh.indices[to++] = new_id[vertex_of(corners[3 * std::size_t(r) + std::size_t(c)])];
+    }
+    mesh.indices.resize(to);
+    // Each run starts at the first vertex kept from it; runs left empty go.
+    std::vector<VertexTapeRun> kept;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const std::uint32_t first = new_id[std::min<std::size_t>(runs[r].first, n)];
+        const std::uint32_t end = r + 1 < runs.size() ? new_id[std::min<std::size_t>(runs[r + 1].first, n)] : new_id[n];
+        if (end <= first) continue;
+        kept.push_back(runs[r]);
+        kept.back().first = first;
+    }
+    runs = std::move(kept);
+}
 
 }  // namespace
 
@@ -416,7 +572,22 @@ SimplifyReport simplify_mesh(Mesh& mesh, std::vector<VertexTapeRun>& runs, const
     const Stopwatch watch;
     const int cores = tbb::info::default_concurrency();
     tbb::task_arena arena(options.threads > 0 ? std::min(options.threads, cores) : cores);
-    SimplifyReport report = arena.execute([&] { return Simplifier(mesh, runs, tape, options).run(); });
+    SimplifyReport report = arena.execute([&] {
+        HugePageArena memory;
+        if (!options.flat_only) {
+            Simplifier simplifier({mesh.positions, mesh.normals, mesh.indices}, runs, {}, {}, tape, options, &memory);
+            const SimplifyReport done = simplifier.run();
+            put_back(mesh, runs, simplifier.table(), nullptr, &memory);
+            return done;
+        }
+        const std::optional<MeshPart> part = flat_part(mesh, runs, &memory);
+        if (!part) return SimplifyReport{};
+        Simplifier simplifier({part->positions, part->normals, part->indices}, part->runs, part->elsewhere,
+                              part->may_go, tape, options, &memory);
+        const SimplifyReport done = simplifier.run();
+        put_back(mesh, runs, simplifier.table(), &*part, &memory);
+        return done;
+    });
     report.seconds = watch.seconds();
     return report;
 }

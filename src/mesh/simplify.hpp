@@ -49,7 +49,19 @@ struct SimplifyOptions {
     double cell = 0.0;           // the mesher's cell (MeshStats::cell_size): the sampling's scale
     std::optional<Bounds> cap;   // as MeshOptions::cap: the field is capped by this box
     int threads = 0;             // 0: all cores
+    // Only where the mesh is flat, what `imp mesh` does by default. A triangle is flat
+    // where one of its corners' normals is its own, to kFlatAngle (collapse_rules.hpp);
+    // a vertex may go where its triangles and its neighbours' are all flat and its own
+    // lie in one plane, or two (a crease between flat faces). So every triangle made
+    // has corners with the flat face's curvature, and colours stay as they were; the
+    // bands along creases stay as narrow as they were (CollapseMesh::keep_bands), and
+    // so does the shading. The rest of the mesh is neither read nor changed. A mesh with under kFlatShare of
+    // its triangles' corners agreeing in their normals is left as it is, at the cost
+    // of one pass over its triangles.
+    bool flat_only = false;
 };
+
+inline constexpr double kFlatShare = 0.01;
 
 struct SimplifyReport {
     std::size_t collapses = 0;

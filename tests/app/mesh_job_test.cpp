@@ -183,11 +183,13 @@ struct SeenSurface {
 
 class AutoRangeTest : public MeshJobTest {
 protected:
-    SeenSurface mesh_coloured(const Shape& s, ColorBy by, Colormap map, std::optional<Bounds> bounds = {}) {
+    SeenSurface mesh_coloured(const Shape& s, ColorBy by, Colormap map, std::optional<Bounds> bounds = {},
+                              std::optional<double> tolerance = {}) {
         MeshRequest request;
         request.output = (dir_ / "coloured.glb").string();
         request.resolution = 64;
         request.bounds = bounds;
+        request.tolerance = tolerance;
         request.coloring.by = by;
         request.coloring.colormap = map;
         const tinygltf::Model m = run_and_load(s, request);
@@ -200,10 +202,11 @@ protected:
         return seen;
     }
 
-    // Every vertex has the colour at t on the map, to well below what 8 bits resolve.
-    static void expect_one_colour(const SeenSurface& seen, Colormap map, double t) {
+    // Every vertex, of more than `vertices`, has the colour at t on the map, to well
+    // below what 8 bits resolve.
+    static void expect_one_colour(const SeenSurface& seen, Colormap map, double t, std::size_t vertices = 1000) {
         const glm::dvec3 want = srgb_to_linear(colormap_srgb(map, t));
-        ASSERT_GT(seen.curvature.size(), 1000u);
+        ASSERT_GT(seen.curvature.size(), vertices);
         for (std::size_t v = 0; v < seen.curvature.size(); ++v) {
             for (int c = 0; c < 3; ++c) {
                 ASSERT_NEAR(seen.colours[3 * v + c], want[c], 1e-5)
@@ -259,10 +262,17 @@ TEST_F(AutoRangeTest, SaddlesAreBlueAndConvexPartsRedOnCoolwarm) {
 TEST_F(AutoRangeTest, APlaneIsTheMiddleOfTheMap) {
     auto g = std::make_shared<Graph>();
     const Bounds box = Bounds::box({-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0});
-    const SeenSurface warm = mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::mean, Colormap::coolwarm, box);
+    // Uniform cells, and by default, where the plane's inside collapses to large
+    // triangles and the vertices left lie mostly where the box cuts it.
+    const SeenSurface warm =
+        mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::mean, Colormap::coolwarm, box, 0.0);
     expect_one_colour(warm, Colormap::coolwarm, 0.5);   // grey: flat
-    const SeenSurface viridis = mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::gauss, Colormap::viridis, box);
+    const SeenSurface viridis =
+        mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::gauss, Colormap::viridis, box, 0.0);
     expect_one_colour(viridis, Colormap::viridis, 0.5);
+    const SeenSurface merged = mesh_coloured(make_plane(g, {0.3, 0.2, 1.0}, 0.1), ColorBy::mean, Colormap::coolwarm, box);
+    EXPECT_LT(merged.curvature.size(), warm.curvature.size() / 4);
+    expect_one_colour(merged, Colormap::coolwarm, 0.5, 200);
 }
 
 }  // namespace
@@ -273,8 +283,9 @@ namespace {
 
 TEST_F(MeshJobTest, ToleranceMergesCellsAndSimplifyCollapsesTheRest) {
     // A box of uniform cells (--tolerance 0) is tens of thousands of triangles. By
-    // default its cells merge within 0.05 of a cell, which takes most of them; within
-    // a thousandth of the box's size, --simplify leaves two per face.
+    // default its cells merge within 0.05 of a cell and its flat faces collapse, and
+    // the bands along its edges into long triangles: under a thousand; within a
+    // thousandth of the box's size, --simplify leaves a few per face.
     auto g = std::make_shared<Graph>();
     const Shape box = make_box(g, {2.0, 2.0, 2.0});
     MeshRequest request;
@@ -293,7 +304,8 @@ TEST_F(MeshJobTest, ToleranceMergesCellsAndSimplifyCollapsesTheRest) {
     const auto triangles = [](const tinygltf::Model& m) {
         return m.accessors[m.meshes[0].primitives[0].indices].count / 3;
     };
-    EXPECT_LT(triangles(by_default) * 2, triangles(uniform));
+    EXPECT_LE(triangles(by_default) * 25, triangles(uniform));
+    EXPECT_LE(triangles(by_default), 1000u);
     EXPECT_GT(triangles(uniform), 20000u);
     EXPECT_LE(triangles(merged), 300u);
     // Every corner is still a vertex (the box's faces lie on grid planes here, so the

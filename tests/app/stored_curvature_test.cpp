@@ -20,6 +20,7 @@
 #include "export/vertex_colors.hpp"
 #include "query/curvature.hpp"
 #include "query/tape_memo.hpp"
+#include "tape/evaluators.hpp"
 
 namespace imp::cli {
 namespace {
@@ -45,6 +46,9 @@ const Case kCases[] = {
     {"blend", "blend_union(sphere(0.6).move(-0.45, 0, 0), cylinder(0.3, 1.6).move(0.45, 0, 0), 7)", nullptr, 64},
     {"gyroid_in_sphere", "gyroid(0.8, 0.08) & sphere(1.2)", nullptr, 72},
     {"machined_part", nullptr, "examples/machined_part.imp", 96},
+    // Flat faces that collapse, and the edges between them.
+    {"bored_box", "box([2.1, 1.6, 1.2]) - cylinder(0.4, 2)", nullptr, 64},
+    {"turned_box", "box(1).rotate([1, 1, 0], 30)", nullptr, 64},
     // Copies apart, meshed once and placed: each copy stores the first's values.
     {"placed_copies",
      "polar_array(smooth_union(cylinder(0.2, 0.8), sphere(0.3).move(0, 0, 0.4), 0.1).move(1.2, 0, 0), 6)"
@@ -237,6 +241,77 @@ TEST_P(StoredCurvature, MergedCellsStayWithinTheUniformMeshsRange) {
     const double slack = 0.01 * (uniform.second - uniform.first) + 1e-6;
     EXPECT_GE(merged.first, uniform.first - slack);
     EXPECT_LE(merged.second, uniform.second + slack);
+}
+
+// What a viewer shows inside a triangle is its corners' values interpolated: the
+// colour, and the normal it shades with. Larger triangles (merged cells, flat faces
+// collapsed) must not spread a curvature or a normal where the surface has another.
+// The area where the interpolated mean curvature at a triangle's centroid is off the
+// query there by a quarter of the legend's range or more, and the area where the
+// interpolated normal is more than 10 degrees off the field's, stay about the uniform
+// mesh's, which has such places only where the curvature or the normal jumps within a
+// cell (seams, creases).
+TEST_P(StoredCurvature, InterpolatedColoursAndNormalsStayAsRightAsTheUniformMeshs) {
+    Interpreter interpreter;
+    const Shape shape = shape_of(interpreter, GetParam());
+    const Tape field = compile_tape(shape);
+    struct Wrong {
+        double colour = 0.0, normal = 0.0;   // shares of the area
+    };
+    auto wrong_area = [&](std::optional<double> tolerance) {
+        tinygltf::Model m;
+        tinygltf::TinyGLTF loader;
+        std::string error, warning;
+        EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &error, &warning, mesh(shape, ColorBy::mean, 2, "glb", tolerance).string()))
+            << error;
+        const auto& primitive = m.meshes.at(0).primitives.at(0);
+        const std::vector<float> stored = floats(m, primitive.attributes.at("_CURVATURE"));
+        const std::vector<float> positions = floats(m, primitive.attributes.at("POSITION"));
+        const std::vector<float> normals = floats(m, primitive.attributes.at("NORMAL"));
+        const double span = m.asset.extras.Get("range").Get(1).GetNumberAsDouble() -
+                            m.asset.extras.Get("range").Get(0).GetNumberAsDouble();
+        const auto& indices = m.accessors[primitive.indices];
+        const auto& view = m.bufferViews[indices.bufferView];
+        std::vector<std::uint32_t> index(indices.count);
+        const unsigned char* at = m.buffers[view.buffer].data.data() + view.byteOffset + indices.byteOffset;
+        for (std::size_t i = 0; i < index.size(); ++i) {
+            if (indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+                std::uint16_t k;
+                std::memcpy(&k, at + 2 * i, sizeof k);
+                index[i] = k;
+            } else {
+                std::memcpy(&index[i], at + 4 * i, sizeof index[i]);
+            }
+        }
+        GradientEvaluator gradient(field);
+        const double min_cos = std::cos(10.0 * std::acos(-1.0) / 180.0);
+        Wrong wrong;
+        double total = 0.0;
+        for (std::size_t t = 0; t < index.size(); t += 3) {
+            glm::dvec3 p[3], n(0.0);
+            double h = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t v = index[t + std::size_t(c)];
+                p[c] = glm::dvec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+                n += glm::dvec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
+                h += stored[v] / 3.0;
+            }
+            const double area = glm::length(glm::cross(p[1] - p[0], p[2] - p[0])) / 2.0;
+            const glm::dvec3 centroid = (p[0] + p[1] + p[2]) / 3.0;
+            total += area;
+            const auto query = curvatures(field, centroid);
+            if (query && std::fabs(query->mean - h) >= 0.25 * span) wrong.colour += area;
+            const glm::dvec3 g = gradient.eval(centroid).grad;
+            if (glm::dot(g, n) < min_cos * glm::length(g) * glm::length(n)) wrong.normal += area;
+        }
+        wrong.colour /= total;
+        wrong.normal /= total;
+        return wrong;
+    };
+    const Wrong uniform = wrong_area(0.0);
+    const Wrong by_default = wrong_area(std::nullopt);
+    EXPECT_LE(by_default.colour, 1.5 * uniform.colour + 1e-3) << "of the area against " << uniform.colour;
+    EXPECT_LE(by_default.normal, 1.5 * uniform.normal + 1e-3) << "of the area against " << uniform.normal;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, StoredCurvature, ::testing::ValuesIn(kCases),

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -32,12 +33,14 @@ using test::Field;
 
 using test::cube_box;
 using test::dual_mesh;
+using test::merged_mesh;
 
-SimplifyReport simplify(const Field& f, MeshResult& r, double cells, int threads = 0) {
+SimplifyReport simplify(const Field& f, MeshResult& r, double cells, int threads = 0, bool flat_only = false) {
     SimplifyOptions o;
     o.tolerance = cells * r.stats.cell_size;
     o.cell = r.stats.cell_size;
     o.threads = threads;
+    o.flat_only = flat_only;
     return simplify_mesh(r.mesh, r.vertex_tapes, f.tape, o);
 }
 
@@ -140,6 +143,18 @@ TEST(Simplify, CornerTableWalksFansAndCollapsesEdges) {
     EXPECT_GT(t.signed_volume, 0.0);
 }
 
+// The cube of half-size 1, simplified from `before` triangles: at most 300, sound,
+// within 1e-3 of a cell of the cube, every corner a vertex to 1e-6.
+void expect_a_few_hundred_exact(const Field& f, const Mesh& mesh, double cell, std::size_t before) {
+    EXPECT_LE(mesh.triangle_count(), 300u) << "from " << before;
+    expect_sound(mesh, cell, 2);
+    EXPECT_LE(worst_deviation(f, mesh, cell), 1e-3);
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0);
+        EXPECT_LT(nearest_vertex(mesh, corner), 1e-6) << c;
+    }
+}
+
 TEST(Simplify, BoxComesOutInAFewHundredTriangles) {
     const Field f = test::cube(1.0);
     MeshResult r = dual_mesh(f, cube_box(1.3), 40);
@@ -147,12 +162,102 @@ TEST(Simplify, BoxComesOutInAFewHundredTriangles) {
     const double cell = r.stats.cell_size;
     const SimplifyReport report = simplify(f, r, 1e-3);
     EXPECT_EQ(report.collapses, r.stats.vertices - r.mesh.positions.size());
-    EXPECT_LE(r.mesh.triangle_count(), 300u) << "from " << before;
-    expect_sound(r.mesh, cell, 2);
-    EXPECT_LE(worst_deviation(f, r.mesh, cell), 1e-3);
-    for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 corner(c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0);
-        EXPECT_LT(nearest_vertex(r.mesh, corner), 1e-6) << c;
+    expect_a_few_hundred_exact(f, r.mesh, cell, before);
+}
+
+TEST(Simplify, CornerTableOfAPartClosesOnlyTheFansItHoldsWhole) {
+    // The octahedron less its two triangles at -x and -z (1 and 5): +z and +x keep
+    // their fans, the others have triangles outside and none.
+    const Mesh m = octahedron();
+    std::vector<std::uint32_t> part, outside(6, 0);
+    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const bool out = (m.indices[t] == 1 || m.indices[t + 1] == 1 || m.indices[t + 2] == 1) &&
+                         (m.indices[t] == 5 || m.indices[t + 1] == 5 || m.indices[t + 2] == 5);
+        for (int c = 0; c < 3; ++c) {
+            if (out) ++outside[m.indices[t + c]];
+            else part.push_back(m.indices[t + c]);
+        }
+    }
+    ASSERT_EQ(part.size(), 18u);
+    CornerTable table(part, m.positions.size(), outside);
+    Fan fan;
+    for (std::uint32_t v : {1u, 2u, 3u, 5u}) EXPECT_FALSE(table.fan(v, fan)) << v;
+    for (std::uint32_t v = 0; v < 6; ++v) EXPECT_EQ(table.valence(v), 4u) << v;
+    ASSERT_TRUE(table.fan(0, fan));
+    ASSERT_TRUE(table.fan(4, fan));
+    // +z into +x: +y and -y lose a triangle each, -x keeps its four.
+    table.collapse(4, fan, fan.find(0));
+    EXPECT_EQ(table.valence(0), 4u);
+    EXPECT_EQ(table.valence(1), 4u);
+    EXPECT_EQ(table.valence(2), 3u);
+    EXPECT_EQ(table.valence(3), 3u);
+    EXPECT_EQ(table.valence(4), 0u);
+    EXPECT_FALSE(table.fan(1, fan));
+    ASSERT_TRUE(table.fan(0, fan));
+    EXPECT_EQ(fan.size, 4);
+    EXPECT_GE(fan.find(1), 0) << "-x is now a neighbour of +x";
+}
+
+TEST(Simplify, FlatOnlyTakesABoxToAFewHundredTriangles) {
+    // What imp mesh does by default: a box's faces are flat, so nearly all of its
+    // vertices may go, and those along its edges slide along them.
+    const Field f = test::cube(1.0);
+    MeshResult r = merged_mesh(f, cube_box(1.3), 40, 0.05);
+    const std::size_t before = r.mesh.triangle_count();
+    ASSERT_GT(before, 3000u);
+    const double cell = r.stats.cell_size;
+    simplify(f, r, 0.05, 0, true);
+    expect_a_few_hundred_exact(f, r.mesh, cell, before);
+}
+
+TEST(Simplify, FlatOnlyLeavesCurvedSurfacesAsTheyAre) {
+    // A sphere has no flat triangles: the mesh stays as it is, bit for bit.
+    const Field sphere = test::sphere(0.8, {0.1, -0.05, 0.02});
+    MeshResult r = merged_mesh(sphere, cube_box(1.0), 48, 0.05);
+    const Mesh before = r.mesh;
+    EXPECT_EQ(simplify(sphere, r, 0.05, 0, true).collapses, 0u);
+    EXPECT_TRUE(test::same_mesh(r.mesh, before));
+    // The pierced cube: only vertices on its faces go. Every vertex off them stays
+    // (with its normal, in the same order), and so does every triangle none of whose
+    // corners went.
+    const Field pierced = test::pierced_cube(0.8, 0.4);
+    MeshResult p = merged_mesh(pierced, cube_box(1.0), 64, 0.05);
+    const Mesh was = p.mesh;
+    const double cell = p.stats.cell_size;
+    const double deviation = worst_deviation(pierced, was, cell);
+    simplify(pierced, p, 0.05, 0, true);
+    EXPECT_LE(p.mesh.triangle_count() * 3, was.triangle_count() * 2) << p.mesh.triangle_count() << " of " << was.triangle_count();
+    expect_sound(p.mesh, cell, -8);
+    EXPECT_LE(worst_deviation(pierced, p.mesh, cell), std::max(0.05, deviation) * (1.0 + 1e-3));
+    const auto on_a_face = [](glm::vec3 v) {
+        return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}) > 0.8f - 1e-6f;
+    };
+    std::vector<std::uint32_t> now(was.positions.size(), UINT32_MAX);   // each old vertex's id now
+    std::size_t at = 0;
+    for (std::size_t v = 0; v < was.positions.size() && at < p.mesh.positions.size(); ++v) {
+        if (was.positions[v] != p.mesh.positions[at]) continue;
+        EXPECT_EQ(was.normals[v], p.mesh.normals[at]);
+        now[v] = std::uint32_t(at++);
+    }
+    ASSERT_EQ(at, p.mesh.positions.size()) << "the vertices left are not the mesher's, in order";
+    std::size_t kept_off_faces = 0;
+    for (std::size_t v = 0; v < was.positions.size(); ++v) {
+        if (on_a_face(was.positions[v])) continue;
+        EXPECT_NE(now[v], UINT32_MAX) << "vertex " << v << " off the faces went";
+        ++kept_off_faces;
+    }
+    EXPECT_GT(kept_off_faces, 1000u);
+    std::vector<std::array<std::uint32_t, 3>> triangles_now;
+    for (std::size_t t = 0; t < p.mesh.indices.size(); t += 3)
+        triangles_now.push_back({p.mesh.indices[t], p.mesh.indices[t + 1], p.mesh.indices[t + 2]});
+    std::sort(triangles_now.begin(), triangles_now.end());
+    for (std::size_t t = 0; t < was.indices.size(); t += 3) {
+        const std::array<std::uint32_t, 3> kept = {now[was.indices[t]], now[was.indices[t + 1]], now[was.indices[t + 2]]};
+        if (std::find(kept.begin(), kept.end(), UINT32_MAX) != kept.end()) continue;
+        if (on_a_face(was.positions[was.indices[t]]) && on_a_face(was.positions[was.indices[t + 1]]) &&
+            on_a_face(was.positions[was.indices[t + 2]]))
+            continue;   // may have changed where its neighbours went
+        EXPECT_TRUE(std::binary_search(triangles_now.begin(), triangles_now.end(), kept)) << "triangle " << t / 3;
     }
 }
 
@@ -280,12 +385,16 @@ TEST(Simplify, SameMeshOnOneAndTwoThreads) {
     // Large enough for many cubes of work.
     const Field f = test::pierced_cube(0.8, 0.4);
     const MeshResult meshed = dual_mesh(f, cube_box(1.0), 160);
-    MeshResult one = meshed;
-    simplify(f, one, 0.05, 1);
-    for (int threads : {2, 4}) {
-        MeshResult other = meshed;
-        simplify(f, other, 0.05, threads);
-        EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
+    for (const bool flat_only : {false, true}) {
+        SCOPED_TRACE(flat_only ? "flat only" : "everywhere");
+        MeshResult one = meshed;
+        simplify(f, one, 0.05, 1, flat_only);
+        EXPECT_LT(one.mesh.triangle_count(), meshed.mesh.triangle_count());
+        for (int threads : {2, 4}) {
+            MeshResult other = meshed;
+            simplify(f, other, 0.05, threads, flat_only);
+            EXPECT_TRUE(test::same_mesh(one.mesh, other.mesh)) << threads;
+        }
     }
 }
 
@@ -309,9 +418,13 @@ TEST(Simplify, VertexTapeRunsFollowTheKeptVertices) {
     // The pierced cube's bricks get tapes of their own; after simplifying, each kept
     // vertex's run must still hold a tape that equals the whole one where it lies.
     const Field f = test::pierced_cube(0.8, 0.4);
+    for (const bool flat_only : {false, true}) {
+    SCOPED_TRACE(flat_only ? "flat only" : "everywhere");
     MeshResult r = dual_mesh(f, cube_box(1.0), 48);
     ASSERT_GT(r.vertex_tapes.size(), 1u);
-    simplify(f, r, 0.05);
+    const std::size_t before = r.mesh.positions.size();
+    simplify(f, r, 0.05, 0, flat_only);
+    ASSERT_LT(r.mesh.positions.size(), before);
     const auto& runs = r.vertex_tapes;
     ASSERT_FALSE(runs.empty());
     EXPECT_EQ(runs.front().first, 0u);
@@ -332,6 +445,7 @@ TEST(Simplify, VertexTapeRunsFollowTheKeptVertices) {
         }
     }
     EXPECT_GT(own_tape, r.mesh.positions.size() / 2);
+    }
 }
 
 TEST(Simplify, RejectsBadOptions) {
