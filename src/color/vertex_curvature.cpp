@@ -113,6 +113,29 @@ double at_marked_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& je
     return off_crease(jet, rule, feature);
 }
 
+// How far off the surface a singular vertex may lie and still take the value of the
+// crease nearest it, in cells: the dual mesher holds a vertex 2e-4 of a cell inside
+// its cell, off the surface where a face lies on a grid plane.
+constexpr double kHeldOffCells = 1e-3;
+
+// A singular mesh vertex off the surface by a hair, next to a convex crease, lies on
+// the rounded level set of the distance outside the crease, curved on its own distance
+// rather than the surface's. Where the surface point nearest it (a Newton step) is on
+// a crease, it takes that crease's value, as a vertex on the crease would.
+std::optional<double> nearest_crease(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& jet, const Rule& rule,
+                                     SurfaceFeature& feature) {
+    const double g2 = glm::dot(jet.grad, jet.grad);
+    if (!(g2 > 0.0) || jet.value == 0.0) return std::nullopt;
+    const glm::dvec3 step = jet.value * jet.grad / g2;
+    if (!(glm::length(step) <= kHeldOffCells * rule.cell)) return std::nullopt;
+    const glm::dvec3 q = p - step;
+    branches.eval(q, crease_tolerance(q, rule.cell));
+    const auto crease = crease_after(branches, q, rule.cell);
+    if (!crease) return std::nullopt;
+    feature = crease->feature;
+    return value_of_kind(crease->sharpest, rule.kind);
+}
+
 // The batch marks ties within this many times the crease tolerance, so that rounding
 // in its arithmetic does not hide one the branch search would find.
 constexpr double kNominationMargin = 2.0;
@@ -136,6 +159,13 @@ void curvatures_of(BatchJetEvaluator& jets, const Tape& tape, const Tape& whole_
         result.values[i] = w.tied[k] ? at_marked_point(w.branches_for(tape, whole_tape), glm::dvec3(points[i]),
                                                        w.out[k], rule, feature)
                                      : off_crease(w.out[k], rule, feature);
+        if (feature != SurfaceFeature::singular) continue;
+        SurfaceFeature nearest = feature;
+        if (const auto value = nearest_crease(w.branches_for(whole_tape, whole_tape), glm::dvec3(points[i]), w.out[k],
+                                              rule, nearest)) {
+            result.values[i] = *value;
+            feature = nearest;
+        }
     }
 }
 

@@ -50,6 +50,46 @@ TEST_F(FeatureVertices, BoxCornersAndEdgesAreFlatAndMarked) {
     }
 }
 
+TEST_F(FeatureVertices, VerticesHeldJustOffAConvexEdgeTakeTheEdgesValue) {
+    // Outside a box's edge its distance is rounded: a point there lies on a level set
+    // curved on its own distance. The dual mesher holds vertices 2e-4 of a cell inside
+    // their cells, so where the faces lie on grid planes the vertices on the edges sit
+    // that far outside them, and are flat edges all the same.
+    const Tape box = compile_tape(make_box(g, {2, 2, 2}));
+    const float off = static_cast<float>(2e-4 * kCell);
+    const std::vector<glm::vec3> points = {
+        {1 + off, 1 + off, 0.3f},          // off an edge
+        {1 + off, 1 + off, 1 + off},       // off a corner
+        {-0.4f, 1 + off, -1 - off},        // off another edge
+        {1 + 0.1f * float(kCell), 1, 0.3f},   // a tenth of a cell off: its own, resolved
+        {1 + 2e-3f * float(kCell), 1 + 2e-3f * float(kCell), 0.3f},   // too far off to be held
+    };
+    for (CurvatureKind kind : {CurvatureKind::mean, CurvatureKind::gauss, CurvatureKind::max, CurvatureKind::min}) {
+        const VertexCurvatures v = at(box, points, kind);
+        EXPECT_EQ(v.features[0], SurfaceFeature::edge);
+        EXPECT_EQ(v.features[1], SurfaceFeature::corner);
+        EXPECT_EQ(v.features[2], SurfaceFeature::edge);
+        for (int i = 0; i < 3; ++i) EXPECT_EQ(v.values[i], 0.0) << i;
+        EXPECT_EQ(v.features[3], SurfaceFeature::smooth);
+        EXPECT_EQ(v.features[4], SurfaceFeature::singular);
+    }
+    // A box whose faces lie on grid planes, meshed: every vertex on an edge or corner
+    // stores 0, and none is singular.
+    MeshOptions o;
+    o.box = Bounds::box(glm::dvec3(-1.25), glm::dvec3(1.25));
+    o.resolution = 40;
+    const MeshResult r = mesh_tape(box, o);
+    const VertexCurvatures v = vertex_curvatures_and_features_for(box, r, ColorBy::mean);
+    std::size_t on_features = 0;
+    for (std::size_t i = 0; i < v.values.size(); ++i) {
+        ASSERT_NE(v.features[i], SurfaceFeature::singular) << "vertex " << i << " at " << r.mesh.positions[i].x << ", "
+                                                           << r.mesh.positions[i].y << ", " << r.mesh.positions[i].z;
+        EXPECT_EQ(v.values[i], 0.0) << i;
+        on_features += v.features[i] != SurfaceFeature::smooth;
+    }
+    EXPECT_GT(on_features, 12u * 30u);
+}
+
 TEST_F(FeatureVertices, RimOfABoreTakesTheBoresCurvature) {
     const Tape bored = compile_tape(shape_difference(make_box(g, {2, 2, 2}), make_infinite_cylinder(g, 0.5)));
     std::vector<glm::vec3> points;
