@@ -31,10 +31,13 @@ NodeId slab_distance(Graph& g, std::initializer_list<NodeId> q) {
     // The textbook form is min(max q_i, 0) + |max(q, 0)|. Exactly on a face both terms
     // have a kink (max q_i = 0 and |max(q, 0)| = sqrt(0)), and derivatives there would
     // be 0 or 0/0. So the square root is kept away from 0 (the sum never drops below
-    // 1e-200, which also keeps sqrt's second derivative finite) and the inside term
-    // switches at 1e-100 instead of 0, where the outside term is the constant 1e-100:
-    // on a face the inside term is the one that moves, with the face's normal. Values
-    // move by 2e-100 at most.
+    // 4e-200, which also keeps sqrt's second derivative finite) and the inside term
+    // switches at 1e-100 instead of 0, where the outside term is the constant 2e-100:
+    // on a face the inside term is the one that moves, with the face's normal. A slab
+    // distance of slab distances (an extruded rectangle) meets q_i = 2e-100 on the
+    // inner one's faces: there the outside term moves instead, and the inside term is
+    // the constant (ties take the first operand, and constants go second). Either way
+    // one term moves with the face's normal. Values move by 3e-100 at most.
     constexpr double kTiny = 1e-100;
     const NodeId zero = g.constant(0.0);
     NodeId largest = kNoNode, sum = zero;
@@ -42,7 +45,7 @@ NodeId slab_distance(Graph& g, std::initializer_list<NodeId> q) {
         largest = largest == kNoNode ? qi : g.max(largest, qi);
         sum = g.add(sum, g.square(g.max(qi, zero)));
     }
-    const NodeId outside = g.sqrt(g.max(sum, g.constant(kTiny * kTiny)));
+    const NodeId outside = g.sqrt(g.max(sum, g.constant(4.0 * kTiny * kTiny)));
     return g.add(g.min(largest, g.constant(kTiny)), outside);
 }
 

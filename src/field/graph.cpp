@@ -75,9 +75,12 @@ NodeId Graph::binary(Op op, NodeId a, NodeId b) {
         break;
     default: break;
     }
-    // Commutative ops get a canonical operand order, so a|b and b|a share a node.
+    // Commutative ops get a canonical operand order, so a|b and b|a share a node. A
+    // constant goes second: a tie of min or max takes the first operand, and the
+    // guards that keep a distance off its kinks (slab_distance) want the term that
+    // moves, whichever node was made first.
     bool commutative = op == Op::Add || op == Op::Mul || op == Op::Min || op == Op::Max;
-    if (commutative && b < a) std::swap(a, b);
+    if (commutative && (is_constant(a) != is_constant(b) ? is_constant(a) : b < a)) std::swap(a, b);
     return intern({op, a, b});
 }
 

@@ -89,6 +89,23 @@ TEST_F(Gradient, BoxesAndCappedCylindersHaveNormalsExactlyOnTheirFaces) {
     EXPECT_NEAR(curvatures(r, on_edge)->mean, 2.0, 1e-9);
 }
 
+TEST_F(Gradient, ExtrudedRectanglesHaveUnitGradientsExactlyOnTheirFaces) {
+    // A slab distance of a slab distance: on the rectangle's faces the inner distance
+    // is its guard's tiny value, not 0, and one of the outer guard's terms must still
+    // move with the face.
+    const Tape e = compile_tape(extrude_profile(make_rect(g, {1.0, 0.78}), 0.3));
+    const std::pair<glm::dvec3, glm::dvec3> faces[] = {
+        {{0.1, 0.39, 0.1}, {0, 1, 0}},   {{0.1, -0.39, 0.2}, {0, -1, 0}}, {{0.5, 0.1, 0.1}, {1, 0, 0}},
+        {{-0.5, -0.2, 0.25}, {-1, 0, 0}}, {{0.1, 0.1, 0.3}, {0, 0, 1}},    {{-0.2, 0.3, 0.0}, {0, 0, -1}},
+    };
+    for (const auto& [p, n] : faces) {
+        EXPECT_VEC_NEAR(*gradient(e, p), n, 1e-15);
+        const auto c = curvatures(e, p);
+        ASSERT_TRUE(c.has_value()) << p.x << ", " << p.y << ", " << p.z;
+        EXPECT_EQ(c->mean, 0.0);
+    }
+}
+
 TEST_F(Gradient, CentralDifferenceIsExactForQuadrics) {
     const Tape q = compile_tape(make_quadric(g, {1, -0.5, 0.25, 2, 3, 0.75, -1, -2, 0.5, -4}));
     const glm::dvec3 p(0.4, 0.1, -0.6);
