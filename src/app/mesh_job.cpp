@@ -160,7 +160,8 @@ int run_mesh_job(const Shape& shape, const MeshRequest& request, std::ostream& o
         std::string deviation;
         const double cell = result.stats.cell_size;
         if (request.stats) {
-            const double strays = largest_deviation(result.mesh, meshed_tape, result.vertex_tapes);
+            const double strays = largest_deviation(result.mesh, meshed_tape, result.vertex_tapes,
+                                                    request.cap ? std::optional<Bounds>(meshed_box) : std::nullopt);
             deviation = fmt::format("{:.3g} ({:.3g} of a cell)", strays, strays / cell);
         }
 

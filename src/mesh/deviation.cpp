@@ -7,7 +7,7 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
-#include "tape/evaluators.hpp"
+#include "mesh/mesh_field.hpp"
 
 namespace imp {
 
@@ -23,10 +23,10 @@ struct Samples {
     }
 };
 
-double worst_of(const Tape& tape, Samples& s, std::size_t n) {
+double worst_of(const Tape& tape, const std::optional<Bounds>& cap, Samples& s, std::size_t n) {
     if (n == 0) return 0.0;
-    BatchGradientEvaluator eval(tape);
-    eval.eval(s.xs.data(), s.ys.data(), s.zs.data(), n, s.value.data(), s.gx.data(), s.gy.data(), s.gz.data());
+    MeshField field(tape, cap);
+    field.gradients(s.xs.data(), s.ys.data(), s.zs.data(), n, s.value.data(), s.gx.data(), s.gy.data(), s.gz.data());
     double worst = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double g = std::sqrt(double(s.gx[i]) * s.gx[i] + double(s.gy[i]) * s.gy[i] + double(s.gz[i]) * s.gz[i]);
@@ -38,7 +38,8 @@ double worst_of(const Tape& tape, Samples& s, std::size_t n) {
 
 }  // namespace
 
-double largest_deviation(const Mesh& mesh, const Tape& tape, std::span<const VertexTapeRun> runs) {
+double largest_deviation(const Mesh& mesh, const Tape& tape, std::span<const VertexTapeRun> runs,
+                         std::optional<Bounds> cap) {
     const std::size_t triangles = mesh.triangle_count();
     tbb::combinable<double> worst([] { return 0.0; });
     tbb::parallel_for(std::size_t{0}, (triangles + kChunk - 1) / kChunk, [&](std::size_t chunk) {
@@ -73,7 +74,7 @@ double largest_deviation(const Mesh& mesh, const Tape& tape, std::span<const Ver
                 s.ys[i - from] = points[i].second.y;
                 s.zs[i - from] = points[i].second.z;
             }
-            local = std::max(local, worst_of(*points[from].first, s, to - from));
+            local = std::max(local, worst_of(*points[from].first, cap, s, to - from));
             from = to;
         }
         worst.local() = std::max(worst.local(), local);

@@ -281,6 +281,28 @@ TEST_F(AutoRangeTest, APlaneIsTheMiddleOfTheMap) {
 namespace imp::cli {
 namespace {
 
+TEST_F(MeshJobTest, StatsMeasureACappedMeshAgainstTheCappedField) {
+    // A sphere cut by the box and closed on its faces: the caps lie on the box, not on
+    // the sphere, and --stats measures them against the field the mesher followed.
+    auto g = std::make_shared<Graph>();
+    MeshRequest request;
+    request.resolution = 48;
+    request.bounds = Bounds::box(glm::dvec3(-1.0), glm::dvec3(1.0));
+    request.cap = true;
+    request.stats = true;
+    request.quiet = true;
+    request.coloring.by = ColorBy::none;
+    request.output = (dir_ / "capped.glb").string();
+    std::ostringstream out, err;
+    ASSERT_EQ(run_mesh_job(make_sphere(g, 1.2), request, out, err), 0) << err.str();
+    const std::string stats = out.str();
+    const std::size_t at = stats.find("deviation");
+    ASSERT_NE(at, std::string::npos) << stats;
+    const std::size_t open = stats.find('(', at);
+    const double cells = std::stod(stats.substr(open + 1));
+    EXPECT_LT(cells, 0.1) << stats.substr(at, stats.find('\n', at) - at);
+}
+
 TEST_F(MeshJobTest, ToleranceMergesCellsAndSimplifyCollapsesTheRest) {
     // A box of uniform cells (--tolerance 0) is tens of thousands of triangles. By
     // default its cells merge within 0.05 of a cell and its flat faces collapse, and
