@@ -46,7 +46,8 @@ struct CollapseMesh {
     std::uint32_t region = 0;
     // Where set, the shading stays: a new triangle whose corners' normals part (it lies
     // along a crease, whose vertices' normals are their sides' mean) may reach no
-    // farther across the crease than the removed vertex's triangles did (band_width).
+    // farther across the crease (band_width) than the removed vertex's triangles did,
+    // or than uniform cells' bands do, and none may have a corner of the features.
     bool keep_bands = false;
 };
 

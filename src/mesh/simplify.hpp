@@ -54,10 +54,10 @@ struct SimplifyOptions {
     // a vertex may go where its triangles and its neighbours' are all flat and its own
     // lie in one plane, or two (a crease between flat faces). So every triangle made
     // has corners with the flat face's curvature, and colours stay as they were; the
-    // bands along creases stay as narrow as they were (CollapseMesh::keep_bands), and
-    // so does the shading. The rest of the mesh is neither read nor changed. A mesh with under kFlatShare of
-    // its triangles' corners agreeing in their normals is left as it is, at the cost
-    // of one pass over its triangles.
+    // bands along creases stay about as narrow as they were (CollapseMesh::keep_bands),
+    // and so does the shading. The rest of the mesh is neither read nor changed. A mesh
+    // with under kFlatShare of its triangles' corners agreeing in their normals is left
+    // as it is, at the cost of one pass over its triangles.
     bool flat_only = false;
 };
 
