@@ -91,10 +91,11 @@ double value_of_kind(const Curvatures& c, CurvatureKind kind) {
 double off_crease(const Jet& jet, const Rule& rule, SurfaceFeature& feature) {
     if (rule.cell == 0.0) return curvature_or_nan(jet, rule.kind);
     const auto value = curvature_from_jet(jet, rule.kind);
-    if (value && surely_resolved(jet, rule.cell)) return *value;
-    // The same value from all four curvatures (bit for bit), which singularity needs.
+    if (value && surely_resolved(jet, rule.cell) && !may_be_flat(*value, rule.kind, rule.cell)) return *value;
+    // The same value from all four curvatures (bit for bit), which singularity and
+    // flatness need.
     const auto c = curvatures_from_jet(jet);
-    if (c && !unresolved(*c, rule.cell)) return value_of_kind(*c, rule.kind);
+    if (c && !unresolved(*c, rule.cell)) return value_of_kind(flattened(*c, rule.cell), rule.kind);
     feature = SurfaceFeature::singular;
     return c ? value_of_kind(resolved(*c, rule.cell), rule.kind) : std::numeric_limits<double>::quiet_NaN();
 }
@@ -108,7 +109,7 @@ double at_marked_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& je
     branches.eval(p, crease_tolerance(p, rule.cell));
     if (const auto crease = crease_after(branches, p, rule.cell)) {
         feature = crease->feature;
-        return value_of_kind(crease->sharpest, rule.kind);
+        return value_of_kind(flattened(crease->sharpest, rule.cell), rule.kind);
     }
     return off_crease(jet, rule, feature);
 }
@@ -133,7 +134,7 @@ std::optional<double> nearest_crease(BranchJetEvaluator& branches, glm::dvec3 p,
     const auto crease = crease_after(branches, q, rule.cell);
     if (!crease) return std::nullopt;
     feature = crease->feature;
-    return value_of_kind(crease->sharpest, rule.kind);
+    return value_of_kind(flattened(crease->sharpest, rule.cell), rule.kind);
 }
 
 // The batch marks ties within this many times the crease tolerance, so that rounding

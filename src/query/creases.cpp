@@ -72,6 +72,19 @@ Curvatures resolved(const Curvatures& c, double cell) {
     return r;
 }
 
+Curvatures flattened(const Curvatures& c, double cell) {
+    const double flat = kFlatCurvature / cell;
+    if (!(std::fabs(c.k1) < flat && std::fabs(c.k2) < flat)) return c;
+    Curvatures f = c;
+    f.mean = f.gauss = f.k1 = f.k2 = 0.0;
+    return f;
+}
+
+bool may_be_flat(double value, CurvatureKind kind, double cell) {
+    const double flat = kFlatCurvature / cell;
+    return std::fabs(value) < (kind == CurvatureKind::gauss ? flat * flat : flat);
+}
+
 bool may_lie_on_crease(BranchJetEvaluator& eval, glm::dvec3 p, double cell) {
     const auto gradients = eval.side_gradients(p, crease_tolerance(p, cell));
     if (!gradients) return true;

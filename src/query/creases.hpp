@@ -41,6 +41,10 @@ inline constexpr double kCreaseTolerance = 1e-6;
 inline constexpr double kCreaseAngle = 1e-3;
 // The sharpest curvature a mesh of cell size h resolves is this / h.
 inline constexpr double kResolvedCurvature = 100.0;
+// The flattest curvature a mesh of cell size h tells from none is this / h (a radius of
+// ten million cells): where both principal curvatures are below it, they are rounding
+// (a turned box's faces hold some) and the point is flat.
+inline constexpr double kFlatCurvature = 1e-7;
 
 // How near a tie a point counts as on it, as a distance: kCreaseTolerance
 // max(|p|_inf, cell), with cell the mesh's cell size (0 for a point query).
@@ -76,5 +80,11 @@ bool surely_resolved(const Jet& jet, double cell);
 // c scaled down to what a mesh of cell size `cell` resolves, as above; c itself where
 // it is resolved.
 Curvatures resolved(const Curvatures& c, double cell);
+
+// c as 0 where a mesh of cell size `cell` cannot tell either principal curvature from
+// 0; c itself, bit for bit, elsewhere.
+Curvatures flattened(const Curvatures& c, double cell);
+// Whether a value of curvature `kind` may be of such a flat point.
+bool may_be_flat(double value, CurvatureKind kind, double cell);
 
 }  // namespace imp

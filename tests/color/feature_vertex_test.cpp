@@ -90,6 +90,32 @@ TEST_F(FeatureVertices, VerticesHeldJustOffAConvexEdgeTakeTheEdgesValue) {
     EXPECT_GT(on_features, 12u * 30u);
 }
 
+TEST_F(FeatureVertices, RoundingOnFlatFacesIsZero) {
+    // A turned box's faces: the rotation leaves the Hessians rounding of 1e-9 to 1e-7,
+    // which the automatic range would spread over the whole colormap. Where both
+    // principal curvatures are below kFlatCurvature / cell, all four are 0.
+    const Tape turned = compile_tape(rotate_shape(make_box(g, {1, 1, 1}), {1, 1, 0}, 30.0));
+    MeshOptions o;
+    o.box = Bounds::box(glm::dvec3(-1), glm::dvec3(1));
+    o.resolution = 48;
+    const MeshResult r = mesh_tape(turned, o);
+    const HugePageVector<double> plain = vertex_curvatures(turned, r.mesh.positions, r.vertex_tapes, CurvatureKind::mean);
+    std::size_t rounding = 0;
+    for (double h : plain) rounding += h != 0.0 && std::fabs(h) < 1e-6 ? 1 : 0;
+    EXPECT_GT(rounding, 100u) << "the faces hold no rounding to clear";
+    for (ColorBy by : {ColorBy::mean, ColorBy::gauss, ColorBy::kmax, ColorBy::kmin}) {
+        const VertexCurvatures v = vertex_curvatures_and_features_for(turned, r, by);
+        for (std::size_t i = 0; i < v.values.size(); ++i) {
+            if (v.features[i] == SurfaceFeature::singular) continue;
+            ASSERT_EQ(v.values[i], 0.0) << "vertex " << i << " of kind " << static_cast<int>(by);
+        }
+    }
+    // A sphere of a thousand cells' radius is still curved.
+    const Tape large = compile_tape(make_sphere(g, 1000 * kCell));
+    const std::vector<glm::vec3> points = {{float(1000 * kCell), 0, 0}, {0, 0, float(-1000 * kCell)}};
+    for (double h : at(large, points, CurvatureKind::mean).values) EXPECT_NEAR(h, 1.0 / (1000 * kCell), 1e-9);
+}
+
 TEST_F(FeatureVertices, RimOfABoreTakesTheBoresCurvature) {
     const Tape bored = compile_tape(shape_difference(make_box(g, {2, 2, 2}), make_infinite_cylinder(g, 0.5)));
     std::vector<glm::vec3> points;
