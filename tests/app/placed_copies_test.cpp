@@ -16,6 +16,7 @@
 #include <tiny_gltf.h>
 
 #include "app/mesh_copies.hpp"
+#include "gltf_arrays.hpp"
 #include "app/mesh_job.hpp"
 #include "eval/interpreter.hpp"
 #include "field/copy_pattern.hpp"
@@ -63,27 +64,10 @@ protected:
         const auto& primitive = m.meshes.at(0).primitives.at(0);
         Written w;
         w.stats = out.str();
-        const auto bytes = [&m](int accessor) {
-            const auto& a = m.accessors[accessor];
-            const auto& view = m.bufferViews[a.bufferView];
-            return std::pair(m.buffers[view.buffer].data.data() + view.byteOffset + a.byteOffset, a.count);
-        };
-        const auto [positions, vertices] = bytes(primitive.attributes.at("POSITION"));
-        w.mesh.positions.resize(vertices);
-        std::memcpy(w.mesh.positions.data(), positions, vertices * sizeof(glm::vec3));
-        // 16-bit indices where they suffice.
-        const auto [indices, count] = bytes(primitive.indices);
-        const bool wide = m.accessors[primitive.indices].componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-        for (std::size_t i = 0; i < count; ++i) {
-            std::uint32_t index = 0;
-            if (wide) std::memcpy(&index, indices + 4 * i, 4);
-            else {
-                std::uint16_t narrow = 0;
-                std::memcpy(&narrow, indices + 2 * i, 2);
-                index = narrow;
-            }
-            w.mesh.indices.push_back(index);
-        }
+        const std::vector<float> positions = test::gltf_floats(m, primitive.attributes.at("POSITION"));
+        w.mesh.positions.resize(positions.size() / 3);
+        std::memcpy(w.mesh.positions.data(), positions.data(), positions.size() * sizeof(float));
+        for (const std::uint32_t index : test::gltf_indices(m, primitive.indices)) w.mesh.indices.push_back(index);
         return w;
     }
 

@@ -16,6 +16,7 @@
 #include <tiny_gltf.h>
 
 #include "app/mesh_job.hpp"
+#include "gltf_arrays.hpp"
 #include "eval/interpreter.hpp"
 #include "export/vertex_colors.hpp"
 #include "query/curvature.hpp"
@@ -87,14 +88,6 @@ Shape shape_of(Interpreter& interpreter, const Case& c) {
     return run.value->as_shape();
 }
 
-std::vector<float> floats(const tinygltf::Model& m, int accessor_index) {
-    const auto& a = m.accessors[accessor_index];
-    const auto& view = m.bufferViews[a.bufferView];
-    const auto& buffer = m.buffers[view.buffer];
-    std::vector<float> out(a.count * tinygltf::GetNumComponentsInType(a.type));
-    std::memcpy(out.data(), buffer.data.data() + view.byteOffset + a.byteOffset, out.size() * sizeof(float));
-    return out;
-}
 
 // A binary little-endian PLY's vertex positions and curvature property.
 struct PlyVertices {
@@ -175,9 +168,9 @@ TEST_P(StoredCurvature, EveryVertexStoresTheQueryAtItsPosition) {
             ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &error, &warning, mesh(shape, kind.by, threads, "glb").string()))
                 << error;
             const auto& attributes = m.meshes.at(0).primitives.at(0).attributes;
-            const std::vector<float> stored = floats(m, attributes.at("_CURVATURE"));
-            const std::vector<float> positions = floats(m, attributes.at("POSITION"));
-            const std::vector<float> colors = floats(m, attributes.at("COLOR_0"));
+            const std::vector<float> stored = test::gltf_floats(m, attributes.at("_CURVATURE"));
+            const std::vector<float> positions = test::gltf_floats(m, attributes.at("POSITION"));
+            const std::vector<float> colors = test::gltf_floats(m, attributes.at("COLOR_0"));
             const auto& legend = m.asset.extras;
             const Colormap map = parse_colormap(legend.Get("colormap").Get<std::string>());
             const ColorRange range{legend.Get("range").Get(0).GetNumberAsDouble(),
@@ -265,24 +258,12 @@ TEST_P(StoredCurvature, InterpolatedColoursAndNormalsStayAsRightAsTheUniformMesh
         EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &error, &warning, mesh(shape, ColorBy::mean, 2, "glb", tolerance).string()))
             << error;
         const auto& primitive = m.meshes.at(0).primitives.at(0);
-        const std::vector<float> stored = floats(m, primitive.attributes.at("_CURVATURE"));
-        const std::vector<float> positions = floats(m, primitive.attributes.at("POSITION"));
-        const std::vector<float> normals = floats(m, primitive.attributes.at("NORMAL"));
+        const std::vector<float> stored = test::gltf_floats(m, primitive.attributes.at("_CURVATURE"));
+        const std::vector<float> positions = test::gltf_floats(m, primitive.attributes.at("POSITION"));
+        const std::vector<float> normals = test::gltf_floats(m, primitive.attributes.at("NORMAL"));
         const double span = m.asset.extras.Get("range").Get(1).GetNumberAsDouble() -
                             m.asset.extras.Get("range").Get(0).GetNumberAsDouble();
-        const auto& indices = m.accessors[primitive.indices];
-        const auto& view = m.bufferViews[indices.bufferView];
-        std::vector<std::uint32_t> index(indices.count);
-        const unsigned char* at = m.buffers[view.buffer].data.data() + view.byteOffset + indices.byteOffset;
-        for (std::size_t i = 0; i < index.size(); ++i) {
-            if (indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-                std::uint16_t k;
-                std::memcpy(&k, at + 2 * i, sizeof k);
-                index[i] = k;
-            } else {
-                std::memcpy(&index[i], at + 4 * i, sizeof index[i]);
-            }
-        }
+        const std::vector<std::uint32_t> index = test::gltf_indices(m, primitive.indices);
         GradientEvaluator gradient(field);
         const double min_cos = std::cos(10.0 * std::acos(-1.0) / 180.0);
         Wrong wrong;
