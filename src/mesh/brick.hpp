@@ -70,7 +70,7 @@ struct SharedVertex {
 struct SeamCell {
     std::uint64_t key;     // cell_key
     std::uint32_t first;   // the piece's vertex of its first polygon; the others follow
-    std::uint8_t bits;     // its case
+    std::uint16_t case_id;   // its case (case_table.hpp)
 };
 
 // A dual vertex whose triangles may pass through others: one its fit put well away

@@ -86,9 +86,37 @@ void BrickPolygons::extract() {
                                                     r01[i] << 4 | r01[i + 1] << 5 | r11[i] << 6 | r11[i + 1] << 7);
             for (std::int64_t i = 0; i < cells; ++i) {
                 if (bits[i] == 0 || bits[i] == 255) continue;
-                for (const auto& polygon : cases[bits[i]].polygons) emit_polygon(i, j, k, polygon);
+                for (const auto& polygon : cases[decided_case(i, j, k, bits[i])].polygons) emit_polygon(i, j, k, polygon);
             }
         }
+}
+
+std::uint16_t BrickPolygons::case_at(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    const std::uint8_t* in = scratch_.inside.data();
+    std::uint8_t bits = 0;
+    for (int c = 0; c < 8; ++c)
+        bits = static_cast<std::uint8_t>(bits | in[point_index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))] << c);
+    return decided_case(i, j, k, bits);
+}
+
+std::uint16_t BrickPolygons::decided_case(std::int64_t i, std::int64_t j, std::int64_t k, std::uint8_t bits) const {
+    const std::uint8_t faces = placement_.decide_faces ? ambiguous_faces(bits) : 0;
+    if (faces == 0) return bits;
+    const auto& c = scratch_.coordinates;
+    const std::int64_t at[3] = {i, j, k};
+    std::uint8_t joined = 0;
+    for (int f = 0; f < 6; ++f) {
+        if (!(faces >> f & 1)) continue;
+        // The field at the face's centre, from the face's own coordinates: both cells
+        // that share the face ask the same point.
+        glm::dvec3 centre;
+        for (int a = 0; a < 3; ++a) {
+            const auto n = static_cast<std::size_t>(at[a]);
+            centre[a] = a == f / 2 ? c[a][n + static_cast<std::size_t>(f % 2)] : 0.5 * (c[a][n] + c[a][n + 1]);
+        }
+        if (field_.value(centre) < 0.0) joined = static_cast<std::uint8_t>(joined | 1u << f);
+    }
+    return cube_case_id(bits, joined);
 }
 
 void BrickPolygons::forget_edges() {

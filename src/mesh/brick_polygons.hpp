@@ -26,6 +26,12 @@ struct VertexPlacement {
     // Vertices keep at least this distance from the ends of their edge, so that no two
     // vertices coincide and no triangle collapses, even once written as floats.
     double margin = 0.0;
+    // On a face with two diagonal inside corners, join them where the field is
+    // negative at the face's centre, rather than always keeping them apart as the
+    // lab's marching cubes does. Where a sharp edge grazes a face, the fixed rule
+    // bridges the two outside corners across the solid, and no vertex can lie on both
+    // of the surface's sheets.
+    bool decide_faces = false;
 };
 
 // Reusable per-thread memory, so bricks do not allocate.
@@ -61,6 +67,8 @@ public:
                   const VertexPlacement& placement, BrickPolygonScratch& scratch, BrickPiece& piece);
 
     bool has_sign_change() const;
+    // The case id (case_table.hpp) of local cell (i, j, k), once extract has run.
+    std::uint16_t case_at(std::int64_t i, std::int64_t j, std::int64_t k) const;
     // Finds every cell's polygons. The edge-to-vertex table stays filled until
     // forget_edges, for vertex_on_edge.
     void extract();
@@ -84,6 +92,7 @@ public:
     }
 
 private:
+    std::uint16_t decided_case(std::int64_t i, std::int64_t j, std::int64_t k, std::uint8_t bits) const;
     void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k, const std::vector<std::uint8_t>& polygon);
     std::uint32_t edge_vertex(std::int64_t i, std::int64_t j, std::int64_t k, int edge);
     BrickVertex finish_vertex(std::size_t v);

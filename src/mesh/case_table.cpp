@@ -68,12 +68,13 @@ std::array<std::array<int, 4>, 6> face_cycles() {
     return faces;
 }
 
-CubeCase build_case(int inside_bits, const std::array<std::array<int, 4>, 6>& faces) {
+CubeCase build_case(int inside_bits, int joined, const std::array<std::array<int, 4>, 6>& faces) {
     auto inside = [&](int corner) { return (inside_bits >> corner & 1) != 0; };
     // next_edge[e]: the crossing that follows crossing e on the surface.
     std::array<int, 12> next_edge;
     next_edge.fill(-1);
-    for (const auto& face : faces) {
+    for (int f = 0; f < 6; ++f) {
+        const auto& face = faces[f];
         // Crossings on this face's sides, in walking order, and which way they go.
         std::array<int, 4> crossing{};
         std::array<bool, 4> entering{};
@@ -86,11 +87,13 @@ CubeCase build_case(int inside_bits, const std::array<std::array<int, 4>, 6>& fa
             entering[count] = inside(b);
             ++count;
         }
-        // Join each entering crossing to the next leaving one along the walk.
+        // Join each entering crossing to the next leaving one along the walk, or on a
+        // face whose inside corners join, to the one before it.
+        const bool join = count == 4 && (joined >> f & 1);
         for (int i = 0; i < count; ++i) {
             if (!entering[i]) continue;
             for (int j = 1; j < count; ++j) {
-                const int k = (i + j) % count;
+                const int k = join ? (i + count - j) % count : (i + j) % count;
                 if (!entering[k]) {
                     next_edge[crossing[i]] = crossing[k];
                     break;
@@ -113,18 +116,70 @@ CubeCase build_case(int inside_bits, const std::array<std::array<int, 4>, 6>& fa
     return result;
 }
 
-std::array<CubeCase, 256> build_cases() {
+// Keeps the bits of `value` that `mask` selects, packed from bit 0 up.
+int compress(int value, int mask) {
+    int out = 0, bit = 0;
+    for (int b = 0; b < 8; ++b)
+        if (mask >> b & 1) out |= (value >> b & 1) << bit++;
+    return out;
+}
+
+int spread(int packed, int mask) {
+    int out = 0, bit = 0;
+    for (int b = 0; b < 8; ++b)
+        if (mask >> b & 1) out |= (packed >> bit++ & 1) << b;
+    return out;
+}
+
+struct CaseTable {
+    std::vector<CubeCase> cases;
+    std::vector<std::uint8_t> signs;               // by id
+    std::array<std::uint8_t, 256> ambiguous{};     // by inside bits
+    std::array<std::uint16_t, 256> first_joined{}; // the id of the first variant, by inside bits
+};
+
+CaseTable build_table() {
     const auto faces = face_cycles();
-    std::array<CubeCase, 256> cases;
-    for (int bits = 0; bits < 256; ++bits) cases[bits] = build_case(bits, faces);
-    return cases;
+    CaseTable t;
+    for (int bits = 0; bits < 256; ++bits) {
+        for (int f = 0; f < 6; ++f) {
+            int inside_corners = 0, diagonal = 0;
+            for (int c : faces[f]) inside_corners += bits >> c & 1;
+            // Two inside corners on a face are diagonal when opposite in its walk.
+            if (inside_corners == 2 && (bits >> faces[f][0] & 1) == (bits >> faces[f][2] & 1)) diagonal = 1;
+            t.ambiguous[bits] = static_cast<std::uint8_t>(t.ambiguous[bits] | diagonal << f);
+        }
+        t.cases.push_back(build_case(bits, 0, faces));
+        t.signs.push_back(static_cast<std::uint8_t>(bits));
+    }
+    for (int bits = 0; bits < 256; ++bits) {
+        const int mask = t.ambiguous[bits];
+        t.first_joined[bits] = static_cast<std::uint16_t>(t.cases.size());
+        for (int packed = 1; packed < 1 << std::popcount(static_cast<unsigned>(mask)); ++packed) {
+            t.cases.push_back(build_case(bits, spread(packed, mask), faces));
+            t.signs.push_back(static_cast<std::uint8_t>(bits));
+        }
+    }
+    return t;
+}
+
+const CaseTable& case_table() {
+    static const CaseTable table = build_table();
+    return table;
 }
 
 }  // namespace
 
-const std::array<CubeCase, 256>& cube_cases() {
-    static const std::array<CubeCase, 256> cases = build_cases();
-    return cases;
+const std::vector<CubeCase>& cube_cases() { return case_table().cases; }
+
+std::uint8_t ambiguous_faces(std::uint8_t inside_bits) { return case_table().ambiguous[inside_bits]; }
+
+std::uint16_t cube_case_id(std::uint8_t inside_bits, std::uint8_t joined) {
+    if (joined == 0) return inside_bits;
+    const CaseTable& t = case_table();
+    return static_cast<std::uint16_t>(t.first_joined[inside_bits] + compress(joined, t.ambiguous[inside_bits]) - 1);
 }
+
+std::uint8_t cube_case_signs(std::uint16_t id) { return case_table().signs[id]; }
 
 }  // namespace imp

@@ -14,6 +14,11 @@
 // opposite directions), which is what makes the mesh watertight. Chaining the
 // segments gives closed polygons whose vertex order winds counter-clockwise seen
 // from outside (f > 0).
+//
+// A case may also join the inside corners across some of those faces (each entering
+// crossing then goes to the leaving one before it): the dual mesher does so where the
+// face's bilinear saddle is inside (brick_polygons.hpp). Any choice read from the
+// face's own four values alone keeps the two cells' segments alike.
 
 #include <array>
 #include <cstdint>
@@ -26,8 +31,17 @@ struct CubeCase {
     std::vector<std::vector<std::uint8_t>> polygons;
 };
 
-// The 256 cases, indexed by the inside-corner bit pattern.
-const std::array<CubeCase, 256>& cube_cases();
+// Cases by id: ids 0..255 are the inside-corner bit patterns with no face joined;
+// the variants that join the inside corners across faces follow (cube_case_id).
+const std::vector<CubeCase>& cube_cases();
+
+// The faces (bit 2 * axis + side, the corners whose bit `axis` is `side`) with two
+// diagonal inside corners.
+std::uint8_t ambiguous_faces(std::uint8_t inside_bits);
+// The case of a cell whose inside corners join across `joined` (a subset of
+// ambiguous_faces(inside_bits)), and the inside-corner bits of a case.
+std::uint16_t cube_case_id(std::uint8_t inside_bits, std::uint8_t joined);
+std::uint8_t cube_case_signs(std::uint16_t id);
 
 // The two corners of edge e, lower one first.
 std::array<int, 2> edge_corners(int edge);

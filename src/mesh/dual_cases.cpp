@@ -4,16 +4,16 @@
 
 namespace imp {
 
-std::array<DualCase, 256> make_dual_cases() {
+std::vector<DualCase> make_dual_cases() {
     const CubeFaces faces = make_cube_faces();
-    std::array<DualCase, 256> t{};
-    for (int bits = 0; bits < 256; ++bits) {
-        DualCase& d = t[bits];
+    std::vector<DualCase> t(cube_cases().size());
+    for (std::size_t id = 0; id < t.size(); ++id) {
+        DualCase& d = t[id];
         d.polygon_of.fill(-1);
         d.next.fill(-1);
         d.previous.fill(-1);
         d.edges.fill(0);
-        const auto& polygons = cube_cases()[bits].polygons;
+        const auto& polygons = cube_cases()[id].polygons;
         d.polygon_count = static_cast<std::uint8_t>(polygons.size());
         for (std::size_t q = 0; q < polygons.size(); ++q) {
             const auto& cycle = polygons[q];

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace imp {
 
@@ -21,11 +22,11 @@ struct DualCase {
     std::uint8_t ambiguous_faces = 0;         // bit f: face f has four crossings (CubeFaces' numbering)
 };
 
-std::array<DualCase, 256> make_dual_cases();
+std::vector<DualCase> make_dual_cases();
 
-// By the inside-corner bit pattern, as cube_cases(). Inline: asked for every crossing.
-inline const std::array<DualCase, 256>& dual_cases() {
-    static const std::array<DualCase, 256> table = make_dual_cases();
+// By case id, as cube_cases(). Inline: asked for every crossing.
+inline const std::vector<DualCase>& dual_cases() {
+    static const std::vector<DualCase> table = make_dual_cases();
     return table;
 }
 

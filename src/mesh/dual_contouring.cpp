@@ -28,7 +28,7 @@ struct BrickCells {
             if (l[a] < 0 || l[a] >= range.cells[a]) return nullptr;
         }
         const DualCell& d = scratch.cells[static_cast<std::size_t>(l[0] + range.cells[0] * (l[1] + range.cells[1] * l[2]))];
-        return d.bits != 0 ? &d : nullptr;
+        return d.case_id != 0 ? &d : nullptr;
     }
     std::uint32_t crossing(const CellIndex& c, int edge) const {
         const int corner = cube_faces().low_corner[edge];
@@ -126,14 +126,7 @@ private:
         for (int a = 0; a < 3; ++a) l[a] += range_.first[a];
         return l;
     }
-    std::uint8_t case_of(const CellIndex& l) const {
-        const std::uint8_t* in = scratch_.polygons.inside.data();
-        std::uint8_t bits = 0;
-        for (int c = 0; c < 8; ++c)
-            bits = static_cast<std::uint8_t>(
-                bits | in[polygons_.point_index(l[0] + (c & 1), l[1] + (c >> 1 & 1), l[2] + (c >> 2 & 1))] << c);
-        return bits;
-    }
+    std::uint16_t case_of(const CellIndex& l) const { return polygons_.case_at(l[0], l[1], l[2]); }
 
     // One vertex per polygon, where its crossings' planes best meet inside its cell.
     void place_dual_vertices() {
@@ -151,7 +144,7 @@ private:
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
-            if (cell.bits == 0) {
+            if (cell.case_id == 0) {
                 cell = {case_of(local_cell(c)), crossings_ + static_cast<std::uint32_t>(q)};
                 scratch_.touched.push_back(c);
             }
@@ -506,7 +499,7 @@ private:
                 return across >= 0 && across < range_.cells[face / 2];
             };
             const DualCell& cell = scratch_.cells[c];
-            if (dual_cases()[cell.bits].ambiguous_faces == 0) continue;
+            if (dual_cases()[cell.case_id].ambiguous_faces == 0) continue;
             emit_segments(cells, global_cell(c), cell, inside_brick, [](int) { return true; }, out);
         }
     }
@@ -585,7 +578,7 @@ private:
             const DualCell& cell = scratch_.cells[c];
             const CellIndex g = global_cell(c);
             piece_.seam_cells.push_back({cell_key(g[0], g[1], g[2]),
-                                         static_cast<std::uint32_t>(scratch_.renumber[cell.first]), cell.bits});
+                                         static_cast<std::uint32_t>(scratch_.renumber[cell.first]), cell.case_id});
         }
     }
 

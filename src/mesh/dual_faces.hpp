@@ -34,7 +34,7 @@
 namespace imp {
 
 struct DualCell {
-    std::uint8_t bits = 0;     // the cell's case
+    std::uint16_t case_id = 0;   // the cell's case (case_table.hpp); 0 for none
     std::uint32_t first = 0;   // the dual vertex of its first polygon; the others follow
 };
 
@@ -49,10 +49,10 @@ inline std::uint64_t cell_edge_key(const CellIndex& cell, int edge) {
 // into an edge between the dual vertices of a and of b, the cell across that face.
 inline bool segment_flips(const DualCell& a, const DualCell& b, int face, int edge) {
     const CubeFaces& faces = cube_faces();
-    const DualCase& da = dual_cases()[a.bits];
+    const DualCase& da = dual_cases()[a.case_id];
     // Only a face with four crossings has two segments to join twice.
-    if (!(da.ambiguous_faces >> face & 1)) return dual_cases()[b.bits].polygon_of[faces.across[face / 2][edge]] >= 0;
-    const DualCase& db = dual_cases()[b.bits];
+    if (!(da.ambiguous_faces >> face & 1)) return dual_cases()[b.case_id].polygon_of[faces.across[face / 2][edge]] >= 0;
+    const DualCase& db = dual_cases()[b.case_id];
     const int pa = da.polygon_of[edge];
     const int pb = db.polygon_of[faces.across[face / 2][edge]];
     if (pa < 0 || pb < 0) return false;   // the cells disagree on the face's signs
@@ -86,6 +86,15 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
 }
 
 inline constexpr double kSmoothQuad = 0.99;
+// Twice a triangle's area over its longest side squared: about 0.87 for an equilateral
+// one, 0 for three corners in a line. Below this, a triangle is a sliver.
+inline constexpr double kSliverThinness = 0.01;
+
+inline double thinness(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    auto squared = [](glm::dvec3 d) { return glm::dot(d, d); };
+    const double longest = std::max({squared(b - a), squared(c - b), squared(a - c)});
+    return longest > 0.0 ? glm::length(glm::cross(b - a, c - a)) / longest : 0.0;
+}
 
 // Which diagonal splits the quad a, b, c, d (counter-clockwise) around the crossing
 // v: true for a-c. The surface passes through v, so the split whose triangles pass
@@ -102,6 +111,17 @@ bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t,
     for (int i = 0; i < 4 && smooth; ++i)
         for (int j = i + 1; j < 4 && smooth; ++j) smooth = glm::dot(n[i], n[j]) > kSmoothQuad;
     if (smooth) return glm::distance(p[0], p[2]) <= glm::distance(p[1], p[3]);
+    // Where a sharp edge runs through three of the four cells, three corners lie on it:
+    // the split that makes them a triangle may leave a sliver that folds back, where
+    // the other split folds nowhere.
+    auto folds = [&](int a, int b, int c) {
+        return glm::dot(glm::cross(p[b] - p[a], p[c] - p[a]), n[a] + n[b] + n[c]) < 0.0;
+    };
+    auto folded_sliver = [&](int a, int b, int c) { return thinness(p[a], p[b], p[c]) < kSliverThinness && folds(a, b, c); };
+    const bool ac_folds = folded_sliver(0, 1, 2) || folded_sliver(0, 2, 3);
+    const bool bd_folds = folded_sliver(0, 1, 3) || folded_sliver(1, 2, 3);
+    if (ac_folds != bd_folds && !(ac_folds ? folds(0, 1, 3) || folds(1, 2, 3) : folds(0, 1, 2) || folds(0, 2, 3)))
+        return bd_folds;
     const glm::dvec3 at = cells.position(v);
     const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
     const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));
@@ -132,13 +152,13 @@ void emit_ring(const Cells& cells, const CellIndex& point, int axis, std::uint32
         for (int a = 0; a < 3; ++a) at[r][a] = point[a] + ring.offset[r][a];
         cell[r] = cells.cell(at[r]);
         if (!cell[r]) continue;
-        const int q = dual_cases()[cell[r]->bits].polygon_of[ring.edge[r]];
+        const int q = dual_cases()[cell[r]->case_id].polygon_of[ring.edge[r]];
         if (q < 0) {
             cell[r] = nullptr;
             continue;
         }
         dual[r] = cell[r]->first + static_cast<std::uint32_t>(q);
-        if (!known) inside_low = (cell[r]->bits >> faces.low_corner[ring.edge[r]] & 1) != 0;
+        if (!known) inside_low = (cube_case_signs(cell[r]->case_id) >> faces.low_corner[ring.edge[r]] & 1) != 0;
         known = true;
     }
     std::array<bool, 4> flips{};
@@ -183,8 +203,8 @@ template <class Cells, class Consider, class Present, class Out>
 void emit_segments(const Cells& cells, const CellIndex& at, const DualCell& cell, Consider consider,
                    Present present, Out& out) {
     const CubeFaces& faces = cube_faces();
-    const std::uint8_t ambiguous = dual_cases()[cell.bits].ambiguous_faces;
-    const auto& polygons = cube_cases()[cell.bits].polygons;
+    const std::uint8_t ambiguous = dual_cases()[cell.case_id].ambiguous_faces;
+    const auto& polygons = cube_cases()[cell.case_id].polygons;
     for (std::size_t q = 0; q < polygons.size(); ++q) {
         const auto& cycle = polygons[q];
         for (std::size_t i = 0; i < cycle.size(); ++i) {

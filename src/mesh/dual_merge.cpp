@@ -119,7 +119,7 @@ private:
             if (!in_domain) continue;
             const std::uint32_t b = block_index(0, at[0] - 1, at[1] - 1, at[2] - 1);
             const DualCell& cell = v_.cell[c];
-            const DualCase& d = dual_cases()[cell.bits];
+            const DualCase& d = dual_cases()[cell.case_id];
             if (d.polygon_count != 1 || d.ambiguous_faces != 0) {
                 l.state[b] = kStuck;
                 l.stuck.push_back(b);
@@ -220,7 +220,7 @@ private:
             for (std::int64_t y = y0; y < y0 + side; ++y)
                 for (std::int64_t xx = x0; xx < x0 + side; ++xx) {
                     const DualCell& c = cell_at(xx, y, z);
-                    if (c.bits == 0) continue;
+                    if (c.case_id == 0) continue;
                     const std::uint32_t q = c.first - v_.first_dual;
                     for (std::uint32_t i = v_.crossings_of[q]; i < v_.crossings_of[q + 1]; ++i) {
                         const std::uint32_t id = v_.crossing_ids[i];
@@ -249,7 +249,7 @@ private:
                 const bool rim = z == z0 || z == z0 + last || y == y0 || y == y0 + last;
                 for (std::int64_t x = x0; x < x0 + side; x += rim || x == x0 + last ? 1 : last) {
                     const DualCell& c = cell_at(x, y, z);
-                    if (c.bits == 0) continue;
+                    if (c.case_id == 0) continue;
                     const std::uint32_t q = c.first - v_.first_dual;
                     for (std::uint32_t i = v_.crossings_of[q]; i < v_.crossings_of[q + 1]; ++i) {
                         const int edge = v_.crossing_edges[i];
@@ -262,7 +262,7 @@ private:
                             const std::int64_t cx = px + ring.offset[r][0], cy = py + ring.offset[r][1], cz = pz + ring.offset[r][2];
                             if (in_block(cx, cy, cz)) continue;
                             const DualCell& other = cell_at(cx, cy, cz);
-                            const int polygon = dual_cases()[other.bits].polygon_of[ring.edge[r]];
+                            const int polygon = dual_cases()[other.case_id].polygon_of[ring.edge[r]];
                             if (polygon < 0) return false;
                             const std::uint32_t vertex =
                                 v_.first_dual + merged_into(s_, other.first - v_.first_dual + static_cast<std::uint32_t>(polygon));

@@ -83,7 +83,7 @@ std::vector<std::uint32_t> add_seam_triangles(std::span<const BrickPiece* const>
     const std::uint32_t* ids = welded.vertex_ids.data();
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
         const std::uint32_t* id = ids + welded.vertex_start[p];
-        for (const SeamCell& c : pieces[p]->seam_cells) cells.add(c.key, DualCell{c.bits, id[c.first]});
+        for (const SeamCell& c : pieces[p]->seam_cells) cells.add(c.key, DualCell{c.case_id, id[c.first]});
     });
 
     std::vector<std::vector<std::uint32_t>> made(pieces.size());

@@ -133,8 +133,10 @@ public:
         placement.margin = vertex_margin(grid);
         // The dual mesh keeps a crossing only where a segment does not flip, and snaps
         // none: two on the edges out of one grid point keep 1e-4 cells apart this way.
-        if (options.method == MeshMethod::dual)
+        if (options.method == MeshMethod::dual) {
             placement.margin = std::max(placement.margin, kDualCrossingMargin * grid.cell);
+            placement.decide_faces = true;
+        }
         recheck_ = 1e-4 * grid.cell;
         if (options.method == MeshMethod::dual)
             extractor_ = std::make_unique<DualContouring>(bricks_.grid, placement, options.merge_tolerance);

@@ -167,6 +167,21 @@ TEST(DualMesher, RotatedBoxEdgesAreExactButWhereTheyGrazeACell) {
     EXPECT_GT(worst_deviation(f, cubes), 0.45);
 }
 
+TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
+    // At 64 an edge passes a third of a cell below a cell face that sees both of its
+    // faces, with the face's two outside corners diagonal. Joined across the face, as
+    // a fixed rule would join them, the two sheets shared one vertex, 0.34 of a cell
+    // off the edge; the field at the face's centre says the inside joins there. And
+    // where the edge runs through three of a quad's four cells, the quad splits so that
+    // its three vertices on the edge make no fold (which sent them off the edge).
+    const Field f = rotated_cube(0.5, {1.0, 1.0, 0.0}, 30.0);
+    const MeshResult r = dual_mesh(f, cube_box(1.0), 64);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(f, r), 0.3);
+    EXPECT_EQ(r.stats.vertices_untangled, 0u);
+    EXPECT_GT(share_within(f, r, 1e-3), 0.99);
+}
+
 TEST(DualMesher, PiercedBallKeepsItsRims) {
     // Genus 5. Curved faces stray by their chords (about c^2 / 8R, a hundredth of a
     // cell here); the rims, where marching cubes cuts half a cell, stay close.
@@ -181,6 +196,9 @@ TEST(DualMesher, PiercedBallKeepsItsRims) {
     const double dual = worst_deviation(f, r);
     EXPECT_GT(cubes, 0.3);
     EXPECT_LT(dual, 0.5 * cubes);
+    // At 64 the rims' quads have three vertices on a rim: split the other way, they
+    // folded into a triangle of no area and cut the rim by a fifth of a cell.
+    EXPECT_LT(worst_deviation(f, dual_mesh(f, cube_box(1.05), 64)), 0.05);
 }
 
 TEST(DualMesher, ACreaseOnAGridPlaneIsKept) {
@@ -225,6 +243,18 @@ TEST(DualMesher, ThinWallsAndCloseSheetsStayApart) {
     }
 }
 
+// The bench's gyroid in a ball of radius 3: curved creases where the two meet.
+Field gyroid_ball() {
+    Field f;
+    Graph& g = *f.graph;
+    auto s = [&](NodeId p) { return g.unary(Op::Sin, g.mul(p, g.constant(2.0))); };
+    auto c = [&](NodeId p) { return g.unary(Op::Cos, g.mul(p, g.constant(2.0))); };
+    const NodeId gyroid = g.add(g.add(g.mul(s(g.x()), c(g.y())), g.mul(s(g.y()), c(g.z()))), g.mul(s(g.z()), c(g.x())));
+    f.root = g.max(gyroid, test::sphere_node(g, glm::dvec3(0.0), 3.0));
+    f.compile();
+    return f;
+}
+
 // A gyroid shell in a ball: thin curved walls meeting a skin.
 Field gyroid_lattice() {
     Field f;
@@ -246,6 +276,18 @@ TEST(DualMesher, GyroidLatticeIsClosed) {
     EXPECT_GT(r.mesh.triangle_count(), 10000u);
     expect_sound(r, t.euler_characteristic);
     EXPECT_LT(t.euler_characteristic, -10) << "a lattice has many handles";
+}
+
+TEST(DualMesher, AGyroidMeetingItsSkinMakesNoSpecks) {
+    // Where the gyroid's walls meet the ball at a shallow angle, faces with two
+    // diagonal inside corners hold a thin wedge of solid. Kept apart there, the inside
+    // corners left single grid points outside enclosed: three specks of 12 triangles.
+    const Field f = gyroid_ball();
+    const MeshResult r = dual_mesh(f, cube_box(3.2), 96);
+    const TopologyReport t = analyze_topology(r.mesh);
+    EXPECT_EQ(t.components, 1u) << describe(t);
+    expect_sound(r, -24);
+    EXPECT_LT(worst_deviation(f, r), 0.8);
 }
 
 TEST(DualMesher, SameMeshOnOneTwoAndFourThreads) {
@@ -306,18 +348,6 @@ TEST(DualMesher, UntanglingIsTheSameOnOneTwoAndFourThreads) {
 
 // Cells merged into blocks where the surface is flat or gently curved (dual_merge.hpp).
 
-
-// The bench's gyroid in a ball of radius 3: curved creases where the two meet.
-Field gyroid_ball() {
-    Field f;
-    Graph& g = *f.graph;
-    auto s = [&](NodeId p) { return g.unary(Op::Sin, g.mul(p, g.constant(2.0))); };
-    auto c = [&](NodeId p) { return g.unary(Op::Cos, g.mul(p, g.constant(2.0))); };
-    const NodeId gyroid = g.add(g.add(g.mul(s(g.x()), c(g.y())), g.mul(s(g.y()), c(g.z()))), g.mul(s(g.z()), c(g.x())));
-    f.root = g.max(gyroid, test::sphere_node(g, glm::dvec3(0.0), 3.0));
-    f.compile();
-    return f;
-}
 
 TEST(MergedCells, BoxFacesMergeWhileEdgesAndCornersStayExact) {
     const Field f = test::cube(1.0);
