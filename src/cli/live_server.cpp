@@ -1,9 +1,12 @@
 #include "cli/live_server.hpp"
 
 #include <chrono>
+#include <condition_variable>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 #include <httplib.h>
@@ -35,26 +38,41 @@ bool read_whole(const std::filesystem::path& file, std::string& text) {
     return true;
 }
 
-}  // namespace
+// The server, on cpp-httplib.
+class HttpLiveServer final : public LiveServer {
+public:
+    explicit HttpLiveServer(ServedFiles files);
+    ~HttpLiveServer() override;
+    HttpLiveServer(const HttpLiveServer&) = delete;
+    HttpLiveServer& operator=(const HttpLiveServer&) = delete;
 
-ServedFiles list_viewer_files(const std::filesystem::path& folder) {
-    ServedFiles files;
-    std::error_code ec;
-    for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
-         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        if (name.starts_with(".")) {
-            if (it->is_directory()) it.disable_recursion_pending();
-            continue;
-        }
-        if (it->symlink_status().type() != std::filesystem::file_type::regular) continue;
-        files["/" + it->path().lexically_relative(folder).generic_string()] = it->path();
-    }
-    if (auto index = files.find("/index.html"); index != files.end()) files["/"] = index->second;
-    return files;
-}
+    int bind(const std::string& host, int port) override;
+    void start() override;
+    void stop() override;
+    void publish_mesh(std::shared_ptr<const EncodedBytes> glb, std::string stage, int resolution) override;
+    void publish_error(std::string error) override;
+    void publish_busy(std::string busy) override;
+    void publish_parameters(nlohmann::json parameters) override;
+    void on_settings(SettingsHandler handler) override;
 
-LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(std::make_unique<httplib::Server>()) {
+private:
+    void publish(const std::function<void(PreviewState&)>& change);
+    std::string state_event();   // the state as one event, under the lock
+
+    ServedFiles files_;
+    SettingsHandler on_settings_;
+    std::unique_ptr<httplib::Server> server_;
+    std::thread thread_;
+
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::uint64_t sequence_ = 1;   // grows with every change of state_
+    bool stopping_ = false;
+    PreviewState state_;
+    std::shared_ptr<const EncodedBytes> glb_;
+};
+
+HttpLiveServer::HttpLiveServer(ServedFiles files) : files_(std::move(files)), server_(std::make_unique<httplib::Server>()) {
     // httplib's default also sets SO_REUSEPORT, which would let a second server share a
     // port that is in use; a busy port must be an error instead.
     server_->set_socket_options([](socket_t sock) {
@@ -125,22 +143,22 @@ LiveServer::LiveServer(ServedFiles files) : files_(std::move(files)), server_(st
     });
 }
 
-LiveServer::~LiveServer() {
+HttpLiveServer::~HttpLiveServer() {
     stop();
     if (thread_.joinable()) thread_.join();
 }
 
-int LiveServer::bind(const std::string& host, int port) {
+int HttpLiveServer::bind(const std::string& host, int port) {
     const int bound = port == 0 ? server_->bind_to_any_port(host.c_str()) : (server_->bind_to_port(host.c_str(), port) ? port : -1);
     if (bound <= 0) throw std::runtime_error(fmt::format("cannot listen on {}:{}", host, port));
     return bound;
 }
 
-void LiveServer::start() {
+void HttpLiveServer::start() {
     thread_ = std::thread([this] { server_->listen_after_bind(); });
 }
 
-void LiveServer::stop() {
+void HttpLiveServer::stop() {
     {
         std::lock_guard lock(mutex_);
         stopping_ = true;
@@ -149,14 +167,14 @@ void LiveServer::stop() {
     server_->stop();
 }
 
-std::string LiveServer::state_event() {
+std::string HttpLiveServer::state_event() {
     const PreviewState& s = state_;
     nlohmann::json state{{"mesh", s.mesh_version}, {"stage", s.stage},   {"resolution", s.resolution},
                          {"busy", s.busy},         {"error", s.error},   {"parameters", s.parameters}};
     return "event: state\ndata: " + state.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n\n";
 }
 
-void LiveServer::publish(const std::function<void(PreviewState&)>& change) {
+void HttpLiveServer::publish(const std::function<void(PreviewState&)>& change) {
     {
         std::lock_guard lock(mutex_);
         change(state_);
@@ -165,10 +183,9 @@ void LiveServer::publish(const std::function<void(PreviewState&)>& change) {
     changed_.notify_all();
 }
 
-void LiveServer::publish_mesh(EncodedBytes glb, std::string stage, int resolution) {
-    auto shared = std::make_shared<const EncodedBytes>(std::move(glb));
+void HttpLiveServer::publish_mesh(std::shared_ptr<const EncodedBytes> glb, std::string stage, int resolution) {
     publish([&](PreviewState& s) {
-        glb_ = shared;
+        glb_ = std::move(glb);
         ++s.mesh_version;
         s.stage = std::move(stage);
         s.resolution = resolution;
@@ -177,21 +194,27 @@ void LiveServer::publish_mesh(EncodedBytes glb, std::string stage, int resolutio
     });
 }
 
-void LiveServer::publish_error(std::string error) {
+void HttpLiveServer::publish_error(std::string error) {
     publish([&](PreviewState& s) {
         s.busy.clear();
         s.error = std::move(error);
     });
 }
 
-void LiveServer::publish_parameters(nlohmann::json parameters) {
+void HttpLiveServer::publish_parameters(nlohmann::json parameters) {
     publish([&](PreviewState& s) { s.parameters = std::move(parameters); });
 }
 
-void LiveServer::on_settings(SettingsHandler handler) { on_settings_ = std::move(handler); }
+void HttpLiveServer::on_settings(SettingsHandler handler) { on_settings_ = std::move(handler); }
 
-void LiveServer::publish_busy(std::string busy) {
+void HttpLiveServer::publish_busy(std::string busy) {
     publish([&](PreviewState& s) { s.busy = std::move(busy); });
 }
 
+}  // namespace
+
 }  // namespace imp::cli
+
+extern "C" imp::cli::LiveServer* imp_make_live_server(imp::cli::ServedFiles* files) {
+    return new imp::cli::HttpLiveServer(std::move(*files));
+}

@@ -4,24 +4,23 @@
 // path outside them is reachable), the current mesh at /mesh.glb, and the preview's
 // state as server-sent events at /events, pushed to every open page when it changes.
 // The page posts new parameter settings to /parameters.
+//
+// The server is a module of its own (imp_live_server.so, beside the program or in
+// lib/imp), loaded by `imp view` alone: cpp-httplib as Debian builds it brings
+// OpenSSL, brotli and zlib, and loading those would slow the start of every other
+// run of imp (docs/performance.md, "Starting the process"). The module sees imp only through this interface; the meshes
+// it serves are made, shared and freed on imp's side.
 
-#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "export/encoders.hpp"
-
-namespace httplib {
-class Server;
-}
 
 namespace imp::cli {
 
@@ -48,39 +47,28 @@ ServedFiles list_viewer_files(const std::filesystem::path& folder);
 
 class LiveServer {
 public:
-    explicit LiveServer(ServedFiles files);
-    ~LiveServer();
-    LiveServer(const LiveServer&) = delete;
-    LiveServer& operator=(const LiveServer&) = delete;
+    virtual ~LiveServer() = default;
 
     // Binds host:port (0: a free port) and returns the port; throws std::runtime_error.
-    int bind(const std::string& host, int port);
+    virtual int bind(const std::string& host, int port) = 0;
     // Serves on a thread of its own until stop().
-    void start();
-    void stop();
+    virtual void start() = 0;
+    virtual void stop() = 0;
 
-    void publish_mesh(EncodedBytes glb, std::string stage, int resolution);
-    void publish_error(std::string error);
-    void publish_busy(std::string busy);
-    void publish_parameters(nlohmann::json parameters);
+    virtual void publish_mesh(std::shared_ptr<const EncodedBytes> glb, std::string stage, int resolution) = 0;
+    virtual void publish_error(std::string error) = 0;
+    virtual void publish_busy(std::string busy) = 0;
+    virtual void publish_parameters(nlohmann::json parameters) = 0;
     // Set before start().
-    void on_settings(SettingsHandler handler);
-
-private:
-    void publish(const std::function<void(PreviewState&)>& change);
-    std::string state_event();   // the state as one event, under the lock
-
-    ServedFiles files_;
-    SettingsHandler on_settings_;
-    std::unique_ptr<httplib::Server> server_;
-    std::thread thread_;
-
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::uint64_t sequence_ = 1;   // grows with every change of state_
-    bool stopping_ = false;
-    PreviewState state_;
-    std::shared_ptr<const EncodedBytes> glb_;
+    virtual void on_settings(SettingsHandler handler) = 0;
 };
+
+// Loads the module and makes its server; throws std::runtime_error saying why the
+// module could not be loaded.
+std::unique_ptr<LiveServer> load_live_server(ServedFiles files);
+
+// The module's one entry point, looked up by load_live_server.
+using MakeLiveServer = LiveServer* (*)(ServedFiles* files);
+inline constexpr const char* kMakeLiveServer = "imp_make_live_server";
 
 }  // namespace imp::cli

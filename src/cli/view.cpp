@@ -102,7 +102,7 @@ bool mesh_stage(LiveServer& server, FileWatcher& watcher, const std::string& fil
         return false;
     }
     if (watcher.changed_since()) return false;   // already stale: mesh the new text instead
-    server.publish_mesh(std::move(run.glb), stage, resolution_of(request));
+    server.publish_mesh(std::make_shared<const EncodedBytes>(std::move(run.glb)), stage, resolution_of(request));
     std::cerr << "imp view: showing the " << stage << " mesh\n";
     return true;
 }
@@ -127,7 +127,14 @@ int run_view(ViewCommand& cmd) {
     const int stop = stop_signal_fd();   // before anything runs that a signal should stop cleanly
     FileWatcher watcher;
     PageSettings page;
-    LiveServer server(list_viewer_files(viewer));
+    std::unique_ptr<LiveServer> loaded;
+    try {
+        loaded = load_live_server(list_viewer_files(viewer));
+    } catch (const std::runtime_error& e) {
+        print_usage_error(e.what());
+        return kExitScriptError;
+    }
+    LiveServer& server = *loaded;
     server.on_settings([&](const std::map<std::string, std::string>& settings) {
         page.replace(settings);
         watcher.poke();

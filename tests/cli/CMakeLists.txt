@@ -7,6 +7,9 @@ set_tests_properties(cli.write_faults PROPERTIES TIMEOUT 300)
 # Which files `import` may read: the script's folder tree, $IMP_PATH, regular files.
 add_test(NAME cli.import_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_rules.sh $<TARGET_FILE:imp>)
 
+# imp view's server module: loaded by imp view alone, and a clear error without it.
+add_test(NAME cli.view_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_module.sh $<TARGET_FILE:imp>)
+
 # The file watcher on a scratch folder.
 add_executable(watch_tests file_watcher_test.cpp)
 target_link_libraries(watch_tests PRIVATE imp_watch GTest::gtest_main)

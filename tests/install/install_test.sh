@@ -3,7 +3,7 @@
 #   install_test.sh prefix BUILD   cmake --install BUILD --prefix SCRATCH
 #   install_test.sh deb BUILD      cpack -G DEB in BUILD, the package unpacked into SCRATCH
 # Then: the installed imp meshes an installed example, the man page reads, the bash
-# completion completes, and the viewer is there. For the package, its dependencies
+# completion completes, the viewer is there, and imp view serves. For the package, its dependencies
 # must name the Debian packages of the libraries imp links.
 set -euo pipefail
 mode=$1 build=$(realpath "$2")
@@ -37,6 +37,19 @@ imp=$root/bin/imp
 [ -f "$root/share/imp/examples/lib/parts.imp" ] || fail "examples/lib not installed"
 [ -f "$root/share/imp/viewer/index.html" ] && [ -f "$root/share/imp/viewer/vendor/three/build/three.module.js" ] ||
   fail "the viewer, with three.js, is not installed"
+
+# imp view loads its server from the installed lib/imp (cli/live_server.hpp).
+find "$root" -path '*/imp/imp_live_server.so' | grep -q . || fail "the preview's server module is not installed"
+(cd "$scratch" && exec "$imp" view "$root/share/imp/examples/hello.imp" --port 0 >view.out 2>view.err) &
+viewer=$!
+for _ in $(seq 100); do
+  grep -q '^http://' "$scratch/view.out" 2>/dev/null && break
+  kill -0 $viewer 2>/dev/null || break
+  sleep 0.1
+done
+kill $viewer 2>/dev/null || true
+wait $viewer 2>/dev/null || true
+grep -q '^http://' "$scratch/view.out" || fail "the installed imp view did not serve: $(cat "$scratch/view.err")"
 
 page=$root/share/man/man1/imp.1
 [ -f "$page" ] || fail "no man page"
