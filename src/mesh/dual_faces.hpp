@@ -30,6 +30,7 @@
 #include "mesh/case_table.hpp"
 #include "mesh/dual_cases.hpp"
 #include "mesh/grid.hpp"
+#include "mesh/mesh.hpp"
 
 namespace imp {
 
@@ -86,15 +87,8 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
 }
 
 inline constexpr double kSmoothQuad = 0.99;
-// Twice a triangle's area over its longest side squared: about 0.87 for an equilateral
-// one, 0 for three corners in a line. Below this, a triangle is a sliver.
-inline constexpr double kSliverThinness = 0.01;
-
-inline double thinness(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
-    auto squared = [](glm::dvec3 d) { return glm::dot(d, d); };
-    const double longest = std::max({squared(b - a), squared(c - b), squared(a - c)});
-    return longest > 0.0 ? glm::length(glm::cross(b - a, c - a)) / longest : 0.0;
-}
+// Below this triangle_quality, a triangle is a sliver (about 100 to 1).
+inline constexpr double kSliverQuality = 0.02;
 
 // Which diagonal splits the quad a, b, c, d (counter-clockwise) around the crossing
 // v: true for a-c. The surface passes through v, so the split whose triangles pass
@@ -115,9 +109,12 @@ bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t,
     // the split that makes them a triangle may leave a sliver that folds back, where
     // the other split folds nowhere.
     auto folds = [&](int a, int b, int c) {
-        return glm::dot(glm::cross(p[b] - p[a], p[c] - p[a]), n[a] + n[b] + n[c]) < 0.0;
+        return faces_against_normals(glm::vec3(p[a]), glm::vec3(p[b]), glm::vec3(p[c]), glm::vec3(n[a]), glm::vec3(n[b]),
+                                     glm::vec3(n[c]));
     };
-    auto folded_sliver = [&](int a, int b, int c) { return thinness(p[a], p[b], p[c]) < kSliverThinness && folds(a, b, c); };
+    auto folded_sliver = [&](int a, int b, int c) {
+        return triangle_quality(p[a], p[b], p[c]) < kSliverQuality && folds(a, b, c);
+    };
     const bool ac_folds = folded_sliver(0, 1, 2) || folded_sliver(0, 2, 3);
     const bool bd_folds = folded_sliver(0, 1, 3) || folded_sliver(1, 2, 3);
     if (ac_folds != bd_folds && !(ac_folds ? folds(0, 1, 3) || folds(1, 2, 3) : folds(0, 1, 2) || folds(0, 2, 3)))

@@ -5,6 +5,7 @@
 
 #include "base/stopwatch.hpp"
 #include "mesh/case_table.hpp"
+#include "mesh/mesh.hpp"
 
 namespace imp {
 
@@ -146,12 +147,7 @@ private:
 
     // 1 for an equilateral triangle, towards 0 as it thins.
     double quality(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
-        const glm::dvec3 pa = piece_.vertices[a].position;
-        const glm::dvec3 ab = glm::dvec3(piece_.vertices[b].position) - pa;
-        const glm::dvec3 ac = glm::dvec3(piece_.vertices[c].position) - pa;
-        const glm::dvec3 bc = ac - ab;
-        const double squares = glm::dot(ab, ab) + glm::dot(ac, ac) + glm::dot(bc, bc);
-        return squares > 0.0 ? 2.0 * std::sqrt(3.0) * glm::length(glm::cross(ab, ac)) / squares : 0.0;
+        return triangle_quality(piece_.vertices[a].position, piece_.vertices[b].position, piece_.vertices[c].position);
     }
 
     MarchingCubesScratch& scratch_;

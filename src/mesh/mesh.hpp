@@ -1,6 +1,7 @@
 #pragma once
 // The indexed triangle mesh the mesher produces and the exporters write.
 
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -17,6 +18,13 @@ struct Mesh {
     HugePageVector<std::uint32_t> indices;    // triangles, counter-clockwise seen from outside
     std::size_t triangle_count() const { return indices.size() / 3; }
 };
+
+// 1 for an equilateral triangle, towards 0 as it thins (0 for three corners in a line).
+inline double triangle_quality(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const glm::dvec3 ab = b - a, ac = c - a, bc = c - b;
+    const double squares = glm::dot(ab, ab) + glm::dot(ac, ac) + glm::dot(bc, bc);
+    return squares > 0.0 ? 2.0 * std::sqrt(3.0) * glm::length(glm::cross(ab, ac)) / squares : 0.0;
+}
 
 // Whether the triangle abc faces against the sum of its corners' normals: folded over
 // its neighbours.
