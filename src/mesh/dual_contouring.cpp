@@ -456,6 +456,9 @@ private:
             const BrickVertex& b = piece_.vertices[t[i + 1]];
             const BrickVertex& c = piece_.vertices[t[i + 2]];
             if (!faces_against_normals(a.position, b.position, c.position, a.normal, b.normal, c.normal)) continue;
+            // A sliver's facing says nothing: three vertices along a crease make one,
+            // and are right there. Whether it passes through others is checked after.
+            if (triangle_quality(a.position, b.position, c.position) < kSliverQuality) continue;
             for (std::size_t k = i; k < i + 3; ++k) {
                 if (t[k] < crossings_) continue;
                 const std::size_t q = t[k] - crossings_;

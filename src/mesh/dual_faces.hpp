@@ -87,8 +87,9 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
 }
 
 inline constexpr double kSmoothQuad = 0.99;
-// Below this triangle_quality, a triangle is a sliver (about 100 to 1).
-inline constexpr double kSliverQuality = 0.02;
+// Below this triangle_quality, a triangle is a sliver (about 50 to 1), whose facing
+// says nothing.
+inline constexpr double kSliverQuality = 0.05;
 
 // Which diagonal splits the quad a, b, c, d (counter-clockwise) around the crossing
 // v: true for a-c. The surface passes through v, so the split whose triangles pass

@@ -201,6 +201,21 @@ TEST(DualMesher, PiercedBallKeepsItsRims) {
     EXPECT_LT(worst_deviation(f, dual_mesh(f, cube_box(1.05), 64)), 0.05);
 }
 
+TEST(DualMesher, VerticesAlongACurvedCreaseStayOnIt) {
+    // Where two bores meet (a curved sharp crease), a quad can have three vertices on
+    // the crease, a triangle of quality about 0.02: its facing says nothing, and taken
+    // for a fold it sent those vertices off the crease, whose triangles then cut it by
+    // a quarter of a cell (the cells of `imp mesh --cell 0.0201` on this part).
+    const Field f = pierced_ball();
+    MeshOptions o;
+    o.box = cube_box(0.7902);
+    o.cell_size = 0.0201;
+    o.merge_tolerance = 0.0;
+    const MeshResult r = mesh_tape(f.tape, o);
+    expect_sound(r, -8);
+    EXPECT_LT(worst_deviation(f, r), 0.05);
+}
+
 TEST(DualMesher, ACreaseOnAGridPlaneIsKept) {
     // Two unioned spheres meet in a circle in the plane x = 0, a grid plane: neither
     // cell beside it holds both spheres' crossings but for those in the plane itself,
