@@ -50,6 +50,7 @@ BrickPolygons::BrickPolygons(const Grid& grid, const BrickRange& range, std::spa
     scratch_.polygon_vertices.clear();
     scratch_.polygon_edges.clear();
     scratch_.polygon_cells.clear();
+    scratch_.polygon_cases.clear();
     scratch_.shared.clear();
 }
 
@@ -86,17 +87,10 @@ void BrickPolygons::extract() {
                                                     r01[i] << 4 | r01[i + 1] << 5 | r11[i] << 6 | r11[i + 1] << 7);
             for (std::int64_t i = 0; i < cells; ++i) {
                 if (bits[i] == 0 || bits[i] == 255) continue;
-                for (const auto& polygon : cases[decided_case(i, j, k, bits[i])].polygons) emit_polygon(i, j, k, polygon);
+                const std::uint16_t id = decided_case(i, j, k, bits[i]);
+                for (const auto& polygon : cases[id].polygons) emit_polygon(i, j, k, id, polygon);
             }
         }
-}
-
-std::uint16_t BrickPolygons::case_at(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    const std::uint8_t* in = scratch_.inside.data();
-    std::uint8_t bits = 0;
-    for (int c = 0; c < 8; ++c)
-        bits = static_cast<std::uint8_t>(bits | in[point_index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1))] << c);
-    return decided_case(i, j, k, bits);
 }
 
 std::uint16_t BrickPolygons::decided_case(std::int64_t i, std::int64_t j, std::int64_t k, std::uint8_t bits) const {
@@ -123,10 +117,11 @@ void BrickPolygons::forget_edges() {
     for (std::uint32_t slot : scratch_.edges) scratch_.edge_vertex[slot] = -1;
 }
 
-void BrickPolygons::emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k,
+void BrickPolygons::emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k, std::uint16_t case_id,
                                  const std::vector<std::uint8_t>& polygon) {
     scratch_.polygon_sizes.push_back(static_cast<std::uint8_t>(polygon.size()));
     scratch_.polygon_cells.push_back(static_cast<std::uint32_t>(i + range_.cells[0] * (j + range_.cells[1] * k)));
+    scratch_.polygon_cases.push_back(case_id);
     for (std::uint8_t edge : polygon) {
         scratch_.polygon_vertices.push_back(edge_vertex(i, j, k, edge));
         scratch_.polygon_edges.push_back(edge);

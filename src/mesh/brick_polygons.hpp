@@ -43,7 +43,8 @@ struct BrickPolygonScratch {
     std::vector<std::uint8_t> polygon_sizes;        // the cells' polygons, in order...
     std::vector<std::uint32_t> polygon_vertices;    // ...their vertices, concatenated...
     std::vector<std::uint8_t> polygon_edges;        // ...the cube edges they lie on...
-    std::vector<std::uint32_t> polygon_cells;       // ...and the local cell of each
+    std::vector<std::uint32_t> polygon_cells;       // ...the local cell of each...
+    std::vector<std::uint16_t> polygon_cases;       // ...and its cell's case id (case_table.hpp)
     std::vector<SharedVertex> shared;        // the piece's shared vertices, being found
     std::vector<EdgeCrossing> crossings;     // per vertex: its edge, inside end first
     std::vector<EdgeRoot> roots;             // per vertex: where the crossing was found
@@ -67,8 +68,6 @@ public:
                   const VertexPlacement& placement, BrickPolygonScratch& scratch, BrickPiece& piece);
 
     bool has_sign_change() const;
-    // The case id (case_table.hpp) of local cell (i, j, k), once extract has run.
-    std::uint16_t case_at(std::int64_t i, std::int64_t j, std::int64_t k) const;
     // Finds every cell's polygons. The edge-to-vertex table stays filled until
     // forget_edges, for vertex_on_edge.
     void extract();
@@ -93,7 +92,8 @@ public:
 
 private:
     std::uint16_t decided_case(std::int64_t i, std::int64_t j, std::int64_t k, std::uint8_t bits) const;
-    void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k, const std::vector<std::uint8_t>& polygon);
+    void emit_polygon(std::int64_t i, std::int64_t j, std::int64_t k, std::uint16_t case_id,
+                      const std::vector<std::uint8_t>& polygon);
     std::uint32_t edge_vertex(std::int64_t i, std::int64_t j, std::int64_t k, int edge);
     BrickVertex finish_vertex(std::size_t v);
 

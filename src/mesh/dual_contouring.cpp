@@ -126,7 +126,6 @@ private:
         for (int a = 0; a < 3; ++a) l[a] += range_.first[a];
         return l;
     }
-    std::uint16_t case_of(const CellIndex& l) const { return polygons_.case_at(l[0], l[1], l[2]); }
 
     // One vertex per polygon, where its crossings' planes best meet inside its cell.
     void place_dual_vertices() {
@@ -145,7 +144,7 @@ private:
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
             if (cell.case_id == 0) {
-                cell = {case_of(local_cell(c)), crossings_ + static_cast<std::uint32_t>(q)};
+                cell = {scratch_.polygons.polygon_cases[q], crossings_ + static_cast<std::uint32_t>(q)};
                 scratch_.touched.push_back(c);
             }
             Qef& qef = scratch_.qefs[q];
