@@ -67,6 +67,14 @@ constexpr double kCellMatesApart = 1e-3;
 constexpr double kCellMatesNear = 0.5;
 // Newton steps that stall this near the surface (in cells) have done what they can.
 constexpr double kNearEnough = 1e-2;
+// A fit held in its cell this far (in cells) from its crossings' planes may go to the
+// cell beside it where they meet (borrow_neighbour), but no nearer than kBorrowApart
+// to the vertices around it there.
+constexpr double kBorrowMiss = 1e-3;
+constexpr double kBorrowApart = 0.05;
+// A fit in its cell whose planes all pass within this distance (in cells) is an edge
+// or corner whatever its fan says (fan_faces_out).
+constexpr double kExactFit = 1e-4;
 
 glm::vec3 unit_or_zero(glm::vec3 g) {
     const float len = glm::length(g);
@@ -140,6 +148,7 @@ private:
         scratch_.fitted.resize(n);
         scratch_.facing.resize(n);
         scratch_.qefs.resize(n);
+        scratch_.borrows.clear();
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -156,6 +165,7 @@ private:
             const auto [cell_lo, cell_hi] = cell_box(q);
             const auto [lo, hi] = vertex_box(q);
             Qef::Solution fit = qef.solve(cell_lo, cell_hi, kQefRankTolerance);
+            const bool left_cell = fit.held && fit.rank >= 2;
             if (fit.held && fit.rank == 3) fit = edge_through_cell(qef, fit, ids, sizes[q], cell_lo, cell_hi);
             glm::dvec3 x = glm::clamp(fit.position, lo, hi);
             glm::dvec3 facing(0.0);
@@ -164,8 +174,14 @@ private:
             // the cell (held there, or kept off the face it lay on) is not asked about
             // the triangles in that face. Held on a face, the edge it missed may lie in
             // that face, through the crossings there; failing that, the mean is safer.
+            // An exact fit is not asked at all: where an edge cuts a cell's corner off,
+            // the fan joins the crossings on its two faces straight and folds, while
+            // the real faces, made with the neighbours' vertices on the same edge, do
+            // not (and unfold still checks those).
             const bool on_face = fit.held || x != fit.position;
-            bool feature = fit.rank >= 2 && fan_faces_out(x, q, ids, edges, sizes[q], on_face);
+            const double exact = kExactFit * (cell_hi.x - cell_lo.x);
+            const bool exact_in_cell = !fit.held && fit.error <= double(sizes[q]) * exact * exact;
+            bool feature = fit.rank >= 2 && (exact_in_cell || fan_faces_out(x, q, ids, edges, sizes[q], on_face));
             if (fit.rank >= 2 && !feature && fit.held) {
                 const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);
                 if (fan_faces_out(in_face, q, ids, edges, sizes[q], true)) {
@@ -178,6 +194,10 @@ private:
             scratch_.fitted[q] = fit.held || (feature && off_smooth(ids, sizes[q], glm::distance(x, scratch_.means[q]) /
                                                                                    (cell_hi.x - cell_lo.x)));
             scratch_.dual_positions[q] = x;
+            if (left_cell && borrow_neighbour(q, qef, feature)) {
+                feature = true;
+                scratch_.fitted[q] = 1;
+            }
             // On an edge or corner the gradient is one side's; the crossings' mean normal
             // faces every side the vertex's triangles lie on.
             scratch_.feature_normals[q] = feature ? glm::vec3(glm::normalize(facing)) : glm::vec3(0.0f);
@@ -185,7 +205,86 @@ private:
             ids += sizes[q];
             edges += sizes[q];
         }
+        keep_borrowers_apart();
         settle_dual_vertices();
+    }
+
+    // A borrower that comes near another vertex of the cells around its new one (the
+    // fits of one corner, a crease vertex of the cell it went to) stays in its own
+    // cell: two vertices on one crease that close make slivers that fold.
+    void keep_borrowers_apart() {
+        const auto& cells = scratch_.polygons.polygon_cells;
+        for (BorrowedCell& b : scratch_.borrows) {
+            const double apart = kBorrowApart * cell_size(b.polygon);
+            const glm::dvec3 p = scratch_.dual_positions[b.polygon];
+            const CellIndex t = local_cell(b.cell);
+            bool near = false;
+            for (int n = 0; n < 27 && !near; ++n) {
+                const CellIndex c{t[0] + n % 3 - 1, t[1] + n / 3 % 3 - 1, t[2] + n / 9 - 1};
+                if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= range_.cells[0] || c[1] >= range_.cells[1] ||
+                    c[2] >= range_.cells[2])
+                    continue;
+                const std::uint32_t index = static_cast<std::uint32_t>(c[0] + range_.cells[0] * (c[1] + range_.cells[1] * c[2]));
+                const DualCell& cell = scratch_.cells[index];
+                if (cell.case_id == 0) continue;
+                for (std::size_t o = cell.first - crossings_; !near && o < cells.size() && cells[o] == index; ++o)
+                    near = o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
+            }
+            if (near) give_back(b);
+        }
+    }
+
+    void give_back(BorrowedCell& b) {
+        const std::uint32_t q = b.polygon;
+        b.kept = false;
+        scratch_.dual_positions[q] = b.own_position;
+        scratch_.feature_normals[q] = b.own_feature ? glm::vec3(glm::normalize(scratch_.facing[q])) : glm::vec3(0.0f);
+        scratch_.fitted[q] = b.own_fitted;
+    }
+
+    // A sharp edge or corner that pokes into a cell without taking any of its grid
+    // points has no crossings there, and one that passes a cell by near its side has
+    // none in it: the cells beside it hold their fits at their sides, a chamfer up to a
+    // cell deep. Where polygon q's fit was held in its cell, and the edge or corner it
+    // missed (nearest its crossings' mean, as an unheld fit would be) lies in a cell
+    // beside its own, in the brick, and on the surface, the vertex goes there;
+    // keep_borrowers_apart then keeps it off the vertices around it. Across bricks the
+    // neighbour's vertices are not known yet, and the fit stays held.
+    bool borrow_neighbour(std::size_t q, const Qef& qef, bool in_cell_feature) {
+        const Qef::Solution free = qef.nearest(qef.mean(), kQefRankTolerance);
+        if (free.rank < 2) return false;
+        const glm::dvec3 here = scratch_.dual_positions[q];
+        const double miss = kBorrowMiss * cell_size(q);
+        if (qef.error_at(here) <= free.error + double(qef.count()) * miss * miss) return false;
+        const std::int64_t target = neighbour_holding(q, free.position);
+        if (target < 0) return false;
+        const Gradient at = field_.gradient(free.position);
+        ++piece_.refine_evaluations;
+        const glm::dvec3 a = glm::abs(free.position);
+        const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
+        if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return false;
+        scratch_.borrows.push_back({static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(target), here,
+                                    in_cell_feature, scratch_.fitted[q], true, at.value, at.grad});
+        scratch_.dual_positions[q] = free.position;
+        return true;
+    }
+
+    // The local index of the cell beside polygon q's whose vertex box holds p, where
+    // that cell is in the brick; else -1.
+    std::int64_t neighbour_holding(std::size_t q, glm::dvec3 p) const {
+        const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
+        const glm::dvec3 own_lo = polygons_.global_point(l[0], l[1], l[2]);
+        const glm::dvec3 own_hi = polygons_.global_point(l[0] + 1, l[1] + 1, l[2] + 1);
+        CellIndex n;
+        for (int a = 0; a < 3; ++a) {
+            n[a] = l[a] + (p[a] < own_lo[a] ? -1 : p[a] > own_hi[a] ? 1 : 0);
+            if (n[a] < 0 || n[a] >= range_.cells[a]) return -1;
+        }
+        const glm::dvec3 lo = polygons_.global_point(n[0], n[1], n[2]);
+        const glm::dvec3 hi = polygons_.global_point(n[0] + 1, n[1] + 1, n[2] + 1);
+        const glm::dvec3 margin = kDualVertexInset * (hi - lo);
+        if (glm::any(glm::lessThan(p, lo + margin)) || glm::any(glm::greaterThan(p, hi - margin))) return -1;
+        return n[0] + range_.cells[0] * (n[1] + range_.cells[1] * n[2]);
     }
 
     // Newton steps along the gradient, in float batches, take each vertex onto the
@@ -200,8 +299,15 @@ private:
         scratch_.gradients_at.resize(n);
         // Each round evaluates the vertices the last one moved.
         std::vector<std::uint32_t>& active = scratch_.active;
-        active.resize(n);
-        for (std::size_t q = 0; q < n; ++q) active[q] = static_cast<std::uint32_t>(q);
+        for (const BorrowedCell& b : scratch_.borrows) {
+            if (!b.kept) continue;
+            settled[b.polygon] = 1;
+            scratch_.values_at[b.polygon] = b.value;
+            scratch_.gradients_at[b.polygon] = b.gradient;
+        }
+        active.clear();
+        for (std::size_t q = 0; q < n; ++q)
+            if (!settled[q]) active.push_back(static_cast<std::uint32_t>(q));
         for (int round = 0; round < kFloatRounds && !active.empty(); ++round) {
             const std::size_t m = active.size();
             for (auto* v : {&scratch_.xs, &scratch_.ys, &scratch_.zs, &scratch_.value, &scratch_.gx, &scratch_.gy, &scratch_.gz})

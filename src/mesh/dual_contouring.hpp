@@ -25,6 +25,18 @@
 
 namespace imp {
 
+// A polygon whose vertex went to a cell beside its own, and where it was.
+struct BorrowedCell {
+    std::uint32_t polygon;
+    std::uint32_t cell;          // the cell it went to, by local index
+    glm::dvec3 own_position;     // the placement in its own cell...
+    bool own_feature;            // ...whether that was an edge or corner...
+    std::uint8_t own_fitted;     // ...and whether it was fitted
+    bool kept;                   // false once it gave the cell back
+    double value;                // the field at the borrowed place...
+    glm::dvec3 gradient;         // ...and its gradient
+};
+
 // Reusable per-thread memory, so bricks do not allocate.
 struct DualScratch {
     BrickPolygonScratch polygons;
@@ -44,6 +56,7 @@ struct DualScratch {
     std::vector<std::int32_t> renumber;      // old vertex index -> kept index, or -1
     std::vector<Qef> qefs;                   // per polygon: its crossings' planes
     std::vector<std::uint32_t> crossings_of; // per polygon: where its crossings start (and one more)
+    std::vector<BorrowedCell> borrows;       // the polygons whose vertex went to a cell beside theirs
     MergeScratch merge;
 };
 

@@ -49,6 +49,40 @@ double Qef::error_at(glm::dvec3 x) const {
     return std::max(0.0, glm::dot(x, ata_ * x) - 2.0 * glm::dot(x, atb_) + btb_);
 }
 
+Qef::Spectrum Qef::decompose(double relative_tolerance) const {
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) m(r, k) = ata_[k][r];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(m);
+    const Eigen::Vector3d values = eigen.eigenvalues();   // ascending
+    const Eigen::Matrix3d vectors = eigen.eigenvectors();
+    Spectrum s;
+    s.largest = std::max(values(2), 0.0);
+    for (int i = 0; i < 3; ++i) {
+        s.values[i] = values(i);
+        s.vectors[i] = glm::dvec3(vectors(0, i), vectors(1, i), vectors(2, i));
+        s.rank += values(i) > relative_tolerance * s.largest ? 1 : 0;
+    }
+    return s;
+}
+
+glm::dvec3 Qef::unbounded_from(glm::dvec3 anchor, const Spectrum& s) const {
+    // The residual at the anchor, r = A^T b - A^T A x0; the step from x0 is the
+    // pseudo-inverse of A^T A applied to it, over the directions kept (the last rank).
+    const glm::dvec3 r = atb_ - ata_ * anchor;
+    glm::dvec3 step(0.0);
+    for (int i = 3 - s.rank; i < 3; ++i) step += s.vectors[i] * (glm::dot(s.vectors[i], r) / s.values[i]);
+    return anchor + step;
+}
+
+Qef::Solution Qef::nearest(glm::dvec3 from, double relative_tolerance) const {
+    if (count_ == 0) return {from, 0, 0.0};
+    const Spectrum spectrum = decompose(relative_tolerance);
+    const glm::dvec3 fit = unbounded_from(from, spectrum);
+    return {fit, spectrum.rank, error_at(fit)};
+}
+
 Qef::Solution Qef::solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance) const {
     if (count_ == 0) return {(lo + hi) * 0.5, 0, 0.0};
     const glm::dvec3 c = mean();
@@ -68,38 +102,21 @@ Qef::Solution Qef::solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance
             if (inside(fit)) return {fit, 1, error_at(fit)};
         }
     }
-    Eigen::Matrix3d m;
-    for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) m(r, k) = ata_[k][r];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(m);
-    const Eigen::Vector3d values = eigen.eigenvalues();   // ascending
-    const Eigen::Matrix3d vectors = eigen.eigenvectors();
-    // The residual at the mean, r = A^T b - A^T A c; the step from c is the
-    // pseudo-inverse of A^T A applied to it, over the directions kept.
-    const glm::dvec3 residual = atb_ - ata_ * c;
-    const Eigen::Vector3d r(residual.x, residual.y, residual.z);
-    const double largest = std::max(values(2), 0.0);
-    int rank = 0;
-    for (int i = 0; i < 3; ++i) rank += values(i) > relative_tolerance * largest ? 1 : 0;
-    if (rank == 0) {
+    const Spectrum spectrum = decompose(relative_tolerance);
+    if (spectrum.rank == 0) {
         const glm::dvec3 x = glm::clamp(c, lo, hi);
         return {x, 0, error_at(x)};
     }
-    // Rank k keeps the k largest eigenvalues (the last k).
-    Eigen::Vector3d step = Eigen::Vector3d::Zero();
-    for (int i = 3 - rank; i < 3; ++i) step += vectors.col(i) * (vectors.col(i).dot(r) / values(i));
-    const glm::dvec3 fit = c + glm::dvec3(step(0), step(1), step(2));
-    if (inside(fit)) return {fit, rank, error_at(fit)};
+    const glm::dvec3 fit = unbounded_from(c, spectrum);
+    if (inside(fit)) return {fit, spectrum.rank, error_at(fit)};
+    const int rank = spectrum.rank;
+    const double largest = spectrum.largest;
 
     // Outside the box, the best point inside it: the minimum of the kept directions'
     // error about the fit, with a whisper of distance to the mean so that the other
     // directions have one, over the box's faces, edges and corners.
     glm::dmat3 kept(0.0);
-    for (int i = 3 - rank; i < 3; ++i) {
-        const glm::dvec3 v(vectors(0, i), vectors(1, i), vectors(2, i));
-        kept += values(i) * glm::outerProduct(v, v);
-    }
+    for (int i = 3 - rank; i < 3; ++i) kept += spectrum.values[i] * glm::outerProduct(spectrum.vectors[i], spectrum.vectors[i]);
     const double whisper = 1e-6 * largest;
     const glm::dvec3 b = kept * fit + whisper * c;
     kept += glm::dmat3(whisper);

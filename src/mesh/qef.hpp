@@ -42,8 +42,21 @@ public:
     // The best position inside the box [lo, hi]. Eigenvalues below
     // relative_tolerance times the largest count as zero.
     Solution solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance = 1e-6) const;
+    // The best position anywhere, nearest `from` along the directions no plane fixes:
+    // where a fit held in its cell meets the edge or corner it missed.
+    Solution nearest(glm::dvec3 from, double relative_tolerance = 1e-6) const;
 
 private:
+    // The eigendecomposition of A^T A, ascending, and how many directions it keeps.
+    struct Spectrum {
+        glm::dvec3 vectors[3];
+        double values[3] = {0.0, 0.0, 0.0};
+        double largest = 0.0;
+        int rank = 0;
+    };
+    Spectrum decompose(double relative_tolerance) const;
+    glm::dvec3 unbounded_from(glm::dvec3 anchor, const Spectrum& spectrum) const;
+
     glm::dmat3 ata_{0.0};    // sum of n n^T
     glm::dvec3 atb_{0.0};    // sum of n (n . p)
     double btb_ = 0.0;       // sum of (n . p)^2

@@ -148,15 +148,22 @@ double share_within(const Field& f, const MeshResult& r, double cells) {
     return double(near) / double(ix.size() / 3);
 }
 
-TEST(DualMesher, RotatedBoxEdgesAreExactButWhereTheyGrazeACell) {
-    // Where an edge passes just outside a cell whose polygon sees both its faces, the
-    // cell's vertex is held on the cell's side next to the edge, and its triangles cut
-    // the edge by up to a quarter of a cell: uniform cells cannot do better there.
+TEST(DualMesher, RotatedBoxEdgesAreExact) {
+    // Where an edge passes just outside a cell whose polygon sees both its faces, or a
+    // corner pokes into a cell without taking a grid point, the cell's fit lies in the
+    // cell beside it, and held on its own side it cut the edge by a quarter of a cell;
+    // it now goes to the edge there. And where the edge cuts a cell's corner off, the
+    // fan check took the exact fit for a fold.
     const Field f = rotated_cube(0.5, {1.0, 1.0, 0.0}, 30.0);
     const MeshResult r = dual_mesh(f, cube_box(1.0), 48);
     expect_sound(r, 2);
-    EXPECT_GT(share_within(f, r, 1e-3), 0.985);
-    EXPECT_LT(worst_deviation(f, r), 0.25);
+    EXPECT_LT(worst_deviation(f, r), 1e-3);
+    EXPECT_EQ(share_within(f, r, 1e-3), 1.0);
+    // At 96 some edges pass cells by across a seam between bricks, where the cell
+    // beside is not yet known: those fits stay held.
+    const MeshResult fine = dual_mesh(f, cube_box(1.0), 96);
+    expect_sound(fine, 2);
+    EXPECT_GT(share_within(f, fine, 1e-3), 0.998);
     MeshOptions o;
     o.box = cube_box(1.0);
     o.resolution = 48;

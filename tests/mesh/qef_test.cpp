@@ -91,6 +91,23 @@ TEST(Qef, AnEdgeOutsideTheCellGivesTheBestPointInside) {
     EXPECT_LT(s.error, q.error_at({0.925, 0.2, 0.5}));
 }
 
+TEST(Qef, NearestFindsTheEdgeOutsideTheCell) {
+    // Faces x = 1.02 and y = 1.01, just outside the cell, crossings inside it near
+    // them: the edge along z, at the height of the point it is asked from.
+    Qef q;
+    q.add({1.02, 0.4, 0.3}, {1.0, 0.0, 0.0});
+    q.add({1.02, 0.7, 0.6}, {1.0, 0.0, 0.0});
+    q.add({0.5, 1.01, 0.2}, {0.0, 1.0, 0.0});
+    EXPECT_TRUE(q.solve(kLo, kHi).held);
+    const Qef::Solution s = q.nearest({0.3, 0.2, 0.45});
+    EXPECT_EQ(s.rank, 2);
+    expect_near({1.02, 1.01, 0.45}, s.position, 1e-12);
+    EXPECT_LT(s.error, 1e-24);
+    // A corner is the same from anywhere.
+    q.add({0.2, 0.3, 0.9}, {0.0, 0.0, 1.0});
+    expect_near({1.02, 1.01, 0.9}, q.nearest({0.0, 0.0, 0.0}).position, 1e-12);
+}
+
 TEST(Qef, MergedQefsSolveAsOne) {
     Qef a, b, both;
     const glm::dvec3 points[] = {{0.7, 0.1, 0.2}, {0.2, 0.6, 0.1}, {0.1, 0.2, 0.8}};
