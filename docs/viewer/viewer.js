@@ -12,11 +12,12 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { colormapNames } from './colormaps.js';
+import { shadeCreasesSharp } from './creases.js';
 import { drawLegend, formatValue } from './legend.js';
 import { frameModel } from './framing.js';
 import { describeStage, followPreview, meshUrl } from './live.js';
 import { ParameterPanel, postSettings } from './parameters.js';
-import { fetchGlb, parseGlb } from './loader.js';
+import { featureAttribute, fetchGlb, parseGlb } from './loader.js';
 import { readOptions } from './options.js';
 import { curvatureUnderPointer } from './pick.js';
 import { automaticRange } from './range.js';
@@ -124,7 +125,10 @@ function show(model, how = {}) {
   const keep = how.keep && state.model !== null;
   if (state.model) disposeModel(state.model);
   state.model = model;
-  for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
+  for (const surface of model.surfaces) {
+    surface.litMaterial = surface.mesh.material;
+    if (surface.features) for (const m of [surface.litMaterial].flat()) shadeCreasesSharp(m, featureAttribute);
+  }
   holder.rotation.x = options.up === 'z' ? -Math.PI / 2 : 0;
   holder.add(model.root);
   holder.updateMatrixWorld(true);

@@ -80,6 +80,22 @@ if(imp_can_mesh)
     TIMEOUT 300)
 endif()
 
+# Sharp edges shade sharp: a turned box's faces are even up to their edges.
+if(imp_can_mesh)
+  set(viewer_turned_box ${CMAKE_CURRENT_BINARY_DIR}/turned-box.glb)
+  add_test(NAME viewer.export_turned_box
+    COMMAND $<TARGET_FILE:imp> mesh ${CMAKE_CURRENT_SOURCE_DIR}/turned_box.imp -o ${viewer_turned_box}
+            --resolution 64 --quiet)
+  set_tests_properties(viewer.export_turned_box PROPERTIES FIXTURES_SETUP viewer_turned_box)
+  add_test(NAME viewer.creases
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/creases.mjs
+            --glb ${viewer_turned_box} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/creases)
+  set_tests_properties(viewer.creases PROPERTIES
+    FIXTURES_REQUIRED viewer_turned_box
+    SKIP_RETURN_CODE 77
+    TIMEOUT 300)
+endif()
+
 add_test(NAME viewer.colours_match_export
   COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/match-export.mjs ${viewer_sample_range} --glb ${viewer_sample})
 set_tests_properties(viewer.colours_match_export PROPERTIES FIXTURES_REQUIRED viewer_sample)
