@@ -10,8 +10,7 @@
 import { existsSync, mkdirSync } from 'node:fs';
 import path from 'node:path';
 import {
-  chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
-  vendorIsPresent, viewerRoot, waitForViewer,
+  browserTooling, checkList, guardNetwork, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
 } from './harness.mjs';
 import { objectPixels, readCanvas } from './pixels.mjs';
 
@@ -51,14 +50,9 @@ function unevenPixels(image, pixels) {
 }
 
 async function main() {
-  if (!existsSync(chromiumPath)) {
-    console.log(`SKIP: ${chromiumPath} is not installed (scripts/bootstrap installs Debian's chromium)`);
-    return skipStatus;
-  }
+  const playwright = browserTooling();
+  if (!playwright) return skipStatus;
   const args = parseArguments(process.argv.slice(2));
-  const playwright = loadPlaywright();
-  if (!playwright) throw new Error('playwright-core is missing from node_modules: run scripts/bootstrap');
-  if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
   if (!existsSync(args.glb)) throw new Error(`${args.glb} does not exist`);
 
   const server = await startServer(viewerRoot, { '/box.glb': path.resolve(args.glb) });
@@ -86,11 +80,7 @@ async function main() {
     const pixels = objectPixels(image, background, 3, 1);
     const uneven = unevenPixels(image, pixels);
     const share = uneven / pixels.length;
-    const failures = [];
-    const check = (ok, message) => {
-      console.log(`${ok ? 'ok  ' : 'FAIL'} ${message}`);
-      if (!ok) failures.push(message);
-    };
+    const { failures, check } = checkList();
     check(pixels.length > 0.05 * image.width * image.height, `the box is drawn: ${pixels.length} pixels`);
     check(share < unevenShare,
       `its faces are even up to their edges: ${uneven} of ${pixels.length} pixels (${(100 * share).toFixed(2)}%) ` +

@@ -21,8 +21,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync
 import os from 'node:os';
 import path from 'node:path';
 import {
-  chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, startServer,
-  vendorIsPresent, viewerRoot, waitForViewer,
+  browserTooling, checkList, guardNetwork, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
 } from './harness.mjs';
 import { parseGlb } from '../../docs/viewer/loader.js';
 import { automaticRange } from '../../docs/viewer/range.js';
@@ -57,23 +56,13 @@ function parseArguments(argv) {
   return args;
 }
 
-const failures = [];
+const { failures, check } = checkList();
 let reference = null; // the colormaps pixels are held to (reference.mjs)
-function check(condition, message) {
-  console.log(`${condition ? 'ok  ' : 'FAIL'} ${message}`);
-  if (!condition) failures.push(message);
-  return condition;
-}
 
 async function main() {
-  if (!existsSync(chromiumPath)) {
-    console.log(`SKIP: ${chromiumPath} is not installed (scripts/bootstrap installs Debian's chromium)`);
-    return skipStatus;
-  }
+  const playwright = browserTooling();
+  if (!playwright) return skipStatus;
   const args = parseArguments(process.argv.slice(2));
-  const playwright = loadPlaywright();
-  if (!playwright) throw new Error('playwright-core is missing from node_modules: run scripts/bootstrap');
-  if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
 
   let scratch = null;
   if (args.fixture) {

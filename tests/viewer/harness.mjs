@@ -124,6 +124,33 @@ export function vendorIsPresent() {
   return existsSync(path.join(viewerRoot, 'vendor/three/build/three.module.js'));
 }
 
+// What a browser test needs before it starts: playwright-core, with the three.js files
+// the viewer imports in place. Null where Debian's chromium is not installed (said on
+// the way), and the test exits with skipStatus.
+export function browserTooling() {
+  if (!existsSync(chromiumPath)) {
+    console.log(`SKIP: ${chromiumPath} is not installed (scripts/bootstrap installs Debian's chromium)`);
+    return null;
+  }
+  const playwright = loadPlaywright();
+  if (!playwright) throw new Error('playwright-core is missing from node_modules: run scripts/bootstrap');
+  if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
+  return playwright;
+}
+
+// Checks that print as they go; `failures` keeps the messages of those that failed.
+export function checkList() {
+  const failures = [];
+  return {
+    failures,
+    check(condition, message) {
+      console.log(`${condition ? 'ok  ' : 'FAIL'} ${message}`);
+      if (!condition) failures.push(message);
+      return condition;
+    },
+  };
+}
+
 // Waits until the page has opened a model (or failed to); returns the state and status.
 export async function waitForViewer(page, timeout = 60000) {
   await page.waitForFunction(

@@ -20,18 +20,13 @@
 // Exits 77 (skipped) only when chromium is not installed.
 
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, renameSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import { request } from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
-import { chromiumPath, guardNetwork, launchChromium, loadPlaywright, skipStatus, vendorIsPresent, viewerRoot } from './harness.mjs';
+import { browserTooling, checkList, guardNetwork, launchChromium, skipStatus, viewerRoot } from './harness.mjs';
 
-const failures = [];
-function check(condition, message) {
-  console.log(`${condition ? 'ok  ' : 'FAIL'} ${message}`);
-  if (!condition) failures.push(message);
-  return condition;
-}
+const { failures, check } = checkList();
 
 // A request with the path sent exactly as given (fetch would normalise `../` away).
 function rawRequest(origin, rawPath, method = 'GET') {
@@ -136,15 +131,10 @@ async function waitFor(page, what, predicate, timeout = 60000) {
 }
 
 async function main() {
-  if (!existsSync(chromiumPath)) {
-    console.log(`SKIP: ${chromiumPath} is not installed (scripts/bootstrap installs Debian's chromium)`);
-    return skipStatus;
-  }
+  const playwright = browserTooling();
+  if (!playwright) return skipStatus;
   const imp = process.argv[process.argv.indexOf('--imp') + 1];
   if (!imp || !process.argv.includes('--imp')) throw new Error('usage: live.mjs --imp PATH');
-  const playwright = loadPlaywright();
-  if (!playwright) throw new Error('playwright-core is missing from node_modules: run scripts/bootstrap');
-  if (!vendorIsPresent()) throw new Error('docs/viewer/vendor/three is missing: run scripts/bootstrap');
 
   const scratch = mkdtempSync(path.join(os.tmpdir(), 'imp-view-'));
   const script = path.join(scratch, 'main.imp');
