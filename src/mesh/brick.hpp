@@ -82,11 +82,21 @@ struct FittedVertex {
     glm::dvec3 mean{0.0};       // inside its vertex's box in its cell
 };
 
+// A dual vertex held at its cell's side on a brick's outer layer, whose fit lies in a
+// cell of the next brick: it goes there once the pieces are welded, where the
+// vertices around that cell are known (dual_seams.hpp).
+struct SeamBorrow {
+    std::uint32_t vertex = 0;   // the piece's; once welded, the mesh's
+    std::uint64_t cell = 0;     // cell_key of the cell across the seam
+    glm::dvec3 position{0.0};   // the fit there, on the surface
+    glm::vec3 normal{0.0f};     // its feature normal
+};
+
 // Its arrays live in `memory`, which the extractor keeps until the pieces are welded.
 struct BrickPiece {
     explicit BrickPiece(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
         : vertices(memory), shared(memory), small_triangles(memory), triangles(memory), seam_cells(memory),
-          fitted(memory) {}
+          fitted(memory), seam_borrows(memory) {}
 
     std::uint64_t order = 0;                     // bricks merge in this order
     std::pmr::vector<BrickVertex> vertices;
@@ -99,6 +109,7 @@ struct BrickPiece {
     std::size_t index_count() const { return small_triangles.size() + triangles.size(); }
     std::pmr::vector<SeamCell> seam_cells;       // dual mesher only
     std::pmr::vector<FittedVertex> fitted;       // dual mesher only
+    std::pmr::vector<SeamBorrow> seam_borrows;   // dual mesher only
     std::size_t refine_evaluations = 0;
     std::size_t refined_in_double = 0;
     std::size_t fallback_triangulations = 0;   // polygons fanned without the face rule

@@ -71,7 +71,6 @@ constexpr double kNearEnough = 1e-2;
 // cell beside it where they meet (borrow_neighbour), but no nearer than kBorrowApart
 // to the vertices around it there.
 constexpr double kBorrowMiss = 1e-3;
-constexpr double kBorrowApart = 0.05;
 // A fit in its cell whose planes all pass within this distance (in cells) is an edge
 // or corner whatever its fan says (fan_faces_out).
 constexpr double kExactFit = 1e-4;
@@ -85,7 +84,7 @@ class BrickDual {
 public:
     BrickDual(const Grid& grid, const BrickRange& range, std::span<const float> values, MeshField& field,
               const VertexPlacement& placement, double merge_tolerance, DualScratch& scratch)
-        : range_(range), field_(field), scratch_(scratch), piece_(&scratch.polygons.pieces),
+        : grid_(grid), range_(range), field_(field), scratch_(scratch), piece_(&scratch.polygons.pieces),
           polygons_(grid, range, values, field, placement, scratch.polygons, piece_), placement_(placement),
           merge_tolerance_(merge_tolerance) {}
 
@@ -114,6 +113,7 @@ public:
         keep_used_vertices();
         record_seam_cells();
         record_fitted();
+        record_seam_borrows();
         for (std::uint32_t c : scratch_.touched) scratch_.cells[c] = DualCell{};
         if (piece_.vertices.size() <= 65536)
             piece_.small_triangles.assign(scratch_.triangles.begin(), scratch_.triangles.end());
@@ -149,6 +149,7 @@ private:
         scratch_.facing.resize(n);
         scratch_.qefs.resize(n);
         scratch_.borrows.clear();
+        scratch_.seam_borrows.clear();
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -217,19 +218,14 @@ private:
         for (BorrowedCell& b : scratch_.borrows) {
             const double apart = kBorrowApart * cell_size(b.polygon);
             const glm::dvec3 p = scratch_.dual_positions[b.polygon];
-            const CellIndex t = local_cell(b.cell);
-            bool near = false;
-            for (int n = 0; n < 27 && !near; ++n) {
-                const CellIndex c{t[0] + n % 3 - 1, t[1] + n / 3 % 3 - 1, t[2] + n / 9 - 1};
-                if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= range_.cells[0] || c[1] >= range_.cells[1] ||
-                    c[2] >= range_.cells[2])
-                    continue;
+            const bool near = any_cell_around(local_cell(b.cell), range_.cells, [&](const CellIndex& c) {
                 const std::uint32_t index = static_cast<std::uint32_t>(c[0] + range_.cells[0] * (c[1] + range_.cells[1] * c[2]));
                 const DualCell& cell = scratch_.cells[index];
-                if (cell.case_id == 0) continue;
-                for (std::size_t o = cell.first - crossings_; !near && o < cells.size() && cells[o] == index; ++o)
-                    near = o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
-            }
+                if (cell.case_id == 0) return false;
+                for (std::size_t o = cell.first - crossings_; o < cells.size() && cells[o] == index; ++o)
+                    if (o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart) return true;
+                return false;
+            });
             if (near) give_back(b);
         }
     }
@@ -256,35 +252,47 @@ private:
         const glm::dvec3 here = scratch_.dual_positions[q];
         const double miss = kBorrowMiss * cell_size(q);
         if (qef.error_at(here) <= free.error + double(qef.count()) * miss * miss) return false;
-        const std::int64_t target = neighbour_holding(q, free.position);
-        if (target < 0) return false;
+        const Neighbour target = neighbour_holding(q, free.position);
+        if (target.kind == Neighbour::none) return false;
         const Gradient at = field_.gradient(free.position);
         ++piece_.refine_evaluations;
         const glm::dvec3 a = glm::abs(free.position);
         const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
         if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return false;
-        scratch_.borrows.push_back({static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(target), here,
+        if (target.kind == Neighbour::across_seam) {
+            scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q), target.key, free.position, glm::vec3(0.0f)});
+            return false;
+        }
+        scratch_.borrows.push_back({static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(target.local), here,
                                     in_cell_feature, scratch_.fitted[q], true, at.value, at.grad});
         scratch_.dual_positions[q] = free.position;
         return true;
     }
 
-    // The local index of the cell beside polygon q's whose vertex box holds p, where
-    // that cell is in the brick; else -1.
-    std::int64_t neighbour_holding(std::size_t q, glm::dvec3 p) const {
+    // The cell beside polygon q's whose vertex box holds p: in the brick, by local
+    // index, or across a seam with the next brick, by key; none outside the grid.
+    struct Neighbour {
+        enum Kind { none, in_brick, across_seam } kind = none;
+        std::int64_t local = -1;
+        std::uint64_t key = 0;
+    };
+    Neighbour neighbour_holding(std::size_t q, glm::dvec3 p) const {
         const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
-        const glm::dvec3 own_lo = polygons_.global_point(l[0], l[1], l[2]);
-        const glm::dvec3 own_hi = polygons_.global_point(l[0] + 1, l[1] + 1, l[2] + 1);
+        const auto [own_lo, own_hi] = cell_box(q);
         CellIndex n;
+        bool in_brick = true;
         for (int a = 0; a < 3; ++a) {
             n[a] = l[a] + (p[a] < own_lo[a] ? -1 : p[a] > own_hi[a] ? 1 : 0);
-            if (n[a] < 0 || n[a] >= range_.cells[a]) return -1;
+            const std::int64_t global = range_.first[a] + n[a];
+            if (global < 0 || global >= grid_.cells[a]) return {};
+            in_brick = in_brick && n[a] >= 0 && n[a] < range_.cells[a];
+            const double lo = grid_.coordinate(a, global), hi = grid_.coordinate(a, global + 1);
+            const double margin = kDualVertexInset * (hi - lo);
+            if (p[a] < lo + margin || p[a] > hi - margin) return {};
         }
-        const glm::dvec3 lo = polygons_.global_point(n[0], n[1], n[2]);
-        const glm::dvec3 hi = polygons_.global_point(n[0] + 1, n[1] + 1, n[2] + 1);
-        const glm::dvec3 margin = kDualVertexInset * (hi - lo);
-        if (glm::any(glm::lessThan(p, lo + margin)) || glm::any(glm::greaterThan(p, hi - margin))) return -1;
-        return n[0] + range_.cells[0] * (n[1] + range_.cells[1] * n[2]);
+        if (in_brick) return {Neighbour::in_brick, n[0] + range_.cells[0] * (n[1] + range_.cells[1] * n[2]), 0};
+        return {Neighbour::across_seam, -1,
+                cell_key(range_.first[0] + n[0], range_.first[1] + n[1], range_.first[2] + n[2])};
     }
 
     // Newton steps along the gradient, in float batches, take each vertex onto the
@@ -690,12 +698,24 @@ private:
         }
     }
 
+    // Those whose fit lies across a seam, unless the checks here sent them to their
+    // mean (which leaves them unfitted).
+    void record_seam_borrows() {
+        for (const SeamBorrow& b : scratch_.seam_borrows) {
+            const std::uint32_t q = b.vertex;
+            if (!scratch_.fitted[q]) continue;
+            piece_.seam_borrows.push_back({static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]), b.cell,
+                                           b.position, glm::normalize(scratch_.facing[q])});
+        }
+    }
+
     void record_fitted() {
         for (std::size_t q = 0; q < scratch_.fitted.size(); ++q)
             if (scratch_.fitted[q])
                 piece_.fitted.push_back({static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]), scratch_.means[q]});
     }
 
+    const Grid& grid_;
     const BrickRange& range_;
     MeshField& field_;
     DualScratch& scratch_;

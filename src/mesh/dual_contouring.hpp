@@ -57,6 +57,7 @@ struct DualScratch {
     std::vector<Qef> qefs;                   // per polygon: its crossings' planes
     std::vector<std::uint32_t> crossings_of; // per polygon: where its crossings start (and one more)
     std::vector<BorrowedCell> borrows;       // the polygons whose vertex went to a cell beside theirs
+    std::vector<SeamBorrow> seam_borrows;    // by polygon: those whose fit lies across a seam
     MergeScratch merge;
 };
 
@@ -76,6 +77,10 @@ private:
 
 // How far, in cells, dual vertices keep inside their cell's faces.
 inline constexpr double kDualVertexInset = 2e-4;
+
+// How near, in cells, a vertex that went to the cell beside its own (on the edge or
+// corner its fit missed) may come to the other vertices around it there.
+inline constexpr double kBorrowApart = 0.05;
 
 // Eigenvalues of a cell's normal matrix below this fraction of the largest count as
 // zero: smooth surfaces stay one plane, edges down to a few degrees stay edges.

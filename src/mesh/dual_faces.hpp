@@ -41,6 +41,19 @@ struct DualCell {
 
 using CellIndex = std::array<std::int64_t, 3>;
 
+// Whether any cell of the 3 x 3 x 3 block around c that lies in [0, cells) on every
+// axis makes `ask` true; the cells are asked in order until one does.
+template <typename Ask>
+bool any_cell_around(const CellIndex& c, const std::array<std::int64_t, 3>& cells, Ask ask) {
+    for (int n = 0; n < 27; ++n) {
+        const CellIndex at{c[0] + n % 3 - 1, c[1] + n / 3 % 3 - 1, c[2] + n / 9 - 1};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) inside = inside && at[a] >= 0 && at[a] < cells[a];
+        if (inside && ask(at)) return true;
+    }
+    return false;
+}
+
 inline std::uint64_t cell_edge_key(const CellIndex& cell, int edge) {
     const int c = cube_faces().low_corner[edge];
     return edge_key(cell[0] + (c & 1), cell[1] + (c >> 1 & 1), cell[2] + (c >> 2 & 1), edge / 4);

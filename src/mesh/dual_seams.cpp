@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -10,6 +11,8 @@
 #include <tbb/parallel_for.h>
 
 #include "base/huge_pages.hpp"
+#include "mesh/dual_cases.hpp"
+#include "mesh/dual_contouring.hpp"
 #include "mesh/dual_faces.hpp"
 #include "mesh/key_table.hpp"
 
@@ -72,6 +75,92 @@ struct TriangleList {
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { out.insert(out.end(), {a, b, c}); }
 };
 
+// The vertices of fitted cells by the cell their position lies in.
+class FittedByCell {
+public:
+    FittedByCell(std::span<const BrickPiece* const> pieces, const WeldResult& welded, const Grid& grid,
+                 const Mesh& mesh)
+        : grid_(grid) {
+        for (std::size_t p = 0; p < pieces.size(); ++p)
+            for (const FittedVertex& f : pieces[p]->fitted) {
+                const std::uint32_t v = welded.vertex_ids[welded.vertex_start[p] + f.vertex];
+                sorted_.push_back({key_at(glm::dvec3(mesh.positions[v])), v});
+            }
+        std::sort(sorted_.begin(), sorted_.end());
+    }
+    template <typename Visit>
+    void in_cell(std::uint64_t key, Visit visit) const {
+        for (auto at = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair{key, std::uint32_t{0}});
+             at != sorted_.end() && at->first == key; ++at)
+            visit(at->second);
+    }
+
+private:
+    std::uint64_t key_at(glm::dvec3 x) const {
+        std::int64_t c[3];
+        for (int a = 0; a < 3; ++a)
+            c[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((x[a] - grid_.origin[a]) / grid_.cell)),
+                                            0, grid_.cells[a] - 1);
+        return cell_key(c[0], c[1], c[2]);
+    }
+
+    const Grid& grid_;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_;
+};
+
+// Whether a cell is on a brick's outer layer, where its vertices are seam cells'.
+bool on_outer_layer(const BrickGrid& bricks, const CellIndex& c) {
+    for (int a = 0; a < 3; ++a) {
+        const std::int64_t in = c[a] % bricks.side;
+        if (in == 0 || in == bricks.side - 1 || c[a] == bricks.grid.cells[a] - 1) return true;
+    }
+    return false;
+}
+
+double distance_to_cell(const Grid& grid, const CellIndex& c, glm::dvec3 p) {
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const double lo = grid.coordinate(a, c[a]), hi = grid.coordinate(a, c[a] + 1);
+        const double out = std::max({lo - p[a], 0.0, p[a] - hi});
+        d2 += out * out;
+    }
+    return std::sqrt(d2);
+}
+
+// Seam borrowers (SeamBorrow) go to their fit across the seam, in piece order, unless
+// it comes within kBorrowApart of a cell of the vertices around it there: those of the
+// outer cells around (the seam cells', with the borrowers moved already), the fitted
+// ones (which may have left their cells), and, for a cell inside a brick, any point of
+// it. Those moved are fitted, so the untangling checks their triangles.
+void borrow_across_seams(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
+                         const BrickGrid& bricks, const KeyTable<DualCell>& cells, Mesh& mesh) {
+    const bool any = std::any_of(pieces.begin(), pieces.end(), [](const BrickPiece* p) { return !p->seam_borrows.empty(); });
+    if (!any) return;
+    const Grid& grid = bricks.grid;
+    const FittedByCell fitted(pieces, welded, grid, mesh);
+    const double apart = kBorrowApart * grid.cell;
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+        for (const SeamBorrow& b : pieces[p]->seam_borrows) {
+            const std::uint32_t v = welded.vertex_ids[welded.vertex_start[p] + b.vertex];
+            const CellIndex t = point_of_key(b.cell);
+            auto too_near = [&](std::uint32_t u) {
+                return u != v && glm::distance(glm::dvec3(mesh.positions[u]), b.position) < apart;
+            };
+            const bool near = any_cell_around(t, grid.cells, [&](const CellIndex& c) {
+                const std::uint64_t key = cell_key(c[0], c[1], c[2]);
+                bool found = false;
+                if (const DualCell* d = cells.get(key))
+                    for (std::uint32_t k = 0; k < dual_cases()[d->case_id].polygon_count && !found; ++k)
+                        found = too_near(d->first + k);
+                fitted.in_cell(key, [&](std::uint32_t u) { found = found || too_near(u); });
+                return found || (!on_outer_layer(bricks, c) && distance_to_cell(grid, c, b.position) < apart);
+            });
+            if (near) continue;
+            mesh.positions[v] = glm::vec3(b.position);
+            mesh.normals[v] = b.normal;
+        }
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> add_seam_triangles(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
@@ -85,6 +174,7 @@ std::vector<std::uint32_t> add_seam_triangles(std::span<const BrickPiece* const>
         const std::uint32_t* id = ids + welded.vertex_start[p];
         for (const SeamCell& c : pieces[p]->seam_cells) cells.add(c.key, DualCell{c.case_id, id[c.first]});
     });
+    borrow_across_seams(pieces, welded, bricks, cells, mesh);
 
     std::vector<std::vector<std::uint32_t>> made(pieces.size());
     tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {

@@ -16,6 +16,8 @@
 
 namespace imp {
 
+// First the vertices held beside a seam go to the edge or corner their fit found
+// across it (SeamBorrow), where that keeps them apart from the vertices there.
 // `welded` must hold the pieces' vertex ids (weld_pieces with keep_vertex_ids). Appends
 // to mesh.indices and returns how many triangles each piece added, in order (each lies
 // within a cell of its piece's brick). Runs on TBB, in the caller's task arena.

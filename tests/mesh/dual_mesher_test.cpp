@@ -159,11 +159,14 @@ TEST(DualMesher, RotatedBoxEdgesAreExact) {
     expect_sound(r, 2);
     EXPECT_LT(worst_deviation(f, r), 1e-3);
     EXPECT_EQ(share_within(f, r, 1e-3), 1.0);
-    // At 96 some edges pass cells by across a seam between bricks, where the cell
-    // beside is not yet known: those fits stay held.
+    // At 96 some of those edges pass cells by across a seam between bricks: their
+    // vertices go to the cell across once the pieces are welded (0.35 of a cell while
+    // they stayed held), the same on any number of threads.
     const MeshResult fine = dual_mesh(f, cube_box(1.0), 96);
     expect_sound(fine, 2);
-    EXPECT_GT(share_within(f, fine, 1e-3), 0.998);
+    EXPECT_LT(worst_deviation(f, fine), 1e-3);
+    for (int threads : {1, 4})
+        EXPECT_TRUE(test::same_mesh(fine.mesh, dual_mesh(f, cube_box(1.0), 96, threads).mesh)) << threads;
     MeshOptions o;
     o.box = cube_box(1.0);
     o.resolution = 48;
