@@ -150,6 +150,7 @@ private:
         scratch_.qefs.resize(n);
         scratch_.borrows.clear();
         scratch_.seam_borrows.clear();
+        scratch_.feature_fits.clear();
         for (std::size_t q = 0; q < n; ++q) {
             const std::uint32_t c = scratch_.polygons.polygon_cells[q];
             DualCell& cell = scratch_.cells[c];
@@ -198,6 +199,8 @@ private:
             if (left_cell && borrow_neighbour(q, qef, feature)) {
                 feature = true;
                 scratch_.fitted[q] = 1;
+            } else if (fit.rank >= 2) {
+                scratch_.feature_fits.push_back(static_cast<std::uint32_t>(q));
             }
             // On an edge or corner the gradient is one side's; the crossings' mean normal
             // faces every side the vertex's triangles lie on.
@@ -207,24 +210,72 @@ private:
             edges += sizes[q];
         }
         keep_borrowers_apart();
+        complete_corners();
         settle_dual_vertices();
+    }
+
+    // Where a corner lies on a face of its cell, or its tip is too thin to cross the
+    // cell's edges, no cell sees all three of its faces: each edge keeps its vertices
+    // and the corner is cut off. A cell whose fit kept two or three planes takes the
+    // corner where the planes of the cells around it all meet exactly, in its box
+    // (or on it), unless a vertex around is there already.
+    void complete_corners() {
+        for (const std::uint32_t q : scratch_.feature_fits) {
+            const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
+            Qef around;
+            any_cell_around(l, range_.cells, [&](const CellIndex& c) {
+                return any_polygon_in(c, [&](std::size_t o) {
+                    around.add(scratch_.qefs[o]);
+                    return false;
+                });
+            });
+            const Qef::Solution corner = around.nearest(around.mean(), kQefRankTolerance);
+            const auto [cell_lo, cell_hi] = cell_box(q);
+            const double exact = kExactFit * (cell_hi.x - cell_lo.x);
+            if (corner.rank != 3 || !(corner.error <= double(around.count()) * exact * exact)) continue;
+            // On the cell's face (a grid plane), rounding may put it a hair outside.
+            const glm::dvec3 hair = kDualVertexInset * (cell_hi - cell_lo);
+            if (glm::any(glm::lessThan(corner.position, cell_lo - hair)) ||
+                glm::any(glm::greaterThan(corner.position, cell_hi + hair)))
+                continue;
+            const auto [lo, hi] = vertex_box(q);
+            const glm::dvec3 x = glm::clamp(corner.position, lo, hi);
+            const double apart = kBorrowApart * cell_size(q);
+            const bool taken = any_cell_around(l, range_.cells, [&](const CellIndex& c) {
+                return any_polygon_in(c, [&](std::size_t o) {
+                    return o != q && glm::distance(scratch_.dual_positions[o], x) < apart;
+                });
+            });
+            if (taken) continue;
+            scratch_.dual_positions[q] = x;
+            scratch_.feature_normals[q] = glm::vec3(glm::normalize(glm::dvec3(scratch_.facing[q])));
+            scratch_.fitted[q] = 1;
+        }
+    }
+
+    // Whether `visit` is true of any polygon of the brick's cell c (by local index).
+    template <typename Visit>
+    bool any_polygon_in(const CellIndex& c, Visit visit) const {
+        const auto& cells = scratch_.polygons.polygon_cells;
+        const std::uint32_t index = static_cast<std::uint32_t>(c[0] + range_.cells[0] * (c[1] + range_.cells[1] * c[2]));
+        const DualCell& cell = scratch_.cells[index];
+        if (cell.case_id == 0) return false;
+        for (std::size_t o = cell.first - crossings_; o < cells.size() && cells[o] == index; ++o)
+            if (visit(o)) return true;
+        return false;
     }
 
     // A borrower that comes near another vertex of the cells around its new one (the
     // fits of one corner, a crease vertex of the cell it went to) stays in its own
     // cell: two vertices on one crease that close make slivers that fold.
     void keep_borrowers_apart() {
-        const auto& cells = scratch_.polygons.polygon_cells;
         for (BorrowedCell& b : scratch_.borrows) {
             const double apart = kBorrowApart * cell_size(b.polygon);
             const glm::dvec3 p = scratch_.dual_positions[b.polygon];
             const bool near = any_cell_around(local_cell(b.cell), range_.cells, [&](const CellIndex& c) {
-                const std::uint32_t index = static_cast<std::uint32_t>(c[0] + range_.cells[0] * (c[1] + range_.cells[1] * c[2]));
-                const DualCell& cell = scratch_.cells[index];
-                if (cell.case_id == 0) return false;
-                for (std::size_t o = cell.first - crossings_; o < cells.size() && cells[o] == index; ++o)
-                    if (o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart) return true;
-                return false;
+                return any_polygon_in(c, [&](std::size_t o) {
+                    return o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
+                });
             });
             if (near) give_back(b);
         }

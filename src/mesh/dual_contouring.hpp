@@ -58,6 +58,7 @@ struct DualScratch {
     std::vector<std::uint32_t> crossings_of; // per polygon: where its crossings start (and one more)
     std::vector<BorrowedCell> borrows;       // the polygons whose vertex went to a cell beside theirs
     std::vector<SeamBorrow> seam_borrows;    // by polygon: those whose fit lies across a seam
+    std::vector<std::uint32_t> feature_fits; // the polygons whose fit kept two or three planes
     MergeScratch merge;
 };
 

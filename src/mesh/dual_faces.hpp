@@ -120,19 +120,18 @@ bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t,
         for (int j = i + 1; j < 4 && smooth; ++j) smooth = glm::dot(n[i], n[j]) > kSmoothQuad;
     if (smooth) return glm::distance(p[0], p[2]) <= glm::distance(p[1], p[3]);
     // Where a sharp edge runs through three of the four cells, three corners lie on it:
-    // the split that makes them a triangle may leave a sliver that folds back, where
-    // the other split folds nowhere.
+    // the split that makes them a triangle leaves a sliver, of no area where they lie
+    // on the edge exactly, and one that may fold back, where the other split has none
+    // and folds nowhere.
     auto folds = [&](int a, int b, int c) {
         return faces_against_normals(glm::vec3(p[a]), glm::vec3(p[b]), glm::vec3(p[c]), glm::vec3(n[a]), glm::vec3(n[b]),
                                      glm::vec3(n[c]));
     };
-    auto folded_sliver = [&](int a, int b, int c) {
-        return triangle_quality(p[a], p[b], p[c]) < kSliverQuality && folds(a, b, c);
-    };
-    const bool ac_folds = folded_sliver(0, 1, 2) || folded_sliver(0, 2, 3);
-    const bool bd_folds = folded_sliver(0, 1, 3) || folded_sliver(1, 2, 3);
-    if (ac_folds != bd_folds && !(ac_folds ? folds(0, 1, 3) || folds(1, 2, 3) : folds(0, 1, 2) || folds(0, 2, 3)))
-        return bd_folds;
+    auto sliver = [&](int a, int b, int c) { return triangle_quality(p[a], p[b], p[c]) < kSliverQuality; };
+    const bool ac_sliver = sliver(0, 1, 2) || sliver(0, 2, 3);
+    const bool bd_sliver = sliver(0, 1, 3) || sliver(1, 2, 3);
+    if (ac_sliver != bd_sliver && !(ac_sliver ? folds(0, 1, 3) || folds(1, 2, 3) : folds(0, 1, 2) || folds(0, 2, 3)))
+        return bd_sliver;
     const glm::dvec3 at = cells.position(v);
     const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
     const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));

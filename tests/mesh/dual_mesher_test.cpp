@@ -177,6 +177,33 @@ TEST(DualMesher, RotatedBoxEdgesAreExact) {
     EXPECT_GT(worst_deviation(f, cubes), 0.45);
 }
 
+TEST(DualMesher, CornersOnAGridPlaneAreKept) {
+    // imp mesh's own box is the shape's bounds padded by two cells, so grid planes pass
+    // through the turned box's highest and lowest corners. No cell there sees all
+    // three of a corner's faces: each edge kept its vertices, and the corner was cut
+    // by a quarter of a cell. The planes of the cells around meet at it. (And the quads
+    // with three vertices on an edge split so that none is a triangle of no area.)
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
+    const Field f = rotated_cube(0.5, axis, 30.0);
+    const glm::dmat3 turn(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), axis));
+    glm::dvec3 extent(0.0);
+    for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 3; ++k) extent[a] += 0.5 * std::fabs(turn[k][a]);
+    ASSERT_GT(extent.z, std::max(extent.x, extent.y));
+    for (const int resolution : {48, 100}) {
+        SCOPED_TRACE(resolution);
+        MeshOptions o;
+        o.cell_size = 2.0 * extent.z / resolution;
+        o.box = Bounds::box(-extent - 2.0 * o.cell_size, extent + 2.0 * o.cell_size);
+        o.method = MeshMethod::dual;
+        const MeshResult r = mesh_tape(f.tape, o);
+        expect_sound(r, 2);
+        EXPECT_LT(worst_deviation(f, r), 1e-3);
+        for (const double side : {-0.5, 0.5})
+            EXPECT_LT(nearest_vertex(r.mesh, turn * glm::dvec3(-side, side, side)), 1e-3 * o.cell_size);
+    }
+}
+
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
     // At 64 an edge passes a third of a cell below a cell face that sees both of its
     // faces, with the face's two outside corners diagonal. Joined across the face, as
