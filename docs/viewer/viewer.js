@@ -125,10 +125,8 @@ function show(model, how = {}) {
   const keep = how.keep && state.model !== null;
   if (state.model) disposeModel(state.model);
   state.model = model;
-  for (const surface of model.surfaces) {
-    surface.litMaterial = surface.mesh.material;
-    if (surface.features) for (const m of [surface.litMaterial].flat()) shadeCreasesSharp(m, featureAttribute);
-  }
+  for (const mesh of model.meshes) shadeCreasesSharp(mesh, featureAttribute);
+  for (const surface of model.surfaces) surface.litMaterial = surface.mesh.material;
   holder.rotation.x = options.up === 'z' ? -Math.PI / 2 : 0;
   holder.add(model.root);
   holder.updateMatrixWorld(true);

@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import * as THREE from 'three';
 import { colormapNames, isColormap, isDiverging, normalizedValue, ramp, sampleSrgb, srgbToLinear } from '../../docs/viewer/colormaps.js';
+import { creaseFlags } from '../../docs/viewer/creases.js';
 import { formatValue } from '../../docs/viewer/legend.js';
 import { describeStage, meshUrl } from '../../docs/viewer/live.js';
 import { curvatureAttribute, featureAttribute, parseGlb } from '../../docs/viewer/loader.js';
@@ -421,4 +422,18 @@ test('vertices imp marks on creases: the readout names the nearest corner\'s, th
   const surface = { mesh: null, curvature: geometry.getAttribute(curvatureAttribute), undefinedMask: null, features };
   assert.deepEqual([...definedCurvature([surface])], [0]);
   assert.deepEqual([...definedCurvature([{ ...surface, features: null }])], [0, 5, -2]);
+});
+
+test('crease flags: a fold of 90 degrees marks its edge, a flat or gently bent pair nothing', () => {
+  // Two triangles on the edge from (0,0,0) to (1,0,0); the second's far corner lifted.
+  const flagsFor = (lift, features = null) => {
+    const positions = new THREE.BufferAttribute(new Float32Array([0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -Math.cos(lift), Math.sin(lift)]), 3);
+    const index = new THREE.BufferAttribute(new Uint16Array([0, 1, 2, 1, 0, 3]), 1);
+    return Array.from(creaseFlags(positions, index, features));
+  };
+  assert.deepEqual(flagsFor(0), [0, 0, 0, 0]);
+  assert.deepEqual(flagsFor((10 * Math.PI) / 180), [0, 0, 0, 0]);
+  assert.deepEqual(flagsFor(Math.PI / 2), [1, 1, 0, 0]);
+  // What imp marked stays marked.
+  assert.deepEqual(flagsFor(0, new THREE.BufferAttribute(new Float32Array([0, 0, 2, 0]), 1)), [0, 0, 1, 0]);
 });
