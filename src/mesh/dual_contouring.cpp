@@ -295,8 +295,9 @@ private:
     // cell deep. Where polygon q's fit was held in its cell, and the edge or corner it
     // missed (nearest its crossings' mean, as an unheld fit would be) lies in a cell
     // beside its own, in the brick, and on the surface, the vertex goes there;
-    // keep_borrowers_apart then keeps it off the vertices around it. Across bricks the
-    // neighbour's vertices are not known yet, and the fit stays held.
+    // keep_borrowers_apart then keeps it off the vertices around it. Across a seam the
+    // neighbour's vertices are not known yet: the fit is recorded (SeamBorrow), and
+    // the vertex goes there once the pieces are welded (dual_seams.hpp).
     bool borrow_neighbour(std::size_t q, const Qef& qef, bool in_cell_feature) {
         const Qef::Solution free = qef.nearest(qef.mean(), kQefRankTolerance);
         if (free.rank < 2) return false;
