@@ -4,6 +4,7 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "base/stopwatch.hpp"
@@ -270,15 +271,27 @@ private:
     // cell: two vertices on one crease that close make slivers that fold.
     void keep_borrowers_apart() {
         for (BorrowedCell& b : scratch_.borrows) {
-            const double apart = kBorrowApart * cell_size(b.polygon);
-            const glm::dvec3 p = scratch_.dual_positions[b.polygon];
-            const bool near = any_cell_around(local_cell(b.cell), range_.cells, [&](const CellIndex& c) {
-                return any_polygon_in(c, [&](std::size_t o) {
-                    return o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
-                });
-            });
-            if (near) give_back(b);
+            if (!near_others(b)) continue;
+            // Nearest its held place instead, where that is another point of the edge.
+            if (b.second_cell >= 0) {
+                b.cell = static_cast<std::uint32_t>(b.second_cell);
+                b.value = b.second_value;
+                b.gradient = b.second_gradient;
+                scratch_.dual_positions[b.polygon] = b.second_position;
+                if (!near_others(b)) continue;
+            }
+            give_back(b);
         }
+    }
+
+    bool near_others(const BorrowedCell& b) const {
+        const double apart = kBorrowApart * cell_size(b.polygon);
+        const glm::dvec3 p = scratch_.dual_positions[b.polygon];
+        return any_cell_around(local_cell(b.cell), range_.cells, [&](const CellIndex& c) {
+            return any_polygon_in(c, [&](std::size_t o) {
+                return o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
+            });
+        });
     }
 
     void give_back(BorrowedCell& b) {
@@ -288,6 +301,14 @@ private:
         scratch_.feature_normals[q] = b.own_feature ? glm::vec3(glm::normalize(scratch_.facing[q])) : glm::vec3(0.0f);
         scratch_.fitted[q] = b.own_fitted;
     }
+
+    // A cell beside a polygon's: in the brick, by local index, or across a seam with
+    // the next brick, by key.
+    struct Neighbour {
+        enum Kind { none, in_brick, across_seam } kind = none;
+        std::int64_t local = -1;
+        std::uint64_t key = 0;
+    };
 
     // A sharp edge or corner that pokes into a cell without taking any of its grid
     // points has no crossings there, and one that passes a cell by near its side has
@@ -299,35 +320,51 @@ private:
     // neighbour's vertices are not known yet: the fit is recorded (SeamBorrow), and
     // the vertex goes there once the pieces are welded (dual_seams.hpp).
     bool borrow_neighbour(std::size_t q, const Qef& qef, bool in_cell_feature) {
-        const Qef::Solution free = qef.nearest(qef.mean(), kQefRankTolerance);
-        if (free.rank < 2) return false;
         const glm::dvec3 here = scratch_.dual_positions[q];
+        const std::optional<PlaceBeside> first = fit_beside(q, qef, qef.mean());
+        if (!first) return false;
+        if (first->target.kind == Neighbour::across_seam) {
+            scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q), first->target.key, first->position, glm::vec3(0.0f)});
+            return false;
+        }
+        BorrowedCell b{static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(first->target.local), here,
+                       in_cell_feature, scratch_.fitted[q], true, first->at.value, first->at.grad};
+        const std::optional<PlaceBeside> second = fit_beside(q, qef, here);
+        if (second && second->target.kind == Neighbour::in_brick &&
+            glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
+            b.second_cell = second->target.local;
+            b.second_position = second->position;
+            b.second_value = second->at.value;
+            b.second_gradient = second->at.grad;
+        }
+        scratch_.borrows.push_back(b);
+        scratch_.dual_positions[q] = first->position;
+        return true;
+    }
+
+    // The point of the edge or corner polygon q's fit missed that is nearest `from`,
+    // where it lies on the surface in a cell beside q's, and q's own place misses it.
+    struct PlaceBeside {
+        glm::dvec3 position;
+        Neighbour target;
+        Gradient at;
+    };
+    std::optional<PlaceBeside> fit_beside(std::size_t q, const Qef& qef, glm::dvec3 from) {
+        const Qef::Solution free = qef.nearest(from, kQefRankTolerance);
+        if (free.rank < 2) return std::nullopt;
         const double miss = kBorrowMiss * cell_size(q);
-        if (qef.error_at(here) <= free.error + double(qef.count()) * miss * miss) return false;
+        if (qef.error_at(scratch_.dual_positions[q]) <= free.error + double(qef.count()) * miss * miss) return std::nullopt;
         const Neighbour target = neighbour_holding(q, free.position);
-        if (target.kind == Neighbour::none) return false;
+        if (target.kind == Neighbour::none) return std::nullopt;
         const Gradient at = field_.gradient(free.position);
         ++piece_.refine_evaluations;
         const glm::dvec3 a = glm::abs(free.position);
         const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
-        if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return false;
-        if (target.kind == Neighbour::across_seam) {
-            scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q), target.key, free.position, glm::vec3(0.0f)});
-            return false;
-        }
-        scratch_.borrows.push_back({static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(target.local), here,
-                                    in_cell_feature, scratch_.fitted[q], true, at.value, at.grad});
-        scratch_.dual_positions[q] = free.position;
-        return true;
+        if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return std::nullopt;
+        return PlaceBeside{free.position, target, at};
     }
 
-    // The cell beside polygon q's whose vertex box holds p: in the brick, by local
-    // index, or across a seam with the next brick, by key; none outside the grid.
-    struct Neighbour {
-        enum Kind { none, in_brick, across_seam } kind = none;
-        std::int64_t local = -1;
-        std::uint64_t key = 0;
-    };
+    // The cell beside polygon q's whose vertex box holds p, or none outside the grid.
     Neighbour neighbour_holding(std::size_t q, glm::dvec3 p) const {
         const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
         const auto [own_lo, own_hi] = cell_box(q);

@@ -35,6 +35,12 @@ struct BorrowedCell {
     bool kept;                   // false once it gave the cell back
     double value;                // the field at the borrowed place...
     glm::dvec3 gradient;         // ...and its gradient
+    // A second place on the edge, nearest the first's own (-1: none), where the first
+    // comes too near a vertex there.
+    std::int64_t second_cell = -1;
+    glm::dvec3 second_position{0.0};
+    double second_value = 0.0;
+    glm::dvec3 second_gradient{0.0};
 };
 
 // Reusable per-thread memory, so bricks do not allocate.

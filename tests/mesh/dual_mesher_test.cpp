@@ -182,7 +182,10 @@ TEST(DualMesher, CornersOnAGridPlaneAreKept) {
     // through the turned box's highest and lowest corners. No cell there sees all
     // three of a corner's faces: each edge kept its vertices, and the corner was cut
     // by a quarter of a cell. The planes of the cells around meet at it. (And the quads
-    // with three vertices on an edge split so that none is a triangle of no area.)
+    // with three vertices on an edge split so that none is a triangle of no area; and
+    // at 64 a held vertex whose edge point lies by the vertex already on that edge
+    // takes the edge's point nearest its own place, where it stayed held, 0.09 of a
+    // cell off.)
     const glm::dvec3 axis = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
     const Field f = rotated_cube(0.5, axis, 30.0);
     const glm::dmat3 turn(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), axis));
@@ -190,7 +193,7 @@ TEST(DualMesher, CornersOnAGridPlaneAreKept) {
     for (int a = 0; a < 3; ++a)
         for (int k = 0; k < 3; ++k) extent[a] += 0.5 * std::fabs(turn[k][a]);
     ASSERT_GT(extent.z, std::max(extent.x, extent.y));
-    for (const int resolution : {48, 100}) {
+    for (const int resolution : {48, 64, 100}) {
         SCOPED_TRACE(resolution);
         MeshOptions o;
         o.cell_size = 2.0 * extent.z / resolution;
