@@ -10,7 +10,7 @@
 import { existsSync, mkdirSync } from 'node:fs';
 import path from 'node:path';
 import {
-  browserTooling, checkList, guardNetwork, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
+  browserTooling, checkList, guardedPage, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
 } from './harness.mjs';
 import { objectPixels, readCanvas } from './pixels.mjs';
 
@@ -58,14 +58,7 @@ async function main() {
   const server = await startServer(viewerRoot, { '/box.glb': path.resolve(args.glb) });
   const browser = await launchChromium(playwright);
   try {
-    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
-    const outside = await guardNetwork(context, server.origin);
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (err) => errors.push(err.message));
-    page.on('console', (message) => {
-      if (message.type() === 'error') errors.push(message.text());
-    });
+    const { page, outside, errors } = await guardedPage(browser, server.origin, viewport);
     await page.goto(`${server.origin}/index.html?src=/box.glb`);
     const opened = await waitForViewer(page);
     if (opened.state !== 'ready') throw new Error(`the viewer did not open the box: ${opened.status}`);

@@ -21,7 +21,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync
 import os from 'node:os';
 import path from 'node:path';
 import {
-  browserTooling, checkList, guardNetwork, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
+  browserTooling, checkList, guardedPage, launchChromium, skipStatus, startServer, viewerRoot, waitForViewer,
 } from './harness.mjs';
 import { parseGlb } from '../../docs/viewer/loader.js';
 import { automaticRange } from '../../docs/viewer/range.js';
@@ -79,14 +79,7 @@ async function main() {
   const server = await startServer(viewerRoot, { '/sample.glb': path.resolve(args.glb) });
   const browser = await launchChromium(playwright);
   try {
-    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
-    const outside = await guardNetwork(context, server.origin);
-    const page = await context.newPage();
-    const pageErrors = [];
-    page.on('pageerror', (err) => pageErrors.push(err.message));
-    page.on('console', (message) => {
-      if (message.type() === 'error') pageErrors.push(message.text());
-    });
+    const { page, outside, errors: pageErrors } = await guardedPage(browser, server.origin, viewport);
 
     await checkViewer(page, server.origin, args);
     await checkOpening(page, server.origin, args.glb, pageErrors);

@@ -138,6 +138,21 @@ export function browserTooling() {
   return playwright;
 }
 
+// A page of a fresh browser context of `viewport` (device scale 1), with requests
+// outside `origin` refused and listed in `outside`, and the page's errors and
+// console errors listed in `errors`.
+export async function guardedPage(browser, origin, viewport) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const outside = await guardNetwork(context, origin);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (err) => errors.push(err.message));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  return { page, outside, errors };
+}
+
 // Checks that print as they go; `failures` keeps the messages of those that failed.
 export function checkList() {
   const failures = [];
