@@ -237,8 +237,10 @@ private:
             // On the cell's face (a grid plane), rounding may put it a hair outside.
             const glm::dvec3 hair = kDualVertexInset * (cell_hi - cell_lo);
             if (glm::any(glm::lessThan(corner.position, cell_lo - hair)) ||
-                glm::any(glm::greaterThan(corner.position, cell_hi + hair)))
+                glm::any(glm::greaterThan(corner.position, cell_hi + hair))) {
+                corner_across_seam(q, corner.position, hair);
                 continue;
+            }
             const auto [lo, hi] = vertex_box(q);
             const glm::dvec3 x = glm::clamp(corner.position, lo, hi);
             const double apart = kBorrowApart * cell_size(q);
@@ -252,6 +254,34 @@ private:
             scratch_.feature_normals[q] = glm::vec3(glm::normalize(glm::dvec3(scratch_.facing[q])));
             scratch_.fitted[q] = 1;
         }
+    }
+
+    // A corner the planes around polygon q meet at in a cell of the next brick, where
+    // no cell of this brick can take it: q's vertex may go there once the pieces are
+    // welded, as a held fit's may (SeamBorrow), unless it has such a place already.
+    void corner_across_seam(std::size_t q, glm::dvec3 corner, glm::dvec3 hair) {
+        for (const SeamBorrow& b : scratch_.seam_borrows)
+            if (b.vertex == q) return;
+        const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
+        const auto [own_lo, own_hi] = cell_box(q);
+        CellIndex n;
+        bool in_brick = true;
+        glm::dvec3 x = corner;
+        for (int a = 0; a < 3; ++a) {
+            n[a] = l[a] + (corner[a] < own_lo[a] - hair[a] ? -1 : corner[a] > own_hi[a] + hair[a] ? 1 : 0);
+            const std::int64_t global = range_.first[a] + n[a];
+            if (global < 0 || global >= grid_.cells[a]) return;
+            in_brick = in_brick && n[a] >= 0 && n[a] < range_.cells[a];
+            const double lo = grid_.coordinate(a, global), hi = grid_.coordinate(a, global + 1);
+            const double margin = kDualVertexInset * (hi - lo);
+            if (corner[a] < lo - margin || corner[a] > hi + margin) return;
+            x[a] = std::clamp(corner[a], lo + margin, hi - margin);
+        }
+        if (in_brick) return;
+        scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q),
+                                         cell_key(range_.first[0] + n[0], range_.first[1] + n[1], range_.first[2] + n[2]),
+                                         x, glm::vec3(0.0f)});
+        scratch_.fitted[q] = 1;
     }
 
     // Whether `visit` is true of any polygon of the brick's cell c (by local index).

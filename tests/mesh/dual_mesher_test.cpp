@@ -177,6 +177,23 @@ TEST(DualMesher, RotatedBoxEdgesAreExact) {
     EXPECT_GT(worst_deviation(f, cubes), 0.45);
 }
 
+glm::dmat3 turning(glm::dvec3 axis, double degrees) {
+    return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis)));
+}
+
+// imp mesh's own box for rotated_cube(0.5, ...) turned by `turn`: its bounds padded by
+// two cells, a cell being the longest side over `resolution`.
+MeshOptions own_box_of_turned_cube(const glm::dmat3& turn, int resolution) {
+    glm::dvec3 extent(0.0);
+    for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 3; ++k) extent[a] += 0.5 * std::fabs(turn[k][a]);
+    MeshOptions o;
+    o.cell_size = 2.0 * std::max({extent.x, extent.y, extent.z}) / resolution;
+    o.box = Bounds::box(-extent - 2.0 * o.cell_size, extent + 2.0 * o.cell_size);
+    o.method = MeshMethod::dual;
+    return o;
+}
+
 TEST(DualMesher, CornersOnAGridPlaneAreKept) {
     // imp mesh's own box is the shape's bounds padded by two cells, so grid planes pass
     // through the turned box's highest and lowest corners. No cell there sees all
@@ -186,25 +203,29 @@ TEST(DualMesher, CornersOnAGridPlaneAreKept) {
     // at 64 a held vertex whose edge point lies by the vertex already on that edge
     // takes the edge's point nearest its own place, where it stayed held, 0.09 of a
     // cell off.)
-    const glm::dvec3 axis = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
+    const glm::dvec3 axis(1.0, 1.0, 0.0);
     const Field f = rotated_cube(0.5, axis, 30.0);
-    const glm::dmat3 turn(glm::rotate(glm::dmat4(1.0), glm::radians(30.0), axis));
-    glm::dvec3 extent(0.0);
-    for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < 3; ++k) extent[a] += 0.5 * std::fabs(turn[k][a]);
-    ASSERT_GT(extent.z, std::max(extent.x, extent.y));
+    const glm::dmat3 turn = turning(axis, 30.0);
     for (const int resolution : {48, 64, 100}) {
         SCOPED_TRACE(resolution);
-        MeshOptions o;
-        o.cell_size = 2.0 * extent.z / resolution;
-        o.box = Bounds::box(-extent - 2.0 * o.cell_size, extent + 2.0 * o.cell_size);
-        o.method = MeshMethod::dual;
+        const MeshOptions o = own_box_of_turned_cube(turn, resolution);
         const MeshResult r = mesh_tape(f.tape, o);
         expect_sound(r, 2);
         EXPECT_LT(worst_deviation(f, r), 1e-3);
         for (const double side : {-0.5, 0.5})
             EXPECT_LT(nearest_vertex(r.mesh, turn * glm::dvec3(-side, side, side)), 1e-3 * o.cell_size);
     }
+}
+
+TEST(DualMesher, ACornerAcrossASeamIsKept) {
+    // At 80 a corner of this box, on a grid plane, lies in the first cell of the next
+    // brick, where the cells around see only some of its faces; the cells of this
+    // brick find it, and one vertex goes there once the pieces are welded.
+    const glm::dvec3 axis(1.0, 2.0, 3.0);
+    const Field f = rotated_cube(0.5, axis, 37.0);
+    const MeshResult r = mesh_tape(f.tape, own_box_of_turned_cube(turning(axis, 37.0), 80));
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(f, r), 1e-3);
 }
 
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
