@@ -238,28 +238,23 @@ private:
             const glm::dvec3 hair = kDualVertexInset * (cell_hi - cell_lo);
             if (glm::any(glm::lessThan(corner.position, cell_lo - hair)) ||
                 glm::any(glm::greaterThan(corner.position, cell_hi + hair))) {
-                corner_across_seam(q, corner.position, hair);
+                corner_beside(q, corner.position, hair);
                 continue;
             }
             const auto [lo, hi] = vertex_box(q);
             const glm::dvec3 x = glm::clamp(corner.position, lo, hi);
-            const double apart = kBorrowApart * cell_size(q);
-            const bool taken = any_cell_around(l, range_.cells, [&](const CellIndex& c) {
-                return any_polygon_in(c, [&](std::size_t o) {
-                    return o != q && glm::distance(scratch_.dual_positions[o], x) < apart;
-                });
-            });
-            if (taken) continue;
+            if (vertex_near(l, x, q)) continue;
             scratch_.dual_positions[q] = x;
             scratch_.feature_normals[q] = glm::vec3(glm::normalize(glm::dvec3(scratch_.facing[q])));
             scratch_.fitted[q] = 1;
         }
     }
 
-    // A corner the planes around polygon q meet at in a cell of the next brick, where
-    // no cell of this brick can take it: q's vertex may go there once the pieces are
-    // welded, as a held fit's may (SeamBorrow), unless it has such a place already.
-    void corner_across_seam(std::size_t q, glm::dvec3 corner, glm::dvec3 hair) {
+    // A corner the planes around polygon q meet at in a cell beside q's: in the brick,
+    // corner_to_its_cell; in a cell of the next brick, q's vertex may go there once the
+    // pieces are welded, as a held fit's may (SeamBorrow), unless it has such a place
+    // already.
+    void corner_beside(std::size_t q, glm::dvec3 corner, glm::dvec3 hair) {
         for (const SeamBorrow& b : scratch_.seam_borrows)
             if (b.vertex == q) return;
         const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
@@ -277,11 +272,35 @@ private:
             if (corner[a] < lo - margin || corner[a] > hi + margin) return;
             x[a] = std::clamp(corner[a], lo + margin, hi - margin);
         }
-        if (in_brick) return;
+        if (in_brick) {
+            corner_to_its_cell(q, n, x);
+            return;
+        }
         scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q),
                                          cell_key(range_.first[0] + n[0], range_.first[1] + n[1], range_.first[2] + n[2]),
                                          x, glm::vec3(0.0f)});
         scratch_.fitted[q] = 1;
+    }
+
+    // A corner found from the planes around it (by polygon q), in the brick's cell c,
+    // whose own fits kept fewer planes: that cell's polygon nearest it takes it, or q's
+    // vertex where the cell has none (the corner's tip takes none of its grid points),
+    // unless another vertex around is within kBorrowApart.
+    void corner_to_its_cell(std::size_t q, const CellIndex& c, glm::dvec3 x) {
+        std::size_t best = q;
+        double nearest = INFINITY;
+        any_polygon_in(c, [&](std::size_t o) {
+            const double d = glm::distance(scratch_.dual_positions[o], x);
+            if (d < nearest) {
+                nearest = d;
+                best = o;
+            }
+            return false;
+        });
+        if (vertex_near(c, x, best)) return;
+        scratch_.dual_positions[best] = x;
+        scratch_.feature_normals[best] = glm::vec3(glm::normalize(glm::dvec3(scratch_.facing[best])));
+        scratch_.fitted[best] = 1;
     }
 
     // Whether `visit` is true of any polygon of the brick's cell c (by local index).
@@ -315,11 +334,16 @@ private:
     }
 
     bool near_others(const BorrowedCell& b) const {
-        const double apart = kBorrowApart * cell_size(b.polygon);
-        const glm::dvec3 p = scratch_.dual_positions[b.polygon];
-        return any_cell_around(local_cell(b.cell), range_.cells, [&](const CellIndex& c) {
-            return any_polygon_in(c, [&](std::size_t o) {
-                return o != b.polygon && glm::distance(scratch_.dual_positions[o], p) < apart;
+        return vertex_near(local_cell(b.cell), scratch_.dual_positions[b.polygon], b.polygon);
+    }
+
+    // Whether a vertex of the cells around c but polygon `except`'s lies within
+    // kBorrowApart of x.
+    bool vertex_near(const CellIndex& c, glm::dvec3 x, std::size_t except) const {
+        const double apart = kBorrowApart * cell_size(except);
+        return any_cell_around(c, range_.cells, [&](const CellIndex& around) {
+            return any_polygon_in(around, [&](std::size_t o) {
+                return o != except && glm::distance(scratch_.dual_positions[o], x) < apart;
             });
         });
     }
