@@ -257,28 +257,11 @@ private:
     void corner_beside(std::size_t q, glm::dvec3 corner, glm::dvec3 hair) {
         for (const SeamBorrow& b : scratch_.seam_borrows)
             if (b.vertex == q) return;
-        const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
-        const auto [own_lo, own_hi] = cell_box(q);
-        CellIndex n;
-        bool in_brick = true;
-        glm::dvec3 x = corner;
-        for (int a = 0; a < 3; ++a) {
-            n[a] = l[a] + (corner[a] < own_lo[a] - hair[a] ? -1 : corner[a] > own_hi[a] + hair[a] ? 1 : 0);
-            const std::int64_t global = range_.first[a] + n[a];
-            if (global < 0 || global >= grid_.cells[a]) return;
-            in_brick = in_brick && n[a] >= 0 && n[a] < range_.cells[a];
-            const double lo = grid_.coordinate(a, global), hi = grid_.coordinate(a, global + 1);
-            const double margin = kDualVertexInset * (hi - lo);
-            if (corner[a] < lo - margin || corner[a] > hi + margin) return;
-            x[a] = std::clamp(corner[a], lo + margin, hi - margin);
-        }
-        if (in_brick) {
-            corner_to_its_cell(q, n, x);
-            return;
-        }
-        scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q),
-                                         cell_key(range_.first[0] + n[0], range_.first[1] + n[1], range_.first[2] + n[2]),
-                                         x, glm::vec3(0.0f)});
+        // On a face of that cell (a grid plane), it lies in the margin there.
+        const Neighbour n = neighbour_holding(q, corner, hair, 2.0 * kDualVertexInset);
+        if (n.kind == Neighbour::in_brick) corner_to_its_cell(q, n.cell, n.at);
+        if (n.kind != Neighbour::across_seam) return;
+        scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q), n.key, n.at, glm::vec3(0.0f)});
         scratch_.fitted[q] = 1;
     }
 
@@ -362,6 +345,8 @@ private:
         enum Kind { none, in_brick, across_seam } kind = none;
         std::int64_t local = -1;
         std::uint64_t key = 0;
+        CellIndex cell{};        // by local index, outside the brick's range across a seam
+        glm::dvec3 at{0.0};      // the point, in the cell's vertex box
     };
 
     // A sharp edge or corner that pokes into a cell without taking any of its grid
@@ -419,23 +404,31 @@ private:
     }
 
     // The cell beside polygon q's whose vertex box holds p, or none outside the grid.
-    Neighbour neighbour_holding(std::size_t q, glm::dvec3 p) const {
+    // `hair` widens q's own box when stepping to the neighbour; within `slack` cells
+    // outside the neighbour's vertex box, p is taken as at its nearest point there.
+    Neighbour neighbour_holding(std::size_t q, glm::dvec3 p, glm::dvec3 hair = glm::dvec3(0.0), double slack = 0.0) const {
         const CellIndex l = local_cell(scratch_.polygons.polygon_cells[q]);
         const auto [own_lo, own_hi] = cell_box(q);
-        CellIndex n;
+        Neighbour n;
         bool in_brick = true;
         for (int a = 0; a < 3; ++a) {
-            n[a] = l[a] + (p[a] < own_lo[a] ? -1 : p[a] > own_hi[a] ? 1 : 0);
-            const std::int64_t global = range_.first[a] + n[a];
+            n.cell[a] = l[a] + (p[a] < own_lo[a] - hair[a] ? -1 : p[a] > own_hi[a] + hair[a] ? 1 : 0);
+            const std::int64_t global = range_.first[a] + n.cell[a];
             if (global < 0 || global >= grid_.cells[a]) return {};
-            in_brick = in_brick && n[a] >= 0 && n[a] < range_.cells[a];
+            in_brick = in_brick && n.cell[a] >= 0 && n.cell[a] < range_.cells[a];
             const double lo = grid_.coordinate(a, global), hi = grid_.coordinate(a, global + 1);
-            const double margin = kDualVertexInset * (hi - lo);
-            if (p[a] < lo + margin || p[a] > hi - margin) return {};
+            const double margin = kDualVertexInset * (hi - lo), reach = slack * (hi - lo);
+            if (p[a] < lo + margin - reach || p[a] > hi - margin + reach) return {};
+            n.at[a] = std::clamp(p[a], lo + margin, hi - margin);
         }
-        if (in_brick) return {Neighbour::in_brick, n[0] + range_.cells[0] * (n[1] + range_.cells[1] * n[2]), 0};
-        return {Neighbour::across_seam, -1,
-                cell_key(range_.first[0] + n[0], range_.first[1] + n[1], range_.first[2] + n[2])};
+        if (in_brick) {
+            n.kind = Neighbour::in_brick;
+            n.local = n.cell[0] + range_.cells[0] * (n.cell[1] + range_.cells[1] * n.cell[2]);
+        } else {
+            n.kind = Neighbour::across_seam;
+            n.key = cell_key(range_.first[0] + n.cell[0], range_.first[1] + n.cell[1], range_.first[2] + n.cell[2]);
+        }
+        return n;
     }
 
     // Newton steps along the gradient, in float batches, take each vertex onto the
