@@ -130,8 +130,14 @@ bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t,
     auto sliver = [&](int a, int b, int c) { return triangle_quality(p[a], p[b], p[c]) < kSliverQuality; };
     const bool ac_sliver = sliver(0, 1, 2) || sliver(0, 2, 3);
     const bool bd_sliver = sliver(0, 1, 3) || sliver(1, 2, 3);
-    if (ac_sliver != bd_sliver && !(ac_sliver ? folds(0, 1, 3) || folds(1, 2, 3) : folds(0, 1, 2) || folds(0, 2, 3)))
-        return bd_sliver;
+    if (ac_sliver || bd_sliver) {
+        const bool ac_folds = folds(0, 1, 2) || folds(0, 2, 3);
+        const bool bd_folds = folds(0, 1, 3) || folds(1, 2, 3);
+        if (ac_sliver != bd_sliver && !(ac_sliver ? bd_folds : ac_folds)) return bd_sliver;
+        // Two vertices close together on the edge with a third: both splits have a
+        // sliver, and the one of three points on the edge folds.
+        if (ac_sliver && bd_sliver && ac_folds != bd_folds) return bd_folds;
+    }
     const glm::dvec3 at = cells.position(v);
     const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
     const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));

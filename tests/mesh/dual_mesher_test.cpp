@@ -6,11 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "field/primitives.hpp"
+#include "field/transforms.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"
 #include "mesh/topology.hpp"
@@ -226,6 +229,42 @@ TEST(DualMesher, ACornerAcrossASeamIsKept) {
     const MeshResult r = mesh_tape(f.tape, own_box_of_turned_cube(turning(axis, 37.0), 80));
     expect_sound(r, 2);
     EXPECT_LT(worst_deviation(f, r), 1e-3);
+}
+
+// The turned box as box(1).rotate(axis, degrees) makes it, the field imp mesh meshes: an
+// exact distance, where rotated_cube's is its faces' maximum, and the meshes differ.
+Field library_turned_box(glm::dvec3 axis, double degrees) {
+    const Shape s = rotate_shape(make_box(std::make_shared<Graph>(), glm::dvec3(1.0)), axis, degrees);
+    Field f;
+    f.graph = s.graph;
+    f.root = s.node;
+    f.compile();
+    return f;
+}
+
+struct Turn {
+    glm::dvec3 axis;
+    double degrees;
+    int resolution;
+};
+
+MeshResult mesh_in_own_box(const Field& f, const Turn& t) {
+    return mesh_tape(f.tape, own_box_of_turned_cube(turning(t.axis, t.degrees), t.resolution));
+}
+
+TEST(DualMesher, TwoVerticesCloseOnAnEdgeMakeNoFold) {
+    // Where an edge crosses a grid plane at a shallow angle, the cells on either side
+    // both fit their vertex by the crossing, close together on the edge, in a quad with
+    // a third vertex on it: both splits leave a sliver, and the one of the three
+    // vertices on the edge folds, which sent them off it (0.054 of a cell at 40 for the
+    // first turn, 0.30 at 94 for the second).
+    for (const Turn& t : {Turn{{1.0, 1.0, 0.0}, 30.0, 40}, Turn{{1.0, 2.0, 3.0}, 37.0, 94}}) {
+        SCOPED_TRACE(t.resolution);
+        const Field f = library_turned_box(t.axis, t.degrees);
+        const MeshResult r = mesh_in_own_box(f, t);
+        expect_sound(r, 2);
+        EXPECT_LT(worst_deviation(f, r), 1e-3);
+    }
 }
 
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
