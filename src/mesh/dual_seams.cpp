@@ -127,11 +127,61 @@ double distance_to_cell(const Grid& grid, const CellIndex& c, glm::dvec3 p) {
     return std::sqrt(d2);
 }
 
+// A brick split its quads before its seam borrowers moved: where one moved onto the
+// edge beside two vertices on it, their triangle is a sliver, of no area. Its longest
+// side flips, where the other split has no sliver and folds nowhere, and no triangle
+// of the brick joins those two corners already. `first` and `count` are the brick's
+// own triangles' indices; `moved` sorted.
+void flip_slivers_around(std::uint32_t* first, std::size_t count, std::span<const std::uint32_t> moved, Mesh& mesh) {
+    auto position = [&](std::uint32_t v) { return glm::dvec3(mesh.positions[v]); };
+    auto sliver = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return triangle_quality(position(a), position(b), position(c)) < kSliverQuality;
+    };
+    auto folds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return faces_against_normals(mesh.positions[a], mesh.positions[b], mesh.positions[c], mesh.normals[a],
+                                     mesh.normals[b], mesh.normals[c]);
+    };
+    auto joined = [&](std::uint32_t a, std::uint32_t b) {
+        for (std::size_t t = 0; t < count; t += 3)
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t u = first[t + k], w = first[t + (k + 1) % 3];
+                if ((u == a && w == b) || (u == b && w == a)) return true;
+            }
+        return false;
+    };
+    for (std::size_t t = 0; t < count; t += 3) {
+        std::uint32_t* s = first + t;
+        if (!std::any_of(s, s + 3, [&](std::uint32_t v) { return std::binary_search(moved.begin(), moved.end(), v); }))
+            continue;
+        if (!sliver(s[0], s[1], s[2])) continue;
+        int k = 0;
+        for (int i = 1; i < 3; ++i)
+            if (glm::distance(position(s[i]), position(s[(i + 1) % 3])) >
+                glm::distance(position(s[k]), position(s[(k + 1) % 3])))
+                k = i;
+        const std::uint32_t from = s[k], to = s[(k + 1) % 3], apex = s[(k + 2) % 3];
+        for (std::size_t u = 0; u < count; u += 3) {
+            std::uint32_t* o = first + u;
+            int i = 0;
+            while (i < 3 && !(o[i] == to && o[(i + 1) % 3] == from)) ++i;
+            if (u == t || i == 3) continue;
+            const std::uint32_t other = o[(i + 2) % 3];
+            if (sliver(from, other, apex) || sliver(other, to, apex) || folds(from, other, apex) ||
+                folds(other, to, apex) || joined(other, apex))
+                break;
+            s[0] = from, s[1] = other, s[2] = apex;
+            o[0] = other, o[1] = to, o[2] = apex;
+            break;
+        }
+    }
+}
+
 // Seam borrowers (SeamBorrow) go to their fit across the seam, in piece order, unless
 // it comes within kBorrowApart of a cell of the vertices around it there: those of the
 // outer cells around (the seam cells', with the borrowers moved already), the fitted
 // ones (which may have left their cells), and, for a cell inside a brick, any point of
-// it. Those moved are fitted, so the untangling checks their triangles.
+// it. Those moved are fitted, so the untangling checks their triangles; then
+// flip_slivers_around mends their brick's quads.
 void borrow_across_seams(std::span<const BrickPiece* const> pieces, const WeldResult& welded,
                          const BrickGrid& bricks, const KeyTable<DualCell>& cells, Mesh& mesh) {
     const bool any = std::any_of(pieces.begin(), pieces.end(), [](const BrickPiece* p) { return !p->seam_borrows.empty(); });
@@ -139,7 +189,11 @@ void borrow_across_seams(std::span<const BrickPiece* const> pieces, const WeldRe
     const Grid& grid = bricks.grid;
     const FittedByCell fitted(pieces, welded, grid, mesh);
     const double apart = kBorrowApart * grid.cell;
-    for (std::size_t p = 0; p < pieces.size(); ++p)
+    std::size_t own = 0;
+    std::vector<std::uint32_t> moved;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const std::size_t own_count = pieces[p]->index_count();
+        moved.clear();
         for (const SeamBorrow& b : pieces[p]->seam_borrows) {
             const std::uint32_t v = welded.vertex_ids[welded.vertex_start[p] + b.vertex];
             const CellIndex t = point_of_key(b.cell);
@@ -158,7 +212,12 @@ void borrow_across_seams(std::span<const BrickPiece* const> pieces, const WeldRe
             if (near) continue;
             mesh.positions[v] = glm::vec3(b.position);
             mesh.normals[v] = b.normal;
+            moved.push_back(v);
         }
+        std::sort(moved.begin(), moved.end());
+        if (!moved.empty()) flip_slivers_around(mesh.indices.data() + own, own_count, moved, mesh);
+        own += own_count;
+    }
 }
 
 }  // namespace

@@ -267,6 +267,18 @@ TEST(DualMesher, TwoVerticesCloseOnAnEdgeMakeNoFold) {
     }
 }
 
+TEST(DualMesher, AVertexMovedAcrossASeamLeavesNoSliver) {
+    // At 74 a vertex held at its brick's side goes to the edge across the seam after
+    // its brick split its quads: one of them, split for its held place, became three
+    // vertices on the edge, a triangle of no area that folds, and the untangling sent
+    // them off the edge (0.33 of a cell). Its diagonal flips.
+    const Turn t{{1.0, 2.0, 3.0}, 37.0, 74};
+    const Field f = library_turned_box(t.axis, t.degrees);
+    const MeshResult r = mesh_in_own_box(f, t);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(f, r), 1e-3);
+}
+
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
     // At 64 an edge passes a third of a cell below a cell face that sees both of its
     // faces, with the face's two outside corners diagonal. Joined across the face, as
