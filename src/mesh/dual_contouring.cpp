@@ -393,14 +393,30 @@ private:
         if (free.rank < 2) return std::nullopt;
         const double miss = kBorrowMiss * cell_size(q);
         if (qef.error_at(scratch_.dual_positions[q]) <= free.error + double(qef.count()) * miss * miss) return std::nullopt;
-        const Neighbour target = neighbour_holding(q, free.position);
+        // On a grid plane (where a face of the shape lies), the point falls in the
+        // margin between two cells' vertex boxes: it may stay there, on the crease,
+        // but not cross into the next cell.
+        const Neighbour target = neighbour_holding(q, free.position, glm::dvec3(0.0), 2.0 * kDualVertexInset);
         if (target.kind == Neighbour::none) return std::nullopt;
-        const Gradient at = field_.gradient(free.position);
+        const auto [lo, hi] = cell_box_of(target.cell);
+        const glm::dvec3 x = glm::clamp(free.position, lo, hi);
+        const Gradient at = field_.gradient(x);
         ++piece_.refine_evaluations;
-        const glm::dvec3 a = glm::abs(free.position);
+        const glm::dvec3 a = glm::abs(x);
         const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
         if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return std::nullopt;
-        return PlaceBeside{free.position, target, at};
+        return PlaceBeside{x, target, at};
+    }
+
+    // The box of a cell beside the brick's, by local index, which may lie across a
+    // seam (outside the brick's own grid points).
+    std::pair<glm::dvec3, glm::dvec3> cell_box_of(const CellIndex& local) const {
+        glm::dvec3 lo, hi;
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = grid_.coordinate(a, range_.first[a] + local[a]);
+            hi[a] = grid_.coordinate(a, range_.first[a] + local[a] + 1);
+        }
+        return {lo, hi};
     }
 
     // The cell beside polygon q's whose vertex box holds p, or none outside the grid.

@@ -279,6 +279,22 @@ TEST(DualMesher, AVertexMovedAcrossASeamLeavesNoSliver) {
     EXPECT_LT(worst_deviation(f, r), 1e-3);
 }
 
+TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
+    // A held fit's edge point that lies on a grid plane falls in the margin between
+    // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
+    // 80 the first turn's edges cross z = +-0.7 (0.17 of a cell); at 72 in its own box
+    // the second turn's lowest corner is on one (0.11).
+    const Field first = library_turned_box({1.0, 1.0, 0.0}, 30.0);
+    const MeshResult r = dual_mesh(first, cube_box(1.0), 80);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(first, r), 1e-3);
+    const Turn t{{1.0, 2.0, 3.0}, 37.0, 72};
+    const Field second = library_turned_box(t.axis, t.degrees);
+    const MeshResult own = mesh_in_own_box(second, t);
+    expect_sound(own, 2);
+    EXPECT_LT(worst_deviation(second, own), 1e-3);
+}
+
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
     // At 64 an edge passes a third of a cell below a cell face that sees both of its
     // faces, with the face's two outside corners diagonal. Joined across the face, as
