@@ -692,17 +692,25 @@ private:
     // Whether the fan of the polygon around x faces the way its crossings' normals do.
     // Where the fit was held on a cell face (an edge that lies in the face), a fan
     // triangle whose corners all lie in the face of its segment has no direction of its
-    // own, and is not asked.
+    // own, and is not asked; nor is one with a crossing at a corner of the cell: where a
+    // face of the shape lies on a grid plane its grid points are on the surface, and
+    // the edges in that plane cross it at their ends, anywhere along the face.
     bool fan_faces_out(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, const std::uint8_t* edges,
                        std::uint8_t size, bool held) const {
         const auto [lo, hi] = cell_box(q);
         const double in_face = 2.0 * kDualVertexInset * (hi.x - lo.x);
+        auto at_corner = [&](glm::dvec3 p) {
+            for (int k = 0; k < 3; ++k)
+                if (std::fabs(p[k] - lo[k]) > in_face && std::fabs(p[k] - hi[k]) > in_face) return false;
+            return true;
+        };
         for (std::uint8_t i = 0; i < size; ++i) {
             const std::uint32_t a = ids[i], b = ids[(i + 1) % size];
             const int face = cube_faces().between[edges[i]][edges[(i + 1) % size]];
             const double plane = face % 2 ? hi[face / 2] : lo[face / 2];
             if (held && std::fabs(x[face / 2] - plane) <= in_face) continue;
             const glm::dvec3 pa = scratch_.polygons.positions[a], pb = scratch_.polygons.positions[b];
+            if (at_corner(pa) || at_corner(pb)) continue;
             const glm::dvec3 facing = glm::dvec3(piece_.vertices[a].normal) + glm::dvec3(piece_.vertices[b].normal);
             if (glm::dot(glm::cross(pa - x, pb - x), facing) <= 0.0) return false;
         }

@@ -310,6 +310,17 @@ TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
     EXPECT_GT(share_within(f, r, 1e-3), 0.99);
 }
 
+TEST(DualMesher, RimsOnAGridPlaneKeepTheirVertices) {
+    // In [-1.05, 1.05]^3 at 112 the box's faces lie on grid planes, and so do the
+    // holes' rims there. The edges in those planes cross the surface at their grid
+    // points, and the fan over such crossings, edge-on, took the fit on the rim for a
+    // fold: the cell's vertex went to its crossings' mean, a quarter of a cell below.
+    const Field f = pierced_ball();
+    const MeshResult r = dual_mesh(f, cube_box(1.05), 112);
+    expect_sound(r, -8);
+    EXPECT_LT(worst_deviation(f, r), 0.03);
+}
+
 TEST(DualMesher, PiercedBallKeepsItsRims) {
     // Genus 5. Curved faces stray by their chords (about c^2 / 8R, a hundredth of a
     // cell here); the rims, where marching cubes cuts half a cell, stay close.
