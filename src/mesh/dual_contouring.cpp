@@ -72,6 +72,10 @@ constexpr double kNearEnough = 1e-2;
 // cell beside it where they meet (borrow_neighbour), but no nearer than kBorrowApart
 // to the vertices around it there.
 constexpr double kBorrowMiss = 1e-3;
+// Newton steps, and how far in cells they may take it, from a borrower's line onto a
+// curved rim in a grid plane.
+constexpr int kBorrowSteps = 8;
+constexpr double kBorrowSettle = 0.05;
 // A fit in its cell whose planes all pass within this distance (in cells) is an edge
 // or corner whatever its fan says (fan_faces_out).
 constexpr double kExactFit = 1e-4;
@@ -399,13 +403,26 @@ private:
         const Neighbour target = neighbour_holding(q, free.position, glm::dvec3(0.0), 2.0 * kDualVertexInset);
         if (target.kind == Neighbour::none) return std::nullopt;
         const auto [lo, hi] = cell_box_of(target.cell);
-        const glm::dvec3 x = glm::clamp(free.position, lo, hi);
-        const Gradient at = field_.gradient(x);
-        ++piece_.refine_evaluations;
+        glm::dvec3 x = glm::clamp(free.position, lo, hi);
         const glm::dvec3 a = glm::abs(x);
         const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
-        if (!(std::fabs(at.value) <= reach * glm::length(at.grad))) return std::nullopt;
-        return PlaceBeside{x, target, at};
+        // A curved crease in a grid plane (a rim on a face of the shape there) leaves
+        // its planes' line: Newton steps kept in the cell alternate between the face
+        // and the rim's other side, and meet on the rim, a short way off.
+        const double margin = 2.0 * kDualVertexInset * cell_size(q);
+        bool in_plane = false;
+        for (int k = 0; k < 3; ++k) in_plane = in_plane || x[k] - lo[k] <= margin || hi[k] - x[k] <= margin;
+        for (int step = 0;; ++step) {
+            const Gradient at = field_.gradient(x);
+            ++piece_.refine_evaluations;
+            const double g2 = glm::dot(at.grad, at.grad);
+            if (std::fabs(at.value) <= reach * std::sqrt(g2)) {
+                if (glm::distance(x, free.position) > kBorrowSettle * cell_size(q)) return std::nullopt;
+                return PlaceBeside{x, target, at};
+            }
+            if (!in_plane || step == kBorrowSteps || !(g2 > 0.0)) return std::nullopt;
+            x = glm::clamp(x - at.grad * (at.value / g2), lo, hi);
+        }
     }
 
     // The box of a cell beside the brick's, by local index, which may lie across a

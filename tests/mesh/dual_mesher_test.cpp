@@ -12,7 +12,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "field/csg.hpp"
 #include "field/primitives.hpp"
+#include "field/quadrics.hpp"
 #include "field/transforms.hpp"
 #include "mesh/closest_pair.hpp"
 #include "mesh/mesher.hpp"
@@ -319,6 +321,28 @@ TEST(DualMesher, RimsOnAGridPlaneKeepTheirVertices) {
     const MeshResult r = dual_mesh(f, cube_box(1.05), 112);
     expect_sound(r, -8);
     EXPECT_LT(worst_deviation(f, r), 0.03);
+}
+
+TEST(DualMesher, ACurvedRimOnAGridPlaneKeepsItsVertices) {
+    // lab_quadrics' hyperboloid in box(2), at a cell of 1/16: the box's top lies on a
+    // grid plane, and so does the rim where the hyperboloid meets it. A cell beside
+    // the rim holds its fit at its corner, and the rim's point on the planes' line,
+    // in the cell beside, misses the curved rim by a few thousandths of a cell: Newton
+    // steps kept in that cell meet the rim (0.98 of a cell without them, by this
+    // measure, which for a quadric is not a distance).
+    const auto g = std::make_shared<Graph>();
+    const Shape s = shape_intersection(scale_shape(make_hyperboloid(g), glm::dvec3(0.5)), make_box(g, glm::dvec3(2.0)));
+    Field f;
+    f.graph = s.graph;
+    f.root = s.node;
+    f.compile();
+    MeshOptions o;
+    o.box = Bounds::box(glm::dvec3(-1.125), glm::dvec3(1.125));
+    o.cell_size = 0.0625;
+    o.method = MeshMethod::dual;
+    const MeshResult r = mesh_tape(f.tape, o);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation(f, r), 0.5);
 }
 
 TEST(DualMesher, PiercedBallKeepsItsRims) {
