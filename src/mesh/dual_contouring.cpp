@@ -714,7 +714,8 @@ private:
     // the edges in that plane cross it at their ends, anywhere along the face.
     bool fan_faces_out(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, const std::uint8_t* edges,
                        std::uint8_t size, bool held) const {
-        const auto [lo, hi] = cell_box(q);
+        const std::pair<glm::dvec3, glm::dvec3> box = cell_box(q);
+        const glm::dvec3 lo = box.first, hi = box.second;
         const double in_face = 2.0 * kDualVertexInset * (hi.x - lo.x);
         auto at_corner = [&](glm::dvec3 p) {
             for (int k = 0; k < 3; ++k)
