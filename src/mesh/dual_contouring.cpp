@@ -72,6 +72,11 @@ constexpr double kNearEnough = 1e-2;
 // cell beside it where they meet (borrow_neighbour), but no nearer than kBorrowApart
 // to the vertices around it there.
 constexpr double kBorrowMiss = 1e-3;
+// sharpen_creases: an edge whose middle lies this far off the surface (in cells) cuts
+// a crease, and the crease's two corners across it, whose middle lies within this
+// share of that, are joined instead.
+constexpr double kCreaseCut = 0.01;
+constexpr double kCreaseOn = 0.1;
 // Newton steps, and how far in cells they may take it, from a borrower's line onto a
 // curved rim in a grid plane.
 constexpr int kBorrowSteps = 8;
@@ -113,6 +118,7 @@ public:
             emit_interior_rings(cells, out);
             emit_interior_segments(cells, out);
         }
+        sharpen_creases();
         if (merge_tolerance_ > 0.0) merge();
         polygons_.forget_edges();
         keep_used_vertices();
@@ -733,6 +739,70 @@ private:
             if (glm::dot(glm::cross(pa - x, pb - x), facing) <= 0.0) return false;
         }
         return true;
+    }
+
+    // Where a crease passes two cells side by side that each see one of its faces, the
+    // edge between their vertices crosses it, and the two triangles on that edge, whose
+    // third corners lie on the crease, cut it. The edge flips to join those two corners
+    // where its middle lies off the surface and theirs on it, the new triangles are no
+    // slivers and fold nowhere, and no triangle joins them already.
+    void sharpen_creases() {
+        std::vector<std::uint32_t>& t = scratch_.triangles;
+        auto on_crease = [&](std::uint32_t v) {
+            return v >= crossings_ && scratch_.feature_normals[v - crossings_] != glm::vec3(0.0f);
+        };
+        auto position = [&](std::uint32_t v) { return glm::dvec3(piece_.vertices[v].position); };
+        // The sides of triangles opposite a corner on a crease, by their two ends.
+        using Side = DualScratch::Side;
+        std::vector<Side>& sides = scratch_.sides;
+        sides.clear();
+        for (std::size_t i = 0; i < t.size(); i += 3)
+            for (std::size_t k = 0; k < 3; ++k) {
+                if (!on_crease(t[i + k])) continue;
+                const std::uint32_t a = t[i + (k + 1) % 3], b = t[i + (k + 2) % 3];
+                sides.push_back({std::uint64_t(std::min(a, b)) << 32 | std::max(a, b), static_cast<std::uint32_t>(i + k)});
+            }
+        if (sides.size() < 2) return;
+        std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+            return x.key != y.key ? x.key < y.key : x.corner < y.corner;
+        });
+        auto off_surface = [&](glm::dvec3 p) {
+            const Gradient at = field_.gradient(p);
+            ++piece_.refine_evaluations;
+            const double g = glm::length(at.grad);
+            return g > 0.0 ? std::fabs(at.value) / g : INFINITY;
+        };
+        auto sliver_or_fold = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+            const BrickVertex &va = piece_.vertices[a], &vb = piece_.vertices[b], &vc = piece_.vertices[c];
+            return triangle_quality(position(a), position(b), position(c)) < kSliverQuality ||
+                   faces_against_normals(va.position, vb.position, vc.position, va.normal, vb.normal, vc.normal);
+        };
+        auto joined = [&](std::uint32_t a, std::uint32_t b) {
+            for (std::size_t i = 0; i < t.size(); i += 3) {
+                const std::uint32_t* c = &t[i];
+                if ((c[0] == a || c[1] == a || c[2] == a) && (c[0] == b || c[1] == b || c[2] == b)) return true;
+            }
+            return false;
+        };
+        std::vector<std::uint8_t>& flipped = scratch_.flipped;
+        flipped.assign(t.size() / 3, 0);
+        for (std::size_t s = 0; s + 1 < sides.size(); ++s) {
+            if (sides[s].key != sides[s + 1].key || (s + 2 < sides.size() && sides[s + 2].key == sides[s].key)) continue;
+            const std::uint32_t c1 = sides[s].corner, c2 = sides[s + 1].corner;
+            const std::size_t t1 = c1 / 3, t2 = c2 / 3;
+            if (t1 == t2 || flipped[t1] || flipped[t2]) continue;
+            const std::uint32_t e1 = t[c1], e2 = t[c2];
+            const std::uint32_t a = t[3 * t1 + (c1 % 3 + 1) % 3], b = t[3 * t1 + (c1 % 3 + 2) % 3];
+            // The other triangle runs b to a, with e2 its third corner.
+            if (e1 == e2 || t[3 * t2 + (c2 % 3 + 1) % 3] != b) continue;
+            const double across = off_surface(0.5 * (position(a) + position(b)));
+            if (!(across > kCreaseCut * grid_.cell)) continue;
+            if (!(off_surface(0.5 * (position(e1) + position(e2))) <= kCreaseOn * across)) continue;
+            if (sliver_or_fold(e1, a, e2) || sliver_or_fold(e1, e2, b) || joined(e1, e2)) continue;
+            t[3 * t1] = e1, t[3 * t1 + 1] = a, t[3 * t1 + 2] = e2;
+            t[3 * t2] = e1, t[3 * t2 + 1] = e2, t[3 * t2 + 2] = b;
+            flipped[t1] = flipped[t2] = 1;
+        }
     }
 
     // A triangle that faces against its corners' normals folds over its neighbours: a

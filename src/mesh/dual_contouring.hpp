@@ -65,6 +65,12 @@ struct DualScratch {
     std::vector<BorrowedCell> borrows;       // the polygons whose vertex went to a cell beside theirs
     std::vector<SeamBorrow> seam_borrows;    // by polygon: those whose fit lies across a seam
     std::vector<std::uint32_t> feature_fits; // the polygons whose fit kept two or three planes
+    struct Side {
+        std::uint64_t key;                    // its two ends, the lower first
+        std::uint32_t corner;                 // the triangles' index of the corner opposite
+    };
+    std::vector<Side> sides;                 // sharpen_creases: sides opposite a crease corner
+    std::vector<std::uint8_t> flipped;       // ...and the triangles it flipped
     MergeScratch merge;
 };
 

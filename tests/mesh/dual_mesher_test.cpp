@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -254,13 +255,9 @@ MeshResult mesh_in_own_box(const Field& f, const Turn& t) {
     return mesh_tape(f.tape, own_box_of_turned_cube(turning(t.axis, t.degrees), t.resolution));
 }
 
-TEST(DualMesher, TwoVerticesCloseOnAnEdgeMakeNoFold) {
-    // Where an edge crosses a grid plane at a shallow angle, the cells on either side
-    // both fit their vertex by the crossing, close together on the edge, in a quad with
-    // a third vertex on it: both splits leave a sliver, and the one of the three
-    // vertices on the edge folds, which sent them off it (0.054 of a cell at 40 for the
-    // first turn, 0.30 at 94 for the second).
-    for (const Turn& t : {Turn{{1.0, 1.0, 0.0}, 30.0, 40}, Turn{{1.0, 2.0, 3.0}, 37.0, 94}}) {
+// Each turned box, in imp mesh's own box, sound and within 1e-3 of a cell everywhere.
+void expect_exact(std::initializer_list<Turn> turns) {
+    for (const Turn& t : turns) {
         SCOPED_TRACE(t.resolution);
         const Field f = library_turned_box(t.axis, t.degrees);
         const MeshResult r = mesh_in_own_box(f, t);
@@ -269,16 +266,21 @@ TEST(DualMesher, TwoVerticesCloseOnAnEdgeMakeNoFold) {
     }
 }
 
+TEST(DualMesher, TwoVerticesCloseOnAnEdgeMakeNoFold) {
+    // Where an edge crosses a grid plane at a shallow angle, the cells on either side
+    // both fit their vertex by the crossing, close together on the edge, in a quad with
+    // a third vertex on it: both splits leave a sliver, and the one of the three
+    // vertices on the edge folds, which sent them off it (0.054 of a cell at 40 for the
+    // first turn, 0.30 at 94 for the second).
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 40}, Turn{{1.0, 2.0, 3.0}, 37.0, 94}});
+}
+
 TEST(DualMesher, AVertexMovedAcrossASeamLeavesNoSliver) {
     // At 74 a vertex held at its brick's side goes to the edge across the seam after
     // its brick split its quads: one of them, split for its held place, became three
     // vertices on the edge, a triangle of no area that folds, and the untangling sent
     // them off the edge (0.33 of a cell). Its diagonal flips.
-    const Turn t{{1.0, 2.0, 3.0}, 37.0, 74};
-    const Field f = library_turned_box(t.axis, t.degrees);
-    const MeshResult r = mesh_in_own_box(f, t);
-    expect_sound(r, 2);
-    EXPECT_LT(worst_deviation(f, r), 1e-3);
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 74}});
 }
 
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
@@ -290,11 +292,15 @@ TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     const MeshResult r = dual_mesh(first, cube_box(1.0), 80);
     expect_sound(r, 2);
     EXPECT_LT(worst_deviation(first, r), 1e-3);
-    const Turn t{{1.0, 2.0, 3.0}, 37.0, 72};
-    const Field second = library_turned_box(t.axis, t.degrees);
-    const MeshResult own = mesh_in_own_box(second, t);
-    expect_sound(own, 2);
-    EXPECT_LT(worst_deviation(second, own), 1e-3);
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 72}});
+}
+
+TEST(DualMesher, ACreasePassingTwoCellsByIsJoinedAlong) {
+    // Where an edge passes by two cells side by side, each of which sees one of its
+    // faces, the mesh edge between their vertices crosses it, and the two triangles on
+    // that edge cut it (0.39 of a cell at 58, 0.25 at 126); it flips to join their
+    // corners on the crease.
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 58}, Turn{{1.0, 2.0, 3.0}, 37.0, 126}});
 }
 
 TEST(DualMesher, AnEdgeGrazingACellFaceKeepsItsSheetsApart) {
