@@ -90,6 +90,11 @@ struct SeamBorrow {
     std::uint64_t cell = 0;     // cell_key of the cell across the seam
     glm::dvec3 position{0.0};   // the fit there, on the surface
     glm::vec3 normal{0.0f};     // its feature normal
+    // The edge's point nearest the vertex's held place, across the seam too, tried
+    // where the fit comes near the vertices around it.
+    bool has_second = false;
+    std::uint64_t second_cell = 0;
+    glm::dvec3 second_position{0.0};
 };
 
 // Its arrays live in `memory`, which the extractor keeps until the pieces are welded.

@@ -373,7 +373,15 @@ private:
         const std::optional<PlaceBeside> first = fit_beside(q, qef, qef.mean());
         if (!first) return false;
         if (first->target.kind == Neighbour::across_seam) {
-            scratch_.seam_borrows.push_back({static_cast<std::uint32_t>(q), first->target.key, first->position, glm::vec3(0.0f)});
+            SeamBorrow s{static_cast<std::uint32_t>(q), first->target.key, first->position, glm::vec3(0.0f)};
+            const std::optional<PlaceBeside> second = fit_beside(q, qef, here);
+            if (second && second->target.kind == Neighbour::across_seam &&
+                glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
+                s.has_second = true;
+                s.second_cell = second->target.key;
+                s.second_position = second->position;
+            }
+            scratch_.seam_borrows.push_back(s);
             return false;
         }
         BorrowedCell b{static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(first->target.local), here,
@@ -952,8 +960,10 @@ private:
         for (const SeamBorrow& b : scratch_.seam_borrows) {
             const std::uint32_t q = b.vertex;
             if (!scratch_.fitted[q]) continue;
-            piece_.seam_borrows.push_back({static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]), b.cell,
-                                           b.position, glm::normalize(scratch_.facing[q])});
+            SeamBorrow kept = b;
+            kept.vertex = static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]);
+            kept.normal = glm::normalize(scratch_.facing[q]);
+            piece_.seam_borrows.push_back(kept);
         }
     }
 

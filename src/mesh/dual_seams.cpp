@@ -176,8 +176,9 @@ void flip_slivers_around(std::uint32_t* first, std::size_t count, std::span<cons
     }
 }
 
-// Seam borrowers (SeamBorrow) go to their fit across the seam, in piece order, unless
-// it comes within kBorrowApart of a cell of the vertices around it there: those of the
+// Seam borrowers (SeamBorrow) go to their fit across the seam, in piece order, or to
+// their second place where the fit comes within kBorrowApart of a cell of the
+// vertices around it there, and stay where both do: those of the
 // outer cells around (the seam cells', with the borrowers moved already), the fitted
 // ones (which may have left their cells), and, for a cell inside a brick, any point of
 // it. Those moved are fitted, so the untangling checks their triangles; then
@@ -196,21 +197,27 @@ void borrow_across_seams(std::span<const BrickPiece* const> pieces, const WeldRe
         moved.clear();
         for (const SeamBorrow& b : pieces[p]->seam_borrows) {
             const std::uint32_t v = welded.vertex_ids[welded.vertex_start[p] + b.vertex];
-            const CellIndex t = point_of_key(b.cell);
-            auto too_near = [&](std::uint32_t u) {
-                return u != v && glm::distance(glm::dvec3(mesh.positions[u]), b.position) < apart;
+            auto near = [&](std::uint64_t cell, glm::dvec3 position) {
+                auto too_near = [&](std::uint32_t u) {
+                    return u != v && glm::distance(glm::dvec3(mesh.positions[u]), position) < apart;
+                };
+                return any_cell_around(point_of_key(cell), grid.cells, [&](const CellIndex& c) {
+                    const std::uint64_t key = cell_key(c[0], c[1], c[2]);
+                    bool found = false;
+                    if (const DualCell* d = cells.get(key))
+                        for (std::uint32_t k = 0; k < dual_cases()[d->case_id].polygon_count && !found; ++k)
+                            found = too_near(d->first + k);
+                    fitted.in_cell(key, [&](std::uint32_t u) { found = found || too_near(u); });
+                    return found || (!on_outer_layer(bricks, c) && distance_to_cell(grid, c, position) < apart);
+                });
             };
-            const bool near = any_cell_around(t, grid.cells, [&](const CellIndex& c) {
-                const std::uint64_t key = cell_key(c[0], c[1], c[2]);
-                bool found = false;
-                if (const DualCell* d = cells.get(key))
-                    for (std::uint32_t k = 0; k < dual_cases()[d->case_id].polygon_count && !found; ++k)
-                        found = too_near(d->first + k);
-                fitted.in_cell(key, [&](std::uint32_t u) { found = found || too_near(u); });
-                return found || (!on_outer_layer(bricks, c) && distance_to_cell(grid, c, b.position) < apart);
-            });
-            if (near) continue;
-            mesh.positions[v] = glm::vec3(b.position);
+            glm::dvec3 to = b.position;
+            if (near(b.cell, b.position)) {
+                // The edge's point nearest the vertex's held place, where it has one.
+                if (!b.has_second || near(b.second_cell, b.second_position)) continue;
+                to = b.second_position;
+            }
+            mesh.positions[v] = glm::vec3(to);
             mesh.normals[v] = b.normal;
             moved.push_back(v);
         }

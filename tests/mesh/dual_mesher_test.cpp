@@ -283,6 +283,14 @@ TEST(DualMesher, AVertexMovedAcrossASeamLeavesNoSliver) {
     expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 74}});
 }
 
+TEST(DualMesher, ABorrowerAcrossASeamTriesASecondPlace) {
+    // A held vertex by two seams whose edge point, across them, lies by the vertex
+    // already on the edge there takes the edge's point nearest its own place, as a
+    // borrower within a brick does (0.10 of a cell at 134 while it stayed held, 0.005
+    // at 110).
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 134}, Turn{{1.0, 1.0, 0.0}, 30.0, 110}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
