@@ -323,6 +323,8 @@ private:
                 if (!near_others(b)) continue;
             }
             give_back(b);
+            if (b.second_across_seam)
+                scratch_.seam_borrows.push_back({b.polygon, b.seam_second, b.second_position, glm::vec3(0.0f)});
         }
     }
 
@@ -387,12 +389,16 @@ private:
         BorrowedCell b{static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(first->target.local), here,
                        in_cell_feature, scratch_.fitted[q], true, first->at.value, first->at.grad};
         const std::optional<PlaceBeside> second = fit_beside(q, qef, here);
-        if (second && second->target.kind == Neighbour::in_brick &&
-            glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
-            b.second_cell = second->target.local;
+        if (second && glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
             b.second_position = second->position;
-            b.second_value = second->at.value;
-            b.second_gradient = second->at.grad;
+            if (second->target.kind == Neighbour::across_seam) {
+                b.second_across_seam = true;
+                b.seam_second = second->target.key;
+            } else {
+                b.second_cell = second->target.local;
+                b.second_value = second->at.value;
+                b.second_gradient = second->at.grad;
+            }
         }
         scratch_.borrows.push_back(b);
         scratch_.dual_positions[q] = first->position;

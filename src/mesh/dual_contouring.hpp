@@ -41,6 +41,10 @@ struct BorrowedCell {
     glm::dvec3 second_position{0.0};
     double second_value = 0.0;
     glm::dvec3 second_gradient{0.0};
+    // Or that second place across a seam (its cell_key), tried once the pieces are
+    // welded where it gives the cell back.
+    bool second_across_seam = false;
+    std::uint64_t seam_second = 0;
 };
 
 // Reusable per-thread memory, so bricks do not allocate.

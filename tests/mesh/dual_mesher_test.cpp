@@ -291,6 +291,14 @@ TEST(DualMesher, ABorrowerAcrossASeamTriesASecondPlace) {
     expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 134}, Turn{{1.0, 1.0, 0.0}, 30.0, 110}});
 }
 
+TEST(DualMesher, ABorrowerWithinABrickTriesASecondPlaceAcrossASeam) {
+    // A borrower within a brick that gives its cell back, because its edge point lies
+    // by the vertex already on the edge there, tries the edge's point nearest its own
+    // place once the pieces are welded, where that lies across a seam (0.065 and 0.084
+    // of a cell while it stayed held).
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 110}, Turn{{1.0, 1.0, 0.0}, 30.0, 118}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
