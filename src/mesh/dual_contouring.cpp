@@ -405,6 +405,15 @@ private:
         return true;
     }
 
+    // Whether the field at x is zero within what the vertices are settled to.
+    bool on_surface(glm::dvec3 x) {
+        const Gradient at = field_.gradient(x);
+        ++piece_.refine_evaluations;
+        const glm::dvec3 a = glm::abs(x);
+        const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
+        return std::fabs(at.value) <= reach * glm::length(at.grad);
+    }
+
     // The point of the edge or corner polygon q's fit missed that is nearest `from`,
     // where it lies on the surface in a cell beside q's, and q's own place misses it.
     struct PlaceBeside {
@@ -663,9 +672,10 @@ private:
     // the corner's edges that passes through the cell. The crossings are grouped by
     // their faces (normals within kSameFace of each other); each pair of faces meets
     // along an edge, and of those edges' points in the cell the one the whole fit likes
-    // best wins. None in the cell: the best point in the cell stays.
+    // best wins: the pair's fit, or, where that lies beyond the cell, the middle of a
+    // straight edge's part in it. None in the cell: the best point in the cell stays.
     Qef::Solution edge_through_cell(const Qef& qef, const Qef::Solution& held, const std::uint32_t* ids,
-                                    std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi) const {
+                                    std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi) {
         std::array<glm::dvec3, 12> face_normal{};
         std::array<std::uint8_t, 12> face_of{};
         int faces = 0;
@@ -684,13 +694,41 @@ private:
                 for (std::uint8_t v = 0; v < size; ++v)
                     if (face_of[v] == a || face_of[v] == b)
                         pair.add(scratch_.polygons.positions[ids[v]], glm::dvec3(piece_.vertices[ids[v]].normal));
-                const Qef::Solution on_edge = pair.solve(lo, hi, kQefRankTolerance);
-                if (on_edge.held || on_edge.rank != 2) continue;
+                Qef::Solution on_edge = pair.solve(lo, hi, kQefRankTolerance);
+                if (on_edge.rank != 2) continue;
+                // Held, it is the edge's point where it leaves the cell. Where the edge
+                // is straight (its two faces' planes exact) and passes through the
+                // cell, the middle of its part in the cell is taken.
+                if (on_edge.held) {
+                    const Qef::Solution free = pair.nearest(pair.mean(), kQefRankTolerance);
+                    const double exact = kExactFit * (hi.x - lo.x);
+                    if (!(on_edge.error <= double(pair.count()) * exact * exact)) continue;
+                    const std::optional<glm::dvec3> middle =
+                        middle_of_line_in_box(free.position, pair.free_direction(kQefRankTolerance), lo, hi);
+                    if (!middle || !on_surface(*middle)) continue;
+                    on_edge.position = *middle;
+                }
                 const double error = qef.error_at(on_edge.position);
                 if (!found || error < best.error) best = {on_edge.position, 2, error, false};
                 found = true;
             }
         return best;
+    }
+
+    // The middle of the part of the line p + t d inside the box, if it meets the box.
+    static std::optional<glm::dvec3> middle_of_line_in_box(glm::dvec3 p, glm::dvec3 d, glm::dvec3 lo, glm::dvec3 hi) {
+        double first = -INFINITY, last = INFINITY;
+        for (int a = 0; a < 3; ++a) {
+            if (d[a] == 0.0) {
+                if (p[a] < lo[a] || p[a] > hi[a]) return std::nullopt;
+                continue;
+            }
+            const double t0 = (lo[a] - p[a]) / d[a], t1 = (hi[a] - p[a]) / d[a];
+            first = std::max(first, std::min(t0, t1));
+            last = std::min(last, std::max(t0, t1));
+        }
+        if (!(first <= last)) return std::nullopt;
+        return glm::clamp(p + d * (0.5 * (first + last)), lo, hi);
     }
 
     // Whether a feature's fit lies where the smooth placement would not: on crossings

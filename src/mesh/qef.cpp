@@ -83,6 +83,10 @@ Qef::Solution Qef::nearest(glm::dvec3 from, double relative_tolerance) const {
     return {fit, spectrum.rank, error_at(fit)};
 }
 
+glm::dvec3 Qef::free_direction(double relative_tolerance) const {
+    return decompose(relative_tolerance).vectors[0];
+}
+
 Qef::Solution Qef::solve(glm::dvec3 lo, glm::dvec3 hi, double relative_tolerance) const {
     if (count_ == 0) return {(lo + hi) * 0.5, 0, 0.0};
     const glm::dvec3 c = mean();

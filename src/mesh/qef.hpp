@@ -45,6 +45,9 @@ public:
     // The best position anywhere, nearest `from` along the directions no plane fixes:
     // where a fit held in its cell meets the edge or corner it missed.
     Solution nearest(glm::dvec3 from, double relative_tolerance = 1e-6) const;
+    // The direction no plane fixes where two are kept (along an edge): the
+    // eigenvector of the smallest eigenvalue.
+    glm::dvec3 free_direction(double relative_tolerance = 1e-6) const;
 
 private:
     // The eigendecomposition of A^T A, ascending, and how many directions it keeps.

@@ -299,6 +299,15 @@ TEST(DualMesher, ABorrowerWithinABrickTriesASecondPlaceAcrossASeam) {
     expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 110}, Turn{{1.0, 1.0, 0.0}, 30.0, 118}});
 }
 
+TEST(DualMesher, ACellBesideATakenCornerPutsItsVertexOnAnEdge) {
+    // A cell that sees a corner's three faces while the corner lies in the cell beside
+    // (across a seam here), which has its vertex, puts its own on one of the corner's
+    // edges through it. Where that edge's point nearest the crossings' mean lay beyond
+    // the cell, none was taken, and the vertex stayed on a face by the corner, where
+    // its triangles folded and went back to their mean (0.20 of a cell at both).
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 62}, Turn{{1.0, 1.0, 0.0}, 30.0, 142}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at

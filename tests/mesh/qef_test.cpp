@@ -108,6 +108,17 @@ TEST(Qef, NearestFindsTheEdgeOutsideTheCell) {
     expect_near({1.02, 1.01, 0.9}, q.nearest({0.0, 0.0, 0.0}).position, 1e-12);
 }
 
+TEST(Qef, TwoFacesLeaveTheirEdgesDirectionFree) {
+    // Faces x + y = 1 and z = 0.5 meet along (1, -1, 0).
+    Qef q;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));
+    q.add({0.5, 0.5, 0.2}, n);
+    q.add({0.8, 0.2, 0.7}, n);
+    q.add({0.3, 0.4, 0.5}, {0.0, 0.0, 1.0});
+    const glm::dvec3 d = q.free_direction();
+    EXPECT_NEAR(std::fabs(glm::dot(d, glm::normalize(glm::dvec3(1.0, -1.0, 0.0)))), 1.0, 1e-12);
+}
+
 TEST(Qef, MergedQefsSolveAsOne) {
     Qef a, b, both;
     const glm::dvec3 points[] = {{0.7, 0.1, 0.2}, {0.2, 0.6, 0.1}, {0.1, 0.2, 0.8}};
