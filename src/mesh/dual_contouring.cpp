@@ -222,6 +222,7 @@ private:
         }
         keep_borrowers_apart();
         complete_corners();
+        onto_creases_in_margins();
         settle_dual_vertices();
     }
 
@@ -257,6 +258,39 @@ private:
             scratch_.dual_positions[q] = x;
             scratch_.feature_normals[q] = glm::vec3(glm::normalize(glm::dvec3(scratch_.facing[q])));
             scratch_.fitted[q] = 1;
+        }
+    }
+
+    // A fit on an edge or corner in the margin of its cell (where a grid plane or line
+    // runs along the crease), or just past it, was kept 2e-4 of a cell off it, and its
+    // triangles miss the crease by up to a few times that. Where the crease is exact
+    // there and within 2 kBorrowMiss of the vertex, the vertex goes onto it, unless
+    // another vertex around or one of its crossings is within kBorrowApart (a crossing
+    // on a grid line through the crease lies on it too).
+    void onto_creases_in_margins() {
+        if (scratch_.feature_fits.empty()) return;
+        const auto& sizes = scratch_.polygons.polygon_sizes;
+        std::vector<std::uint32_t>& starts = scratch_.crossings_of;
+        starts.resize(sizes.size() + 1);
+        starts[0] = 0;
+        for (std::size_t q = 0; q < sizes.size(); ++q) starts[q + 1] = starts[q] + sizes[q];
+        for (const std::uint32_t q : scratch_.feature_fits) {
+            const glm::dvec3 x = scratch_.dual_positions[q];
+            const auto [lo, hi] = vertex_box(q);
+            if (glm::all(glm::greaterThan(x, lo)) && glm::all(glm::lessThan(x, hi))) continue;
+            const auto [cell_lo, cell_hi] = cell_box(q);
+            const double cell = cell_hi.x - cell_lo.x, exact = kExactFit * cell;
+            const Qef& qef = scratch_.qefs[q];
+            const Qef::Solution on = qef.nearest(x, kQefRankTolerance);
+            if (on.rank < 2 || !(on.error <= double(qef.count()) * exact * exact)) continue;
+            if (glm::distance(on.position, x) > 2.0 * kBorrowMiss * cell) continue;
+            if (vertex_near(local_cell(scratch_.polygons.polygon_cells[q]), on.position, q)) continue;
+            const double apart = kBorrowApart * cell;
+            bool crowded = false;
+            for (std::uint32_t i = starts[q]; i < starts[q + 1] && !crowded; ++i)
+                crowded = glm::distance(scratch_.polygons.positions[scratch_.polygons.polygon_vertices[i]], on.position) < apart;
+            if (crowded) continue;
+            scratch_.dual_positions[q] = on.position;
         }
     }
 

@@ -49,7 +49,8 @@ const Case kCases[] = {
     {"machined_part", nullptr, "examples/machined_part.imp", 96},
     // Flat faces that collapse, and the edges between them.
     {"bored_box", "box([2.1, 1.6, 1.2]) - cylinder(0.4, 2)", nullptr, 64},
-    {"turned_box", "box(1).rotate([1, 1, 0], 30)", nullptr, 80},
+    // Its merged mesh hardly grows with the resolution: 128 for the 500 vertices asked.
+    {"turned_box", "box(1).rotate([1, 1, 0], 30)", nullptr, 128},
     // Copies apart, meshed once and placed: each copy stores the first's values.
     {"placed_copies",
      "polar_array(smooth_union(cylinder(0.2, 0.8), sphere(0.3).move(0, 0, 0.4), 0.1).move(1.2, 0, 0), 6)"

@@ -90,6 +90,26 @@ double worst_deviation(const Field& f, const MeshResult& r) {
     return worst / r.stats.cell_size;
 }
 
+// The same over 45 points of each triangle (a barycentric grid of eighths), for
+// vertices a hair off a crease, whose triangles stray most between the sample points
+// above.
+double worst_deviation_dense(const Field& f, const MeshResult& r) {
+    GradientEvaluator eval(f.tape);
+    const auto& ix = r.mesh.indices;
+    double worst = 0.0;
+    constexpr int k = 8;
+    for (std::size_t t = 0; t < ix.size(); t += 3) {
+        const glm::dvec3 a(r.mesh.positions[ix[t]]), b(r.mesh.positions[ix[t + 1]]), c(r.mesh.positions[ix[t + 2]]);
+        for (int i = 0; i <= k; ++i)
+            for (int j = 0; i + j <= k; ++j) {
+                const glm::dvec3 p = (double(i) * a + double(j) * b + double(k - i - j) * c) / double(k);
+                const Gradient g = eval.eval(p);
+                worst = std::max(worst, std::fabs(g.value) / glm::length(g.grad));
+            }
+    }
+    return worst / r.stats.cell_size;
+}
+
 double nearest_vertex(const Mesh& mesh, glm::dvec3 p) {
     double nearest = INFINITY;
     for (const glm::vec3& v : mesh.positions) nearest = std::min(nearest, glm::distance(glm::dvec3(v), p));
@@ -262,7 +282,7 @@ void expect_exact(std::initializer_list<Turn> turns) {
         const Field f = library_turned_box(t.axis, t.degrees);
         const MeshResult r = mesh_in_own_box(f, t);
         expect_sound(r, 2);
-        EXPECT_LT(worst_deviation(f, r), 1e-3);
+        EXPECT_LT(worst_deviation_dense(f, r), 1e-3);
     }
 }
 
@@ -306,6 +326,17 @@ TEST(DualMesher, ACellBesideATakenCornerPutsItsVertexOnAnEdge) {
     // the cell, none was taken, and the vertex stayed on a face by the corner, where
     // its triangles folded and went back to their mean (0.20 of a cell at both).
     expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 62}, Turn{{1.0, 1.0, 0.0}, 30.0, 142}});
+}
+
+TEST(DualMesher, AFitInItsCellsMarginGoesOntoTheCrease) {
+    // An edge that runs along a grid line or plane, within the 2e-4-cell margin a
+    // vertex keeps inside its cell, left the vertex that far off it, and its triangles
+    // up to 0.0017 of a cell (at 90 for the first turn, 64 in [-1, 1]^3 for the second).
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 90}, Turn{{1.0, 1.0, 0.0}, 30.0, 32}});
+    const Field f = library_turned_box({1.0, 2.0, 3.0}, 37.0);
+    const MeshResult r = dual_mesh(f, cube_box(1.0), 64);
+    expect_sound(r, 2);
+    EXPECT_LT(worst_deviation_dense(f, r), 1e-3);
 }
 
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
