@@ -7,6 +7,11 @@
 // A vertex is on an edge where imp marked it (_FEATURE > 0), or where the facets
 // around it part by more than creaseAngle: imp holds a vertex a hair inside its cell,
 // and one held just off an edge is no edge to imp's curvature, but is one to the eye.
+//
+// Colours likewise: an edge vertex stores one curvature (the sharper side's), so a
+// triangle of the other side that meets the edge shaded a wedge of that side's colour
+// into its own. A triangle takes its colour from its corners off the edge, where it has
+// any.
 
 import { BufferAttribute, ShaderChunk } from 'three';
 
@@ -62,6 +67,17 @@ const creaseNormal =
   'vec3 normal = vCrease > 0.0 ? faceDirection * normalize( cross( dFdx( vViewPosition ), dFdy( vViewPosition ) ) )' +
   ' : normalize( vNormal );';
 
+const creaseVaryings = 'varying float vCrease;\nvarying vec4 vOffEdgeColour;\nvarying float vOffEdgeWeight;';
+// The corners' colours weighted by being off the edge, and those weights, interpolated:
+// their ratio is the colour of the triangle's corners off the edge.
+const offEdgeColourVertex = `#if defined( USE_COLOR ) || defined( USE_COLOR_ALPHA )
+vOffEdgeWeight = 1.0 - ${creaseAttribute};
+vOffEdgeColour = vColor * vOffEdgeWeight;
+#endif`;
+const offEdgeColourFragment = `#if defined( USE_COLOR ) || defined( USE_COLOR_ALPHA )
+diffuseColor *= vOffEdgeWeight > 1e-3 ? vOffEdgeColour / vOffEdgeWeight : vColor;
+#endif`;
+
 // Gives a lit mesh's geometry its crease flags and its material the shading that reads
 // them. False where the mesh is not indexed triangles with normals.
 export function shadeCreasesSharp(mesh, featureName) {
@@ -74,11 +90,13 @@ export function shadeCreasesSharp(mesh, featureName) {
   for (const material of [mesh.material].flat()) {
     material.onBeforeCompile = (shader) => {
       shader.vertexShader = shader.vertexShader
-        .replace('#include <common>', `#include <common>\nattribute float ${creaseAttribute};\nvarying float vCrease;`)
-        .replace('#include <begin_vertex>', `#include <begin_vertex>\nvCrease = ${creaseAttribute};`);
+        .replace('#include <common>', `#include <common>\nattribute float ${creaseAttribute};\n${creaseVaryings}`)
+        .replace('#include <begin_vertex>', `#include <begin_vertex>\nvCrease = ${creaseAttribute};`)
+        .replace('#include <color_vertex>', `#include <color_vertex>\n${offEdgeColourVertex}`);
       shader.fragmentShader = shader.fragmentShader
-        .replace('#include <common>', '#include <common>\nvarying float vCrease;')
-        .replace('#include <normal_fragment_begin>', ShaderChunk.normal_fragment_begin.replace(smoothNormal, creaseNormal));
+        .replace('#include <common>', `#include <common>\n${creaseVaryings}`)
+        .replace('#include <normal_fragment_begin>', ShaderChunk.normal_fragment_begin.replace(smoothNormal, creaseNormal))
+        .replace('#include <color_fragment>', offEdgeColourFragment);
     };
     material.customProgramCacheKey = () => 'imp-creases';
     material.needsUpdate = true;

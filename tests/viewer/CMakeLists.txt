@@ -80,20 +80,23 @@ if(imp_can_mesh)
     TIMEOUT 300)
 endif()
 
-# Sharp edges shade sharp: a turned box's faces are even up to their edges.
-if(imp_can_mesh)
-  set(viewer_turned_box ${CMAKE_CURRENT_BINARY_DIR}/turned-box.glb)
-  add_test(NAME viewer.export_turned_box
-    COMMAND $<TARGET_FILE:imp> mesh ${CMAKE_CURRENT_SOURCE_DIR}/turned_box.imp -o ${viewer_turned_box}
-            --resolution 64 --quiet)
-  set_tests_properties(viewer.export_turned_box PROPERTIES FIXTURES_SETUP viewer_turned_box)
-  add_test(NAME viewer.creases
-    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/creases.mjs
-            --glb ${viewer_turned_box} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/creases)
-  set_tests_properties(viewer.creases PROPERTIES
-    FIXTURES_REQUIRED viewer_turned_box
+# Sharp edges shade and colour sharp: a turned box's faces, and a bored box's coloured
+# by curvature, are even up to their edges.
+function(imp_viewer_crease_test name script resolution)
+  set(glb ${CMAKE_CURRENT_BINARY_DIR}/${name}.glb)
+  add_test(NAME viewer.export_${name}
+    COMMAND $<TARGET_FILE:imp> mesh ${CMAKE_CURRENT_SOURCE_DIR}/${script} -o ${glb} --resolution ${resolution} --quiet)
+  set_tests_properties(viewer.export_${name} PROPERTIES FIXTURES_SETUP viewer_${name})
+  add_test(NAME viewer.${name}_creases
+    COMMAND ${IMP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/creases.mjs --glb ${glb} --artifacts ${CMAKE_CURRENT_BINARY_DIR}/creases)
+  set_tests_properties(viewer.${name}_creases PROPERTIES
+    FIXTURES_REQUIRED viewer_${name}
     SKIP_RETURN_CODE 77
     TIMEOUT 300)
+endfunction()
+if(imp_can_mesh)
+  imp_viewer_crease_test(turned_box turned_box.imp 64)
+  imp_viewer_crease_test(bored_box bored_box.imp 48)
 endif()
 
 add_test(NAME viewer.colours_match_export

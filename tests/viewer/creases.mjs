@@ -1,9 +1,12 @@
-// The web viewer shades sharp edges sharp: on a box turned off the grid, exported by
-// imp, each face it shows is one even tone up to its edges, as the box's faces are
-// flat. Shaded with the edge vertices' one mean normal, every triangle that meets an
-// edge bent towards it, a ragged bevel as wide as the triangle.
+// The web viewer shades and colours sharp edges sharp: on a box turned off the grid, or
+// a box with a bore, exported by imp, each face it shows is one even tone up to its
+// edges, as the faces' shading and curvature are. Shaded with the edge vertices' one
+// mean normal, every triangle that meets an edge bent towards it, a ragged bevel as
+// wide as the triangle; coloured with the edge vertices' one curvature (the sharper
+// side's), every triangle of the other side that meets the edge took a wedge of that
+// side's colour.
 //
-//   node tests/viewer/creases.mjs --glb TURNED_BOX.glb [--artifacts DIR]
+//   node tests/viewer/creases.mjs --glb TURNED_OR_BORED_BOX.glb [--artifacts DIR]
 //
 // Exits 77 (skipped) only when chromium is not installed.
 
@@ -29,7 +32,7 @@ function parseArguments(argv) {
     else if (argv[i] === '--artifacts') args.artifacts = argv[++i];
     else throw new Error(`unknown argument "${argv[i]}"`);
   }
-  if (!args.glb) throw new Error('usage: creases.mjs --glb TURNED_BOX.glb [--artifacts DIR]');
+  if (!args.glb) throw new Error('usage: creases.mjs --glb TURNED_OR_BORED_BOX.glb [--artifacts DIR]');
   return args;
 }
 
@@ -66,7 +69,7 @@ async function main() {
     await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
     if (args.artifacts) {
       mkdirSync(args.artifacts, { recursive: true });
-      await page.screenshot({ path: path.join(args.artifacts, 'turned-box.png') });
+      await page.screenshot({ path: path.join(args.artifacts, `${path.basename(args.glb, '.glb')}.png`) });
     }
     const image = await readCanvas(page);
     // Off the outline by 3 pixels, where antialiasing mixes the box and the background.
