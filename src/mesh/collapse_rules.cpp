@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "mesh/mesh.hpp"
+
 namespace imp {
 
 namespace {
@@ -18,8 +20,7 @@ constexpr double kStraightCreaseCos = -0.7071067811865476;
 // from the surface normal at each of its smooth corners.
 constexpr double kReplacedNormalCos = 0.5;
 constexpr double kVertexNormalCos = 0.8660254037844387;
-// Quality 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle, 0.15
-// about a 10:1 sliver. A new triangle keeps this, or the quality of the one it replaces.
+// triangle_quality: 1 for an equilateral triangle, 0.15 about a 10:1 sliver. A new triangle keeps this, or the quality of the one it replaces.
 constexpr double kMinQuality = 0.15;
 // Twice the smallest area a new triangle may have, in cell faces.
 constexpr double kMinDoubleArea = 2e-6;
@@ -28,11 +29,6 @@ constexpr double kMinDoubleArea = 2e-6;
 constexpr double kUnsureNormal = 1e-3;
 
 glm::dvec3 at(std::span<const glm::vec3> positions, std::uint32_t v) { return glm::dvec3(positions[v]); }
-
-double quality(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, double double_area) {
-    const double squares = glm::dot(b - a, b - a) + glm::dot(c - b, c - b) + glm::dot(a - c, a - c);
-    return squares > 0.0 ? 2.0 * std::sqrt(3.0) * double_area / squares : 0.0;
-}
 
 // The band along a crease that uniform cells shade as a bevel: the vertices next to
 // the crease's lie within about a cell and a half of it.
@@ -82,9 +78,8 @@ bool collapse_allowed(std::uint32_t u, const Fan& fan, int j, const CollapseMesh
                 return false;
         }
         if (m.keep_bands && !(band_width(v, a, b, m) <= widest_band * (1.0 + 1e-9))) return false;
-        if (quality(pv, pa, pb, double_area) < kMinQuality &&
-            quality(pv, pa, pb, double_area) < quality(pu, pa, pb, glm::length(old_cross)))
-            return false;
+        const double new_quality = triangle_quality(pv, pa, pb);
+        if (new_quality < kMinQuality && new_quality < triangle_quality(pu, pa, pb)) return false;
         // Where both ends of the new edge (v, a) are smooth, the sagitta of the arc
         // their normals describe.
         if (i != after && v_smooth && m.features[a] == VertexFeature::smooth) {
