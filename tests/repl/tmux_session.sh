@@ -28,6 +28,8 @@ screen() {
 type_text() { tm send-keys -t repl -l "$1"; }
 press() { tm send-keys -t repl "$@"; }
 
+# Each input waits for the prompt first: typed before imp's line editor reads the
+# terminal, the keys echo ahead of the prompt, which is then drawn after them.
 # Polls the screen (up to 10 s) until `grep -E PATTERN` finds at least COUNT lines.
 wait_for() {
     local pattern=$1 count=${2:-1}
@@ -76,9 +78,11 @@ press Enter
 wait_for '^sphere shape, '
 
 # Up recalls the previous line.
+wait_for_last '^imp>$'
 type_text "6 * 7"
 press Enter
 wait_for '^42$'
+wait_for_last '^imp>$'
 press Up
 wait_for_last '^imp> 6 \* 7$'
 press Enter
@@ -94,6 +98,7 @@ wait_for '^\[1, 2\]$'
 screen | grep -qE '^\.\.\.> 2\]$' || fail "the second line was not typed at the continuation prompt"
 
 # Ctrl-C abandons a partial line...
+wait_for_last '^imp>$'
 type_text "[3, 4"
 wait_for_last '^imp> \[3, 4$'
 press C-c
@@ -102,6 +107,7 @@ type_text "100 + 1"
 press Enter
 wait_for '^101$'
 # ... and a multi-line input, back to the main prompt.
+wait_for_last '^imp>$'
 type_text "[5,"
 press Enter
 wait_for_last '^\.\.\.>$'
@@ -112,6 +118,7 @@ press Enter
 wait_for '^4$'
 screen | grep -q 'error' && fail "an abandoned input was run"
 
+wait_for_last '^imp>$'
 type_text ":quit"
 press Enter
 wait_for_exit
@@ -141,6 +148,7 @@ type_text "nope"
 press Enter
 wait_for 'error: unknown name `nope`'
 coloured_error || fail "an error at a terminal was not in colour"
+wait_for_last '^imp>$'
 type_text ":mesh gyroid(0.3, 0.05) & sphere(2) big.glb --resolution 900"
 press Enter
 wait_for '^meshing '
@@ -151,6 +159,7 @@ wait_for_last '^imp>$'
 type_text "3 * 3"
 press Enter
 wait_for '^9$'
+wait_for_last '^imp>$'
 press C-d
 wait_for_exit
 
@@ -160,6 +169,7 @@ type_text "nope"
 press Enter
 wait_for 'error: unknown name `nope`'
 coloured_error && fail "NO_COLOR=1 still coloured an error"
+wait_for_last '^imp>$'
 press C-d
 wait_for_exit
 
