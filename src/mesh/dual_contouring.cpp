@@ -439,13 +439,17 @@ private:
         return true;
     }
 
-    // Whether the field at x is zero within what the vertices are settled to.
+    // How near the surface, over the gradient's length, a point near x counts as on it:
+    // what the vertices are settled to, or float's reach there.
+    double surface_reach(glm::dvec3 x) const {
+        const glm::dvec3 a = glm::abs(x);
+        return std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
+    }
+
     bool on_surface(glm::dvec3 x) {
         const Gradient at = field_.gradient(x);
         ++piece_.refine_evaluations;
-        const glm::dvec3 a = glm::abs(x);
-        const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
-        return std::fabs(at.value) <= reach * glm::length(at.grad);
+        return std::fabs(at.value) <= surface_reach(x) * glm::length(at.grad);
     }
 
     // The point of the edge or corner polygon q's fit missed that is nearest `from`,
@@ -467,8 +471,7 @@ private:
         if (target.kind == Neighbour::none) return std::nullopt;
         const auto [lo, hi] = cell_box_of(target.cell);
         glm::dvec3 x = glm::clamp(free.position, lo, hi);
-        const glm::dvec3 a = glm::abs(x);
-        const double reach = std::max(placement_.tolerance.batch, 2.0 * FLT_EPSILON * std::max({a.x, a.y, a.z}));
+        const double reach = surface_reach(x);
         // A curved crease in a grid plane (a rim on a face of the shape there) leaves
         // its planes' line: Newton steps kept in the cell alternate between the face
         // and the rim's other side, and meet on the rim, a short way off.
