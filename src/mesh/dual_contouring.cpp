@@ -269,11 +269,7 @@ private:
     // on a grid line through the crease lies on it too).
     void onto_creases_in_margins() {
         if (scratch_.feature_fits.empty()) return;
-        const auto& sizes = scratch_.polygons.polygon_sizes;
-        std::vector<std::uint32_t>& starts = scratch_.crossings_of;
-        starts.resize(sizes.size() + 1);
-        starts[0] = 0;
-        for (std::size_t q = 0; q < sizes.size(); ++q) starts[q + 1] = starts[q] + sizes[q];
+        const std::vector<std::uint32_t>& starts = crossing_starts();
         for (const std::uint32_t q : scratch_.feature_fits) {
             const glm::dvec3 x = scratch_.dual_positions[q];
             const auto [lo, hi] = vertex_box(q);
@@ -866,13 +862,6 @@ private:
             return triangle_quality(position(a), position(b), position(c)) < kSliverQuality ||
                    faces_against_normals(va.position, vb.position, vc.position, va.normal, vb.normal, vc.normal);
         };
-        auto joined = [&](std::uint32_t a, std::uint32_t b) {
-            for (std::size_t i = 0; i < t.size(); i += 3) {
-                const std::uint32_t* c = &t[i];
-                if ((c[0] == a || c[1] == a || c[2] == a) && (c[0] == b || c[1] == b || c[2] == b)) return true;
-            }
-            return false;
-        };
         std::vector<std::uint8_t>& flipped = scratch_.flipped;
         flipped.assign(t.size() / 3, 0);
         for (std::size_t s = 0; s + 1 < sides.size(); ++s) {
@@ -887,7 +876,7 @@ private:
             const double across = off_surface(0.5 * (position(a) + position(b)));
             if (!(across > kCreaseCut * grid_.cell)) continue;
             if (!(off_surface(0.5 * (position(e1) + position(e2))) <= kCreaseOn * across)) continue;
-            if (sliver_or_fold(e1, a, e2) || sliver_or_fold(e1, e2, b) || joined(e1, e2)) continue;
+            if (sliver_or_fold(e1, a, e2) || sliver_or_fold(e1, e2, b) || any_triangle_joins(t, e1, e2)) continue;
             t[3 * t1] = e1, t[3 * t1 + 1] = a, t[3 * t1 + 2] = e2;
             t[3 * t2] = e1, t[3 * t2 + 1] = e2, t[3 * t2 + 2] = b;
             flipped[t1] = flipped[t2] = 1;
@@ -959,12 +948,18 @@ private:
 
     // Blocks of cells where the surface is flat or gently curved become one vertex
     // each (dual_merge.hpp); the others' polygons keep theirs.
-    void merge() {
+    // Where each polygon's crossings start in polygon_vertices, and one more: the end.
+    const std::vector<std::uint32_t>& crossing_starts() {
         const auto& sizes = scratch_.polygons.polygon_sizes;
-        auto& starts = scratch_.crossings_of;
+        std::vector<std::uint32_t>& starts = scratch_.crossings_of;
         starts.resize(sizes.size() + 1);
         starts[0] = 0;
         for (std::size_t q = 0; q < sizes.size(); ++q) starts[q + 1] = starts[q] + sizes[q];
+        return starts;
+    }
+
+    void merge() {
+        const std::vector<std::uint32_t>& starts = crossing_starts();
         MergeView view;
         view.cells = range_.cells;
         view.planes = &scratch_.polygons.coordinates;

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <algorithm>
 #include <cmath>
 
@@ -97,6 +98,16 @@ inline double distance_to_triangle(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm
         return glm::length(bp - (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
     const double denominator = 1.0 / (va + vb + vc);
     return glm::length(ap - ab * (vb * denominator) - ac * (vc * denominator));
+}
+
+// Whether a triangle of the list (three corners each) has both a and b as corners:
+// an edge flip must not make an edge the mesh has already.
+inline bool any_triangle_joins(std::span<const std::uint32_t> triangles, std::uint32_t a, std::uint32_t b) {
+    for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
+        const std::uint32_t* c = &triangles[i];
+        if ((c[0] == a || c[1] == a || c[2] == a) && (c[0] == b || c[1] == b || c[2] == b)) return true;
+    }
+    return false;
 }
 
 inline constexpr double kSmoothQuad = 0.99;

@@ -141,14 +141,6 @@ void flip_slivers_around(std::uint32_t* first, std::size_t count, std::span<cons
         return faces_against_normals(mesh.positions[a], mesh.positions[b], mesh.positions[c], mesh.normals[a],
                                      mesh.normals[b], mesh.normals[c]);
     };
-    auto joined = [&](std::uint32_t a, std::uint32_t b) {
-        for (std::size_t t = 0; t < count; t += 3)
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t u = first[t + k], w = first[t + (k + 1) % 3];
-                if ((u == a && w == b) || (u == b && w == a)) return true;
-            }
-        return false;
-    };
     for (std::size_t t = 0; t < count; t += 3) {
         std::uint32_t* s = first + t;
         if (!std::any_of(s, s + 3, [&](std::uint32_t v) { return std::binary_search(moved.begin(), moved.end(), v); }))
@@ -167,7 +159,7 @@ void flip_slivers_around(std::uint32_t* first, std::size_t count, std::span<cons
             if (u == t || i == 3) continue;
             const std::uint32_t other = o[(i + 2) % 3];
             if (sliver(from, other, apex) || sliver(other, to, apex) || folds(from, other, apex) ||
-                folds(other, to, apex) || joined(other, apex))
+                folds(other, to, apex) || any_triangle_joins({first, count}, other, apex))
                 break;
             s[0] = from, s[1] = other, s[2] = apex;
             o[0] = other, o[1] = to, o[2] = apex;
