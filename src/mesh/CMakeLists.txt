@@ -13,6 +13,10 @@ add_library(imp_mesh
   marching_cubes.cpp
   dual_cases.cpp
   dual_contouring.cpp
+  dual_fit.cpp
+  dual_borrow.cpp
+  dual_settle.cpp
+  dual_creases.cpp
   dual_merge.cpp
   dual_seams.cpp
   dual_untangle.cpp
