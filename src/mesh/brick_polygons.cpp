@@ -143,7 +143,7 @@ std::uint32_t BrickPolygons::edge_vertex(std::int64_t i, std::int64_t j, std::in
 }
 
 // All the brick's vertices are refined together, in float batches.
-void BrickPolygons::place_vertices() {
+void BrickPolygons::place_vertices(std::size_t more) {
     const std::size_t n = scratch_.edges.size();
     scratch_.crossings.resize(n);
     scratch_.roots.resize(n);
@@ -157,7 +157,7 @@ void BrickPolygons::place_vertices() {
         scratch_.crossings[v] = va < 0.0f ? EdgeCrossing{pa, pb, va, vb} : EdgeCrossing{pb, pa, vb, va};
     }
     refine_edge_roots(field_, scratch_.crossings, scratch_.roots, placement_.tolerance, scratch_.refine);
-    piece_.vertices.reserve(n);
+    piece_.vertices.reserve(n + more);
     for (std::size_t v = 0; v < n; ++v) piece_.vertices.push_back(finish_vertex(v));
 }
 

@@ -72,8 +72,9 @@ public:
     // forget_edges, for vertex_on_edge.
     void extract();
     // Refines every crossing onto the surface and fills the piece's vertices and its
-    // shared ones.
-    void place_vertices();
+    // shared ones, with room for `more` vertices after them (the piece's arrays live in
+    // an arena, where a vector that grows leaves its old storage behind).
+    void place_vertices(std::size_t more = 0);
     void forget_edges();
 
     // Grid points along each axis, and the local index of a point (x fastest).

@@ -1,5 +1,6 @@
 #include "mesh/dual_contouring.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "base/stopwatch.hpp"
@@ -22,7 +23,7 @@ BrickPiece BrickDual::run() {
     Stopwatch watch;
     polygons_.extract();
     piece_.seconds_extract = watch.lap();
-    polygons_.place_vertices();
+    polygons_.place_vertices(scratch_.polygons.polygon_sizes.size());
     crossings_ = static_cast<std::uint32_t>(piece_.vertices.size());
     place_dual_vertices();
     piece_.seconds_refine = watch.lap();
@@ -218,13 +219,19 @@ void BrickDual::keep_used_vertices() {
     for (SharedVertex& s : piece_.shared) s.index = static_cast<std::uint32_t>(renumber[s.index]);
 }
 
-// The cells next to the brick's faces, whose polygons meet other bricks' there.
+// The cells next to the brick's faces, whose polygons meet other bricks' there. They
+// are counted first: the piece's arrays live in an arena, where a vector that grows
+// leaves its old storage behind.
 void BrickDual::record_seam_cells() {
-    for (std::uint32_t c : scratch_.touched) {
+    auto outer = [&](std::uint32_t c) {
         const CellIndex l = local_cell(c);
-        bool outer = false;
-        for (int a = 0; a < 3; ++a) outer = outer || l[a] == 0 || l[a] == range_.cells[a] - 1;
-        if (!outer) continue;
+        bool on_face = false;
+        for (int a = 0; a < 3; ++a) on_face = on_face || l[a] == 0 || l[a] == range_.cells[a] - 1;
+        return on_face;
+    };
+    piece_.seam_cells.reserve(static_cast<std::size_t>(std::count_if(scratch_.touched.begin(), scratch_.touched.end(), outer)));
+    for (std::uint32_t c : scratch_.touched) {
+        if (!outer(c)) continue;
         const DualCell& cell = scratch_.cells[c];
         const CellIndex g = global_cell(c);
         piece_.seam_cells.push_back({cell_key(g[0], g[1], g[2]),
@@ -246,6 +253,8 @@ void BrickDual::record_seam_borrows() {
 }
 
 void BrickDual::record_fitted() {
+    const auto fitted = std::count_if(scratch_.fitted.begin(), scratch_.fitted.end(), [](std::uint8_t f) { return f != 0; });
+    piece_.fitted.reserve(static_cast<std::size_t>(fitted));
     for (std::size_t q = 0; q < scratch_.fitted.size(); ++q)
         if (scratch_.fitted[q])
             piece_.fitted.push_back({static_cast<std::uint32_t>(scratch_.renumber[crossings_ + q]), scratch_.means[q]});
