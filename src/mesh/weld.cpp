@@ -130,12 +130,19 @@ std::size_t fill_missing_normals(Mesh& mesh) {
 WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering how, WeldFinish finish) {
     std::vector<std::size_t> vertex_start(pieces.size() + 1, 0);
     std::vector<std::size_t> triangle_start(pieces.size() + 1, 0);
-    std::size_t shared_count = 0;
+    std::size_t shared_count = 0, seam_cell_count = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         vertex_start[p + 1] = vertex_start[p] + pieces[p]->vertices.size();
         triangle_start[p + 1] = triangle_start[p] + pieces[p]->index_count();
         shared_count += pieces[p]->shared.size();
+        seam_cell_count += pieces[p]->seam_cells.size();
     }
+    // Where the seams' triangles follow, the indices have room for as many as they can
+    // make (4 around each shared crossing, 12 in each seam cell): growing the array
+    // later would fault in a second copy of it. Room not filled is never touched.
+    const std::size_t room = finish == WeldFinish::more_triangles_follow
+                                 ? triangle_start.back() + 3 * (4 * shared_count + 12 * seam_cell_count)
+                                 : triangle_start.back();
 
     // Pass 1: number the vertices. Meanwhile other threads size the mesh's arrays:
     // their memory is fresh, and touching it first costs as much as the numbering.
@@ -154,7 +161,10 @@ WeldResult weld_pieces(std::span<const BrickPiece* const> pieces, WeldNumbering 
         },
         [&] { mesh.positions.resize(vertex_start.back()); },
         [&] { mesh.normals.resize(vertex_start.back()); },
-        [&] { mesh.indices.resize(triangle_start.back()); });
+        [&] {
+            mesh.indices.reserve(room);
+            mesh.indices.resize(triangle_start.back());
+        });
     mesh.positions.resize(numbering.count);
     mesh.normals.resize(numbering.count);
     const std::pmr::vector<std::uint32_t>& ids = numbering.ids;
