@@ -27,18 +27,22 @@ constexpr double kBorrowSettle = 0.05;
 // points has no crossings there, and one that passes a cell by near its side has
 // none in it: the cells beside it hold their fits at their sides, a chamfer up to a
 // cell deep. Where polygon q's fit was held in its cell, and the edge or corner it
-// missed (nearest its crossings' mean, as an unheld fit would be) lies in a cell
-// beside its own, in the brick, and on the surface, the vertex goes there;
-// keep_borrowers_apart then keeps it off the vertices around it. Across a seam the
-// neighbour's vertices are not known yet: the fit is recorded (SeamBorrow), and
-// the vertex goes there once the pieces are welded (dual_seams.hpp).
+// missed (nearest its crossings' mean, as an unheld fit would be, or else nearest
+// its held place) lies in a cell beside its own, in the brick, and on the surface,
+// the vertex goes there; keep_borrowers_apart then keeps it off the vertices around
+// it. Across a seam the neighbour's vertices are not known yet: the fit is recorded
+// (SeamBorrow), and the vertex goes there once the pieces are welded
+// (dual_seams.hpp).
 bool BrickDual::borrow_neighbour(std::size_t q, const Qef& qef, bool in_cell_feature) {
     const glm::dvec3 here = scratch_.dual_positions[q];
-    const std::optional<PlaceBeside> first = fit_beside(q, qef, qef.mean());
+    std::optional<PlaceBeside> first = fit_beside(q, qef, qef.mean());
+    std::optional<PlaceBeside> second = fit_beside(q, qef, here);
+    // Where the point nearest the mean lies farther than the cells beside (a curved
+    // crease leaves its planes' line), the point nearest the held place may not.
+    if (!first) std::swap(first, second);
     if (!first) return false;
     if (first->target.kind == Neighbour::across_seam) {
         SeamBorrow s{static_cast<std::uint32_t>(q), first->target.key, first->position, glm::vec3(0.0f)};
-        const std::optional<PlaceBeside> second = fit_beside(q, qef, here);
         if (second && second->target.kind == Neighbour::across_seam &&
             glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
             s.has_second = true;
@@ -50,7 +54,6 @@ bool BrickDual::borrow_neighbour(std::size_t q, const Qef& qef, bool in_cell_fea
     }
     BorrowedCell b{static_cast<std::uint32_t>(q), static_cast<std::uint32_t>(first->target.local), here,
                    in_cell_feature, scratch_.fitted[q], true, first->at.value, first->at.grad};
-    const std::optional<PlaceBeside> second = fit_beside(q, qef, here);
     if (second && glm::distance(second->position, first->position) > kBorrowApart * cell_size(q)) {
         b.second_position = second->position;
         if (second->target.kind == Neighbour::across_seam) {
@@ -95,7 +98,16 @@ std::optional<BrickDual::PlaceBeside> BrickDual::fit_beside(std::size_t q, const
             return PlaceBeside{x, target, at};
         }
         if (!in_plane || step == kBorrowSteps || !(g2 > 0.0)) return std::nullopt;
-        x = glm::clamp(x - at.grad * (at.value / g2), lo, hi);
+        // A step that the cell's face stops goes along the face: clamped, it would
+        // make only part of its way, and the steps would close in on the rim slowly.
+        glm::dvec3 g = at.grad;
+        for (int k = 0; k < 3; ++k) {
+            const double next = x[k] - g[k] * (at.value / g2);
+            if ((next > hi[k] && hi[k] - x[k] <= margin) || (next < lo[k] && x[k] - lo[k] <= margin)) g[k] = 0.0;
+        }
+        const double along = glm::dot(g, g);
+        if (!(along > 0.0)) return std::nullopt;
+        x = glm::clamp(x - g * (at.value / along), lo, hi);
     }
 }
 

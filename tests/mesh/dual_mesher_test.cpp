@@ -92,14 +92,16 @@ double worst_deviation(const Field& f, const MeshResult& r) {
 
 // The same over 45 points of each triangle (a barycentric grid of eighths), for
 // vertices a hair off a crease, whose triangles stray most between the sample points
-// above.
-double worst_deviation_dense(const Field& f, const MeshResult& r) {
+// above; only over the triangles whose centroid `keep` takes.
+template <class Keep>
+double worst_deviation_dense(const Field& f, const MeshResult& r, Keep keep) {
     GradientEvaluator eval(f.tape);
     const auto& ix = r.mesh.indices;
     double worst = 0.0;
     constexpr int k = 8;
     for (std::size_t t = 0; t < ix.size(); t += 3) {
         const glm::dvec3 a(r.mesh.positions[ix[t]]), b(r.mesh.positions[ix[t + 1]]), c(r.mesh.positions[ix[t + 2]]);
+        if (!keep((a + b + c) / 3.0)) continue;
         for (int i = 0; i <= k; ++i)
             for (int j = 0; i + j <= k; ++j) {
                 const glm::dvec3 p = (double(i) * a + double(j) * b + double(k - i - j) * c) / double(k);
@@ -108,6 +110,28 @@ double worst_deviation_dense(const Field& f, const MeshResult& r) {
             }
     }
     return worst / r.stats.cell_size;
+}
+
+double worst_deviation_dense(const Field& f, const MeshResult& r) {
+    return worst_deviation_dense(f, r, [](glm::dvec3) { return true; });
+}
+
+// A shape from the library, compiled.
+Field field_of(const Shape& s) {
+    Field f;
+    f.graph = s.graph;
+    f.root = s.node;
+    f.compile();
+    return f;
+}
+
+// The dual mesh of f in [-half, half]^3, in cells of `cell`, uniform.
+MeshResult dual_mesh_in_cells(const Field& f, double half, double cell) {
+    MeshOptions o;
+    o.box = Bounds::box(glm::dvec3(-half), glm::dvec3(half));
+    o.cell_size = cell;
+    o.method = MeshMethod::dual;
+    return mesh_tape(f.tape, o);
 }
 
 double nearest_vertex(const Mesh& mesh, glm::dvec3 p) {
@@ -257,12 +281,7 @@ TEST(DualMesher, ACornerAcrossASeamIsKept) {
 // The turned box as box(1).rotate(axis, degrees) makes it, the field imp mesh meshes: an
 // exact distance, where rotated_cube's is its faces' maximum, and the meshes differ.
 Field library_turned_box(glm::dvec3 axis, double degrees) {
-    const Shape s = rotate_shape(make_box(std::make_shared<Graph>(), glm::dvec3(1.0)), axis, degrees);
-    Field f;
-    f.graph = s.graph;
-    f.root = s.node;
-    f.compile();
-    return f;
+    return field_of(rotate_shape(make_box(std::make_shared<Graph>(), glm::dvec3(1.0)), axis, degrees));
 }
 
 struct Turn {
@@ -393,18 +412,37 @@ TEST(DualMesher, ACurvedRimOnAGridPlaneKeepsItsVertices) {
     // steps kept in that cell meet the rim (0.98 of a cell without them, by this
     // measure, which for a quadric is not a distance).
     const auto g = std::make_shared<Graph>();
-    const Shape s = shape_intersection(scale_shape(make_hyperboloid(g), glm::dvec3(0.5)), make_box(g, glm::dvec3(2.0)));
-    Field f;
-    f.graph = s.graph;
-    f.root = s.node;
-    f.compile();
-    MeshOptions o;
-    o.box = Bounds::box(glm::dvec3(-1.125), glm::dvec3(1.125));
-    o.cell_size = 0.0625;
-    o.method = MeshMethod::dual;
-    const MeshResult r = mesh_tape(f.tape, o);
+    const Field f =
+        field_of(shape_intersection(scale_shape(make_hyperboloid(g), glm::dvec3(0.5)), make_box(g, glm::dvec3(2.0))));
+    const MeshResult r = dual_mesh_in_cells(f, 1.125, 0.0625);
     expect_sound(r, 2);
     EXPECT_LT(worst_deviation(f, r), 0.5);
+}
+
+TEST(DualMesher, ARimThatLeavesItsPlanesLineIsFoundFromTheCellBeside) {
+    // lab_quadrics' cone in box(2), in the bounds `imp mesh` gives it at resolution
+    // 64: the box's top and bottom lie on grid planes, and so do the rims where the
+    // cone meets them, at 45 degrees. The solid's wedge there is thinner than a cell
+    // and takes no grid point, so the cells inside the rim hold their fits at their
+    // corners. Newton steps from the planes' line onto the rim, clamped to the cell
+    // beside, lost half their way at each step and ran out; from the line's point
+    // nearest the mean, two cells off where the line runs past the rim, the rim was
+    // out of reach. Their triangles cut the rim by half a cell (0.96 by this measure,
+    // which for a quadric is not a distance).
+    const auto g = std::make_shared<Graph>();
+    const Field f = field_of(shape_intersection(make_cone(g), make_box(g, glm::dvec3(2.0))));
+    constexpr double cell = 0.03125;
+    const MeshResult r = dual_mesh_in_cells(f, 1.0625, cell);
+    expect_sound(r, 4);
+    // The triangles within two cells of a rim's plane.
+    std::size_t near_rim = 0;
+    const double worst = worst_deviation_dense(f, r, [&](glm::dvec3 centroid) {
+        const bool near = std::fabs(centroid.z) >= 1.0 - 2.0 * cell;
+        near_rim += near ? 1 : 0;
+        return near;
+    });
+    EXPECT_GT(near_rim, 2000u);
+    EXPECT_LT(worst, 1e-2);
 }
 
 TEST(DualMesher, PiercedBallKeepsItsRims) {
@@ -435,7 +473,6 @@ TEST(DualMesher, VerticesAlongACurvedCreaseStayOnIt) {
     MeshOptions o;
     o.box = cube_box(0.7902);
     o.cell_size = 0.0201;
-    o.merge_tolerance = 0.0;
     const MeshResult r = mesh_tape(f.tape, o);
     expect_sound(r, -8);
     EXPECT_LT(worst_deviation(f, r), 0.05);
