@@ -115,26 +115,52 @@ double at_marked_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& je
 }
 
 // How far off the surface a singular vertex may lie and still take the value of the
-// crease nearest it, in cells: the dual mesher holds a vertex 2e-4 of a cell inside
+// surface point nearest it, in cells: the dual mesher holds a vertex 2e-4 of a cell inside
 // its cell, off the surface where a face lies on a grid plane.
 constexpr double kHeldOffCells = 1e-3;
+// Newton steps after the first, while they bring the field nearer 0: near a cone's
+// apex the field is quadratic, and one step leaves it a third power of its error.
+constexpr int kMoreSteps = 3;
 
-// A singular mesh vertex off the surface by a hair, next to a convex crease, lies on
-// the rounded level set of the distance outside the crease, curved on its own distance
-// rather than the surface's. Where the surface point nearest it (a Newton step) is on
-// a crease, it takes that crease's value, as a vertex on the crease would.
-std::optional<double> nearest_crease(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& jet, const Rule& rule,
-                                     SurfaceFeature& feature) {
+// A singular mesh vertex off the surface by a hair lies on a level set of its own,
+// curved where the surface may not be: next to a convex crease, the rounded level set
+// of the distance outside it, curved on its own distance; near a cone's apex, where
+// the float position misses the cone by rounding, a hyperboloid, whose Gaussian
+// curvature the cone's zero does not cancel. It takes the value at the surface point
+// nearest it (Newton steps): a crease's there, as a vertex on the crease would, or
+// else the surface's, singular or not by the same rule.
+std::optional<double> at_nearest_surface_point(BranchJetEvaluator& branches, glm::dvec3 p, const Jet& jet,
+                                               const Rule& rule, SurfaceFeature& feature) {
     const double g2 = glm::dot(jet.grad, jet.grad);
     if (!(g2 > 0.0) || jet.value == 0.0) return std::nullopt;
     const glm::dvec3 step = jet.value * jet.grad / g2;
     if (!(glm::length(step) <= kHeldOffCells * rule.cell)) return std::nullopt;
-    const glm::dvec3 q = p - step;
-    branches.eval(q, crease_tolerance(q, rule.cell));
-    const auto crease = crease_after(branches, q, rule.cell);
-    if (!crease) return std::nullopt;
-    feature = crease->feature;
-    return value_of_kind(flattened(crease->sharpest, rule.cell), rule.kind);
+    glm::dvec3 q = p - step;
+    Jet on_surface = branches.eval(q, crease_tolerance(q, rule.cell));
+    for (int more = 0; more < kMoreSteps; ++more) {
+        const double h2 = glm::dot(on_surface.grad, on_surface.grad);
+        if (!(h2 > 0.0) || on_surface.value == 0.0) break;
+        const glm::dvec3 next = q - on_surface.value * on_surface.grad / h2;
+        if (!(glm::distance(next, p) <= kHeldOffCells * rule.cell)) break;
+        const Jet at_next = branches.eval(next, crease_tolerance(next, rule.cell));
+        if (!(std::fabs(at_next.value) < std::fabs(on_surface.value))) {
+            branches.eval(q, crease_tolerance(q, rule.cell));   // the ties crease_after reads are q's
+            break;
+        }
+        q = next;
+        on_surface = at_next;
+    }
+    if (const auto crease = crease_after(branches, q, rule.cell)) {
+        feature = crease->feature;
+        return value_of_kind(flattened(crease->sharpest, rule.cell), rule.kind);
+    }
+    // Where no curvature is defined there (on a crease inside a primitive, whose
+    // gradient is undefined on it), the vertex keeps its own bound.
+    SurfaceFeature there = SurfaceFeature::smooth;
+    const double value = off_crease(on_surface, rule, there);
+    if (std::isnan(value)) return std::nullopt;
+    feature = there;
+    return value;
 }
 
 // The batch marks ties within this many times the crease tolerance, so that rounding
@@ -162,8 +188,8 @@ void curvatures_of(BatchJetEvaluator& jets, const Tape& tape, const Tape& whole_
                                      : off_crease(w.out[k], rule, feature);
         if (feature != SurfaceFeature::singular) continue;
         SurfaceFeature nearest = feature;
-        if (const auto value = nearest_crease(w.branches_for(whole_tape, whole_tape), glm::dvec3(points[i]), w.out[k],
-                                              rule, nearest)) {
+        if (const auto value = at_nearest_surface_point(w.branches_for(whole_tape, whole_tape), glm::dvec3(points[i]),
+                                                        w.out[k], rule, nearest)) {
             result.values[i] = *value;
             feature = nearest;
         }

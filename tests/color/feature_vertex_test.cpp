@@ -162,6 +162,27 @@ TEST_F(FeatureVertices, ConesApexIsSingularWithABoundedValue) {
                  std::invalid_argument);
 }
 
+TEST_F(FeatureVertices, AVertexNearAMovedConesApexIsFlatAcross) {
+    // lab_quadrics' cone, moved to (0, -3, 0), and the vertex its mesh puts 2.6e-5 from
+    // the apex. In float, y = -3 + 1.3e-5 is rounded by 1e-7 relative to the cone, so
+    // the vertex misses the cone by 1e-6 of a cell and lies on a hyperboloid, the level
+    // set through it: its Gaussian curvature cancels to the cone's 0 only on the cone.
+    // At this cell it stored K = 3.6e5 and H = 1089, where k1 / 2 is 1000. At the
+    // cone's point nearest it, it is scaled as the apex's neighbours are: k1 = 100 /
+    // cell, H half of it, K = 0, to what the field's own rounding leaves there (the
+    // moved quadric's terms cancel at y = -3 to about 2e-15, whose level set is a
+    // hyperboloid still): 2e-6 of k1^2, where it was 0.09, and H to 1e-5 of itself.
+    const Tape cone = compile_tape(move_shape(make_cone(g), {0, -3, 0}));
+    const std::vector<glm::vec3> points = {{1.26279492e-05f, -2.99998736f, 1.95282209e-05f}};
+    const VertexCurvatures mean = at(cone, points, CurvatureKind::mean);
+    const VertexCurvatures gauss = at(cone, points, CurvatureKind::gauss);
+    EXPECT_EQ(mean.features[0], SurfaceFeature::singular);
+    EXPECT_EQ(gauss.features[0], SurfaceFeature::singular);
+    const double k1 = kResolvedCurvature / kCell;
+    EXPECT_NEAR(mean.values[0], k1 / 2, 1e-5 * k1 / 2);
+    EXPECT_NEAR(gauss.values[0], 0.0, 1e-5 * k1 * k1);
+}
+
 TEST_F(FeatureVertices, SmoothVerticesOfASphereAreTheOldValuesBitForBit) {
     const Tape sphere = compile_tape(make_sphere(g, 0.8, {0.1, -0.05, 0.02}));
     MeshOptions o;
