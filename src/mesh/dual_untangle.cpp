@@ -247,24 +247,34 @@ private:
         const std::size_t count = rank_.back();
         // Counted into first_[k + 1], summed into block k's end there, then filled from
         // the ends down, which leaves block k's start there: block k is listed_ from
-        // first_[k + 1] to first_[k + 2].
+        // first_[k + 1] to first_[k + 2]. The count keeps, by chunk, the triangles that
+        // reach a wanted block, a few of all, and only those are filled in.
         const auto chunks = chunks_of(near);
         first_.assign(count + 2, 0);
-        for_each_triangle_in(chunks, [&](std::size_t, std::uint32_t t) {
+        std::vector<std::vector<std::uint32_t>> reaching(chunks.size());
+        for_each_triangle_in(chunks, [&](std::size_t chunk, std::uint32_t t) {
+            bool reaches = false;
             for_each_block(box_of(t), [&](std::size_t b) {
-                if (wanted(b)) std::atomic_ref<std::uint32_t>(first_[rank_of(b) + 1]).fetch_add(1, std::memory_order_relaxed);
+                if (!wanted(b)) return;
+                std::atomic_ref<std::uint32_t>(first_[rank_of(b) + 1]).fetch_add(1, std::memory_order_relaxed);
+                reaches = true;
             });
+            if (reaches) reaching[chunk].push_back(t);
         });
         for (std::size_t k = 1; k <= count; ++k) first_[k] += first_[k - 1];
         first_[count + 1] = first_[count];
         listed_.resize(first_.back());
-        for_each_triangle_in(chunks, [&](std::size_t, std::uint32_t t) {
-            const Box box = box_of(t);
-            for_each_block(box, [&](std::size_t b) {
-                if (!wanted(b)) return;
-                const std::uint32_t end = std::atomic_ref<std::uint32_t>(first_[rank_of(b) + 1]).fetch_sub(1, std::memory_order_relaxed);
-                listed_[end - 1] = {t, box};
-            });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t c = r.begin(); c != r.end(); ++c)
+                for (const std::uint32_t t : reaching[c]) {
+                    const Box box = box_of(t);
+                    for_each_block(box, [&](std::size_t b) {
+                        if (!wanted(b)) return;
+                        const std::uint32_t end =
+                            std::atomic_ref<std::uint32_t>(first_[rank_of(b) + 1]).fetch_sub(1, std::memory_order_relaxed);
+                        listed_[end - 1] = {t, box};
+                    });
+                }
         });
     }
 
