@@ -1,6 +1,7 @@
 #include "mesh/brick_values.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -14,7 +15,13 @@ namespace {
 // Where a float sample is within rounding of 0, the double field decides the sign. The
 // double value depends only on the point, so it does not matter which brick asks.
 float recheck_near_zero(MeshField& field, glm::dvec3 p) {
-    const double d = field.value(p);
+    const Gradient at = field.gradient(p);
+    // Within what the rounding of the point's own coordinates moves the field, the
+    // value is 0: a face on a grid plane whose coordinate is not exact in binary
+    // (a cell of 1/24) is then outside, as it is where the coordinate is exact.
+    const glm::dvec3 a = glm::abs(p);
+    if (std::fabs(at.value) <= 8.0 * DBL_EPSILON * std::max({a.x, a.y, a.z}) * glm::length(at.grad)) return 0.0f;
+    const double d = at.value;
     const float f = static_cast<float>(d);
     // Keep the double's sign even where the float rounds to (-)0.
     return d < 0.0 ? std::min(f, -std::numeric_limits<float>::denorm_min())

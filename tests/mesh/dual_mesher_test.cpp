@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -429,20 +430,26 @@ TEST(DualMesher, ARimThatLeavesItsPlanesLineIsFoundFromTheCellBeside) {
     // nearest the mean, two cells off where the line runs past the rim, the rim was
     // out of reach. Their triangles cut the rim by half a cell (0.96 by this measure,
     // which for a quadric is not a distance).
+    // At resolution 48 the cell is 1/24 and the planes' coordinates are not exact in
+    // binary: the box's faces came out a rounding error inside them, and were meshed
+    // from the cells below the top plane as well as above, where the rim's borrowers
+    // lie (336 triangles over a tenth of a cell); values within that rounding are 0.
     const auto g = std::make_shared<Graph>();
     const Field f = field_of(shape_intersection(make_cone(g), make_box(g, glm::dvec3(2.0))));
-    constexpr double cell = 0.03125;
-    const MeshResult r = dual_mesh_in_cells(f, 1.0625, cell);
-    expect_sound(r, 4);
-    // The triangles within two cells of a rim's plane.
-    std::size_t near_rim = 0;
-    const double worst = worst_deviation_dense(f, r, [&](glm::dvec3 centroid) {
-        const bool near = std::fabs(centroid.z) >= 1.0 - 2.0 * cell;
-        near_rim += near ? 1 : 0;
-        return near;
-    });
-    EXPECT_GT(near_rim, 2000u);
-    EXPECT_LT(worst, 1e-2);
+    for (const auto& [half, cell] : {std::pair{1.0625, 1.0 / 32.0}, std::pair{26.0 / 24.0, 1.0 / 24.0}}) {
+        SCOPED_TRACE(cell);
+        const MeshResult r = dual_mesh_in_cells(f, half, cell);
+        expect_sound(r, 4);
+        // The triangles within two cells of a rim's plane.
+        std::size_t near_rim = 0;
+        const double worst = worst_deviation_dense(f, r, [&, cell = cell](glm::dvec3 centroid) {
+            const bool near = std::fabs(centroid.z) >= 1.0 - 2.0 * cell;
+            near_rim += near ? 1 : 0;
+            return near;
+        });
+        EXPECT_GT(near_rim, 1000u);
+        EXPECT_LT(worst, 1e-2);
+    }
 }
 
 TEST(DualMesher, PiercedBallKeepsItsRims) {
