@@ -105,9 +105,10 @@ std::optional<BrickDual::PlaceBeside> BrickDual::fit_beside(std::size_t q, const
             const double next = x[k] - g[k] * (at.value / g2);
             if ((next > hi[k] && hi[k] - x[k] <= margin) || (next < lo[k] && x[k] - lo[k] <= margin)) g[k] = 0.0;
         }
+        // Where only the face's own gradient is left (a point in the margin beside the
+        // face, on its side), the step goes onto the face.
         const double along = glm::dot(g, g);
-        if (!(along > 0.0)) return std::nullopt;
-        x = glm::clamp(x - g * (at.value / along), lo, hi);
+        x = glm::clamp(along > 0.0 ? x - g * (at.value / along) : x - at.grad * (at.value / g2), lo, hi);
     }
 }
 

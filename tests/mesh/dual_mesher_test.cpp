@@ -418,6 +418,13 @@ TEST(DualMesher, ACurvedRimOnAGridPlaneKeepsItsVertices) {
     const MeshResult r = dual_mesh_in_cells(f, 1.125, 0.0625);
     expect_sound(r, 2);
     EXPECT_LT(worst_deviation(f, r), 0.5);
+    // At resolution 96 (a cell of 1/48) the line's point nearest the mean lies in the
+    // margin beside the face, a hair inside it, where the only gradient is the face's:
+    // a step along the face has nothing left, and a step onto it finds the rim there
+    // (0.78 of a cell when such points gave up).
+    const MeshResult fine = dual_mesh_in_cells(f, 50.0 / 48.0, 1.0 / 48.0);
+    expect_sound(fine, 2);
+    EXPECT_LT(worst_deviation(f, fine), 0.1);
 }
 
 TEST(DualMesher, ARimThatLeavesItsPlanesLineIsFoundFromTheCellBeside) {
