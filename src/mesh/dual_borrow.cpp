@@ -12,9 +12,9 @@ namespace imp {
 
 namespace {
 
-// A fit held in its cell this far (in cells) from its crossings' planes may go to the
-// cell beside it where they meet (borrow_neighbour), but no nearer than kBorrowApart
-// to the vertices around it there.
+// A fit held in its cell whose crossings' planes pass farther than this (in cells, the
+// root of their squared distances' sum) may go to the cell beside it where they meet
+// (borrow_neighbour), but no nearer than kBorrowApart to the vertices around it there.
 constexpr double kBorrowMiss = 1e-3;
 // Newton steps, and how far in cells they may take it, from a borrower's line onto a
 // curved rim in a grid plane.
@@ -74,7 +74,7 @@ std::optional<BrickDual::PlaceBeside> BrickDual::fit_beside(std::size_t q, const
     const Qef::Solution free = qef.nearest(from, kQefRankTolerance);
     if (free.rank < 2) return std::nullopt;
     const double miss = kBorrowMiss * cell_size(q);
-    if (qef.error_at(scratch_.dual_positions[q]) <= free.error + double(qef.count()) * miss * miss) return std::nullopt;
+    if (qef.error_at(scratch_.dual_positions[q]) <= free.error + miss * miss) return std::nullopt;
     // On a grid plane (where a face of the shape lies), the point falls in the
     // margin between two cells' vertex boxes: it may stay there, on the crease,
     // but not cross into the next cell.

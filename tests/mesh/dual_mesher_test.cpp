@@ -359,6 +359,14 @@ TEST(DualMesher, AFitInItsCellsMarginGoesOntoTheCrease) {
     EXPECT_LT(worst_deviation_dense(f, r), 1e-3);
 }
 
+TEST(DualMesher, AnEdgeMissingItsCellByAHairIsBorrowed) {
+    // At 66 the first turn's edge passes a cell that sees both its faces a thousandth
+    // of a cell beyond the cell's corner. The fit held there was let stay, its planes'
+    // mean square distance being under the borrowers' threshold, while their sum was
+    // over it, and its triangles cut the edge by 0.0013 of a cell.
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 66}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
