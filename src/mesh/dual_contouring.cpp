@@ -13,6 +13,10 @@ namespace {
 // Rounds of unfolding (unfold, dual_settle.cpp): each puts back the vertices of the
 // triangles that fold.
 constexpr int kUnfoldPasses = 2;
+// A held fit's edge point inside the vertex box is taken where the cell's crossings
+// all lie this near it (in cells): an edge that cuts the cell's corner off. One that
+// runs along a face has crossings far along it, and the cell across holds it too.
+constexpr double kCornerCutReach = 0.1;
 
 }  // namespace
 
@@ -91,8 +95,11 @@ void BrickDual::place_dual_vertices() {
         for (std::uint8_t v = 0; v < sizes[q]; ++v) facing += glm::dvec3(piece_.vertices[ids[v]].normal);
         // A fit that leaves the polygon's fan folded is no feature; one on a face of
         // the cell (held there, or kept off the face it lay on) is not asked about
-        // the triangles in that face. Held on a face, the edge it missed may lie in
-        // that face, through the crossings there; failing that, the mean is safer.
+        // the triangles in that face. Held on a face, the edge may still pass through
+        // the vertex box short of where it leaves the cell (cutting the cell's corner
+        // off, by crossings close together, whose fan folds): its point there is
+        // exact. Or the edge it missed may lie in that face, through the crossings
+        // there; failing both, the mean is safer.
         // An exact fit is not asked at all: where an edge cuts a cell's corner off,
         // the fan joins the crossings on its two faces straight and folds, while
         // the real faces, made with the neighbours' vertices on the same edge, do
@@ -102,10 +109,20 @@ void BrickDual::place_dual_vertices() {
         const bool exact_in_cell = !fit.held && fit.error <= double(sizes[q]) * exact * exact;
         bool feature = fit.rank >= 2 && (exact_in_cell || fan_faces_out(x, q, ids, edges, sizes[q], on_face));
         if (fit.rank >= 2 && !feature && fit.held) {
-            const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);
-            if (fan_faces_out(in_face, q, ids, edges, sizes[q], true)) {
-                x = in_face;
+            const Qef::Solution in_box = qef.solve(lo, hi, kQefRankTolerance);
+            double farthest = 0.0;
+            for (std::uint8_t v = 0; v < sizes[q]; ++v)
+                farthest = std::max(farthest, glm::distance(in_box.position, scratch_.polygons.positions[ids[v]]));
+            if (in_box.rank >= 2 && in_box.error <= double(sizes[q]) * exact * exact &&
+                farthest <= kCornerCutReach * (cell_hi.x - cell_lo.x)) {
+                x = in_box.position;
                 feature = true;
+            } else {
+                const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);
+                if (fan_faces_out(in_face, q, ids, edges, sizes[q], true)) {
+                    x = in_face;
+                    feature = true;
+                }
             }
         }
         if (fit.rank >= 2 && !feature) x = glm::clamp(qef.mean(), lo, hi);

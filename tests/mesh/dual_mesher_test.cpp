@@ -367,6 +367,16 @@ TEST(DualMesher, AnEdgeMissingItsCellByAHairIsBorrowed) {
     expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 66}});
 }
 
+TEST(DualMesher, AnEdgeCuttingACellsCornerOffIsTakenInsideTheVertexBox) {
+    // At 98 the second turn's edge cuts a corner off a cell that sees both its faces,
+    // running through the cell for a hundredth of a cell. The fit held where the edge
+    // leaves, clamped into the vertex box, was off the edge, and the fan to the three
+    // crossings close by folded: the vertex went to its crossings in the cell's face,
+    // 0.015 of a cell off the edge, and its triangles cut the edge by 0.013 of a cell.
+    // The edge's point inside the vertex box is exact.
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 98}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
