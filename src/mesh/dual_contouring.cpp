@@ -14,9 +14,10 @@ namespace {
 // triangles that fold.
 constexpr int kUnfoldPasses = 2;
 // A held fit's edge point inside the vertex box is taken where the cell's crossings
-// all lie this near it (in cells): an edge that cuts the cell's corner off. One that
-// runs along a face has crossings far along it, and the cell across holds it too.
-constexpr double kCornerCutReach = 0.1;
+// all lie this near it (in cells): an edge that cuts a corner off the cell, a quarter
+// of a cell deep at most. One that runs along a face has crossings far along it, and
+// the cell across holds the same stretch.
+constexpr double kCornerCutReach = 0.25;
 
 }  // namespace
 

@@ -372,9 +372,10 @@ TEST(DualMesher, AnEdgeCuttingACellsCornerOffIsTakenInsideTheVertexBox) {
     // running through the cell for a hundredth of a cell. The fit held where the edge
     // leaves, clamped into the vertex box, was off the edge, and the fan to the three
     // crossings close by folded: the vertex went to its crossings in the cell's face,
-    // 0.015 of a cell off the edge, and its triangles cut the edge by 0.013 of a cell.
+    // 0.015 of a cell off the edge, and its triangles cut the edge by 0.013 of a cell
+    // (0.011 at 146, where the crossings lie up to 0.22 of a cell from the point).
     // The edge's point inside the vertex box is exact.
-    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 98}});
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 98}, Turn{{1.0, 2.0, 3.0}, 37.0, 146}});
 }
 
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
