@@ -25,6 +25,7 @@
 #include <span>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/glm.hpp>
 
@@ -152,7 +153,12 @@ bool split_on_first_diagonal(const Cells& cells, const std::array<std::uint32_t,
     const glm::dvec3 at = cells.position(v);
     const double ac = std::min(distance_to_triangle(at, p[0], p[1], p[2]), distance_to_triangle(at, p[0], p[2], p[3]));
     const double bd = std::min(distance_to_triangle(at, p[0], p[1], p[3]), distance_to_triangle(at, p[1], p[2], p[3]));
-    if (std::fabs(ac - bd) > 1e-9 * glm::distance(p[0], p[2])) return ac < bd;
+    // The corners are floats: nearer by less than their rounding (a flat quad, where a
+    // corner off the diagonal may lie beyond it) says nothing.
+    double largest = 0.0;
+    for (const glm::dvec3& corner : p)
+        largest = std::max({largest, std::fabs(corner.x), std::fabs(corner.y), std::fabs(corner.z)});
+    if (std::fabs(ac - bd) > 8.0 * std::numeric_limits<float>::epsilon() * largest) return ac < bd;
     auto facing = [&](int a, int apex, int b, bool apex_second) {
         const glm::dvec3 m = apex_second ? glm::cross(p[apex] - p[a], p[b] - p[a]) : glm::cross(p[a] - p[apex], p[b] - p[apex]);
         const double length = glm::length(m);

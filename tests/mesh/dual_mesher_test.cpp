@@ -378,6 +378,15 @@ TEST(DualMesher, AnEdgeCuttingACellsCornerOffIsTakenInsideTheVertexBox) {
     expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 98}, Turn{{1.0, 2.0, 3.0}, 37.0, 146}});
 }
 
+TEST(DualMesher, AFlatQuadSplitsByFacingNotRounding) {
+    // A quad in one face of the first turn at 85, by its corner, has a corner off the
+    // diagonal beyond it: one split folds over. Both splits lie in the face, so both
+    // pass as near the crossing but for the floats' rounding, which chose the fold; the
+    // untangling sent its vertices back, and the triangles cut the corner's edges by
+    // 0.34 of a cell. Within that rounding the split goes by facing.
+    expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 85}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
