@@ -97,7 +97,14 @@ std::optional<BrickDual::PlaceBeside> BrickDual::fit_beside(std::size_t q, const
             if (glm::distance(x, free.position) > kBorrowSettle * cell_size(q)) return std::nullopt;
             return PlaceBeside{x, target, at};
         }
-        if (!in_plane || step == kBorrowSteps || !(g2 > 0.0)) return std::nullopt;
+        // Off the surface by less than an exact fit's planes may be (the planes' line
+        // misses an exact edge by float's reach), a plain step goes onto it.
+        const bool close = std::fabs(at.value) <= kExactFit * cell_size(q) * std::sqrt(g2);
+        if ((!in_plane && !close) || step == kBorrowSteps || !(g2 > 0.0)) return std::nullopt;
+        if (!in_plane) {
+            x = glm::clamp(x - at.grad * (at.value / g2), lo, hi);
+            continue;
+        }
         // A step that the cell's face stops goes along the face: clamped, it would
         // make only part of its way, and the steps would close in on the rim slowly.
         glm::dvec3 g = at.grad;

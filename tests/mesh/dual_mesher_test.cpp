@@ -387,6 +387,15 @@ TEST(DualMesher, AFlatQuadSplitsByFacingNotRounding) {
     expect_exact({Turn{{1.0, 1.0, 0.0}, 30.0, 85}});
 }
 
+TEST(DualMesher, AnEdgeWithinFloatsReachOfItsPlanesLineIsBorrowed) {
+    // At 159 the second turn's edge passes a cell by, and the point of its planes' line
+    // in the cell beside was 1.45e-5 of a cell off the surface, over float's reach
+    // there (1.38e-5): the borrow was refused, and the held vertex's triangles cut the
+    // edge by 0.034 of a cell. A point within 1e-4 of a cell of the surface takes a
+    // Newton step onto it.
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 159}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
