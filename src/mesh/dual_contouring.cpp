@@ -90,7 +90,7 @@ void BrickDual::place_dual_vertices() {
         const auto [lo, hi] = vertex_box(q);
         Qef::Solution fit = qef.solve(cell_lo, cell_hi, kQefRankTolerance);
         const bool left_cell = fit.held && fit.rank >= 2;
-        if (fit.held && fit.rank == 3) fit = edge_through_cell(qef, fit, ids, sizes[q], cell_lo, cell_hi);
+        if (fit.held && fit.rank == 3) fit = edge_through_cell(q, qef, fit, ids, sizes[q], cell_lo, cell_hi);
         glm::dvec3 x = glm::clamp(fit.position, lo, hi);
         glm::dvec3 facing(0.0);
         for (std::uint8_t v = 0; v < sizes[q]; ++v) facing += glm::dvec3(piece_.vertices[ids[v]].normal);

@@ -18,6 +18,8 @@ constexpr double kSameFace = 0.94;
 constexpr float kWideCos = 0.8660254f;
 constexpr float kShallowCos = 0.98f;
 constexpr double kFarFromMean = 0.3;
+// How far (in cells) beyond the cell a corner may lie and still be the cell's own.
+constexpr double kCornerOnSide = 1e-3;
 
 }  // namespace
 
@@ -27,8 +29,8 @@ constexpr double kFarFromMean = 0.3;
 // along an edge, and of those edges' points in the cell the one the whole fit likes
 // best wins: the pair's fit, or, where that lies beyond the cell, the middle of a
 // straight edge's part in it. None in the cell: the best point in the cell stays.
-Qef::Solution BrickDual::edge_through_cell(const Qef& qef, const Qef::Solution& held, const std::uint32_t* ids,
-                                           std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi) {
+Qef::Solution BrickDual::edge_through_cell(std::size_t q, const Qef& qef, const Qef::Solution& held,
+                                           const std::uint32_t* ids, std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi) {
     std::array<glm::dvec3, 12> face_normal{};
     std::array<std::uint8_t, 12> face_of{};
     int faces = 0;
@@ -38,6 +40,16 @@ Qef::Solution BrickDual::edge_through_cell(const Qef& qef, const Qef::Solution& 
         while (f < faces && glm::dot(face_normal[f], n) < kSameFace) ++f;
         if (f == faces) face_normal[faces++] = n;
         face_of[v] = static_cast<std::uint8_t>(f);
+    }
+    // A corner on the cell's side, out of it by rounding or by a hair (a grid plane
+    // through a corner of the shape), is the cell's own where no cell across it holds
+    // surface. (Where the cells around all do, as around a cone's apex on a grid
+    // point, each would take it, and their vertices would crowd it.)
+    const Qef::Solution corner = qef.nearest(qef.mean(), kQefRankTolerance);
+    const double side = kCornerOnSide * (hi.x - lo.x);
+    if (corner.rank == 3 && !shared_with_cell_beside(q, corner.position, side)) {
+        const glm::dvec3 in_cell = glm::clamp(corner.position, lo, hi);
+        if (glm::distance(in_cell, corner.position) <= side) return {in_cell, 3, qef.error_at(in_cell), false};
     }
     Qef::Solution best = held;
     bool found = false;
@@ -66,6 +78,35 @@ Qef::Solution BrickDual::edge_through_cell(const Qef& qef, const Qef::Solution& 
             found = true;
         }
     return best;
+}
+
+// Whether a cell beside polygon q's whose box comes within `slack` of p holds a
+// polygon, or lies in the next brick, which this one cannot tell.
+bool BrickDual::shared_with_cell_beside(std::size_t q, glm::dvec3 p, double slack) const {
+    const CellIndex own = local_cell(scratch_.polygons.polygon_cells[q]);
+    const auto [lo, hi] = cell_box(q);
+    const auto& cells = scratch_.polygons.polygon_cells;   // in order of their cells
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int d[3] = {dx, dy, dz};
+                if (dx == 0 && dy == 0 && dz == 0) continue;
+                CellIndex n = own;
+                bool reaches = true, in_grid = true, in_brick = true;
+                for (int a = 0; a < 3; ++a) {
+                    if (d[a] < 0) reaches = reaches && p[a] <= lo[a] + slack;
+                    if (d[a] > 0) reaches = reaches && p[a] >= hi[a] - slack;
+                    n[a] += d[a];
+                    const std::int64_t global = range_.first[a] + n[a];
+                    in_grid = in_grid && global >= 0 && global < grid_.cells[a];
+                    in_brick = in_brick && n[a] >= 0 && n[a] < range_.cells[a];
+                }
+                if (!reaches || !in_grid) continue;
+                if (!in_brick) return true;
+                const auto index = static_cast<std::uint32_t>(n[0] + range_.cells[0] * (n[1] + range_.cells[1] * n[2]));
+                if (std::binary_search(cells.begin(), cells.end(), index)) return true;
+            }
+    return false;
 }
 
 // The middle of the part of the line p + t d inside the box, if it meets the box.

@@ -396,6 +396,15 @@ TEST(DualMesher, AnEdgeWithinFloatsReachOfItsPlanesLineIsBorrowed) {
     expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 159}});
 }
 
+TEST(DualMesher, ACornerOnACellsSideIsTheCellsOwn) {
+    // At 149 the second turn's lowest corner lies on the grid plane x = 2, on the side
+    // of a cell that sees its three faces, with no surface across. Held by rounding,
+    // the fit went to an edge's point 0.0064 of a cell from the corner (taking the
+    // corner, it came within 0.05 of a cell of the vertex beside and was given back),
+    // and its triangles cut the corner by 0.0058 of a cell.
+    expect_exact({Turn{{1.0, 2.0, 3.0}, 37.0, 149}});
+}
+
 TEST(DualMesher, AnEdgeOnAGridPlaneIsBorrowed) {
     // A held fit's edge point that lies on a grid plane falls in the margin between
     // the two cells' vertex boxes there, and the vertex stayed held: in [-1, 1]^3 at
