@@ -89,6 +89,8 @@ private:
     Qef::Solution edge_through_cell(std::size_t q, const Qef& qef, const Qef::Solution& held, const std::uint32_t* ids,
                                     std::uint8_t size, glm::dvec3 lo, glm::dvec3 hi);
     bool shared_with_cell_beside(std::size_t q, glm::dvec3 p, double slack) const;
+    std::optional<glm::dvec3> edge_cutting_corner(const Qef& qef, const std::uint32_t* ids, std::uint8_t size,
+                                                  glm::dvec3 lo, glm::dvec3 hi, double cell) const;
     static std::optional<glm::dvec3> middle_of_line_in_box(glm::dvec3 p, glm::dvec3 d, glm::dvec3 lo, glm::dvec3 hi);
     bool off_smooth(const std::uint32_t* ids, std::uint8_t size, double moved_cells) const;
     glm::dvec3 crossings_in_face_of(glm::dvec3 x, std::size_t q, const std::uint32_t* ids, std::uint8_t size) const;

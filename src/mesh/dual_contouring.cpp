@@ -13,11 +13,6 @@ namespace {
 // Rounds of unfolding (unfold, dual_settle.cpp): each puts back the vertices of the
 // triangles that fold.
 constexpr int kUnfoldPasses = 2;
-// A held fit's edge point inside the vertex box is taken where the cell's crossings
-// all lie this near it (in cells): an edge that cuts a corner off the cell, a quarter
-// of a cell deep at most. One that runs along a face has crossings far along it, and
-// the cell across holds the same stretch.
-constexpr double kCornerCutReach = 0.25;
 
 }  // namespace
 
@@ -110,13 +105,9 @@ void BrickDual::place_dual_vertices() {
         const bool exact_in_cell = !fit.held && fit.error <= double(sizes[q]) * exact * exact;
         bool feature = fit.rank >= 2 && (exact_in_cell || fan_faces_out(x, q, ids, edges, sizes[q], on_face));
         if (fit.rank >= 2 && !feature && fit.held) {
-            const Qef::Solution in_box = qef.solve(lo, hi, kQefRankTolerance);
-            double farthest = 0.0;
-            for (std::uint8_t v = 0; v < sizes[q]; ++v)
-                farthest = std::max(farthest, glm::distance(in_box.position, scratch_.polygons.positions[ids[v]]));
-            if (in_box.rank >= 2 && in_box.error <= double(sizes[q]) * exact * exact &&
-                farthest <= kCornerCutReach * (cell_hi.x - cell_lo.x)) {
-                x = in_box.position;
+            const double side = cell_hi.x - cell_lo.x;
+            if (const std::optional<glm::dvec3> cut = edge_cutting_corner(qef, ids, sizes[q], lo, hi, side)) {
+                x = *cut;
                 feature = true;
             } else {
                 const glm::dvec3 in_face = glm::clamp(crossings_in_face_of(x, q, ids, sizes[q]), lo, hi);

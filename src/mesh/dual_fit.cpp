@@ -20,6 +20,11 @@ constexpr float kShallowCos = 0.98f;
 constexpr double kFarFromMean = 0.3;
 // How far (in cells) beyond the cell a corner may lie and still be the cell's own.
 constexpr double kCornerOnSide = 1e-3;
+// A held fit's edge point inside the vertex box is taken where the cell's crossings
+// all lie this near it (in cells): an edge that cuts a corner off the cell, a quarter
+// of a cell deep at most. One that runs along a face has crossings far along it, and
+// the cell across holds the same stretch.
+constexpr double kCornerCutReach = 0.25;
 
 }  // namespace
 
@@ -78,6 +83,20 @@ Qef::Solution BrickDual::edge_through_cell(std::size_t q, const Qef& qef, const 
             found = true;
         }
     return best;
+}
+
+// A held fit's edge that cuts a corner off the cell (of side `cell`) may still pass
+// through the vertex box [lo, hi], short of where it leaves the cell: its point there,
+// where that is exact (every plane within kExactFit) and the crossings lie close by.
+std::optional<glm::dvec3> BrickDual::edge_cutting_corner(const Qef& qef, const std::uint32_t* ids, std::uint8_t size,
+                                                         glm::dvec3 lo, glm::dvec3 hi, double cell) const {
+    const Qef::Solution in_box = qef.solve(lo, hi, kQefRankTolerance);
+    const double exact = kExactFit * cell;
+    if (in_box.rank < 2 || !(in_box.error <= double(size) * exact * exact)) return std::nullopt;
+    for (std::uint8_t v = 0; v < size; ++v)
+        if (glm::distance(in_box.position, scratch_.polygons.positions[ids[v]]) > kCornerCutReach * cell)
+            return std::nullopt;
+    return in_box.position;
 }
 
 // Whether a cell beside polygon q's whose box comes within `slack` of p holds a
